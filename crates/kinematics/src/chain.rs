@@ -1,0 +1,326 @@
+//! The constant model of a serial chain: joints, link placements and the bodies rigidly
+//! attached to each link. Flat arrays indexed by joint; nothing here changes with q.
+
+use std::path::PathBuf;
+
+use nalgebra::{Isometry3, Matrix3, Point3, Translation3, UnitQuaternion, UnitVector3, Vector3};
+
+use crate::error::{KinematicsError, Result};
+
+/// How a joint moves: a rotation about its axis (rad) or a translation along it (m).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum JointKind {
+    /// Rotation about the axis, q in radians.
+    Revolute,
+    /// Translation along the axis, q in metres.
+    Prismatic,
+}
+
+impl JointKind {
+    /// The lower-case name used in files and JSON (`revolute`, `prismatic`).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            JointKind::Revolute => "revolute",
+            JointKind::Prismatic => "prismatic",
+        }
+    }
+}
+
+/// A joint's travel limits, in rad (revolute) or m (prismatic).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Limits {
+    /// Lowest allowed value.
+    pub lower: f64,
+    /// Highest allowed value.
+    pub upper: f64,
+}
+
+impl Limits {
+    /// Whether `q` lies within the limits (inclusive).
+    pub fn contains(&self, q: f64) -> bool {
+        q >= self.lower && q <= self.upper
+    }
+    /// `q` clamped into the limits.
+    pub fn clamp(&self, q: f64) -> f64 {
+        q.clamp(self.lower, self.upper)
+    }
+}
+
+/// One joint of the chain.
+///
+/// The pose of link frame k in the base frame is
+/// `T_k = T_{k-1} · before_k · motion(axis_k, q_k) · after_k`, with `T_0` the base pose.
+/// For a D-H link (Paul): `before = I`, `axis = z`, `after = Rz(θ) Tz(d) Tx(a) Rx(α)`
+/// (θ, d the offsets); for a URDF joint: `before = origin`, `after = I`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Joint {
+    /// The joint's name (URDF joint name, or the D-H file's name for it).
+    pub name: String,
+    /// Revolute or prismatic.
+    pub kind: JointKind,
+    /// Travel limits, if any (`None` for a continuous joint).
+    pub limits: Option<Limits>,
+    /// Fixed transform from link frame k-1 to the joint frame.
+    pub before: Isometry3<f64>,
+    /// The joint axis, a unit vector in the joint frame.
+    pub axis: UnitVector3<f64>,
+    /// Fixed transform from the moved joint frame to link frame k.
+    pub after: Isometry3<f64>,
+}
+
+/// A body's physical inertial: mass (kg), centre of mass (m) and inertia about the centre
+/// of mass (kg·m²), both in the frame of the body that holds it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Inertial {
+    /// Mass, kg.
+    pub mass: f64,
+    /// Centre of mass, m, in the holding frame.
+    pub com: Vector3<f64>,
+    /// Inertia tensor about the centre of mass, kg·m², in the holding frame's axes.
+    pub inertia_com: Matrix3<f64>,
+}
+
+/// A geometric shape, in the frame given by its [`Shape`]'s pose.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Geometry {
+    /// A mesh file (STL, OBJ, DAE), already resolved to a path, with a per-axis scale.
+    Mesh {
+        /// The resolved file.
+        path: PathBuf,
+        /// The URI as written in the robot file.
+        uri: String,
+        /// Scale applied to the vertices.
+        scale: Vector3<f64>,
+    },
+    /// A box with edge lengths `size` (m), centred on the shape frame.
+    Box {
+        /// Edge lengths along x, y, z, m.
+        size: Vector3<f64>,
+    },
+    /// A cylinder along the shape frame's z axis, centred on its origin.
+    Cylinder {
+        /// Radius, m.
+        radius: f64,
+        /// Length along z, m.
+        length: f64,
+    },
+    /// A sphere centred on the shape frame's origin.
+    Sphere {
+        /// Radius, m.
+        radius: f64,
+    },
+    /// A capsule along z: a cylinder of `length` with hemispherical caps of `radius`.
+    Capsule {
+        /// Radius, m.
+        radius: f64,
+        /// Length of the cylindrical part along z, m.
+        length: f64,
+    },
+    /// A polyline (curve) through the points, m; weighting per metre.
+    Polyline {
+        /// Vertices, m.
+        points: Vec<Point3<f64>>,
+    },
+    /// A surface made of triangles (vertex indices into `vertices`); weighting per m².
+    Triangles {
+        /// Vertices, m.
+        vertices: Vec<Point3<f64>>,
+        /// Triangles as vertex indices.
+        triangles: Vec<[usize; 3]>,
+    },
+    /// Weighted points (each weight is a plain number, the point's share of m).
+    Points {
+        /// Positions, m.
+        points: Vec<Point3<f64>>,
+        /// One weight per point.
+        weights: Vec<f64>,
+    },
+}
+
+/// A shape placed in a link frame, with an optional constant weighting ρ.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Shape {
+    /// Pose of the shape's own frame in the holding link frame.
+    pub pose: Isometry3<f64>,
+    /// The geometry.
+    pub geometry: Geometry,
+    /// Constant weighting ρ (per m, m², m³ as the geometry is a curve, surface or solid);
+    /// `None` means the robot's default (1).
+    pub density: Option<f64>,
+}
+
+/// Everything rigidly attached to one link of the chain: its physical inertials and its
+/// shapes, each already placed in the chain link frame (fixed children merged in).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct LinkBody {
+    /// The link's name (the chain link; merged links are listed in `merged`).
+    pub name: String,
+    /// Names of the links merged into this one (fixed joints, held side branches).
+    pub merged: Vec<String>,
+    /// Physical inertials, each with its frame's pose in the chain link frame.
+    pub inertials: Vec<(Isometry3<f64>, Inertial)>,
+    /// Collision geometry, in the chain link frame.
+    pub collision: Vec<Shape>,
+    /// Visual geometry, in the chain link frame.
+    pub visual: Vec<Shape>,
+    /// Interest objects named explicitly by the robot file (D-H `[[link.objects]]`).
+    pub objects: Vec<Shape>,
+}
+
+/// A serial chain of n joints: the constant model (Pinocchio's `Model`).
+///
+/// Joints and links are numbered 1..n in docs and output; the arrays here are indexed
+/// from 0, so `joints[i-1]` is joint i and `bodies[k]` is link k (`bodies[0]` the base).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Chain {
+    /// The robot's name.
+    pub name: String,
+    /// Pose of frame 0 in the world frame (identity unless the base is moved).
+    pub base: Isometry3<f64>,
+    /// The joints, base to tip.
+    pub joints: Vec<Joint>,
+    /// Bodies rigidly attached to links 0..=n (index 0 is the base link).
+    pub bodies: Vec<LinkBody>,
+    /// Fixed transform from link frame n to the tool (end) frame.
+    pub tool: Isometry3<f64>,
+    /// Notices produced while building (merged side branches, ...), for the user.
+    pub notices: Vec<String>,
+}
+
+impl Chain {
+    /// Builds a chain from its joints and bodies (`bodies.len() == joints.len() + 1`),
+    /// checking every parameter is finite and every axis is a unit vector.
+    pub fn new(
+        name: impl Into<String>,
+        joints: Vec<Joint>,
+        bodies: Vec<LinkBody>,
+        tool: Isometry3<f64>,
+    ) -> Result<Self> {
+        let chain = Chain {
+            name: name.into(),
+            base: Isometry3::identity(),
+            joints,
+            bodies,
+            tool,
+            notices: Vec::new(),
+        };
+        chain.validate(&PathBuf::new())?;
+        Ok(chain)
+    }
+
+    /// Checks the model: finite parameters, unit axes, ordered limits, one body per link.
+    pub fn validate(&self, path: &std::path::Path) -> Result<()> {
+        let bad = |item: &'static str, name: &str, message: String| KinematicsError::InvalidParameter {
+            path: path.to_path_buf(),
+            item,
+            name: name.to_string(),
+            message,
+        };
+        if self.bodies.len() != self.joints.len() + 1 {
+            return Err(bad(
+                "link",
+                &self.name,
+                format!("{} bodies for {} joints (need n + 1)", self.bodies.len(), self.joints.len()),
+            ));
+        }
+        for j in &self.joints {
+            if !iso_finite(&j.before) || !iso_finite(&j.after) {
+                return Err(bad("joint", &j.name, "placement is not finite".into()));
+            }
+            let a = j.axis.into_inner();
+            if !a.iter().all(|v| v.is_finite()) || (a.norm() - 1.0).abs() > 1e-9 {
+                return Err(bad("joint", &j.name, "axis is not a finite unit vector".into()));
+            }
+            if let Some(l) = j.limits {
+                if !l.lower.is_finite() || !l.upper.is_finite() || l.lower > l.upper {
+                    return Err(bad(
+                        "joint",
+                        &j.name,
+                        format!("limits [{}, {}] are not finite and ordered", l.lower, l.upper),
+                    ));
+                }
+            }
+        }
+        if !iso_finite(&self.tool) || !iso_finite(&self.base) {
+            return Err(bad("link", &self.name, "tool or base pose is not finite".into()));
+        }
+        for b in &self.bodies {
+            for (pose, i) in &b.inertials {
+                let ok = iso_finite(pose)
+                    && i.mass.is_finite()
+                    && i.mass >= 0.0
+                    && i.com.iter().all(|v| v.is_finite())
+                    && i.inertia_com.iter().all(|v| v.is_finite());
+                if !ok {
+                    return Err(bad("link", &b.name, "inertial is not finite or has negative mass".into()));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Number of joints n (the degrees of freedom).
+    pub fn dof(&self) -> usize {
+        self.joints.len()
+    }
+
+    /// Names of links 1..=n (index 0 of the result is link 1).
+    pub fn link_names(&self) -> impl Iterator<Item = &str> {
+        self.bodies.iter().skip(1).map(|b| b.name.as_str())
+    }
+
+    /// The same chain with frame 0 placed at `base` in the world frame.
+    pub fn with_base(mut self, base: Isometry3<f64>) -> Self {
+        self.base = base;
+        self
+    }
+
+    /// Checks that q has n finite entries; the error names the first bad joint.
+    pub fn check_q(&self, q: &[f64]) -> Result<()> {
+        if q.len() != self.dof() {
+            return Err(KinematicsError::WrongLength { expected: self.dof(), got: q.len() });
+        }
+        for (i, (&v, j)) in q.iter().zip(&self.joints).enumerate() {
+            if !v.is_finite() {
+                return Err(KinematicsError::NonFinite { joint: i + 1, name: j.name.clone(), value: v });
+            }
+        }
+        Ok(())
+    }
+
+    /// Whether every joint of q lies within its limits.
+    pub fn within_limits(&self, q: &[f64]) -> bool {
+        q.iter()
+            .zip(&self.joints)
+            .all(|(&v, j)| j.limits.is_none_or(|l| l.contains(v)))
+    }
+
+    /// q with each joint clamped into its limits.
+    pub fn clamp_to_limits(&self, q: &mut [f64]) {
+        for (v, j) in q.iter_mut().zip(&self.joints) {
+            if let Some(l) = j.limits {
+                *v = l.clamp(*v);
+            }
+        }
+    }
+}
+
+/// The rigid motion of a joint of `kind` about/along unit `axis` by `q`.
+pub fn joint_motion(kind: JointKind, axis: &UnitVector3<f64>, q: f64) -> Isometry3<f64> {
+    match kind {
+        JointKind::Revolute => Isometry3::from_parts(
+            Translation3::identity(),
+            UnitQuaternion::from_axis_angle(axis, q),
+        ),
+        JointKind::Prismatic => Isometry3::from_parts(
+            Translation3::from(axis.into_inner() * q),
+            UnitQuaternion::identity(),
+        ),
+    }
+}
+
+fn iso_finite(t: &Isometry3<f64>) -> bool {
+    t.translation.vector.iter().all(|v| v.is_finite())
+        && t.rotation.coords.iter().all(|v| v.is_finite())
+}

@@ -1,0 +1,136 @@
+//! Forward kinematics: the per-configuration data (Pinocchio's `Data`) of a [`Chain`].
+
+use nalgebra::{Isometry3, Matrix6xX, Point3, UnitVector3, Vector3};
+
+use crate::chain::{joint_motion, Chain, JointKind};
+use crate::error::{KinematicsError, Result};
+
+/// A joint axis in the base frame: the line through `point` along unit `direction`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Axis {
+    /// A point on the axis (the joint frame's origin), m, base frame.
+    pub point: Point3<f64>,
+    /// The axis direction, unit, base frame (+ is the joint's positive sense).
+    pub direction: UnitVector3<f64>,
+}
+
+/// Everything that depends on q: every link frame's pose and every joint's axis, in the
+/// base (world) frame. Made once per chain with [`Frames::new`] and refilled in place by
+/// [`Frames::update`], which does not allocate.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Frames {
+    /// The configuration these frames are for (rad or m per joint).
+    pub q: Vec<f64>,
+    /// Pose of link frames 0..=n in the world frame (`link_poses[0]` is the base).
+    pub link_poses: Vec<Isometry3<f64>>,
+    /// Axis of joints 1..=n in the world frame (`axes[i-1]` is joint i's, z_{i-1} through o_{i-1} for D-H).
+    pub axes: Vec<Axis>,
+    /// Joint kinds, copied from the chain so that consumers need only `Frames`.
+    pub kinds: Vec<JointKind>,
+    /// Pose of the tool (end) frame in the world frame.
+    pub tool_pose: Isometry3<f64>,
+}
+
+impl Frames {
+    /// Allocates frames for `chain`, filled for q = 0.
+    pub fn new(chain: &Chain) -> Self {
+        let n = chain.dof();
+        let mut f = Frames {
+            q: vec![0.0; n],
+            link_poses: vec![Isometry3::identity(); n + 1],
+            axes: vec![
+                Axis { point: Point3::origin(), direction: Vector3::z_axis() };
+                n
+            ],
+            kinds: chain.joints.iter().map(|j| j.kind).collect(),
+            tool_pose: Isometry3::identity(),
+        };
+        f.fill(chain);
+        f
+    }
+
+    /// Forward kinematics at q, allocating a new value; see [`Frames::update`] for the loop form.
+    pub fn at(chain: &Chain, q: &[f64]) -> Result<Self> {
+        chain.check_q(q)?;
+        let mut f = Frames::new(chain);
+        f.q.copy_from_slice(q);
+        f.fill(chain);
+        Ok(f)
+    }
+
+    /// Recomputes every frame for q in place (no allocation); checks length and finiteness.
+    pub fn update(&mut self, chain: &Chain, q: &[f64]) -> Result<()> {
+        chain.check_q(q)?;
+        if self.q.len() != chain.dof() {
+            return Err(KinematicsError::WrongLength { expected: chain.dof(), got: self.q.len() });
+        }
+        self.q.copy_from_slice(q);
+        self.fill(chain);
+        Ok(())
+    }
+
+    fn fill(&mut self, chain: &Chain) {
+        let mut t = chain.base;
+        self.link_poses[0] = t;
+        for (i, j) in chain.joints.iter().enumerate() {
+            let joint_frame = t * j.before;
+            self.axes[i] = Axis {
+                point: Point3::from(joint_frame.translation.vector),
+                direction: UnitVector3::new_unchecked(joint_frame.rotation * j.axis.into_inner()),
+            };
+            t = joint_frame * joint_motion(j.kind, &j.axis, self.q[i]) * j.after;
+            self.link_poses[i + 1] = t;
+        }
+        self.tool_pose = t * chain.tool;
+    }
+
+    /// Number of joints n.
+    pub fn dof(&self) -> usize {
+        self.axes.len()
+    }
+
+    /// The world position of a point given in link frame `link` (0..=n).
+    pub fn point_in_world(&self, link: usize, point: &Point3<f64>) -> Point3<f64> {
+        self.link_poses[link] * point
+    }
+
+    /// Fills `jacobian` (6 × n, linear rows first, world axes) with the geometric
+    /// Jacobian of a point rigidly attached to link `link` (0..=n), given in world
+    /// coordinates: column j is `[z × (p − o); z]` for a revolute joint j ≤ link,
+    /// `[z; 0]` for a prismatic one, and zero for j > link. Does not allocate.
+    pub fn jacobian_into(
+        &self,
+        link: usize,
+        world_point: &Point3<f64>,
+        jacobian: &mut Matrix6xX<f64>,
+    ) -> Result<()> {
+        let n = self.dof();
+        if link > n {
+            return Err(KinematicsError::LinkOutOfRange { link, n });
+        }
+        if jacobian.ncols() != n {
+            return Err(KinematicsError::WrongLength { expected: n, got: jacobian.ncols() });
+        }
+        jacobian.fill(0.0);
+        for j in 0..link {
+            let ax = &self.axes[j];
+            let z = ax.direction.into_inner();
+            let (lin, ang) = match self.kinds[j] {
+                JointKind::Revolute => (z.cross(&(world_point - ax.point)), z),
+                JointKind::Prismatic => (z, Vector3::zeros()),
+            };
+            jacobian.fixed_view_mut::<3, 1>(0, j).copy_from(&lin);
+            jacobian.fixed_view_mut::<3, 1>(3, j).copy_from(&ang);
+        }
+        Ok(())
+    }
+
+    /// The geometric Jacobian (6 × n) of the tool frame's origin, allocating.
+    pub fn tool_jacobian(&self) -> Matrix6xX<f64> {
+        let mut jac = Matrix6xX::zeros(self.dof());
+        let p = Point3::from(self.tool_pose.translation.vector);
+        self.jacobian_into(self.dof(), &p, &mut jac)
+            .expect("tool link n is in range and the matrix has n columns");
+        jac
+    }
+}

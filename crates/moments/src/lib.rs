@@ -1,0 +1,1 @@
+//! Interest parameters m, h, I of objects attached to links (paper eqs. 5, 8-13).

@@ -1,0 +1,1 @@
+//! Redundancy resolution: gradient projection, extended and augmented Jacobian (not built yet).

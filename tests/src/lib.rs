@@ -1,0 +1,1 @@
+//! Shared helpers and proptest strategies for the workspace tests.
