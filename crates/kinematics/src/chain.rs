@@ -291,9 +291,7 @@ impl Chain {
 
     /// Whether every joint of q lies within its limits.
     pub fn within_limits(&self, q: &[f64]) -> bool {
-        q.iter()
-            .zip(&self.joints)
-            .all(|(&v, j)| j.limits.is_none_or(|l| l.contains(v)))
+        q.iter().zip(&self.joints).all(|(&v, j)| j.limits.is_none_or(|l| l.contains(v)))
     }
 
     /// q with each joint clamped into its limits.
@@ -309,18 +307,15 @@ impl Chain {
 /// The rigid motion of a joint of `kind` about/along unit `axis` by `q`.
 pub fn joint_motion(kind: JointKind, axis: &UnitVector3<f64>, q: f64) -> Isometry3<f64> {
     match kind {
-        JointKind::Revolute => Isometry3::from_parts(
-            Translation3::identity(),
-            UnitQuaternion::from_axis_angle(axis, q),
-        ),
-        JointKind::Prismatic => Isometry3::from_parts(
-            Translation3::from(axis.into_inner() * q),
-            UnitQuaternion::identity(),
-        ),
+        JointKind::Revolute => {
+            Isometry3::from_parts(Translation3::identity(), UnitQuaternion::from_axis_angle(axis, q))
+        }
+        JointKind::Prismatic => {
+            Isometry3::from_parts(Translation3::from(axis.into_inner() * q), UnitQuaternion::identity())
+        }
     }
 }
 
 fn iso_finite(t: &Isometry3<f64>) -> bool {
-    t.translation.vector.iter().all(|v| v.is_finite())
-        && t.rotation.coords.iter().all(|v| v.is_finite())
+    t.translation.vector.iter().all(|v| v.is_finite()) && t.rotation.coords.iter().all(|v| v.is_finite())
 }

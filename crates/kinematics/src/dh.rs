@@ -71,11 +71,7 @@ impl DhLink {
 /// assert!((f.tool_pose.translation.vector - nalgebra::Vector3::new(1.0, 1.0, 0.0)).norm() < 1e-12);
 /// ```
 pub fn dh_chain(name: &str, links: &[DhLink]) -> Result<Chain> {
-    let joints = links
-        .iter()
-        .enumerate()
-        .map(|(i, l)| l.joint(format!("joint{}", i + 1), None))
-        .collect();
+    let joints = links.iter().enumerate().map(|(i, l)| l.joint(format!("joint{}", i + 1), None)).collect();
     let mut bodies = vec![LinkBody { name: "base".into(), ..Default::default() }];
     bodies.extend((1..=links.len()).map(|i| LinkBody { name: format!("link{i}"), ..Default::default() }));
     Chain::new(name, joints, bodies, Isometry3::identity())
@@ -259,10 +255,9 @@ impl ObjectSpec {
             ObjectSpec::Polyline { points, place } => {
                 (Geometry::Polyline { points: points.iter().map(p3).collect() }, place)
             }
-            ObjectSpec::Triangles { vertices, triangles, place } => (
-                Geometry::Triangles { vertices: vertices.iter().map(p3).collect(), triangles },
-                place,
-            ),
+            ObjectSpec::Triangles { vertices, triangles, place } => {
+                (Geometry::Triangles { vertices: vertices.iter().map(p3).collect(), triangles }, place)
+            }
             ObjectSpec::Points { points, weights, place } => {
                 let weights = weights.unwrap_or_else(|| vec![1.0; points.len()]);
                 (Geometry::Points { points: points.iter().map(p3).collect(), weights }, place)
@@ -283,7 +278,8 @@ pub fn load_dh_file(path: &Path) -> Result<Robot> {
 /// Parses the text of a D-H robot file; `path` names it in errors and anchors relative mesh paths.
 pub fn parse_dh_robot(text: &str, path: &Path) -> Result<Robot> {
     let bad = |message: String| KinematicsError::RobotFile { path: path.to_path_buf(), message };
-    let spec: RobotSpec = toml::from_str(text).map_err(|e| bad(e.to_string().trim_end().replace('\n', " ")))?;
+    let spec: RobotSpec =
+        toml::from_str(text).map_err(|e| bad(e.to_string().trim_end().replace('\n', " ")))?;
     if spec.links.is_empty() {
         return Err(bad("the robot has no [[link]]".into()));
     }
@@ -314,7 +310,8 @@ pub fn parse_dh_robot(text: &str, path: &Path) -> Result<Robot> {
         joints.push(dh.joint(joint_name, limits));
         let mut body = LinkBody { name: link_name, ..Default::default() };
         if let Some(inertial) = l.inertial {
-            let inertia = inertial.inertia.map(|m| Matrix3::from_fn(|r, c| m[r][c])).unwrap_or_else(Matrix3::zeros);
+            let inertia =
+                inertial.inertia.map(|m| Matrix3::from_fn(|r, c| m[r][c])).unwrap_or_else(Matrix3::zeros);
             if (inertia - inertia.transpose()).norm() > 1e-9 * (1.0 + inertia.norm()) {
                 return Err(invalid("link", &body.name, "inertia is not symmetric".into()));
             }

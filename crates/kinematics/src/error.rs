@@ -41,7 +41,9 @@ pub enum KinematicsError {
         candidates: String,
     },
     /// The default base or tip link is ambiguous; the candidates are listed.
-    #[error("{path}: cannot choose the {which} link: candidates are {candidates}; name one with --{which} LINK")]
+    #[error(
+        "{path}: cannot choose the {which} link: candidates are {candidates}; name one with --{which} LINK"
+    )]
     Ambiguous {
         /// The file.
         path: PathBuf,

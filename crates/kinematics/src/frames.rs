@@ -38,10 +38,7 @@ impl Frames {
         let mut f = Frames {
             q: vec![0.0; n],
             link_poses: vec![Isometry3::identity(); n + 1],
-            axes: vec![
-                Axis { point: Point3::origin(), direction: Vector3::z_axis() };
-                n
-            ],
+            axes: vec![Axis { point: Point3::origin(), direction: Vector3::z_axis() }; n],
             kinds: chain.joints.iter().map(|j| j.kind).collect(),
             tool_pose: Isometry3::identity(),
         };

@@ -20,6 +20,6 @@ pub use chain::{joint_motion, Chain, Geometry, Inertial, Joint, JointKind, Limit
 pub use dh::{dh_chain, load_dh_file, parse_dh_robot, DhLink};
 pub use error::{KinematicsError, Result};
 pub use frames::{Axis, Frames};
-
+pub use ik::{pose_error, solve_ik, IkOptions, IkSolution};
 pub use package::PackageResolver;
 pub use robot::{LoadOptions, Robot};

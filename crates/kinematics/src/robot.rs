@@ -69,7 +69,10 @@ impl Robot {
             vec![0.0; self.chain.dof()]
         } else if let Some(q) = self.configurations.get(t) {
             q.clone()
-        } else if t.chars().next().is_some_and(|c| c.is_ascii_alphabetic()) && !t.contains(',') && t.parse::<f64>().is_err() {
+        } else if t.chars().next().is_some_and(|c| c.is_ascii_alphabetic())
+            && !t.contains(',')
+            && t.parse::<f64>().is_err()
+        {
             return Err(KinematicsError::UnknownConfiguration {
                 name: t.to_string(),
                 known: std::iter::once("zeros")

@@ -1,0 +1,4 @@
+//! One module per `faultline` command; each returns the text to print.
+
+pub mod common;
+pub mod frames;
