@@ -1,11 +1,637 @@
-//! URDF serial chains (to be written).
+//! URDF serial chains: the chain from a base link to a tip link of a URDF tree, with
+//! everything else rigidly merged into the chain's links.
+//!
+//! * Joint k of the chain is the k-th movable (`revolute`, `continuous`, `prismatic`)
+//!   joint on the path from the base link to the tip link. Its `before` placement is its
+//!   `<origin>` composed with every fixed joint between the previous chain link and it;
+//!   its axis is the normalized `<axis>` (default x = `1 0 0`, as the URDF spec says);
+//!   `after` is the identity. So chain link frame k *is* the URDF frame of the child
+//!   link of movable joint k, and frame 0 is the base link's frame.
+//! * `continuous` joints are revolute without limits. `floating`, `planar` and
+//!   `spherical` joints, and mimic joints, cannot lie on the chain.
+//! * Fixed joints between the last movable joint and the tip go into `Chain::tool`.
+//! * Bodies: `bodies[0]` is the base link, `bodies[k]` the child link of joint k. Each
+//!   collects the `<inertial>`, `<collision>` and `<visual>` elements of its own link and
+//!   of every link merged into it, placed in the chain link frame:
+//!   - links between chain links on fixed joints (also those between joint n and the
+//!     tip) are merged into the previous chain link;
+//!   - side branches are merged into the chain link they hang from: on fixed joints as
+//!     they are, on movable joints held rigid at q = 0 clamped into the joint's limits
+//!     (a notice names each such joint and its value; mimic joints are held the same way,
+//!     their `<mimic>` ignored); `floating`/`planar`/`spherical` side joints are held at
+//!     the identity;
+//!   - links above the base (when the base is not the root) are ignored, with a notice.
+//! * Inertials: each `<inertial>` becomes the pair `(pose, Inertial)` where `pose` is its
+//!   `<origin>` frame (xyz and rpy) in the chain link frame, and the [`Inertial`] is
+//!   expressed in that frame: `com` is zero and `inertia_com` is the URDF tensor as
+//!   written (in the inertial frame's axes; the pose carries the rotation). A link
+//!   without `<inertial>` (or with mass 0 and a zero tensor) contributes none.
+//! * Mesh file names are resolved with a [`PackageResolver`]; the mesh file need not
+//!   exist yet, only its package.
+//!
+//! urdf-rs types stay private to this module.
 
+use std::collections::{BTreeMap, HashMap};
 use std::path::Path;
 
+use nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, UnitVector3, Vector3};
+
+use crate::chain::{joint_motion, Chain, Geometry, Inertial, Joint, JointKind, Limits, LinkBody, Shape};
 use crate::error::{KinematicsError, Result};
+use crate::package::PackageResolver;
 use crate::robot::{LoadOptions, Robot};
 
-/// Reads a URDF and extracts the serial chain from the base link to the tip link.
-pub fn load_urdf(path: &Path, _options: &LoadOptions) -> Result<Robot> {
-    Err(KinematicsError::Urdf { path: path.to_path_buf(), message: "URDF loading is not built yet".into() })
+/// Reads a URDF and extracts the serial chain from the base link to the tip link (see the
+/// module docs for the rules).
+pub fn load_urdf(path: &Path, options: &LoadOptions) -> Result<Robot> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|source| KinematicsError::Io { path: path.to_path_buf(), source })?;
+    parse_urdf(&text, path, options)
+}
+
+/// Parses URDF text; `path` names the file in errors and anchors relative mesh paths and
+/// the package search (see [`PackageResolver::new`]).
+pub fn parse_urdf(text: &str, path: &Path, options: &LoadOptions) -> Result<Robot> {
+    let urdf = Urdf::parse(text, path)?;
+    let resolver = PackageResolver::new(path, &options.package_paths);
+    let chain = urdf.build_chain(options, &resolver)?;
+    Ok(Robot {
+        chain,
+        gravity: Vector3::new(0.0, 0.0, -9.81),
+        configurations: BTreeMap::new(),
+        source: path.to_path_buf(),
+        weighting: None,
+    })
+}
+
+/// Nesting depth beyond which the XML is rejected before parsing (the parser recurses).
+const MAX_DEPTH: usize = 256;
+
+/// How a URDF joint moves, as far as the chain is concerned.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Motion {
+    Fixed,
+    Movable(JointKind),
+    /// floating, planar, spherical: no chain joint.
+    Unsupported(&'static str),
+}
+
+/// A checked URDF tree, indexed.
+struct Urdf<'p> {
+    path: &'p Path,
+    robot: urdf_rs::Robot,
+    /// Link name → index into `robot.links`.
+    link_index: HashMap<String, usize>,
+    /// Per link: the joint (index into `robot.joints`) whose child it is.
+    parent_joint: Vec<Option<usize>>,
+    /// Per link: joints (indices) whose parent it is, in file order.
+    child_joints: Vec<Vec<usize>>,
+    /// Per joint: parent and child link indices.
+    ends: Vec<(usize, usize)>,
+}
+
+impl<'p> Urdf<'p> {
+    fn parse(text: &str, path: &'p Path) -> Result<Self> {
+        let bad = |message: String| KinematicsError::Urdf { path: path.to_path_buf(), message };
+        if xml_depth(text) > MAX_DEPTH {
+            return Err(bad(format!("XML nested deeper than {MAX_DEPTH} elements")));
+        }
+        let robot = urdf_rs::read_from_string(text).map_err(|e| bad(one_line(&e.to_string())))?;
+        if robot.links.is_empty() {
+            return Err(bad("the robot has no <link>".into()));
+        }
+        let mut link_index = HashMap::with_capacity(robot.links.len());
+        for (i, l) in robot.links.iter().enumerate() {
+            if link_index.insert(l.name.clone(), i).is_some() {
+                return Err(bad(format!("two links are named '{}'", l.name)));
+            }
+        }
+        let mut joint_names = HashMap::with_capacity(robot.joints.len());
+        for j in &robot.joints {
+            if joint_names.insert(j.name.as_str(), ()).is_some() {
+                return Err(bad(format!("two joints are named '{}'", j.name)));
+            }
+        }
+        let n_links = robot.links.len();
+        let mut parent_joint: Vec<Option<usize>> = vec![None; n_links];
+        let mut child_joints = vec![Vec::new(); n_links];
+        let mut ends = Vec::with_capacity(robot.joints.len());
+        for (ji, j) in robot.joints.iter().enumerate() {
+            let find = |role: &str, name: &str| {
+                link_index.get(name).copied().ok_or_else(|| {
+                    bad(format!("joint '{}' names {role} link '{name}', which does not exist", j.name))
+                })
+            };
+            let p = find("parent", &j.parent.link)?;
+            let c = find("child", &j.child.link)?;
+            if p == c {
+                return Err(bad(format!(
+                    "joint '{}' connects link '{}' to itself (a cycle)",
+                    j.name, j.parent.link
+                )));
+            }
+            if let Some(other) = parent_joint[c] {
+                return Err(bad(format!(
+                    "link '{}' has two parents: joints '{}' and '{}'",
+                    j.child.link, robot.joints[other].name, j.name
+                )));
+            }
+            parent_joint[c] = Some(ji);
+            child_joints[p].push(ji);
+            ends.push((p, c));
+        }
+        let urdf = Urdf { path, robot, link_index, parent_joint, child_joints, ends };
+        let roots = urdf.roots();
+        if roots.is_empty() {
+            return Err(bad("the links form a cycle: no link is without a parent".into()));
+        }
+        // Every link must be reachable from a root; otherwise it lies on a cycle.
+        let mut reached = vec![false; n_links];
+        for &r in &roots {
+            for l in urdf.subtree(r) {
+                reached[l] = true;
+            }
+        }
+        let cyclic: Vec<&str> = (0..n_links).filter(|&l| !reached[l]).map(|l| urdf.name(l)).collect();
+        if !cyclic.is_empty() {
+            return Err(bad(format!("the links {} form a cycle", cyclic.join(", "))));
+        }
+        urdf.check_numbers()?;
+        Ok(urdf)
+    }
+
+    fn name(&self, link: usize) -> &str {
+        &self.robot.links[link].name
+    }
+
+    fn roots(&self) -> Vec<usize> {
+        (0..self.robot.links.len()).filter(|&l| self.parent_joint[l].is_none()).collect()
+    }
+
+    /// The links of the subtree at `root`, depth first (root first, children in file order).
+    fn subtree(&self, root: usize) -> Vec<usize> {
+        let mut out = Vec::new();
+        let mut stack = vec![root];
+        while let Some(l) = stack.pop() {
+            out.push(l);
+            stack.extend(self.child_joints[l].iter().rev().map(|&j| self.ends[j].1));
+        }
+        out
+    }
+
+    fn all_link_names(&self) -> String {
+        self.robot.links.iter().map(|l| l.name.as_str()).collect::<Vec<_>>().join(", ")
+    }
+
+    fn motion(&self, joint: usize) -> Motion {
+        use urdf_rs::JointType as T;
+        match self.robot.joints[joint].joint_type {
+            T::Fixed => Motion::Fixed,
+            T::Revolute | T::Continuous => Motion::Movable(JointKind::Revolute),
+            T::Prismatic => Motion::Movable(JointKind::Prismatic),
+            T::Floating => Motion::Unsupported("floating"),
+            T::Planar => Motion::Unsupported("planar"),
+            T::Spherical => Motion::Unsupported("spherical"),
+        }
+    }
+
+    fn invalid(&self, item: &'static str, name: &str, message: String) -> KinematicsError {
+        KinematicsError::InvalidParameter {
+            path: self.path.to_path_buf(),
+            item,
+            name: name.to_string(),
+            message,
+        }
+    }
+
+    /// Finite origins, unit-able axes, ordered limits, finite inertials and shapes, everywhere.
+    fn check_numbers(&self) -> Result<()> {
+        for (ji, j) in self.robot.joints.iter().enumerate() {
+            check_pose(&j.origin).map_err(|m| self.invalid("joint", &j.name, format!("<origin> {m}")))?;
+            if let Motion::Movable(_) = self.motion(ji) {
+                self.axis(ji)?;
+                self.limits(ji)?;
+            }
+            if let Some(m) = &j.mimic {
+                for (what, v) in [("multiplier", m.multiplier), ("offset", m.offset)] {
+                    if v.is_some_and(|v| !v.is_finite()) {
+                        return Err(self.invalid("joint", &j.name, format!("<mimic> {what} is not finite")));
+                    }
+                }
+            }
+        }
+        for l in &self.robot.links {
+            let bad = |m: String| self.invalid("link", &l.name, m);
+            let i = &l.inertial;
+            check_pose(&i.origin).map_err(|m| bad(format!("<inertial> <origin> {m}")))?;
+            let t = &i.inertia;
+            if ![i.mass.value, t.ixx, t.ixy, t.ixz, t.iyy, t.iyz, t.izz].iter().all(|v| v.is_finite()) {
+                return Err(bad("<inertial> mass or inertia is not finite".into()));
+            }
+            if i.mass.value < 0.0 {
+                return Err(bad(format!("<inertial> mass {} is negative", i.mass.value)));
+            }
+            for (what, origin, g) in l
+                .collision
+                .iter()
+                .map(|c| ("<collision>", &c.origin, &c.geometry))
+                .chain(l.visual.iter().map(|v| ("<visual>", &v.origin, &v.geometry)))
+            {
+                check_pose(origin).map_err(|m| bad(format!("{what} <origin> {m}")))?;
+                check_geometry(g).map_err(|m| bad(format!("{what} {m}")))?;
+            }
+        }
+        Ok(())
+    }
+
+    /// The unit axis of a movable joint.
+    fn axis(&self, joint: usize) -> Result<UnitVector3<f64>> {
+        let j = &self.robot.joints[joint];
+        let a = Vector3::from(j.axis.xyz.0);
+        let norm = a.norm();
+        if !norm.is_finite() || norm < 1e-12 {
+            return Err(self.invalid(
+                "joint",
+                &j.name,
+                format!("<axis> {:?} is zero or not finite", j.axis.xyz.0),
+            ));
+        }
+        Ok(UnitVector3::new_normalize(a))
+    }
+
+    /// The limits of a movable joint (`None` for continuous or unbounded).
+    fn limits(&self, joint: usize) -> Result<Option<Limits>> {
+        let j = &self.robot.joints[joint];
+        if j.joint_type == urdf_rs::JointType::Continuous {
+            return Ok(None);
+        }
+        let (lower, upper) = (j.limit.lower, j.limit.upper);
+        let bad = |m: String| self.invalid("joint", &j.name, m);
+        if lower.is_nan() || upper.is_nan() {
+            return Err(bad(format!("<limit> [{lower}, {upper}] is not a number")));
+        }
+        if lower > upper {
+            return Err(bad(format!("<limit> lower {lower} is above upper {upper}")));
+        }
+        match (lower.is_finite(), upper.is_finite()) {
+            (true, true) => Ok(Some(Limits { lower, upper })),
+            (false, false) => Ok(None),
+            _ => Err(bad(format!(
+                "<limit> [{lower}, {upper}] is bounded on one side only; give both or neither"
+            ))),
+        }
+    }
+
+    fn link_by_name(&self, name: &str) -> Result<usize> {
+        self.link_index.get(name).copied().ok_or_else(|| KinematicsError::UnknownLink {
+            path: self.path.to_path_buf(),
+            link: name.to_string(),
+            candidates: self.all_link_names(),
+        })
+    }
+
+    fn base(&self, options: &LoadOptions) -> Result<usize> {
+        if let Some(b) = &options.base {
+            return self.link_by_name(b);
+        }
+        match self.roots().as_slice() {
+            [root] => Ok(*root),
+            roots => Err(KinematicsError::Ambiguous {
+                path: self.path.to_path_buf(),
+                which: "base",
+                candidates: roots.iter().map(|&r| self.name(r)).collect::<Vec<_>>().join(", "),
+            }),
+        }
+    }
+
+    /// Whether a joint may lie on a chain: movable or fixed, not a mimic.
+    fn chainable(&self, joint: usize) -> bool {
+        !matches!(self.motion(joint), Motion::Unsupported(_)) && self.robot.joints[joint].mimic.is_none()
+    }
+
+    /// The default tip: the end of the longest chain of movable non-mimic joints below the
+    /// base (paths through floating/planar/spherical or mimic joints do not count).
+    fn default_tip(&self, base: usize) -> Result<usize> {
+        // (link, movable joints from the base)
+        let mut best: Vec<usize> = Vec::new();
+        let mut best_count = 0usize;
+        let mut stack = vec![(base, 0usize)];
+        while let Some((l, count)) = stack.pop() {
+            let next: Vec<(usize, usize)> = self.child_joints[l]
+                .iter()
+                .filter(|&&j| self.chainable(j))
+                .map(|&j| (self.ends[j].1, count + usize::from(self.motion(j) != Motion::Fixed)))
+                .collect();
+            if next.is_empty() {
+                if best.is_empty() || count > best_count {
+                    best = vec![l];
+                    best_count = count;
+                } else if count == best_count {
+                    best.push(l);
+                }
+            }
+            stack.extend(next.into_iter().rev());
+        }
+        match best.as_slice() {
+            [tip] => Ok(*tip),
+            tips => Err(KinematicsError::Ambiguous {
+                path: self.path.to_path_buf(),
+                which: "tip",
+                candidates: tips.iter().map(|&t| self.name(t)).collect::<Vec<_>>().join(", "),
+            }),
+        }
+    }
+
+    /// The joints from `base` down to `tip`, base first.
+    fn path_joints(&self, base: usize, tip: usize) -> Result<Vec<usize>> {
+        let mut joints = Vec::new();
+        let mut l = tip;
+        while l != base {
+            match self.parent_joint[l] {
+                Some(j) => {
+                    joints.push(j);
+                    l = self.ends[j].0;
+                }
+                None => {
+                    return Err(KinematicsError::NotAChain {
+                        path: self.path.to_path_buf(),
+                        base: self.name(base).to_string(),
+                        tip: self.name(tip).to_string(),
+                    })
+                }
+            }
+        }
+        joints.reverse();
+        Ok(joints)
+    }
+
+    fn build_chain(&self, options: &LoadOptions, resolver: &PackageResolver) -> Result<Chain> {
+        let base = self.base(options)?;
+        let tip = match &options.tip {
+            Some(t) => self.link_by_name(t)?,
+            None => self.default_tip(base)?,
+        };
+        let path_joints = self.path_joints(base, tip)?;
+        let n_joints = self.robot.joints.len();
+        // chain_index[j] = Some(k) (0-based) when URDF joint j is chain joint k+1.
+        let mut chain_index: Vec<Option<usize>> = vec![None; n_joints];
+        let mut n = 0usize;
+        for &j in &path_joints {
+            let joint = &self.robot.joints[j];
+            match self.motion(j) {
+                Motion::Unsupported(kind) => {
+                    return Err(KinematicsError::UnsupportedJoint {
+                        path: self.path.to_path_buf(),
+                        joint: joint.name.clone(),
+                        kind: kind.to_string(),
+                    })
+                }
+                Motion::Movable(_) => {
+                    if let Some(m) = &joint.mimic {
+                        return Err(KinematicsError::MimicOnChain {
+                            path: self.path.to_path_buf(),
+                            joint: joint.name.clone(),
+                            mimicked: m.joint.clone(),
+                        });
+                    }
+                    chain_index[j] = Some(n);
+                    n += 1;
+                }
+                Motion::Fixed => {}
+            }
+        }
+
+        let mut notices = Vec::new();
+        let mut bodies: Vec<LinkBody> = std::iter::once(base)
+            .chain(path_joints.iter().filter(|&&j| chain_index[j].is_some()).map(|&j| self.ends[j].1))
+            .map(|l| LinkBody { name: self.name(l).to_string(), ..Default::default() })
+            .collect();
+        let mut joints: Vec<Option<Joint>> = vec![None; n];
+        // Per link of the base's subtree: (body index, pose in that body's frame).
+        let mut place: Vec<Option<(usize, Isometry3<f64>)>> = vec![None; self.robot.links.len()];
+        place[base] = Some((0, Isometry3::identity()));
+        // Depth-first, so that a link is placed before its children.
+        for l in self.subtree(base) {
+            let Some((body, pose)) = place[l] else { continue };
+            for &j in &self.child_joints[l] {
+                let joint = &self.robot.joints[j];
+                let child = self.ends[j].1;
+                let origin = pose * iso(&joint.origin);
+                if let Some(k) = chain_index[j] {
+                    let kind = match self.motion(j) {
+                        Motion::Movable(kind) => kind,
+                        _ => JointKind::Revolute, // unreachable: chain joints are movable
+                    };
+                    let limits = self.limits(j)?;
+                    if let Some(lim) = limits {
+                        if lim.lower == lim.upper {
+                            notices.push(format!(
+                                "joint '{}' has limits [{}, {}]: it cannot move (is its <limit> missing?)",
+                                joint.name, lim.lower, lim.upper
+                            ));
+                        }
+                    }
+                    joints[k] = Some(Joint {
+                        name: joint.name.clone(),
+                        kind,
+                        limits,
+                        before: origin,
+                        axis: self.axis(j)?,
+                        after: Isometry3::identity(),
+                    });
+                    place[child] = Some((k + 1, Isometry3::identity()));
+                    continue;
+                }
+                let held = match self.motion(j) {
+                    Motion::Fixed => Isometry3::identity(),
+                    Motion::Movable(kind) => {
+                        let q = self.limits(j)?.map_or(0.0, |lim| lim.clamp(0.0));
+                        let mimic = joint
+                            .mimic
+                            .as_ref()
+                            .map(|m| format!(" (mimics '{}'; held regardless)", m.joint))
+                            .unwrap_or_default();
+                        let unit = if kind == JointKind::Revolute { "rad" } else { "m" };
+                        notices.push(format!(
+                            "joint '{}' is off the chain{mimic}: held rigid at q = {q} {unit}; link '{}' merged into '{}'",
+                            joint.name,
+                            self.name(child),
+                            bodies.get(body).map_or("", |b| b.name.as_str()),
+                        ));
+                        joint_motion(kind, &self.axis(j)?, q)
+                    }
+                    Motion::Unsupported(kind) => {
+                        notices.push(format!(
+                            "joint '{}' ({kind}) is off the chain: held at its origin; link '{}' merged into '{}'",
+                            joint.name,
+                            self.name(child),
+                            bodies.get(body).map_or("", |b| b.name.as_str()),
+                        ));
+                        Isometry3::identity()
+                    }
+                };
+                place[child] = Some((body, origin * held));
+                if let Some(b) = bodies.get_mut(body) {
+                    b.merged.push(self.name(child).to_string());
+                }
+            }
+        }
+        // Every link is placed: add its elements to its body.
+        for l in self.subtree(base) {
+            let Some((body, pose)) = place[l] else { continue };
+            let link = &self.robot.links[l];
+            let Some(b) = bodies.get_mut(body) else { continue };
+            let i = &link.inertial;
+            let t = &i.inertia;
+            let inertia = Matrix3::new(t.ixx, t.ixy, t.ixz, t.ixy, t.iyy, t.iyz, t.ixz, t.iyz, t.izz);
+            if i.mass.value != 0.0 || inertia.iter().any(|&v| v != 0.0) {
+                b.inertials.push((
+                    pose * iso(&i.origin),
+                    Inertial { mass: i.mass.value, com: Vector3::zeros(), inertia_com: inertia },
+                ));
+            }
+            for c in &link.collision {
+                b.collision.push(shape(pose * iso(&c.origin), &c.geometry, resolver)?);
+            }
+            for v in &link.visual {
+                b.visual.push(shape(pose * iso(&v.origin), &v.geometry, resolver)?);
+            }
+        }
+        let tool = place[tip].map_or_else(Isometry3::identity, |(_, p)| p);
+        let joints: Vec<Joint> = joints.into_iter().flatten().collect();
+
+        let in_subtree: Vec<usize> = self.subtree(base);
+        if in_subtree.len() < self.robot.links.len() {
+            let mut inside = vec![false; self.robot.links.len()];
+            for &l in &in_subtree {
+                inside[l] = true;
+            }
+            let ignored: Vec<&str> =
+                (0..self.robot.links.len()).filter(|&l| !inside[l]).map(|l| self.name(l)).collect();
+            notices.push(format!(
+                "{} link(s) not below the base '{}' are ignored: {}",
+                ignored.len(),
+                self.name(base),
+                ignored.join(", ")
+            ));
+        }
+
+        let chain = Chain {
+            name: self.robot.name.clone(),
+            base: Isometry3::identity(),
+            joints,
+            bodies,
+            tool,
+            notices,
+        };
+        chain.validate(self.path)?;
+        Ok(chain)
+    }
+}
+
+/// The placement an `<origin>` describes (URDF rpy: fixed-axis roll x, pitch y, yaw z).
+fn iso(p: &urdf_rs::Pose) -> Isometry3<f64> {
+    Isometry3::from_parts(
+        Translation3::new(p.xyz[0], p.xyz[1], p.xyz[2]),
+        UnitQuaternion::from_euler_angles(p.rpy[0], p.rpy[1], p.rpy[2]),
+    )
+}
+
+fn check_pose(p: &urdf_rs::Pose) -> std::result::Result<(), String> {
+    if p.xyz.iter().chain(p.rpy.iter()).all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(format!("xyz {:?} rpy {:?} is not finite", p.xyz.0, p.rpy.0))
+    }
+}
+
+fn check_geometry(g: &urdf_rs::Geometry) -> std::result::Result<(), String> {
+    use urdf_rs::Geometry as G;
+    let (what, values): (&str, Vec<f64>) = match g {
+        G::Box { size } => ("<box> size", size.to_vec()),
+        G::Cylinder { radius, length } => ("<cylinder> radius/length", vec![*radius, *length]),
+        G::Capsule { radius, length } => ("<capsule> radius/length", vec![*radius, *length]),
+        G::Sphere { radius } => ("<sphere> radius", vec![*radius]),
+        G::Mesh { scale, .. } => {
+            return match scale {
+                Some(s) if !s.iter().all(|v| v.is_finite()) => {
+                    Err(format!("<mesh> scale {:?} is not finite", s.0))
+                }
+                _ => Ok(()),
+            }
+        }
+    };
+    if values.iter().all(|v| v.is_finite() && *v >= 0.0) {
+        Ok(())
+    } else {
+        Err(format!("{what} {values:?} must be finite and not negative"))
+    }
+}
+
+fn shape(pose: Isometry3<f64>, g: &urdf_rs::Geometry, resolver: &PackageResolver) -> Result<Shape> {
+    use urdf_rs::Geometry as G;
+    let geometry = match g {
+        G::Box { size } => Geometry::Box { size: Vector3::from(size.0) },
+        G::Cylinder { radius, length } => Geometry::Cylinder { radius: *radius, length: *length },
+        G::Capsule { radius, length } => Geometry::Capsule { radius: *radius, length: *length },
+        G::Sphere { radius } => Geometry::Sphere { radius: *radius },
+        G::Mesh { filename, scale } => Geometry::Mesh {
+            path: resolver.resolve(filename)?,
+            uri: filename.clone(),
+            scale: scale.map_or_else(|| Vector3::repeat(1.0), |s| Vector3::from(s.0)),
+        },
+    };
+    Ok(Shape { pose, geometry, density: None })
+}
+
+/// An upper bound on the element nesting depth of XML text (counts `<x` opens, `</x` and
+/// `/>` closes; skips comments, `<?..?>` and `<!..>`), cheap and never failing.
+fn xml_depth(text: &str) -> usize {
+    let b = text.as_bytes();
+    let (mut depth, mut max, mut i) = (0usize, 0usize, 0usize);
+    while i < b.len() {
+        if b[i] != b'<' {
+            i += 1;
+            continue;
+        }
+        let rest = &b[i..];
+        if rest.starts_with(b"<!--") {
+            i += find(&rest[4..], b"-->").map_or(b.len(), |e| e + 7);
+        } else if rest.starts_with(b"<?") || rest.starts_with(b"<!") {
+            i += find(rest, b">").map_or(b.len(), |e| e + 1);
+        } else if rest.starts_with(b"</") {
+            depth = depth.saturating_sub(1);
+            i += 2;
+        } else {
+            let end = find(rest, b">").unwrap_or(rest.len());
+            if end == 0 || rest[end - 1] != b'/' {
+                depth += 1;
+                max = max.max(depth);
+            }
+            i += end.max(1);
+        }
+    }
+    max
+}
+
+fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {
+    hay.windows(needle.len()).position(|w| w == needle)
+}
+
+fn one_line(s: &str) -> String {
+    s.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn xml_depth_counts_nesting() {
+        assert_eq!(xml_depth("<robot><link name='a'/><link><visual></visual></link></robot>"), 3);
+        assert_eq!(xml_depth("<?xml version='1.0'?><!-- <a><b><c> --><robot/>"), 0);
+        assert_eq!(xml_depth("<a><b>"), 2);
+        assert_eq!(xml_depth(""), 0);
+        assert_eq!(xml_depth("<"), 1);
+    }
 }
