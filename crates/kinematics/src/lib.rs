@@ -14,6 +14,8 @@ pub mod frames;
 pub mod ik;
 pub mod package;
 pub mod robot;
+#[cfg(feature = "proptest")]
+pub mod strategies;
 pub mod urdf;
 
 pub use chain::{joint_motion, Chain, Geometry, Inertial, Joint, JointKind, Limits, LinkBody, Shape};

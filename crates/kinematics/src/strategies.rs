@@ -1,0 +1,27 @@
+//! Proptest strategies for random chains and configurations (feature `proptest`).
+
+use proptest::prelude::*;
+
+use crate::chain::{Chain, JointKind};
+use crate::dh::{dh_chain, DhLink};
+
+/// A random D-H link: a, d in [-1, 1] m, α, θ in [-π, π], revolute with probability 3/4.
+pub fn dh_link() -> impl Strategy<Value = DhLink> {
+    (-1.0..1.0f64, -1.0..1.0f64, -3.2..3.2f64, -3.2..3.2f64, 0..4u8).prop_map(|(a, d, alpha, theta, k)| {
+        DhLink { a, d, alpha, theta, kind: if k == 0 { JointKind::Prismatic } else { JointKind::Revolute } }
+    })
+}
+
+/// A random D-H chain of `min..=max` joints (mixed revolute and prismatic).
+pub fn dh_chain_of(min: usize, max: usize) -> impl Strategy<Value = Chain> {
+    proptest::collection::vec(dh_link(), min..=max)
+        .prop_map(|links| dh_chain("random", &links).expect("finite random D-H parameters"))
+}
+
+/// A random chain and a random configuration for it (q in [-π, π] rad or [-1, 1] m).
+pub fn chain_and_q(min: usize, max: usize) -> impl Strategy<Value = (Chain, Vec<f64>)> {
+    dh_chain_of(min, max).prop_flat_map(|chain| {
+        let n = chain.dof();
+        (Just(chain), proptest::collection::vec(-3.1..3.1f64, n))
+    })
+}

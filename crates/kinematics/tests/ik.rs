@@ -1,0 +1,82 @@
+//! Inverse kinematics: reaches reachable poses within limits, reports unreachable ones.
+
+use std::path::Path;
+
+use faultline_kinematics::strategies::chain_and_q;
+use faultline_kinematics::{dh_chain, load_dh_file, solve_ik, DhLink, Frames, IkOptions, KinematicsError};
+use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
+use proptest::prelude::*;
+
+/// The paper's hand pose (37) for the K-1207i.
+fn pose37() -> Isometry3<f64> {
+    let r = Matrix3::new(0.0, 0.0, -1.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0);
+    Isometry3::from_parts(
+        Translation3::new(-0.25, -0.60, 0.0),
+        UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(r)),
+    )
+}
+
+#[test]
+fn k1207i_reaches_pose_37_within_limits() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/robots/k1207i.toml");
+    let robot = load_dh_file(&path).unwrap();
+    let start = robot.configurations["home"].clone();
+    let sol = solve_ik(&robot.chain, &pose37(), &start, &IkOptions::default()).unwrap();
+    assert!(robot.chain.within_limits(&sol.q));
+    let f = Frames::at(&robot.chain, &sol.q).unwrap();
+    let e = faultline_kinematics::pose_error(&f.tool_pose, &pose37());
+    assert!(e.norm() < 1e-8, "{e}");
+}
+
+#[test]
+fn unreachable_pose_reports_residual() {
+    let chain = dh_chain("planar", &[DhLink::revolute(1.0, 0.0, 0.0); 3]).unwrap();
+    let goal = Isometry3::translation(5.0, 0.0, 0.0);
+    let opts = IkOptions { position_only: true, ..IkOptions::default() };
+    match solve_ik(&chain, &goal, &[0.1, 0.2, 0.3], &opts) {
+        Err(KinematicsError::Unreachable { position_residual, best_q, .. }) => {
+            assert!((position_residual - 2.0).abs() < 1e-3, "{position_residual}");
+            assert_eq!(best_q.len(), 3);
+        }
+        other => panic!("expected Unreachable, got {other:?}"),
+    }
+}
+
+#[test]
+fn ik_rejects_bad_start() {
+    let chain = dh_chain("planar", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
+    let goal = Isometry3::translation(1.0, 1.0, 0.0);
+    assert!(matches!(
+        solve_ik(&chain, &goal, &[f64::NAN, 0.0], &IkOptions::default()),
+        Err(KinematicsError::NonFinite { joint: 1, .. })
+    ));
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+    /// Any position FK produces is reached from a nearby start where the chain is not
+    /// near-singular there (position rows of J with smallest singular value > 0.05).
+    #[test]
+    fn reaches_poses_that_fk_produced((chain, q) in chain_and_q(3, 8), dq in proptest::collection::vec(-0.2..0.2f64, 8)) {
+        let f0 = Frames::at(&chain, &q).unwrap();
+        let jac = f0.tool_jacobian();
+        let jp = jac.rows(0, 3).into_owned();
+        let smin = jp.svd(false, false).singular_values.min();
+        prop_assume!(smin > 0.05);
+        let goal = f0.tool_pose;
+        let start: Vec<f64> = q.iter().zip(&dq).map(|(a, b)| a + b).collect();
+        let opts = IkOptions { position_only: true, max_iterations: 2000, ..IkOptions::default() };
+        let sol = solve_ik(&chain, &goal, &start, &opts);
+        prop_assert!(sol.is_ok(), "{sol:?}");
+        let f = Frames::at(&chain, &sol.unwrap().q).unwrap();
+        prop_assert!((f.tool_pose.translation.vector - goal.translation.vector).norm() < 1e-8);
+    }
+}
+
+#[test]
+fn rotation_helpers_are_consistent() {
+    let r = UnitQuaternion::from_axis_angle(&Vector3::y_axis(), 0.3);
+    let a = Isometry3::from_parts(Translation3::identity(), r);
+    let e = faultline_kinematics::pose_error(&Isometry3::identity(), &a);
+    assert!((e.fixed_rows::<3>(3) - Vector3::new(0.0, 0.3, 0.0)).norm() < 1e-14);
+}
