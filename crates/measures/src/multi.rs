@@ -1,0 +1,179 @@
+//! The multi-object measure δ̂_i = Σ_{k≥i} o_i(Ω_k) (22) for every joint in O(n) (26), (31),
+//! and every gradient ∇δ̂_i in O(n²) (32)-(36).
+
+use faultline_kinematics::{Frames, JointKind};
+use faultline_moments::Moments;
+use nalgebra::Vector3;
+
+use crate::error::{MeasuresError, Result};
+use crate::joint_errors::JointErrors;
+use crate::outboard::{check_moments, outboard_pass, Outboard};
+use crate::phi::Phi;
+
+/// Reusable scratch memory for the measures of one chain: nothing allocates per call.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Workspace {
+    /// The outboard quantities of the last call, `outboard[i-1]` for joint i (world axes).
+    pub outboard: Vec<Outboard>,
+}
+
+impl Workspace {
+    /// Scratch memory for an n-joint chain.
+    pub fn new(n: usize) -> Self {
+        Workspace { outboard: vec![Outboard::ZERO; n] }
+    }
+}
+
+/// The measures of every joint: `value[i-1]` = δ̂_i (or o_i), and row-major n × n
+/// `gradient[(i-1)*n + (j-1)]` = ∂δ̂_i/∂q_j (per rad or per m of q_j).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Measures {
+    /// One value per joint, in ρ-units × m² (e.g. m⁵ for ρ = 1 m⁻³ on solids).
+    pub value: Vec<f64>,
+    /// The gradients, row i-1 for joint i.
+    pub gradient: Vec<f64>,
+}
+
+impl Measures {
+    /// Zeroed output for n joints.
+    pub fn new(n: usize) -> Self {
+        Measures { value: vec![0.0; n], gradient: vec![0.0; n * n] }
+    }
+    /// ∇ of joint i's measure (i in 1..n).
+    pub fn gradient_of(&self, i: usize) -> &[f64] {
+        let n = self.value.len();
+        &self.gradient[(i - 1) * n..i * n]
+    }
+    fn check(&self, n: usize) -> Result<()> {
+        if self.value.len() != n || self.gradient.len() != n * n {
+            return Err(MeasuresError::WrongLength {
+                what: "measures output",
+                expected: n,
+                got: self.value.len(),
+            });
+        }
+        Ok(())
+    }
+}
+
+fn check_all(frames: &Frames, errors: &JointErrors, ws: &Workspace, out: &Measures) -> Result<()> {
+    let n = frames.dof();
+    errors.check(n)?;
+    if ws.outboard.len() != n {
+        return Err(MeasuresError::WrongLength { what: "workspace", expected: n, got: ws.outboard.len() });
+    }
+    out.check(n)
+}
+
+/// δ̂_i for all joints i in O(n): φ(q̃_i)·ẑ·I*ẑ for revolute i (26), q̃_i²·U_i for
+/// prismatic i (31). `moments[k-1]` is link k's, in link frame k.
+pub fn multi_object_measures(
+    frames: &Frames,
+    moments: &[Moments],
+    phi: &dyn Phi,
+    errors: &JointErrors,
+    ws: &mut Workspace,
+    out: &mut Measures,
+) -> Result<()> {
+    check_moments(frames, moments)?;
+    check_all(frames, errors, ws, out)?;
+    outboard_pass(frames, |k| moments.get(k - 1), &mut ws.outboard);
+    values_from_outboard(frames, phi, errors, &ws.outboard, &mut out.value);
+    Ok(())
+}
+
+/// δ̂_i and ∇δ̂_i for all joints in O(n²) (32)-(36); `out.value` is filled too.
+pub fn multi_object_gradients(
+    frames: &Frames,
+    moments: &[Moments],
+    phi: &dyn Phi,
+    errors: &JointErrors,
+    ws: &mut Workspace,
+    out: &mut Measures,
+) -> Result<()> {
+    check_moments(frames, moments)?;
+    check_all(frames, errors, ws, out)?;
+    outboard_pass(frames, |k| moments.get(k - 1), &mut ws.outboard);
+    values_from_outboard(frames, phi, errors, &ws.outboard, &mut out.value);
+    gradients_from_outboard(frames, phi, errors, &ws.outboard, frames.dof(), &mut out.gradient);
+    Ok(())
+}
+
+/// Values from outboard quantities: (26) and (31).
+pub(crate) fn values_from_outboard(
+    frames: &Frames,
+    phi: &dyn Phi,
+    errors: &JointErrors,
+    outboard: &[Outboard],
+    value: &mut [f64],
+) {
+    for (i, v) in value.iter_mut().enumerate() {
+        let q = errors.value[i];
+        *v = match frames.kinds[i] {
+            JointKind::Revolute => phi.value(q) * outboard[i].about_axis(&frames.axes[i].direction),
+            JointKind::Prismatic => q * q * outboard[i].mass,
+        };
+    }
+}
+
+/// Gradients from outboard quantities, for the joints j ≤ `last` that move anything
+/// (`last` = n for δ̂, K for o_i(Ω_K)): (33)-(36), with (35) corrected (see below).
+///
+/// For revolute i and j > i, with d = p_j − p_i and A = E − ẑ_i ẑ_iᵀ:
+/// - revolute j: ∂(ẑ_i·I*_i ẑ_i)/∂q_j = 2[(ẑ_i × ẑ_j)·(I*_j ẑ_i) + dᵀA(ẑ_j × h*_j)] (34);
+/// - prismatic j: 2(h*_j + U_j d)ᵀ A ẑ_j. The paper's (35) prints only the U_j d term;
+///   the h*_j term is needed whenever the outboard centroid is off joint j's axis point
+///   (checked against finite differences in the tests).
+pub(crate) fn gradients_from_outboard(
+    frames: &Frames,
+    phi: &dyn Phi,
+    errors: &JointErrors,
+    outboard: &[Outboard],
+    last: usize,
+    gradient: &mut [f64],
+) {
+    let n = frames.dof();
+    for i in 0..n {
+        let q = errors.value[i];
+        let dq = errors.gradient_of(i + 1);
+        let row = &mut gradient[i * n..(i + 1) * n];
+        match frames.kinds[i] {
+            JointKind::Prismatic => {
+                let c = 2.0 * outboard[i].mass * q;
+                for (g, d) in row.iter_mut().zip(dq) {
+                    *g = c * d;
+                }
+            }
+            JointKind::Revolute => {
+                let zi: Vector3<f64> = frames.axes[i].direction.into_inner();
+                let pi = frames.axes[i].point;
+                let g_i = outboard[i].about_axis(&zi);
+                let c = phi.derivative(q) * g_i;
+                let phi_i = phi.value(q);
+                for (g, d) in row.iter_mut().zip(dq) {
+                    *g = c * d;
+                }
+                if phi_i == 0.0 {
+                    continue;
+                }
+                for j in (i + 1)..last.min(n) {
+                    let ob = &outboard[j];
+                    let zj: Vector3<f64> = frames.axes[j].direction.into_inner();
+                    let d = frames.axes[j].point - pi;
+                    let project = |w: Vector3<f64>| d.dot(&w) - d.dot(&zi) * zi.dot(&w);
+                    let dg = match frames.kinds[j] {
+                        JointKind::Revolute => {
+                            2.0 * (zi.cross(&zj).dot(&(ob.inertia * zi))
+                                + project(zj.cross(&ob.first_moment)))
+                        }
+                        JointKind::Prismatic => {
+                            let w = ob.first_moment + d * ob.mass;
+                            2.0 * (w.dot(&zj) - w.dot(&zi) * zi.dot(&zj))
+                        }
+                    };
+                    row[j] += phi_i * dg;
+                }
+            }
+        }
+    }
+}

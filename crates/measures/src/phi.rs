@@ -1,0 +1,75 @@
+//! φ, the shape of the point error of a revolute joint: e² = φ(q̃)·‖r*‖² (1).
+
+/// A point-error shape φ(q̃): even, non-negative and differentiable, φ(0) = 0.
+pub trait Phi {
+    /// φ(q̃), dimensionless; q̃ in rad.
+    fn value(&self, q: f64) -> f64;
+    /// dφ/dq̃, per rad.
+    fn derivative(&self, q: f64) -> f64;
+    /// The name used in output (`path-length`, `euclidean`, ...).
+    fn name(&self) -> &str;
+}
+
+/// Path length with healthy joints stationary, φ = q̃² (2).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct PathLength;
+
+/// Euclidean distance between the point before and after, φ = 2(1 − cos q̃) (3).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct EuclideanDistance;
+
+impl Phi for PathLength {
+    fn value(&self, q: f64) -> f64 {
+        q * q
+    }
+    fn derivative(&self, q: f64) -> f64 {
+        2.0 * q
+    }
+    fn name(&self) -> &str {
+        "path-length"
+    }
+}
+
+impl Phi for EuclideanDistance {
+    fn value(&self, q: f64) -> f64 {
+        // 2(1 − cos q) = 4 sin²(q/2), without the cancellation near 0.
+        let s = (0.5 * q).sin();
+        4.0 * s * s
+    }
+    fn derivative(&self, q: f64) -> f64 {
+        2.0 * q.sin()
+    }
+    fn name(&self) -> &str {
+        "euclidean"
+    }
+}
+
+/// The two φ of the paper, as a value (for command lines and configuration files).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PhiKind {
+    /// φ = q̃² (2).
+    PathLength,
+    /// φ = 2(1 − cos q̃) (3).
+    Euclidean,
+}
+
+impl PhiKind {
+    /// The φ this names.
+    pub fn phi(self) -> &'static dyn Phi {
+        match self {
+            PhiKind::PathLength => &PathLength,
+            PhiKind::Euclidean => &EuclideanDistance,
+        }
+    }
+}
+
+impl std::str::FromStr for PhiKind {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s {
+            "path-length" | "path_length" | "pathlength" => Ok(PhiKind::PathLength),
+            "euclidean" | "distance" => Ok(PhiKind::Euclidean),
+            _ => Err(format!("unknown phi '{s}': use euclidean or path-length")),
+        }
+    }
+}

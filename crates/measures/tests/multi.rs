@@ -1,0 +1,197 @@
+//! δ̂_i and ∇δ̂_i: brute force, the plain sum (22), finite differences, invariance.
+
+mod common;
+
+use common::{brute_e2, close, cloud_moments, scene};
+use faultline_kinematics::Frames;
+use faultline_measures::{
+    multi_object_gradients, multi_object_measures, object_measures, EuclideanDistance, JointErrors, Measures,
+    PathLength, Phi, Workspace,
+};
+use faultline_moments::Moments;
+use proptest::prelude::*;
+
+fn values(frames: &Frames, moments: &[Moments], phi: &dyn Phi, errors: &JointErrors) -> Vec<f64> {
+    let n = frames.dof();
+    let mut ws = Workspace::new(n);
+    let mut out = Measures::new(n);
+    multi_object_measures(frames, moments, phi, errors, &mut ws, &mut out).unwrap();
+    out.value
+}
+
+/// A configuration-dependent joint error with a known gradient, to exercise the φ′·∇q̃ terms:
+/// q̃_i(q) = b_i + 0.3 sin(Σ_j c_ij q_j), c_ij = ((i + 2j) mod 5 − 2) / 3.
+fn synthetic_errors(bounds: &[f64], q: &[f64]) -> JointErrors {
+    let n = q.len();
+    let mut e = JointErrors::zeros(n);
+    for i in 0..n {
+        let c: Vec<f64> = (0..n).map(|j| (((i + 2 * j) % 5) as f64 - 2.0) / 3.0).collect();
+        let s: f64 = c.iter().zip(q).map(|(a, b)| a * b).sum();
+        e.value[i] = bounds[i] + 0.3 * s.sin();
+        for j in 0..n {
+            e.gradient[i * n + j] = 0.3 * s.cos() * c[j];
+        }
+    }
+    e
+}
+
+proptest! {
+    /// Identity 1: δ̂_i equals direct summation of ρ·e_i² over the points, the points moved
+    /// by the true rotation/translation of joint i (exact for point clouds), both φ.
+    #[test]
+    fn equals_brute_force((chain, q, clouds, bounds) in scene(1, 12)) {
+        let frames = Frames::at(&chain, &q).unwrap();
+        let moments: Vec<Moments> = clouds.iter().map(cloud_moments).collect();
+        let errors = JointErrors { value: bounds.clone(), gradient: vec![0.0; q.len() * q.len()] };
+        for (phi, euclid) in [(&EuclideanDistance as &dyn Phi, true), (&PathLength as &dyn Phi, false)] {
+            let got = values(&frames, &moments, phi, &errors);
+            for i in 0..q.len() {
+                let mut brute = 0.0;
+                for (k, cloud) in clouds.iter().enumerate().skip(i) {
+                    for (p, w) in cloud {
+                        let x = frames.link_poses[k + 1] * p;
+                        brute += w * brute_e2(&frames, i, bounds[i], &x, euclid);
+                    }
+                }
+                prop_assert!(close(got[i], brute, 1e-10, 1e-12), "joint {}: {} vs brute {}", i + 1, got[i], brute);
+            }
+        }
+    }
+
+    /// Identity 2: the O(n) recursion equals the plain sum (22) of single-object measures.
+    #[test]
+    fn recursion_equals_plain_sum((chain, q, clouds, bounds) in scene(1, 12)) {
+        let frames = Frames::at(&chain, &q).unwrap();
+        let n = q.len();
+        let moments: Vec<Moments> = clouds.iter().map(cloud_moments).collect();
+        let errors = JointErrors { value: bounds, gradient: vec![0.0; n * n] };
+        let multi = values(&frames, &moments, &EuclideanDistance, &errors);
+        let mut sum = vec![0.0; n];
+        let mut ws = Workspace::new(n);
+        let mut out = Measures::new(n);
+        for (k, m) in moments.iter().enumerate() {
+            object_measures(&frames, k + 1, m, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
+            for i in 0..n {
+                sum[i] += out.value[i];
+            }
+        }
+        for i in 0..n {
+            prop_assert!(close(multi[i], sum[i], 1e-12, 1e-14), "joint {}: {} vs {}", i + 1, multi[i], sum[i]);
+        }
+    }
+
+    /// Identity 3: every ∂δ̂_i/∂q_j equals central finite differences of δ̂_i (with q̃(q)
+    /// configuration-dependent, so the φ′·∇q̃ term is checked too), both φ.
+    #[test]
+    fn gradients_equal_finite_differences((chain, q, clouds, bounds) in scene(1, 12)) {
+        let n = q.len();
+        let moments: Vec<Moments> = clouds.iter().map(cloud_moments).collect();
+        let frames = Frames::at(&chain, &q).unwrap();
+        for phi in [&EuclideanDistance as &dyn Phi, &PathLength] {
+            let errors = synthetic_errors(&bounds, &q);
+            let mut ws = Workspace::new(n);
+            let mut out = Measures::new(n);
+            multi_object_gradients(&frames, &moments, phi, &errors, &mut ws, &mut out).unwrap();
+            let h = 1e-5;
+            let scale = out.gradient.iter().fold(out.value.iter().fold(0.0f64, |a, v| a.max(v.abs())), |a, v| a.max(v.abs()));
+            for j in 0..n {
+                let mut qp = q.clone();
+                let mut qm = q.clone();
+                qp[j] += h;
+                qm[j] -= h;
+                let vp = values(&Frames::at(&chain, &qp).unwrap(), &moments, phi, &synthetic_errors(&bounds, &qp));
+                let vm = values(&Frames::at(&chain, &qm).unwrap(), &moments, phi, &synthetic_errors(&bounds, &qm));
+                for i in 0..n {
+                    let fd = (vp[i] - vm[i]) / (2.0 * h);
+                    let g = out.gradient[i * n + j];
+                    prop_assert!((fd - g).abs() <= 1e-7 * scale.max(1e-3), "{} d{}/dq{}: analytic {} vs fd {}", phi.name(), i + 1, j + 1, g, fd);
+                }
+            }
+        }
+    }
+
+    /// Identity 4: moving the base by any rigid transform changes no value or gradient.
+    #[test]
+    fn invariant_under_base_motion((chain, q, clouds, bounds) in scene(1, 10), t in proptest::array::uniform3(-3.0..3.0f64), r in proptest::array::uniform3(-3.0..3.0f64)) {
+        let n = q.len();
+        let moments: Vec<Moments> = clouds.iter().map(cloud_moments).collect();
+        let errors = synthetic_errors(&bounds, &q);
+        let base = nalgebra::Isometry3::new(t.into(), r.into());
+        let mut a = Measures::new(n);
+        let mut b = Measures::new(n);
+        let mut ws = Workspace::new(n);
+        multi_object_gradients(&Frames::at(&chain, &q).unwrap(), &moments, &EuclideanDistance, &errors, &mut ws, &mut a).unwrap();
+        multi_object_gradients(&Frames::at(&chain.clone().with_base(base), &q).unwrap(), &moments, &EuclideanDistance, &errors, &mut ws, &mut b).unwrap();
+        let scale = a.value.iter().chain(&a.gradient).fold(1e-6f64, |m, v| m.max(v.abs()));
+        for (x, y) in a.value.iter().chain(&a.gradient).zip(b.value.iter().chain(&b.gradient)) {
+            prop_assert!((x - y).abs() <= 1e-10 * scale, "{} vs {}", x, y);
+        }
+    }
+}
+
+#[test]
+fn bad_input_gets_typed_errors() {
+    use faultline_measures::MeasuresError;
+    let chain =
+        faultline_kinematics::dh_chain("two", &[faultline_kinematics::DhLink::revolute(1.0, 0.0, 0.0); 2])
+            .unwrap();
+    let frames = Frames::at(&chain, &[0.1, 0.2]).unwrap();
+    let m = Moments { m: 1.0, h: nalgebra::Vector3::zeros(), inertia: nalgebra::Matrix3::zeros() };
+    let mut ws = Workspace::new(2);
+    let mut out = Measures::new(2);
+    let ok = JointErrors::calibration(&[0.1, 0.1]).unwrap();
+    let r = multi_object_measures(&frames, &[m], &PathLength, &ok, &mut ws, &mut out);
+    assert!(matches!(r, Err(MeasuresError::WrongLength { what: "link moments", expected: 2, got: 1 })));
+    let r = multi_object_measures(
+        &frames,
+        &[m, m],
+        &PathLength,
+        &JointErrors::calibration(&[0.1]).unwrap(),
+        &mut ws,
+        &mut out,
+    );
+    assert!(matches!(r, Err(MeasuresError::WrongLength { what: "joint errors", .. })));
+    assert!(matches!(
+        JointErrors::calibration(&[0.1, -0.2]),
+        Err(MeasuresError::NegativeBound { joint: 2, .. })
+    ));
+    assert!(matches!(
+        JointErrors::calibration(&[f64::NAN, 0.2]),
+        Err(MeasuresError::NonFinite { joint: 1, .. })
+    ));
+    let nan = JointErrors { value: vec![0.1, f64::NAN], gradient: vec![0.0; 4] };
+    assert!(matches!(
+        multi_object_measures(&frames, &[m, m], &PathLength, &nan, &mut ws, &mut out),
+        Err(MeasuresError::NonFinite { joint: 2, .. })
+    ));
+    let bad = Moments { m: f64::INFINITY, ..m };
+    assert!(matches!(
+        multi_object_measures(&frames, &[m, bad], &PathLength, &ok, &mut ws, &mut out),
+        Err(MeasuresError::NonFiniteMoments { link: 2 })
+    ));
+    assert!(matches!(
+        object_measures(&frames, 3, &m, &PathLength, &ok, &mut ws, &mut out),
+        Err(MeasuresError::LinkOutOfRange { link: 3, n: 2 })
+    ));
+    let mut small = Workspace::new(1);
+    assert!(matches!(
+        multi_object_measures(&frames, &[m, m], &PathLength, &ok, &mut small, &mut out),
+        Err(MeasuresError::WrongLength { what: "workspace", .. })
+    ));
+}
+
+/// A hand-computed case: two unit links in a plane, unit point masses at the link ends,
+/// path length, q̃ = 1: δ̂_1 = 1² + (distance of the second mass)², δ̂_2 = 1.
+#[test]
+fn planar_two_masses_by_hand() {
+    let chain =
+        faultline_kinematics::dh_chain("two", &[faultline_kinematics::DhLink::revolute(1.0, 0.0, 0.0); 2])
+            .unwrap();
+    let q = [0.0, std::f64::consts::FRAC_PI_2];
+    let frames = Frames::at(&chain, &q).unwrap();
+    let m = Moments { m: 1.0, h: nalgebra::Vector3::zeros(), inertia: nalgebra::Matrix3::zeros() };
+    let errors = JointErrors::calibration(&[1.0, 1.0]).unwrap();
+    let v = values(&frames, &[m, m], &PathLength, &errors);
+    assert!((v[0] - 3.0).abs() < 1e-14, "{v:?}"); // 1 + (√2)²
+    assert!((v[1] - 1.0).abs() < 1e-14, "{v:?}");
+}
