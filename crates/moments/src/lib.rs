@@ -1,1 +1,51 @@
-//! Interest parameters m, h, I of objects attached to links (paper eqs. 5, 8-13).
+//! Interest parameters of link objects for faultline (paper §III, eqs. 5, 8-13).
+//!
+//! Every object Ω rigidly attached to a link frame is reduced once, offline, to its
+//! [`Moments`] in that frame: m = ∫ρ dω, h = ∫ρ r dω, I = ∫ρ(‖r‖²E − r rᵀ) dω (the inertia
+//! tensor about the frame origin). Units are SI; ρ is per m, m² or m³ as the object is a
+//! curve, surface or solid.
+//!
+//! | module | what |
+//! |---|---|
+//! | [`moments`] | [`Moments`]: transform, sum, parallel-axis shift, centroid, principal axes |
+//! | [`weighted`] | [`WeightedMoments`]: ρ(r,t) = Σ ρ′ᵢ(r)ρ″ᵢ(t) (5), terms (8)-(10), online sums (11)-(13) |
+//! | [`density`] | [`Density`] ρ′(r): closures and [`Polynomial`] |
+//! | [`quadrature`] | [`Quadrature`]: Grundmann–Möller rules of stated degree over simplices |
+//! | [`sources`] | the object kinds, one file each: [`Cuboid`], [`Cylinder`], [`Sphere`], [`Capsule`], [`Union`], [`Solid`] (closed mesh), [`Surface`], [`Curve`], [`Points`]; the [`Source`] trait |
+//! | [`mesh`] | [`TriangleMesh`]: welding, scaling, edge [`Topology`] |
+//! | [`policy`] | [`MeshPolicy`] for meshes that bound no solid; [`MeshObject`] |
+//! | [`load`] | STL / OBJ / COLLADA files: [`load_mesh`], [`parse_mesh`], [`load_mesh_object`] |
+//! | [`hull`] | the one parry3d adapter: [`convex_hull`] |
+//! | [`robot`] | [`link_moments`] of a `faultline_kinematics::Chain`, [`Weighting`] |
+//! | [`error`] | [`MomentsError`] |
+//! | `strategies` | proptest strategies (feature `proptest`) |
+#![forbid(unsafe_code)]
+
+pub mod density;
+pub mod error;
+pub mod hull;
+pub mod load;
+pub mod mesh;
+pub mod moments;
+pub mod policy;
+pub mod quadrature;
+pub mod robot;
+mod simplex;
+pub mod sources;
+#[cfg(any(test, feature = "proptest"))]
+pub mod strategies;
+pub mod weighted;
+
+pub use density::{Density, Polynomial};
+pub use error::{MomentsError, Result};
+pub use hull::convex_hull;
+pub use load::{load_mesh, load_mesh_object, parse_mesh, LARGE_MESH};
+pub use mesh::{Topology, TriangleMesh};
+pub use moments::{principal_of, Moments, Principal};
+pub use policy::{MeshObject, MeshPolicy};
+pub use quadrature::Quadrature;
+pub use robot::{body_moments, link_moments, shape_moments, MeshCache, Weighting};
+pub use sources::{
+    Capsule, Cuboid, Curve, Cylinder, Points, Primitive, Solid, Source, Sphere, Surface, Union,
+};
+pub use weighted::WeightedMoments;
