@@ -5,7 +5,7 @@
 //! 1. in each folder of the search path — the caller's folders (`LoadOptions::package_paths`),
 //!    then `FAULTLINE_PACKAGE_PATH`, then `ROS_PACKAGE_PATH` (both colon-separated):
 //!    the folder itself if it is named NAME or its `package.xml` says `<name>NAME</name>`,
-//!    then its subfolder `NAME`, then any folder up to two levels below it whose
+//!    then its subfolder `NAME`, then any folder up to three levels below it whose
 //!    `package.xml` names NAME;
 //! 2. walking up from the robot file's folder to the file-system root: each folder that
 //!    is named NAME or whose `package.xml` names NAME, or that holds a subfolder NAME.
@@ -20,7 +20,7 @@ use std::sync::{Arc, Mutex};
 use crate::error::{KinematicsError, Result};
 
 /// How deep below a search-path folder `package.xml` files are looked for.
-const CRAWL_DEPTH: usize = 2;
+const CRAWL_DEPTH: usize = 3;
 
 /// Resolves `package://NAME/...`, `file://` and relative mesh file names to paths.
 #[derive(Debug, Clone, Default)]

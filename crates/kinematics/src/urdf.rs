@@ -471,9 +471,6 @@ impl<'p> Urdf<'p> {
                     }
                 };
                 place[child] = Some((body, origin * held));
-                if let Some(b) = bodies.get_mut(body) {
-                    b.merged.push(self.name(child).to_string());
-                }
             }
         }
         // Every link is placed: add its elements to its body.
@@ -481,6 +478,9 @@ impl<'p> Urdf<'p> {
             let Some((body, pose)) = place[l] else { continue };
             let link = &self.robot.links[l];
             let Some(b) = bodies.get_mut(body) else { continue };
+            if b.name != link.name {
+                b.merged.push(link.name.clone());
+            }
             let i = &link.inertial;
             let t = &i.inertia;
             let inertia = Matrix3::new(t.ixx, t.ixy, t.ixz, t.ixy, t.iyy, t.iyz, t.ixz, t.iyz, t.izz);

@@ -1,0 +1,383 @@
+//! Bad URDF input: each case is rejected with the right error variant, and no input panics.
+
+use std::path::{Path, PathBuf};
+
+use faultline_kinematics::urdf::{load_urdf, parse_urdf};
+use faultline_kinematics::{KinematicsError, LoadOptions, Robot};
+use proptest::prelude::*;
+
+fn opts(base: Option<&str>, tip: Option<&str>) -> LoadOptions {
+    LoadOptions { base: base.map(String::from), tip: tip.map(String::from), package_paths: vec![] }
+}
+
+fn parse(text: &str, options: &LoadOptions) -> Result<Robot, KinematicsError> {
+    parse_urdf(text, Path::new("/nonexistent/test.urdf"), options)
+}
+
+/// A robot `t` with links a → b → c (revolute j1, j2) and any extra XML inside `<robot>`.
+fn arm(extra: &str) -> String {
+    format!(
+        r#"<robot name="t">
+  <link name="a"/><link name="b"/><link name="c"/>
+  <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="b"/><child link="c"/><axis xyz="0 1 0"/>
+    <origin xyz="0 0 0.5"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  {extra}
+</robot>"#
+    )
+}
+
+/// One joint `j` of `ty` from a to b with the given inner XML.
+fn one_joint(ty: &str, inner: &str) -> String {
+    format!(
+        r#"<robot name="t"><link name="a"/><link name="b"/>
+  <joint name="j" type="{ty}"><parent link="a"/><child link="b"/>{inner}</joint></robot>"#
+    )
+}
+
+const LIM: &str = r#"<limit lower="-1" upper="1" effort="1" velocity="1"/>"#;
+
+#[test]
+fn the_reference_arm_parses() {
+    // The base case of most tests below is valid; each error comes from the change made.
+    let r = parse(&arm(""), &opts(None, None)).unwrap();
+    assert_eq!(r.chain.dof(), 2);
+    assert_eq!(r.chain.name, "t");
+    assert!(parse(&one_joint("revolute", LIM), &opts(None, None)).is_ok());
+    assert!(parse(&one_joint("continuous", ""), &opts(None, None)).unwrap().chain.joints[0].limits.is_none());
+}
+
+#[test]
+fn malformed_xml_is_a_urdf_error() {
+    for text in [
+        "",
+        "not xml at all",
+        "<robot name=\"t\"><link name=\"a\"></robot>",
+        "<robot name=\"t\"><link name=\"a\"/><link name=\"b\"/><joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>",
+        "<robot name=\"t\"><link/></robot>",
+        "<robot name=\"t\"></robot>",
+    ] {
+        match parse(text, &opts(None, None)) {
+            Err(KinematicsError::Urdf { path, .. }) => assert_eq!(path, PathBuf::from("/nonexistent/test.urdf")),
+            other => panic!("{text:?}: expected Urdf, got {other:?}"),
+        }
+    }
+}
+
+#[test]
+fn unknown_joint_type_or_missing_attribute_is_a_urdf_error() {
+    assert!(matches!(parse(&one_joint("hinge", ""), &opts(None, None)), Err(KinematicsError::Urdf { .. })));
+    let no_type = r#"<robot name="t"><link name="a"/><link name="b"/>
+      <joint name="j"><parent link="a"/><child link="b"/></joint></robot>"#;
+    assert!(matches!(parse(no_type, &opts(None, None)), Err(KinematicsError::Urdf { .. })));
+}
+
+#[test]
+fn missing_joint_child_is_a_urdf_error() {
+    let no_child = r#"<robot name="t"><link name="a"/><link name="b"/>
+      <joint name="j" type="fixed"><parent link="a"/></joint></robot>"#;
+    assert!(matches!(parse(no_child, &opts(None, None)), Err(KinematicsError::Urdf { .. })));
+    let missing = arm(r#"<joint name="j3" type="fixed"><parent link="c"/><child link="nowhere"/></joint>"#);
+    match parse(&missing, &opts(None, None)) {
+        Err(KinematicsError::Urdf { message, .. }) => assert!(message.contains("nowhere"), "{message}"),
+        other => panic!("expected Urdf, got {other:?}"),
+    }
+    let missing_parent =
+        arm(r#"<link name="d"/><joint name="j3" type="fixed"><parent link="x"/><child link="d"/></joint>"#);
+    assert!(matches!(parse(&missing_parent, &opts(None, None)), Err(KinematicsError::Urdf { .. })));
+}
+
+#[test]
+fn duplicate_names_and_two_parents_are_urdf_errors() {
+    let dup_link = arm(r#"<link name="b"/>"#);
+    assert!(
+        matches!(parse(&dup_link, &opts(None, None)), Err(KinematicsError::Urdf { message, .. }) if message.contains("'b'"))
+    );
+    let dup_joint =
+        arm(r#"<link name="d"/><joint name="j1" type="fixed"><parent link="c"/><child link="d"/></joint>"#);
+    assert!(
+        matches!(parse(&dup_joint, &opts(None, None)), Err(KinematicsError::Urdf { message, .. }) if message.contains("j1"))
+    );
+    let two_parents = arm(r#"<joint name="j3" type="fixed"><parent link="a"/><child link="c"/></joint>"#);
+    assert!(
+        matches!(parse(&two_parents, &opts(None, None)), Err(KinematicsError::Urdf { message, .. }) if message.contains("two parents"))
+    );
+}
+
+#[test]
+fn cycles_and_two_roots_are_rejected() {
+    // a → b → c → a: every link has a parent.
+    let cycle = arm(r#"<joint name="j3" type="fixed"><parent link="c"/><child link="a"/></joint>"#);
+    assert!(
+        matches!(parse(&cycle, &opts(None, None)), Err(KinematicsError::Urdf { message, .. }) if message.contains("cycle"))
+    );
+    // a root plus a separate cycle d → e → d.
+    let side_cycle = arm(r#"<link name="d"/><link name="e"/>
+        <joint name="j3" type="fixed"><parent link="d"/><child link="e"/></joint>
+        <joint name="j4" type="fixed"><parent link="e"/><child link="d"/></joint>"#);
+    assert!(
+        matches!(parse(&side_cycle, &opts(None, None)), Err(KinematicsError::Urdf { message, .. }) if message.contains("cycle"))
+    );
+    let self_loop = arm(r#"<joint name="j3" type="fixed"><parent link="c"/><child link="c"/></joint>"#);
+    assert!(matches!(parse(&self_loop, &opts(None, None)), Err(KinematicsError::Urdf { .. })));
+    // Two roots: the base is ambiguous unless named.
+    let two_roots = arm(r#"<link name="z"/>"#);
+    match parse(&two_roots, &opts(None, None)) {
+        Err(KinematicsError::Ambiguous { which: "base", candidates, .. }) => assert_eq!(candidates, "a, z"),
+        other => panic!("expected Ambiguous base, got {other:?}"),
+    }
+    let named = parse(&two_roots, &opts(Some("a"), None)).unwrap();
+    assert_eq!(named.chain.dof(), 2);
+    assert!(named.chain.notices.iter().any(|n| n.contains("ignored") && n.contains('z')));
+}
+
+#[test]
+fn unknown_base_or_tip_lists_the_links() {
+    for o in [opts(None, Some("d")), opts(Some("d"), None)] {
+        match parse(&arm(""), &o) {
+            Err(KinematicsError::UnknownLink { link, candidates, .. }) => {
+                assert_eq!(link, "d");
+                assert_eq!(candidates, "a, b, c");
+            }
+            other => panic!("expected UnknownLink, got {other:?}"),
+        }
+    }
+}
+
+#[test]
+fn tip_not_below_base_is_not_a_chain() {
+    match parse(&arm(""), &opts(Some("c"), Some("a"))) {
+        Err(KinematicsError::NotAChain { base, tip, .. }) => {
+            assert_eq!((base.as_str(), tip.as_str()), ("c", "a"))
+        }
+        other => panic!("expected NotAChain, got {other:?}"),
+    }
+    // A sibling branch is not below either.
+    let branch = arm(r#"<link name="d"/><joint name="j3" type="revolute"><parent link="b"/><child link="d"/>
+        <axis xyz="1 0 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>"#);
+    assert!(matches!(parse(&branch, &opts(Some("c"), Some("d"))), Err(KinematicsError::NotAChain { .. })));
+}
+
+#[test]
+fn ambiguous_default_tip_lists_the_candidates() {
+    let branch =
+        arm(r#"<link name="d"/><joint name="j3" type="prismatic"><parent link="b"/><child link="d"/>
+        <axis xyz="1 0 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>"#);
+    match parse(&branch, &opts(None, None)) {
+        Err(KinematicsError::Ambiguous { which: "tip", candidates, .. }) => assert_eq!(candidates, "c, d"),
+        other => panic!("expected Ambiguous tip, got {other:?}"),
+    }
+    // Naming the tip resolves it; the other branch is held at 0 and merged.
+    let r = parse(&branch, &opts(None, Some("d"))).unwrap();
+    assert_eq!(r.chain.joints.iter().map(|j| j.name.as_str()).collect::<Vec<_>>(), ["j1", "j3"]);
+    assert_eq!(r.chain.bodies[1].merged, ["c"]);
+    // Two fixed leaves on the last link tie too; a fixed leaf on an earlier link does not.
+    let two_leaves =
+        arm(r#"<link name="cam"/><joint name="jc" type="fixed"><parent link="c"/><child link="cam"/></joint>
+        <link name="tcp"/><joint name="jt" type="fixed"><parent link="c"/><child link="tcp"/></joint>"#);
+    assert!(matches!(
+        parse(&two_leaves, &opts(None, None)),
+        Err(KinematicsError::Ambiguous { which: "tip", candidates, .. }) if candidates == "cam, tcp"
+    ));
+    let early_leaf = arm(
+        r#"<link name="cam"/><joint name="jc" type="fixed"><parent link="b"/><child link="cam"/></joint>"#,
+    );
+    let r = parse(&early_leaf, &opts(None, None)).unwrap();
+    assert_eq!(r.chain.bodies[2].name, "c");
+    assert_eq!(r.chain.bodies[1].merged, ["cam"]);
+    // But a mimic branch does not count.
+    let mimic = arm(r#"<link name="d"/><joint name="j3" type="revolute"><parent link="b"/><child link="d"/>
+        <mimic joint="j2"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>"#);
+    assert_eq!(parse(&mimic, &opts(None, None)).unwrap().chain.bodies[2].name, "c");
+}
+
+#[test]
+fn floating_planar_spherical_on_the_chain_are_unsupported() {
+    for ty in ["floating", "planar", "spherical"] {
+        match parse(&one_joint(ty, ""), &opts(None, Some("b"))) {
+            Err(KinematicsError::UnsupportedJoint { joint, kind, .. }) => {
+                assert_eq!((joint.as_str(), kind.as_str()), ("j", ty))
+            }
+            other => panic!("{ty}: expected UnsupportedJoint, got {other:?}"),
+        }
+    }
+    // Off the chain, a floating joint is held at its origin with a notice.
+    let side = arm(
+        r#"<link name="d"/><joint name="jf" type="floating"><parent link="b"/><child link="d"/></joint>"#,
+    );
+    let r = parse(&side, &opts(None, None)).unwrap();
+    assert_eq!(r.chain.bodies[1].merged, ["d"]);
+    assert!(r.chain.notices.iter().any(|n| n.contains("jf") && n.contains("floating")));
+}
+
+#[test]
+fn mimic_on_the_chain_is_rejected() {
+    let text = arm(r#"<link name="d"/><joint name="j3" type="revolute"><parent link="c"/><child link="d"/>
+        <mimic joint="j2" multiplier="2"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>"#);
+    match parse(&text, &opts(None, Some("d"))) {
+        Err(KinematicsError::MimicOnChain { joint, mimicked, .. }) => {
+            assert_eq!((joint.as_str(), mimicked.as_str()), ("j3", "j2"))
+        }
+        other => panic!("expected MimicOnChain, got {other:?}"),
+    }
+}
+
+fn assert_invalid(text: &str, item: &str, name: &str) {
+    match parse(text, &opts(None, None)) {
+        Err(KinematicsError::InvalidParameter { item: i, name: n, path, .. }) => {
+            assert_eq!((i, n.as_str()), (item, name));
+            assert_eq!(path, PathBuf::from("/nonexistent/test.urdf"));
+        }
+        other => panic!("expected InvalidParameter {item} {name}, got {other:?}"),
+    }
+}
+
+#[test]
+fn lower_above_upper_is_invalid() {
+    assert_invalid(
+        &one_joint("revolute", r#"<limit lower="1" upper="-1" effort="1" velocity="1"/>"#),
+        "joint",
+        "j",
+    );
+    assert_invalid(
+        &one_joint("prismatic", r#"<limit lower="0.2" upper="0.1" effort="1" velocity="1"/>"#),
+        "joint",
+        "j",
+    );
+    assert_invalid(
+        &one_joint("revolute", r#"<limit lower="nan" upper="1" effort="1" velocity="1"/>"#),
+        "joint",
+        "j",
+    );
+    assert_invalid(
+        &one_joint("revolute", r#"<limit lower="-inf" upper="1" effort="1" velocity="1"/>"#),
+        "joint",
+        "j",
+    );
+    // lower == upper == 0 (a missing <limit> in URDF 1.0) is kept, with a notice.
+    let r = parse(&one_joint("revolute", ""), &opts(None, None)).unwrap();
+    let l = r.chain.joints[0].limits.unwrap();
+    assert_eq!((l.lower, l.upper), (0.0, 0.0));
+    assert!(r.chain.notices.iter().any(|n| n.contains("cannot move")));
+}
+
+#[test]
+fn nan_or_infinite_numbers_are_invalid() {
+    assert_invalid(&one_joint("revolute", &format!(r#"<origin xyz="0 nan 0"/>{LIM}"#)), "joint", "j");
+    assert_invalid(&one_joint("fixed", r#"<origin xyz="0 0 0" rpy="inf 0 0"/>"#), "joint", "j");
+    assert_invalid(&one_joint("revolute", &format!(r#"<axis xyz="0 NaN 1"/>{LIM}"#)), "joint", "j");
+    let bad_inertial = r#"<robot name="t"><link name="a"><inertial><origin xyz="nan 0 0"/><mass value="1"/>
+      <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link></robot>"#;
+    assert_invalid(bad_inertial, "link", "a");
+    let bad_mass = r#"<robot name="t"><link name="a"><inertial><mass value="-1"/>
+      <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link></robot>"#;
+    assert_invalid(bad_mass, "link", "a");
+    let bad_shape = r#"<robot name="t"><link name="a"><collision><origin xyz="0 0 nan"/>
+      <geometry><sphere radius="1"/></geometry></collision></link></robot>"#;
+    assert_invalid(bad_shape, "link", "a");
+    let bad_radius = r#"<robot name="t"><link name="a"><visual>
+      <geometry><cylinder radius="-1" length="1"/></geometry></visual></link></robot>"#;
+    assert_invalid(bad_radius, "link", "a");
+}
+
+#[test]
+fn zero_axis_is_invalid() {
+    assert_invalid(&one_joint("revolute", &format!(r#"<axis xyz="0 0 0"/>{LIM}"#)), "joint", "j");
+    assert_invalid(&one_joint("prismatic", &format!(r#"<axis xyz="0 0 1e-300"/>{LIM}"#)), "joint", "j");
+    assert_invalid(&one_joint("continuous", r#"<axis xyz="0 0 0"/>"#), "joint", "j");
+    // A fixed joint's axis is irrelevant; a non-unit axis is normalized.
+    assert!(parse(&one_joint("fixed", r#"<axis xyz="0 0 0"/>"#), &opts(None, None)).is_ok());
+    let r =
+        parse(&one_joint("revolute", &format!(r#"<axis xyz="0 3 4"/>{LIM}"#)), &opts(None, None)).unwrap();
+    assert!((r.chain.joints[0].axis.into_inner() - nalgebra::Vector3::new(0.0, 0.6, 0.8)).norm() < 1e-15);
+}
+
+#[test]
+fn unknown_package_is_package_not_found() {
+    let text = r#"<robot name="t"><link name="a"><visual><geometry>
+      <mesh filename="package://faultline_no_such_package_xyz/meshes/a.stl"/></geometry></visual></link></robot>"#;
+    match parse(
+        text,
+        &LoadOptions { package_paths: vec![PathBuf::from("/nonexistent/pkgs")], ..opts(None, None) },
+    ) {
+        Err(KinematicsError::PackageNotFound { path, uri, package, searched }) => {
+            assert_eq!(path, PathBuf::from("/nonexistent/test.urdf"));
+            assert_eq!(uri, "package://faultline_no_such_package_xyz/meshes/a.stl");
+            assert_eq!(package, "faultline_no_such_package_xyz");
+            assert!(searched.starts_with("/nonexistent/pkgs, "), "{searched}");
+            assert!(searched.contains("/nonexistent"), "{searched}");
+        }
+        other => panic!("expected PackageNotFound, got {other:?}"),
+    }
+    // A missing mesh file in a relative path is not an error here.
+    let rel = r#"<robot name="t"><link name="a"><visual><geometry>
+      <mesh filename="meshes/missing.stl"/></geometry></visual></link></robot>"#;
+    assert!(parse(rel, &opts(None, None)).is_ok());
+}
+
+#[test]
+fn a_missing_file_is_an_io_error() {
+    assert!(matches!(
+        load_urdf(Path::new("/nonexistent/robot.urdf"), &opts(None, None)),
+        Err(KinematicsError::Io { .. })
+    ));
+}
+
+#[test]
+fn deep_nesting_is_rejected_without_recursion() {
+    let deep = format!("<robot name=\"t\">{}{}</robot>", "<a>".repeat(100_000), "</a>".repeat(100_000));
+    assert!(matches!(parse(&deep, &opts(None, None)), Err(KinematicsError::Urdf { .. })));
+}
+
+fn panda_text() -> String {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf");
+    std::fs::read_to_string(p).unwrap()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    #[test]
+    fn random_bytes_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..400)) {
+        let text = String::from_utf8_lossy(&bytes);
+        let _ = parse(&text, &opts(None, None));
+        let _ = parse(&format!("<robot name=\"r\">{text}</robot>"), &opts(None, None));
+    }
+
+    #[test]
+    fn truncated_or_mutated_urdf_never_panics(cut in 0usize..20_000, at in 0usize..20_000, byte in any::<u8>()) {
+        let text = panda_text();
+        let mut end = cut.min(text.len());
+        while !text.is_char_boundary(end) {
+            end -= 1;
+        }
+        let _ = parse(&text[..end], &opts(None, Some("panda_hand")));
+        let mut bytes = text.into_bytes();
+        let i = at % bytes.len();
+        bytes[i] = byte;
+        let mutated = String::from_utf8_lossy(&bytes);
+        let _ = parse(&mutated, &opts(None, None));
+        let _ = parse(&mutated, &opts(Some("panda_link3"), Some("panda_link7")));
+    }
+
+    #[test]
+    fn random_trees_never_panic(parents in prop::collection::vec((0usize..8, 0usize..7), 0..10), base in 0usize..9, tip in 0usize..9) {
+        let types = ["fixed", "revolute", "continuous", "prismatic", "floating", "planar", "spherical"];
+        let mut s = String::from("<robot name=\"r\">");
+        for l in 0..8 {
+            s.push_str(&format!("<link name=\"l{l}\"/>"));
+        }
+        for (i, (p, ty)) in parents.iter().enumerate() {
+            let mimic = if i % 3 == 2 { "<mimic joint=\"j0\"/>" } else { "" };
+            s.push_str(&format!(
+                "<joint name=\"j{i}\" type=\"{}\"><parent link=\"l{p}\"/><child link=\"l{}\"/>{mimic}{LIM}</joint>",
+                types[*ty], (p + i + 1) % 8
+            ));
+        }
+        s.push_str("</robot>");
+        let name = |k: usize| (k < 8).then(|| format!("l{k}"));
+        let _ = parse(&s, &LoadOptions { base: name(base), tip: name(tip), package_paths: vec![] });
+    }
+}
