@@ -248,15 +248,16 @@ impl<'p> Urdf<'p> {
     fn axis(&self, joint: usize) -> Result<UnitVector3<f64>> {
         let j = &self.robot.joints[joint];
         let a = Vector3::from(j.axis.xyz.0);
-        let norm = a.norm();
-        if !norm.is_finite() || norm < 1e-12 {
+        // Scaled by the largest entry first, so that huge axes do not overflow.
+        let largest = a.amax();
+        if !largest.is_finite() || largest < 1e-12 {
             return Err(self.invalid(
                 "joint",
                 &j.name,
                 format!("<axis> {:?} is zero or not finite", j.axis.xyz.0),
             ));
         }
-        Ok(UnitVector3::new_normalize(a))
+        Ok(UnitVector3::new_normalize(a / largest))
     }
 
     /// The limits of a movable joint (`None` for continuous or unbounded).
@@ -525,8 +526,23 @@ impl<'p> Urdf<'p> {
             notices,
         };
         chain.validate(self.path)?;
+        // Composed placements can overflow even when every number in the file is finite.
+        for b in &chain.bodies {
+            let poses = b
+                .inertials
+                .iter()
+                .map(|(p, _)| p)
+                .chain(b.collision.iter().chain(&b.visual).map(|s| &s.pose));
+            if !poses.clone().all(iso_finite) {
+                return Err(self.invalid("link", &b.name, "a merged placement is not finite".into()));
+            }
+        }
         Ok(chain)
     }
+}
+
+fn iso_finite(p: &Isometry3<f64>) -> bool {
+    p.translation.vector.iter().chain(p.rotation.coords.iter()).all(|v| v.is_finite())
 }
 
 /// The placement an `<origin>` describes (URDF rpy: fixed-axis roll x, pitch y, yaw z).

@@ -255,6 +255,13 @@ fn lower_above_upper_is_invalid() {
         "joint",
         "j",
     );
+    // URDF 1.2: omitted bounds mean no limit; bounds on one side only are refused.
+    let v12 = |inner: &str| {
+        one_joint("prismatic", inner).replacen("<robot name=\"t\">", "<robot name=\"t\" version=\"1.2\">", 1)
+    };
+    let r = parse(&v12(r#"<limit effort="1" velocity="1"/>"#), &opts(None, None)).unwrap();
+    assert!(r.chain.joints[0].limits.is_none());
+    assert_invalid(&v12(r#"<limit lower="0" effort="1" velocity="1"/>"#), "joint", "j");
     // lower == upper == 0 (a missing <limit> in URDF 1.0) is kept, with a notice.
     let r = parse(&one_joint("revolute", ""), &opts(None, None)).unwrap();
     let l = r.chain.joints[0].limits.unwrap();
@@ -276,6 +283,16 @@ fn nan_or_infinite_numbers_are_invalid() {
     let bad_shape = r#"<robot name="t"><link name="a"><collision><origin xyz="0 0 nan"/>
       <geometry><sphere radius="1"/></geometry></collision></link></robot>"#;
     assert_invalid(bad_shape, "link", "a");
+    // Finite numbers whose composition overflows.
+    let overflow = r#"<robot name="t"><link name="a"/><link name="b"/><link name="c"><visual>
+      <geometry><sphere radius="1"/></geometry></visual></link>
+      <joint name="f1" type="fixed"><parent link="a"/><child link="b"/><origin xyz="1e308 0 0"/></joint>
+      <joint name="f2" type="fixed"><parent link="b"/><child link="c"/><origin xyz="1e308 0 0"/></joint></robot>"#;
+    assert!(matches!(parse(overflow, &opts(None, None)), Err(KinematicsError::InvalidParameter { .. })));
+    assert!(matches!(
+        parse(overflow, &opts(None, Some("b"))),
+        Err(KinematicsError::InvalidParameter { item: "link", name, .. }) if name == "a"
+    ));
     let bad_radius = r#"<robot name="t"><link name="a"><visual>
       <geometry><cylinder radius="-1" length="1"/></geometry></visual></link></robot>"#;
     assert_invalid(bad_radius, "link", "a");
@@ -286,6 +303,13 @@ fn zero_axis_is_invalid() {
     assert_invalid(&one_joint("revolute", &format!(r#"<axis xyz="0 0 0"/>{LIM}"#)), "joint", "j");
     assert_invalid(&one_joint("prismatic", &format!(r#"<axis xyz="0 0 1e-300"/>{LIM}"#)), "joint", "j");
     assert_invalid(&one_joint("continuous", r#"<axis xyz="0 0 0"/>"#), "joint", "j");
+    // Without <axis> the axis is x (URDF spec); a huge axis is fine.
+    let r = parse(&one_joint("revolute", LIM), &opts(None, None)).unwrap();
+    assert_eq!(r.chain.joints[0].axis.into_inner(), nalgebra::Vector3::x());
+    let r = parse(&one_joint("revolute", &format!(r#"<axis xyz="0 1e300 1e300"/>{LIM}"#)), &opts(None, None))
+        .unwrap();
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    assert!((r.chain.joints[0].axis.into_inner() - nalgebra::Vector3::new(0.0, h, h)).norm() < 1e-15);
     // A fixed joint's axis is irrelevant; a non-unit axis is normalized.
     assert!(parse(&one_joint("fixed", r#"<axis xyz="0 0 0"/>"#), &opts(None, None)).is_ok());
     let r =
