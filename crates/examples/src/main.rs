@@ -19,12 +19,15 @@ struct Cli {
 enum Command {
     /// Forward kinematics: joint axes, link poses and the tool Jacobian at q (base frame).
     Frames(cli::frames::FramesArgs),
+    /// Failure measures δ̂_i (or o_i of one link's object) and their gradients at q.
+    Measure(cli::measure::MeasureArgs),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Frames(a) => cli::frames::run(a),
+        Command::Measure(a) => cli::measure::run(a),
     };
     match result {
         Ok(text) => {

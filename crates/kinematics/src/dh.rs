@@ -3,7 +3,7 @@
 //! The schema is documented in `docs/robot-file.md`.
 
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use nalgebra::{Isometry3, Matrix3, Point3, Translation3, UnitQuaternion, Vector3};
 use serde::Deserialize;
@@ -283,7 +283,7 @@ pub fn parse_dh_robot(text: &str, path: &Path) -> Result<Robot> {
     if spec.links.is_empty() {
         return Err(bad("the robot has no [[link]]".into()));
     }
-    let dir = path.parent().map(Path::to_path_buf).unwrap_or_else(PathBuf::new);
+    let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
     let mut joints = Vec::with_capacity(spec.links.len());
     let mut bodies = vec![LinkBody { name: "base".into(), ..Default::default() }];
     for (i, l) in spec.links.into_iter().enumerate() {

@@ -25,3 +25,4 @@ pub use frames::{Axis, Frames};
 pub use ik::{pose_error, solve_ik, IkOptions, IkSolution};
 pub use package::PackageResolver;
 pub use robot::{LoadOptions, Robot};
+pub use urdf::{load_urdf, parse_urdf};

@@ -28,8 +28,13 @@ fn planar_arm_matches_hand_computed_poses() {
             y += th.sin();
             let pose = f.link_poses[k + 1];
             assert!((pose.translation.vector - Vector3::new(x, y, 0.0)).norm() < 1e-12, "link {k}");
-            assert!((pose.rotation.angle() - th.rem_euclid(std::f64::consts::TAU)).abs() < 1e-9
-                || (pose.rotation.angle() - (std::f64::consts::TAU - th.rem_euclid(std::f64::consts::TAU))).abs() < 1e-9);
+            assert!(
+                (pose.rotation.angle() - th.rem_euclid(std::f64::consts::TAU)).abs() < 1e-9
+                    || (pose.rotation.angle()
+                        - (std::f64::consts::TAU - th.rem_euclid(std::f64::consts::TAU)))
+                    .abs()
+                        < 1e-9
+            );
         }
         assert!((f.tool_pose.translation.vector - Vector3::new(x, y, 0.0)).norm() < 1e-12);
     }
@@ -43,10 +48,22 @@ fn dh_transform_matches_paul_matrix() {
     let t = DhLink { a, d, alpha, theta, kind: JointKind::Revolute }.transform(q).to_homogeneous();
     let (ct, st, ca, sa) = (q.cos(), q.sin(), alpha.cos(), alpha.sin());
     let expect = nalgebra::Matrix4::new(
-        ct, -st * ca, st * sa, a * ct,
-        st, ct * ca, -ct * sa, a * st,
-        0.0, sa, ca, d,
-        0.0, 0.0, 0.0, 1.0,
+        ct,
+        -st * ca,
+        st * sa,
+        a * ct,
+        st,
+        ct * ca,
+        -ct * sa,
+        a * st,
+        0.0,
+        sa,
+        ca,
+        d,
+        0.0,
+        0.0,
+        0.0,
+        1.0,
     );
     assert!((t - expect).norm() < 1e-14, "{t} vs {expect}");
 }
@@ -63,17 +80,34 @@ fn k1207i_zero_pose_matches_matrix_product() {
     for i in 0..7 {
         let (ct, st, ca, sa) = (q[i].cos(), q[i].sin(), al[i].cos(), al[i].sin());
         t *= nalgebra::Matrix4::new(
-            ct, -st * ca, st * sa, a[i] * ct,
-            st, ct * ca, -ct * sa, a[i] * st,
-            0.0, sa, ca, d[i],
-            0.0, 0.0, 0.0, 1.0,
+            ct,
+            -st * ca,
+            st * sa,
+            a[i] * ct,
+            st,
+            ct * ca,
+            -ct * sa,
+            a[i] * st,
+            0.0,
+            sa,
+            ca,
+            d[i],
+            0.0,
+            0.0,
+            0.0,
+            1.0,
         );
     }
     let f = Frames::at(&robot.chain, &q).unwrap();
     assert!((f.tool_pose.to_homogeneous() - t).norm() < 1e-12);
 }
 
-fn fk_point(chain: &faultline_kinematics::Chain, q: &[f64], link: usize, local: &Point3<f64>) -> (Vector3<f64>, nalgebra::UnitQuaternion<f64>) {
+fn fk_point(
+    chain: &faultline_kinematics::Chain,
+    q: &[f64],
+    link: usize,
+    local: &Point3<f64>,
+) -> (Vector3<f64>, nalgebra::UnitQuaternion<f64>) {
     let f = Frames::at(chain, q).unwrap();
     let pose = f.link_poses[link];
     ((pose * local).coords, pose.rotation)
@@ -134,7 +168,9 @@ proptest! {
 /// A two-link chain with a prismatic joint: the Jacobian column of the slider is its axis.
 #[test]
 fn prismatic_column_is_the_axis() {
-    let chain = dh_chain("rp", &[DhLink::revolute(0.5, 0.0, FRAC_PI_2), DhLink::prismatic(0.0, 0.2, 0.0, 0.0)]).unwrap();
+    let chain =
+        dh_chain("rp", &[DhLink::revolute(0.5, 0.0, FRAC_PI_2), DhLink::prismatic(0.0, 0.2, 0.0, 0.0)])
+            .unwrap();
     let f = Frames::at(&chain, &[0.4, 0.3]).unwrap();
     let jac = f.tool_jacobian();
     let z1 = f.axes[1].direction.into_inner();

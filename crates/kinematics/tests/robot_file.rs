@@ -82,14 +82,19 @@ fn non_finite_parameter_names_the_link() {
 #[test]
 fn reversed_limits_name_the_joint() {
     let e = err("name = \"x\"\n[[link]]\njoint = \"shoulder\"\na = 1.0\nd = 0.0\nalpha = 0.0\nlower = 1.0\nupper = -1.0\n");
-    assert!(matches!(&e, KinematicsError::InvalidParameter { name, item: "joint", .. } if name == "shoulder"), "{e}");
+    assert!(
+        matches!(&e, KinematicsError::InvalidParameter { name, item: "joint", .. } if name == "shoulder"),
+        "{e}"
+    );
     let e = err("name = \"x\"\n[[link]]\na = 1.0\nd = 0.0\nalpha = 0.0\nlower = 1.0\n");
     assert!(matches!(&e, KinematicsError::InvalidParameter { item: "joint", .. }), "{e}");
 }
 
 #[test]
 fn configuration_of_wrong_length_is_an_error() {
-    let e = err(&format!("{GOOD}\n[configurations]\nhome = [1.0]\n").replace("\n[configurations]", "").replace("name = \"two\"", "name = \"two\"\n[configurations]\nhome = [1.0]"));
+    let e = err(&format!("{GOOD}\n[configurations]\nhome = [1.0]\n")
+        .replace("\n[configurations]", "")
+        .replace("name = \"two\"", "name = \"two\"\n[configurations]\nhome = [1.0]"));
     assert!(matches!(&e, KinematicsError::RobotFile { message, .. } if message.contains("home")), "{e}");
 }
 

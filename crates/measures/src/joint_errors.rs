@@ -48,7 +48,32 @@ impl JointErrors {
         &self.gradient[(i - 1) * n..i * n]
     }
 
-    /// Checks the shape (n values, n² gradient entries) and finiteness.
+    /// Checks the shape (n values, n² gradient entries) and that the n values are finite,
+    /// in O(n): all the values-only measures need.
+    pub fn check_values(&self, n: usize) -> Result<()> {
+        if self.value.len() != n {
+            return Err(MeasuresError::WrongLength {
+                what: "joint errors",
+                expected: n,
+                got: self.value.len(),
+            });
+        }
+        if self.gradient.len() != n * n {
+            return Err(MeasuresError::WrongLength {
+                what: "joint-error gradient",
+                expected: n * n,
+                got: self.gradient.len(),
+            });
+        }
+        for (i, &v) in self.value.iter().enumerate() {
+            if !v.is_finite() {
+                return Err(MeasuresError::NonFinite { joint: i + 1, what: "joint error", value: v });
+            }
+        }
+        Ok(())
+    }
+
+    /// Checks the shape and that every value and gradient entry is finite, in O(n²).
     pub fn check(&self, n: usize) -> Result<()> {
         if self.value.len() != n {
             return Err(MeasuresError::WrongLength {

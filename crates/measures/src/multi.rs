@@ -58,7 +58,7 @@ impl Measures {
 
 fn check_all(frames: &Frames, errors: &JointErrors, ws: &Workspace, out: &Measures) -> Result<()> {
     let n = frames.dof();
-    errors.check(n)?;
+    errors.check_values(n)?;
     if ws.outboard.len() != n {
         return Err(MeasuresError::WrongLength { what: "workspace", expected: n, got: ws.outboard.len() });
     }
@@ -93,6 +93,7 @@ pub fn multi_object_gradients(
 ) -> Result<()> {
     check_moments(frames, moments)?;
     check_all(frames, errors, ws, out)?;
+    errors.check(frames.dof())?;
     outboard_pass(frames, |k| moments.get(k - 1), &mut ws.outboard);
     values_from_outboard(frames, phi, errors, &ws.outboard, &mut out.value);
     gradients_from_outboard(frames, phi, errors, &ws.outboard, frames.dof(), &mut out.gradient);

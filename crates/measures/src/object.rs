@@ -32,7 +32,7 @@ fn check(
     {
         return Err(MeasuresError::NonFiniteMoments { link });
     }
-    errors.check(n)?;
+    errors.check_values(n)?;
     if ws.outboard.len() != n {
         return Err(MeasuresError::WrongLength { what: "workspace", expected: n, got: ws.outboard.len() });
     }
@@ -73,6 +73,7 @@ pub fn object_gradients(
     out: &mut Measures,
 ) -> Result<()> {
     check(frames, link, moments, errors, ws, out)?;
+    errors.check(frames.dof())?;
     outboard_pass(frames, |k| (k == link).then_some(moments), &mut ws.outboard);
     values_from_outboard(frames, phi, errors, &ws.outboard, &mut out.value);
     gradients_from_outboard(frames, phi, errors, &ws.outboard, link, &mut out.gradient);

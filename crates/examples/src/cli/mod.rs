@@ -2,3 +2,4 @@
 
 pub mod common;
 pub mod frames;
+pub mod measure;

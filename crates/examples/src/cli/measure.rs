@@ -1,0 +1,142 @@
+//! `faultline measure`: the failure measures δ̂_i (or o_i of one link's object) and their
+//! gradients at q.
+
+use std::fmt::Write;
+
+use faultline_kinematics::Frames;
+use faultline_measures::{
+    multi_object_gradients, object_gradients, JointErrors, Measures, PhiKind, Workspace,
+};
+use faultline_moments::{link_moments, MeshPolicy, Weighting};
+use serde::Serialize;
+
+use super::common::{CliResult, RobotArgs};
+
+/// Arguments of `faultline measure`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct MeasureArgs {
+    #[command(flatten)]
+    robot: RobotArgs,
+    /// Configuration: `zeros`, a named one (`home`), or n comma-separated values (rad or m).
+    #[arg(long, allow_hyphen_values = true)]
+    q: String,
+    /// Point-error shape: `euclidean` (2(1 − cos q̃), eq. 3) or `path-length` (q̃², eq. 2).
+    #[arg(long, default_value = "euclidean")]
+    phi: String,
+    /// Failure model: `calibration:B` (one bound B for every joint, or n comma-separated).
+    #[arg(long, allow_hyphen_values = true)]
+    failure: String,
+    /// Interest objects: `geometry` (objects/collision/visual, ρ = 1) or `inertial` (ρ = mass density).
+    #[arg(long)]
+    weighting: Option<String>,
+    /// Give the single-object measures o_i(Ω_K) of link K's object instead of δ̂_i.
+    #[arg(long)]
+    link: Option<usize>,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Serialize)]
+struct JointOut {
+    joint: usize,
+    joint_error: f64,
+    measure: f64,
+    gradient: Vec<f64>,
+}
+
+#[derive(Serialize)]
+struct MeasureOut {
+    robot: String,
+    phi: &'static str,
+    failure: String,
+    weighting: &'static str,
+    link: Option<usize>,
+    joints: Vec<JointOut>,
+    total: f64,
+}
+
+/// Parses `calibration:B`: one bound for every joint or n comma-separated bounds.
+pub fn parse_calibration(spec: &str, n: usize) -> CliResult<JointErrors> {
+    let Some(rest) = spec.strip_prefix("calibration:") else {
+        return Err(format!("unknown failure '{spec}': expected calibration:B").into());
+    };
+    let bounds: Vec<f64> = rest
+        .split(',')
+        .map(|s| s.trim().parse::<f64>().map_err(|e| format!("failure '{spec}': bound '{}': {e}", s.trim())))
+        .collect::<Result<_, _>>()?;
+    let bounds = match bounds.len() {
+        1 => vec![bounds[0]; n],
+        m if m == n => bounds,
+        m => return Err(format!("failure '{spec}': {m} bounds for {n} joints (give 1 or {n})").into()),
+    };
+    Ok(JointErrors::calibration(&bounds)?)
+}
+
+/// Runs `faultline measure` and returns what to print.
+pub fn run(args: &MeasureArgs) -> CliResult<String> {
+    let robot = args.robot.load()?;
+    let chain = &robot.chain;
+    let n = chain.dof();
+    let q = robot.parse_q(&args.q)?;
+    let phi_kind: PhiKind = args.phi.parse()?;
+    let weighting: Weighting =
+        args.weighting.as_deref().or(robot.weighting.as_deref()).unwrap_or("geometry").parse()?;
+    let (moments, notices) = link_moments(chain, weighting, MeshPolicy::Hull)?;
+    let errors = parse_calibration(&args.failure, n)?;
+    let frames = Frames::at(chain, &q)?;
+    let mut ws = Workspace::new(n);
+    let mut out = Measures::new(n);
+    let phi = phi_kind.phi();
+    match args.link {
+        None => multi_object_gradients(&frames, &moments[1..], phi, &errors, &mut ws, &mut out)?,
+        Some(k) => {
+            let m =
+                moments.get(k).filter(|_| k >= 1).ok_or_else(|| format!("--link {k}: links are 1..={n}"))?;
+            object_gradients(&frames, k, m, phi, &errors, &mut ws, &mut out)?
+        }
+    }
+    let report = MeasureOut {
+        robot: chain.name.clone(),
+        phi: match phi_kind {
+            PhiKind::Euclidean => "euclidean",
+            PhiKind::PathLength => "path-length",
+        },
+        failure: args.failure.clone(),
+        weighting: weighting.as_str(),
+        link: args.link,
+        joints: (0..n)
+            .map(|i| JointOut {
+                joint: i + 1,
+                joint_error: errors.value[i],
+                measure: out.value[i],
+                gradient: out.gradient_of(i + 1).to_vec(),
+            })
+            .collect(),
+        total: out.value.iter().sum(),
+    };
+    if args.json {
+        return Ok(serde_json::to_string_pretty(&report)? + "\n");
+    }
+    let mut s = String::new();
+    let what = match args.link {
+        None => "multi-object measure δ̂_i (all links)".to_string(),
+        Some(k) => format!("object measure o_i of link {k}'s object"),
+    };
+    writeln!(s, "robot {} — {what}", report.robot)?;
+    writeln!(
+        s,
+        "phi {} — failure {} — weighting {} — q = {:?}",
+        report.phi, report.failure, report.weighting, q
+    )?;
+    for note in chain.notices.iter().chain(&notices) {
+        writeln!(s, "note: {note}")?;
+    }
+    writeln!(s, "\n{:>5} {:>12} {:>14}  gradient ∂/∂q_1..q_{n}", "joint", "q̃_i", "measure")?;
+    for j in &report.joints {
+        let g: Vec<String> = j.gradient.iter().map(|v| format!("{v:>10.3e}")).collect();
+        writeln!(s, "{:>5} {:>12.6} {:>14.6e}  {}", j.joint, j.joint_error, j.measure, g.join(" "))?;
+    }
+    writeln!(s, "\ntotal Σ measure = {:.6e}", report.total)?;
+    Ok(s)
+}

@@ -1,0 +1,95 @@
+//! The outboard quantities and the physics identity: with ρ the mass density, path length
+//! and q̃ = 1, δ̂_i is M_ii, the joint-space inertia matrix's diagonal.
+
+use faultline_kinematics::Frames;
+use faultline_measures::{
+    multi_object_measures, outboard_moments, JointErrors, Measures, Outboard, PathLength, Workspace,
+};
+use faultline_moments::Moments;
+use nalgebra::{DMatrix, Matrix3, Matrix6xX, Point3, Vector3};
+use proptest::prelude::*;
+
+/// A random rigid-body inertial: mass, COM within 0.5 m, a valid inertia about the COM
+/// (principal moments satisfying the triangle inequality, random axes).
+fn inertial() -> impl Strategy<Value = (f64, Vector3<f64>, Matrix3<f64>)> {
+    (
+        0.1..5.0f64,
+        proptest::array::uniform3(-0.5..0.5f64),
+        proptest::array::uniform3(0.01..1.0f64),
+        proptest::array::uniform3(-3.0..3.0f64),
+    )
+        .prop_map(|(m, c, s, r)| {
+            // principal moments from a box-like body: I_x = s_y + s_z etc. (always valid)
+            let d = Matrix3::from_diagonal(&Vector3::new(s[1] + s[2], s[0] + s[2], s[0] + s[1]));
+            let rot = nalgebra::Rotation3::new(Vector3::from(r));
+            (m, Vector3::from(c), rot.matrix() * d * rot.matrix().transpose())
+        })
+}
+
+/// M(q) by the textbook sum over links of m J_vᵀJ_v + J_ωᵀ I J_ω at each centre of mass —
+/// an oracle independent of the outboard recursion.
+fn mass_matrix(frames: &Frames, inertials: &[(f64, Vector3<f64>, Matrix3<f64>)]) -> DMatrix<f64> {
+    let n = frames.dof();
+    let mut m = DMatrix::zeros(n, n);
+    let mut jac = Matrix6xX::zeros(n);
+    for (k, (mass, com, ic)) in inertials.iter().enumerate() {
+        let pose = frames.link_poses[k + 1];
+        let c = pose * Point3::from(*com);
+        frames.jacobian_into(k + 1, &c, &mut jac).unwrap();
+        let r = pose.rotation.to_rotation_matrix();
+        let iw = r.matrix() * ic * r.matrix().transpose();
+        let jv = jac.rows(0, 3);
+        let jw = jac.rows(3, 3);
+        m += jv.transpose() * jv * *mass + jw.transpose() * iw * jw;
+    }
+    m
+}
+
+proptest! {
+    /// Identity 5 on random D-H chains (revolute and prismatic): δ̂_i = M_ii.
+    #[test]
+    fn physical_measure_is_mass_matrix_diagonal(
+        (chain, q) in faultline_kinematics::strategies::chain_and_q(1, 12),
+        inertials in proptest::collection::vec(inertial(), 12),
+    ) {
+        let n = chain.dof();
+        let inertials = &inertials[..n];
+        let frames = Frames::at(&chain, &q).unwrap();
+        let moments: Vec<Moments> = inertials.iter().map(|(m, c, i)| Moments::from_inertial(*m, *c, *i)).collect();
+        let mut ws = Workspace::new(n);
+        let mut out = Measures::new(n);
+        multi_object_measures(&frames, &moments, &PathLength, &JointErrors::calibration(&vec![1.0; n]).unwrap(), &mut ws, &mut out).unwrap();
+        let m = mass_matrix(&frames, inertials);
+        for i in 0..n {
+            prop_assert!((out.value[i] - m[(i, i)]).abs() <= 1e-10 * m[(i, i)].abs().max(1e-9), "joint {}: {} vs M_ii {}", i + 1, out.value[i], m[(i, i)]);
+        }
+    }
+
+    /// The outboard pass equals summing each link's shifted moments directly.
+    #[test]
+    fn outboard_equals_direct_sums(
+        (chain, q) in faultline_kinematics::strategies::chain_and_q(1, 10),
+        inertials in proptest::collection::vec(inertial(), 10),
+    ) {
+        let n = chain.dof();
+        let frames = Frames::at(&chain, &q).unwrap();
+        let moments: Vec<Moments> = inertials[..n].iter().map(|(m, c, i)| Moments::from_inertial(*m, *c, *i)).collect();
+        let mut out = vec![Outboard::ZERO; n];
+        outboard_moments(&frames, &moments, &mut out).unwrap();
+        for i in 0..n {
+            let p = frames.axes[i].point.coords;
+            let mut mass = 0.0;
+            let mut h = Vector3::zeros();
+            let mut inertia = Matrix3::zeros();
+            for (k, mk) in moments.iter().enumerate().skip(i) {
+                let w = mk.transformed(&frames.link_poses[k + 1]);
+                mass += w.m;
+                h += w.h - p * w.m;
+                inertia += w.inertia_about(&p);
+            }
+            prop_assert!((out[i].mass - mass).abs() < 1e-12 * mass.max(1.0));
+            prop_assert!((out[i].first_moment - h).norm() < 1e-10 * (1.0 + h.norm()));
+            prop_assert!((out[i].inertia - inertia).norm() < 1e-10 * (1.0 + inertia.norm()));
+        }
+    }
+}
