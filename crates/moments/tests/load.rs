@@ -1,0 +1,281 @@
+//! Tests of `src/load.rs`: STL (ASCII, binary), OBJ and COLLADA files, scale, welding,
+//! several shells, and every kind of bad input (each asserting its error kind); random
+//! bytes never panic.
+
+use std::path::Path;
+
+use faultline_moments::{
+    load_mesh, load_mesh_object, parse_mesh, Cuboid, MeshObject, MeshPolicy, MomentsError, Source,
+    TriangleMesh,
+};
+use nalgebra::{Isometry3, Point3, Vector3};
+use proptest::prelude::*;
+
+#[path = "common/mod.rs"]
+mod common;
+use common::{assert_close, temp_dir};
+
+fn tris(mesh: &TriangleMesh) -> Vec<[Point3<f64>; 3]> {
+    let v = mesh.vertices();
+    mesh.triangles().iter().map(|t| [v[t[0]], v[t[1]], v[t[2]]]).collect()
+}
+
+fn ascii_stl(t: &[[Point3<f64>; 3]]) -> String {
+    let mut s = String::from("solid test\n");
+    for f in t {
+        s += "  facet normal 0 0 0\n    outer loop\n";
+        for p in f {
+            s += &format!("      vertex {:e} {:e} {:e}\n", p.x, p.y, p.z);
+        }
+        s += "    endloop\n  endfacet\n";
+    }
+    s + "endsolid test\n"
+}
+
+fn binary_stl(t: &[[Point3<f64>; 3]]) -> Vec<u8> {
+    let mut b = vec![0u8; 80];
+    b.extend_from_slice(&(t.len() as u32).to_le_bytes());
+    for f in t {
+        b.extend_from_slice(&[0u8; 12]);
+        for p in f {
+            for c in [p.x, p.y, p.z] {
+                b.extend_from_slice(&(c as f32).to_le_bytes());
+            }
+        }
+        b.extend_from_slice(&[0u8; 2]);
+    }
+    b
+}
+
+fn obj(mesh: &TriangleMesh) -> String {
+    let mut s = String::from("# test\no cube\n");
+    for p in mesh.vertices() {
+        s += &format!("v {} {} {}\n", p.x, p.y, p.z);
+    }
+    for t in mesh.triangles() {
+        s += &format!("f {} {} {}\n", t[0] + 1, t[1] + 1, t[2] + 1);
+    }
+    s
+}
+
+fn dae(mesh: &TriangleMesh, unit: f64) -> String {
+    let pos: Vec<String> =
+        mesh.vertices().iter().flat_map(|p| [p.x, p.y, p.z]).map(|c| c.to_string()).collect();
+    let idx: Vec<String> = mesh.triangles().iter().flatten().map(|i| i.to_string()).collect();
+    format!(
+        r##"<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="u" meter="{unit}"/><up_axis>Z_UP</up_axis></asset>
+  <library_geometries>
+    <geometry id="m" name="m"><mesh>
+      <source id="m-pos">
+        <float_array id="m-pos-array" count="{n3}">{pos}</float_array>
+        <technique_common><accessor source="#m-pos-array" count="{n}" stride="3">
+          <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+        </accessor></technique_common>
+      </source>
+      <vertices id="m-vtx"><input semantic="POSITION" source="#m-pos"/></vertices>
+      <triangles count="{nt}"><input semantic="VERTEX" source="#m-vtx" offset="0"/><p>{idx}</p></triangles>
+    </mesh></geometry>
+  </library_geometries>
+  <library_visual_scenes><visual_scene id="s"><node id="n" name="n"><instance_geometry url="#m"/></node></visual_scene></library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>
+"##,
+        n3 = pos.len(),
+        n = mesh.vertices().len(),
+        nt = mesh.triangles().len(),
+        pos = pos.join(" "),
+        idx = idx.join(" ")
+    )
+}
+
+fn test_box() -> Cuboid {
+    Cuboid::new(Vector3::new(0.2, 0.3, 0.5))
+        .unwrap()
+        .with_pose(Isometry3::new(Vector3::new(0.1, -0.05, 0.2), Vector3::new(0.2, 0.1, -0.3)))
+        .unwrap()
+}
+
+fn solid_of(
+    path: &Path,
+    scale: Vector3<f64>,
+    policy: MeshPolicy,
+) -> Result<(MeshObject, Vec<String>), MomentsError> {
+    let mut notices = Vec::new();
+    load_mesh_object(path, &scale, policy, &mut notices).map(|o| (o, notices))
+}
+
+#[test]
+fn every_format_reads_the_same_box() {
+    let dir = temp_dir("formats");
+    let b = test_box();
+    let mesh = b.mesh();
+    let t = tris(&mesh);
+    let files = [
+        ("ascii.stl", ascii_stl(&t).into_bytes()),
+        ("binary.STL", binary_stl(&t)),
+        ("cube.obj", obj(&mesh).into_bytes()),
+        ("cube.dae", dae(&mesh, 1.0).into_bytes()),
+    ];
+    for (name, bytes) in files {
+        let path = dir.join(name);
+        std::fs::write(&path, bytes).unwrap();
+        let loaded = load_mesh(&path, &Vector3::repeat(1.0)).unwrap();
+        // STL stores 3 vertices per triangle: welding merges them back to the 8 corners
+        assert_eq!(loaded.vertices().len(), 8, "{name}");
+        assert!(loaded.topology().is_solid(), "{name}");
+        let (obj, notices) = solid_of(&path, Vector3::repeat(1.0), MeshPolicy::Error).unwrap();
+        assert!(notices.is_empty(), "{name}: {notices:?}");
+        // f32 storage: 1e-7 relative
+        assert_close(&obj.moments(1.0), &b.moments(1.0), 3e-7);
+    }
+}
+
+#[test]
+fn scale_is_applied_per_axis_and_mirrors_stay_outward() {
+    let dir = temp_dir("scale");
+    let b = Cuboid::new(Vector3::new(1.0, 1.0, 1.0)).unwrap();
+    let path = dir.join("unit.stl");
+    std::fs::write(&path, binary_stl(&tris(&b.mesh()))).unwrap();
+    let s = Vector3::new(0.1, 0.2, 0.3);
+    let (obj, _) = solid_of(&path, s, MeshPolicy::Error).unwrap();
+    assert_close(&obj.moments(1.0), &Cuboid::new(s).unwrap().moments(1.0), 1e-7);
+    let (mirrored, _) = solid_of(&path, Vector3::new(-0.1, 0.2, 0.3), MeshPolicy::Error).unwrap();
+    assert!((mirrored.moments(1.0).m - 0.006).abs() < 1e-9);
+    // COLLADA's <unit meter> is honoured
+    let dae_path = dir.join("mm.dae");
+    std::fs::write(&dae_path, dae(&Cuboid::new(Vector3::repeat(100.0)).unwrap().mesh(), 0.001)).unwrap();
+    let (mm, _) = solid_of(&dae_path, Vector3::repeat(1.0), MeshPolicy::Error).unwrap();
+    assert!((mm.moments(1.0).m - 1e-3).abs() < 1e-9, "{}", mm.moments(1.0).m);
+}
+
+#[test]
+fn several_shells_in_one_file_are_summed() {
+    let dir = temp_dir("shells");
+    let a = test_box();
+    let b =
+        Cuboid::new(Vector3::repeat(0.1)).unwrap().with_pose(Isometry3::translation(1.0, 1.0, 1.0)).unwrap();
+    let mut t = tris(&a.mesh());
+    t.extend(tris(&b.mesh()));
+    let path = dir.join("two.stl");
+    std::fs::write(&path, ascii_stl(&t)).unwrap();
+    let (obj, notices) = solid_of(&path, Vector3::repeat(1.0), MeshPolicy::Error).unwrap();
+    assert_close(&obj.moments(1.0), &(a.moments(1.0) + b.moments(1.0)), 3e-7);
+    assert!(notices.iter().any(|n| n.contains("2 closed shells") && n.contains("two.stl")), "{notices:?}");
+}
+
+#[test]
+fn a_huge_mesh_is_reported_as_likely_millimetres() {
+    let dir = temp_dir("mm");
+    let path = dir.join("mm.stl");
+    std::fs::write(&path, binary_stl(&tris(&Cuboid::new(Vector3::repeat(100.0)).unwrap().mesh()))).unwrap();
+    let (_, notices) = solid_of(&path, Vector3::repeat(1.0), MeshPolicy::Error).unwrap();
+    assert!(notices.iter().any(|n| n.contains("millimetres") && n.contains("mm.stl")), "{notices:?}");
+    let (_, notices) = solid_of(&path, Vector3::repeat(0.001), MeshPolicy::Error).unwrap();
+    assert!(notices.is_empty());
+}
+
+#[test]
+fn bad_inputs_are_typed_errors_naming_the_file() {
+    let dir = temp_dir("bad");
+    let cube = Cuboid::new(Vector3::repeat(1.0)).unwrap().mesh();
+    let t = tris(&cube);
+    let write = |name: &str, bytes: &[u8]| {
+        let p = dir.join(name);
+        std::fs::write(&p, bytes).unwrap();
+        p
+    };
+    let one = Vector3::repeat(1.0);
+
+    let open = write("open.stl", ascii_stl(&t[1..]).as_bytes());
+    let e = solid_of(&open, one, MeshPolicy::Error).unwrap_err();
+    assert!(matches!(&e, MomentsError::OpenMesh { path, boundary_edges: 3 } if path == &open), "{e}");
+
+    let mut f = t.clone();
+    f[0].swap(1, 2);
+    let flipped = write("flipped.stl", &binary_stl(&f));
+    let e = solid_of(&flipped, one, MeshPolicy::Error).unwrap_err();
+    assert!(matches!(&e, MomentsError::NotOriented { path, .. } if path == &flipped), "{e}");
+
+    let mut d = t.clone();
+    d.push(t[0]);
+    let doubled = write("doubled.stl", &binary_stl(&d));
+    assert!(matches!(solid_of(&doubled, one, MeshPolicy::Error), Err(MomentsError::NonManifold { .. })));
+
+    for (name, bytes) in [("empty.stl", &b""[..]), ("blank.obj", &b"\n\n  \n"[..])] {
+        let p = write(name, bytes);
+        let e = solid_of(&p, one, MeshPolicy::Hull).unwrap_err();
+        assert!(matches!(&e, MomentsError::NoVolume { path, .. } if path == &p), "{name}: {e}");
+        assert!(e.to_string().contains(name));
+    }
+
+    let garbage: Vec<u8> = (0..1000u32).map(|i| (i.wrapping_mul(2_654_435_761) >> 13) as u8).collect();
+    for name in ["garbage.stl", "garbage.dae", "garbage.bin"] {
+        let p = write(name, &garbage);
+        let e = solid_of(&p, one, MeshPolicy::Hull).unwrap_err();
+        assert!(matches!(&e, MomentsError::Parse { path, .. } if path == &p), "{name}: {e}");
+    }
+
+    let mut n = t.clone();
+    n[3][1].x = f64::NAN;
+    let nan = write("nan.stl", &binary_stl(&n));
+    let e = solid_of(&nan, one, MeshPolicy::Surface).unwrap_err();
+    assert!(matches!(&e, MomentsError::NoVolume { path, .. } if path == &nan), "{e}");
+
+    let good = write("good.stl", &binary_stl(&t));
+    for s in
+        [Vector3::new(1.0, 0.0, 1.0), Vector3::new(f64::NAN, 1.0, 1.0), Vector3::new(1.0, 1.0, f64::INFINITY)]
+    {
+        let e = solid_of(&good, s, MeshPolicy::Hull).unwrap_err();
+        assert!(matches!(&e, MomentsError::InvalidScale { path, .. } if path == &good), "{e}");
+    }
+
+    // all coplanar: an error whatever the policy, even as a surface
+    let flat = [
+        [Point3::origin(), Point3::new(1.0, 0.0, 0.0), Point3::new(0.0, 1.0, 0.0)],
+        [Point3::new(1.0, 0.0, 0.0), Point3::new(1.0, 1.0, 0.0), Point3::new(0.0, 1.0, 0.0)],
+    ];
+    let flat_path = write("flat.stl", ascii_stl(&flat).as_bytes());
+    for policy in [MeshPolicy::Error, MeshPolicy::Hull, MeshPolicy::Surface] {
+        assert!(
+            matches!(solid_of(&flat_path, one, policy), Err(MomentsError::NoVolume { .. })),
+            "{policy:?}"
+        );
+    }
+
+    let missing = dir.join("missing.stl");
+    assert!(matches!(solid_of(&missing, one, MeshPolicy::Hull), Err(MomentsError::Io { .. })));
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+
+    /// Random bytes (plain, or behind each format's magic) never panic any loader.
+    #[test]
+    fn random_bytes_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..600), prefix in 0usize..5, ext in 0usize..5) {
+        let prefixes: [&[u8]; 5] = [b"", b"solid x\n facet normal 0 0 0\n outer loop\n vertex ", b"<COLLADA version=\"1.4.1\"><library_geometries>", b"v 0 0 0\nv 1 0 0\nf 1 2 ", &[0u8; 80]];
+        let exts = ["a.stl", "a.STL", "a.obj", "a.dae", "a.xyz"];
+        let mut data = prefixes[prefix].to_vec();
+        data.extend_from_slice(&bytes);
+        let path = Path::new(exts[ext]);
+        if let Ok(mesh) = parse_mesh(&data, path, &Vector3::repeat(1.0)) {
+            for policy in [MeshPolicy::Error, MeshPolicy::Hull, MeshPolicy::Surface] {
+                let _ = MeshObject::from_mesh(&mesh, policy, path, &mut Vec::new()).map(|o| o.moments(1.0));
+            }
+        }
+    }
+}
+
+#[test]
+fn panda_visual_collada_loads() {
+    let path = common::repo()
+        .join("fixtures/robots/panda/example-robot-data/robots/panda_description/meshes/visual/link1.dae");
+    let mesh = load_mesh(&path, &Vector3::repeat(1.0)).unwrap();
+    assert!(mesh.triangles().len() > 100);
+    let (obj, notices) = solid_of(&path, Vector3::repeat(1.0), MeshPolicy::Hull).unwrap();
+    let m = obj.moments(1.0);
+    // the visual link 1 is about as big as its collision mesh (≈ 3.0e-3 m³)
+    assert!(m.m > 1e-3 && m.m < 1e-2, "{} {notices:?}", m.m);
+    println!("visual link1.dae: {} triangles, m = {:.6e}, {notices:?}", mesh.triangles().len(), m.m);
+}

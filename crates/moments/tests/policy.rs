@@ -1,0 +1,75 @@
+//! Tests of `src/policy.rs`: what open, misoriented and non-manifold meshes become.
+
+use faultline_moments::{Cuboid, MeshObject, MeshPolicy, MomentsError, Source, Surface, TriangleMesh};
+use nalgebra::Vector3;
+
+#[path = "common/mod.rs"]
+mod common;
+use common::assert_close;
+
+fn open_box() -> (Cuboid, TriangleMesh) {
+    let b = Cuboid::new(Vector3::new(0.2, 0.3, 0.4)).unwrap();
+    let m = b.mesh();
+    (b, TriangleMesh::new(m.vertices().to_vec(), m.triangles()[2..].to_vec()).unwrap())
+}
+
+#[test]
+fn policies_on_an_open_mesh() {
+    let (b, open) = open_box();
+    let path = "open_box.stl".as_ref();
+    let mut notices = Vec::new();
+    assert!(matches!(
+        MeshObject::from_mesh(&open, MeshPolicy::Error, path, &mut notices),
+        Err(MomentsError::OpenMesh { .. })
+    ));
+    assert!(notices.is_empty());
+
+    let hull = MeshObject::from_mesh(&open, MeshPolicy::Hull, path, &mut notices).unwrap();
+    assert!(matches!(hull, MeshObject::Solid(_)));
+    assert_close(&hull.moments(1.0), &b.moments(1.0), 1e-12);
+    assert!(
+        notices[0].contains("open_box.stl") && notices[0].contains("hull") && notices[0].contains("open"),
+        "{notices:?}"
+    );
+
+    notices.clear();
+    let surf = MeshObject::from_mesh(&open, MeshPolicy::Surface, path, &mut notices).unwrap();
+    assert_close(&surf.moments(2.0), &Surface::new(open.welded()).moments(2.0), 1e-14);
+    assert!(notices[0].contains("surface") && notices[0].contains("open_box.stl"));
+    assert_eq!(MeshPolicy::default(), MeshPolicy::Hull);
+}
+
+#[test]
+fn policies_on_a_misoriented_mesh() {
+    let b = Cuboid::new(Vector3::repeat(1.0)).unwrap();
+    let m = b.mesh();
+    let mut t = m.triangles().to_vec();
+    t[5] = [t[5][1], t[5][0], t[5][2]];
+    let bad = TriangleMesh::new(m.vertices().to_vec(), t).unwrap();
+    let mut notices = Vec::new();
+    assert!(matches!(
+        MeshObject::from_mesh(&bad, MeshPolicy::Error, "f".as_ref(), &mut notices),
+        Err(MomentsError::NotOriented { .. })
+    ));
+    let hull = MeshObject::from_mesh(&bad, MeshPolicy::Hull, "f".as_ref(), &mut notices).unwrap();
+    assert_close(&hull.moments(1.0), &b.moments(1.0), 1e-12);
+    assert!(notices[0].contains("not consistently oriented"));
+}
+
+#[test]
+fn closed_meshes_ignore_the_policy_and_degenerate_triangles_are_dropped() {
+    let b = Cuboid::new(Vector3::repeat(1.0)).unwrap();
+    let m = b.mesh();
+    let mut t = m.triangles().to_vec();
+    t.push([0, 0, 1]);
+    let with_degenerate = TriangleMesh::new(m.vertices().to_vec(), t).unwrap();
+    for policy in [MeshPolicy::Error, MeshPolicy::Hull, MeshPolicy::Surface] {
+        let mut notices = Vec::new();
+        let o = MeshObject::from_mesh(&with_degenerate, policy, "d".as_ref(), &mut notices).unwrap();
+        assert!(matches!(o, MeshObject::Solid(_)));
+        assert_close(&o.moments(1.0), &b.moments(1.0), 1e-14);
+        assert!(notices.iter().any(|n| n.contains("degenerate")));
+    }
+    assert_eq!("surface".parse::<MeshPolicy>().unwrap(), MeshPolicy::Surface);
+    assert!("nope".parse::<MeshPolicy>().is_err());
+}

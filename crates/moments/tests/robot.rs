@@ -1,0 +1,263 @@
+//! Tests of `src/robot.rs`: per-link moments of a chain, against trimesh's numbers for the
+//! vendored Franka Panda's collision meshes and Pinocchio's merged inertials.
+
+use std::path::PathBuf;
+
+use faultline_kinematics::{Chain, Geometry, Inertial, LinkBody, LoadOptions, Robot, Shape};
+use faultline_moments::{
+    convex_hull, link_moments, load_mesh, load_mesh_object, MeshPolicy, Moments, MomentsError, Solid, Source,
+    Weighting,
+};
+use nalgebra::{Isometry3, Matrix3, Point3, Vector3};
+use serde_json::Value;
+
+#[path = "common/mod.rs"]
+mod common;
+use common::{assert_close, rel, rel_m, repo};
+
+fn json(name: &str) -> Value {
+    let text = std::fs::read_to_string(repo().join("fixtures/reference").join(name)).expect("reference JSON");
+    serde_json::from_str(&text).unwrap()
+}
+
+fn vec3(v: &Value) -> Vector3<f64> {
+    Vector3::from_iterator(v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()))
+}
+
+fn mat3(v: &Value) -> Matrix3<f64> {
+    let rows: Vec<Vector3<f64>> = v.as_array().unwrap().iter().map(vec3).collect();
+    Matrix3::from_rows(&[rows[0].transpose(), rows[1].transpose(), rows[2].transpose()])
+}
+
+/// Volume, centroid, inertia about the centroid and about the mesh origin of every Panda
+/// collision mesh equal trimesh's to 1e-6 relative (they are all watertight); their convex
+/// hulls equal trimesh's hulls too (the hull policy's numbers).
+#[test]
+fn panda_collision_meshes_match_trimesh() {
+    let reference = json("panda_trimesh.json");
+    let meshes = reference["meshes"].as_object().unwrap();
+    assert!(meshes.len() >= 9);
+    for (rel_path, e) in meshes {
+        let path = repo().join(rel_path);
+        let scale = vec3(&e["scale"]);
+        let mut notices = Vec::new();
+        let check = |what: &str, m: &Moments, r: &Value| {
+            let (v, c, ic, io) = (
+                r["volume"].as_f64().unwrap(),
+                vec3(&r["center_mass"]),
+                mat3(&r["inertia_com"]),
+                mat3(&r["inertia_origin"]),
+            );
+            println!(
+                "{rel_path} {what}: volume rel {:.1e}, inertia_com rel {:.1e}",
+                rel(m.m, v),
+                rel_m(&m.inertia_centroid().unwrap(), &ic)
+            );
+            assert!(rel(m.m, v) < 1e-6, "{rel_path} {what}: volume {} vs {v}", m.m);
+            let size = ic.norm().sqrt().max(c.norm());
+            assert!(
+                (m.centroid().unwrap() - c).norm() < 1e-6 * size.max(1e-3),
+                "{rel_path} {what}: centroid"
+            );
+            assert!(
+                rel_m(&m.inertia_centroid().unwrap(), &ic) < 1e-6,
+                "{rel_path} {what}: inertia_com {}",
+                rel_m(&m.inertia_centroid().unwrap(), &ic)
+            );
+            assert!(rel_m(&m.inertia, &io) < 1e-6, "{rel_path} {what}: inertia_origin");
+        };
+        let watertight = e["is_watertight"].as_bool().unwrap();
+        let obj = load_mesh_object(
+            &path,
+            &scale,
+            if watertight { MeshPolicy::Error } else { MeshPolicy::Hull },
+            &mut notices,
+        )
+        .unwrap();
+        if watertight {
+            check("mesh", &obj.moments(1.0), e);
+        } else {
+            check("hull policy", &obj.moments(1.0), &e["hull"]);
+            assert!(notices.iter().any(|n| n.contains("hull")));
+        }
+        let mesh = load_mesh(&path, &scale).unwrap();
+        let hull = Solid::new(&convex_hull(mesh.vertices(), &path).unwrap()).unwrap();
+        check("hull", &hull.moments(1.0), &e["hull"]);
+        assert_eq!(
+            mesh.vertices().len() as u64,
+            e["vertices"].as_u64().unwrap(),
+            "{rel_path}: welded vertices"
+        );
+    }
+}
+
+fn panda() -> Option<Robot> {
+    let urdf =
+        repo().join("fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf");
+    let options = LoadOptions {
+        base: Some("panda_link0".into()),
+        tip: Some("panda_hand".into()),
+        package_paths: vec![repo().join("fixtures/robots/panda")],
+    };
+    match Robot::load(&urdf, &options) {
+        Ok(r) => Some(r),
+        Err(e) => {
+            eprintln!("skipping the URDF part: {e}");
+            None
+        }
+    }
+}
+
+/// Per-link m at ρ = 1 m⁻³ of the Panda URDF (collision geometry) against the trimesh
+/// volumes: links 0..=6 are one mesh each; link 7 holds link7.stl, hand.stl (merged through
+/// the fixed joints) and the finger boxes.
+#[test]
+fn panda_link_moments_geometry() {
+    let Some(robot) = panda() else { return };
+    let reference = json("panda_trimesh.json");
+    let (moments, notices) = link_moments(&robot.chain, Weighting::Geometry, MeshPolicy::Hull).unwrap();
+    assert_eq!(moments.len(), robot.chain.dof() + 1);
+    let volume = |file: &str| {
+        reference["meshes"]
+            .as_object()
+            .unwrap()
+            .iter()
+            .find(|(k, _)| k.ends_with(&format!("collision/{file}")))
+            .map(|(_, e)| e["volume"].as_f64().unwrap())
+            .unwrap()
+    };
+    for k in 0..=6 {
+        let v = volume(&format!("link{k}.stl"));
+        println!("link {k} ({}): m = {:.9e}, trimesh {:.9e}", robot.chain.bodies[k].name, moments[k].m, v);
+        assert!(rel(moments[k].m, v) < 1e-6, "link {k}");
+    }
+    let fingers: f64 = robot.chain.bodies[7]
+        .collision
+        .iter()
+        .filter_map(|s| match s.geometry {
+            Geometry::Box { size } => Some(size.x * size.y * size.z),
+            _ => None,
+        })
+        .sum();
+    let v7 = volume("link7.stl") + volume("hand.stl") + fingers;
+    println!(
+        "link 7 ({}): m = {:.9e}, trimesh link7 + hand + finger boxes {:.9e}",
+        robot.chain.bodies[7].name, moments[7].m, v7
+    );
+    assert!(rel(moments[7].m, v7) < 1e-6);
+    println!("notices: {notices:?}");
+}
+
+/// With the inertial weighting, each link's moments are its merged URDF inertials, which
+/// Pinocchio's reference gives in the chain link frames.
+#[test]
+fn panda_link_moments_inertial_match_pinocchio() {
+    let Some(robot) = panda() else { return };
+    let reference = json("panda_pinocchio.json");
+    let (moments, _) = link_moments(&robot.chain, Weighting::Inertial, MeshPolicy::Hull).unwrap();
+    for li in reference["link_inertials"].as_array().unwrap() {
+        let k = li["link"].as_u64().unwrap() as usize;
+        let expect =
+            Moments::from_inertial(li["mass"].as_f64().unwrap(), vec3(&li["com"]), mat3(&li["inertia_com"]));
+        assert_close(&moments[k], &expect, 1e-9);
+    }
+}
+
+fn shape(geometry: Geometry, pose: Isometry3<f64>, density: Option<f64>) -> Shape {
+    Shape { pose, geometry, density }
+}
+
+#[test]
+fn interest_object_precedence_and_densities() {
+    let cube = |s: f64| Geometry::Box { size: Vector3::repeat(s) };
+    let pose = Isometry3::translation(0.0, 0.0, 1.0);
+    let bodies = vec![
+        LinkBody { name: "base".into(), visual: vec![shape(cube(1.0), pose, None)], ..Default::default() },
+        LinkBody {
+            name: "objects-win".into(),
+            objects: vec![shape(
+                Geometry::Points { points: vec![Point3::new(1.0, 0.0, 0.0)], weights: vec![2.0] },
+                Isometry3::identity(),
+                Some(3.0),
+            )],
+            collision: vec![shape(cube(1.0), pose, None)],
+            visual: vec![shape(cube(2.0), pose, None)],
+            inertials: vec![(
+                pose,
+                Inertial { mass: 5.0, com: Vector3::x(), inertia_com: Matrix3::identity() },
+            )],
+            ..Default::default()
+        },
+        LinkBody {
+            name: "collision-wins".into(),
+            collision: vec![
+                shape(cube(1.0), pose, Some(2.0)),
+                shape(Geometry::Sphere { radius: 0.1 }, Isometry3::identity(), None),
+            ],
+            visual: vec![shape(cube(2.0), pose, None)],
+            ..Default::default()
+        },
+        LinkBody { name: "empty".into(), ..Default::default() },
+    ];
+    let joints = (0..3)
+        .map(|i| faultline_kinematics::Joint {
+            name: format!("j{i}"),
+            kind: faultline_kinematics::JointKind::Revolute,
+            limits: None,
+            before: Isometry3::identity(),
+            axis: Vector3::z_axis(),
+            after: Isometry3::identity(),
+        })
+        .collect();
+    let chain = Chain::new("test", joints, bodies, Isometry3::identity()).unwrap();
+    let (m, notices) = link_moments(&chain, Weighting::Geometry, MeshPolicy::Hull).unwrap();
+    assert_eq!(m.len(), 4);
+    assert!((m[0].m - 1.0).abs() < 1e-15 && (m[0].h.z - 1.0).abs() < 1e-15);
+    assert!(notices.iter().any(|n| n.contains("link base") && n.contains("visual")));
+    assert_eq!(m[1].m, 6.0);
+    let sphere = 4.0 / 3.0 * std::f64::consts::PI * 1e-3;
+    assert!((m[2].m - (2.0 + sphere)).abs() < 1e-15);
+    assert_eq!(m[3], Moments::zero());
+    assert!(notices.iter().any(|n| n.contains("link empty")));
+    let (inertial, _) = link_moments(&chain, Weighting::Inertial, MeshPolicy::Hull).unwrap();
+    let expect = Moments::from_inertial(5.0, Vector3::new(1.0, 0.0, 1.0), Matrix3::identity());
+    assert_close(&inertial[1], &expect, 1e-15);
+}
+
+#[test]
+fn errors_name_the_link_and_the_file() {
+    let missing = PathBuf::from("/nonexistent/mesh.stl");
+    let body = LinkBody {
+        name: "broken".into(),
+        collision: vec![shape(
+            Geometry::Mesh { path: missing.clone(), uri: "x".into(), scale: Vector3::repeat(1.0) },
+            Isometry3::identity(),
+            None,
+        )],
+        ..Default::default()
+    };
+    let chain = Chain::new("bad", vec![], vec![body], Isometry3::identity()).unwrap();
+    let e = link_moments(&chain, Weighting::Geometry, MeshPolicy::Hull).unwrap_err();
+    let MomentsError::Link { index: 0, link, source } = &e else { panic!("{e}") };
+    assert_eq!(link, "broken");
+    assert!(matches!(**source, MomentsError::Io { ref path, .. } if path == &missing));
+    assert!(e.to_string().contains("broken") && e.to_string().contains("mesh.stl"));
+    // a bad primitive
+    let body = LinkBody {
+        name: "neg".into(),
+        collision: vec![shape(Geometry::Sphere { radius: -1.0 }, Isometry3::identity(), None)],
+        ..Default::default()
+    };
+    let chain = Chain::new("bad", vec![], vec![body], Isometry3::identity()).unwrap();
+    assert!(matches!(
+        link_moments(&chain, Weighting::Geometry, MeshPolicy::Hull),
+        Err(MomentsError::Link { .. })
+    ));
+}
+
+#[test]
+fn weighting_names() {
+    assert_eq!("inertial".parse::<Weighting>().unwrap(), Weighting::Inertial);
+    assert_eq!(Weighting::default().as_str(), "geometry");
+    assert!("x".parse::<Weighting>().is_err());
+}
