@@ -1,0 +1,152 @@
+//! `faultline moments`: each link's interest parameters m, h, I (paper eqs. 8-13), in the
+//! link's own frame, for links 1..n.
+
+use std::fmt::Write;
+
+use faultline_moments::{link_moments, MeshPolicy, Weighting};
+use serde::Serialize;
+
+use super::common::{arr3, rows3, CliResult, RobotArgs};
+
+/// Arguments of `faultline moments`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct MomentsArgs {
+    #[command(flatten)]
+    pub robot: RobotArgs,
+    /// Weighting: `geometry` (each link's objects, else collision, else visual geometry;
+    /// ρ = the shape's density or 1) or `inertial` (the URDF masses). Default: the robot
+    /// file's choice if it states one, else `geometry`.
+    #[arg(long, value_parser = ["geometry", "inertial"])]
+    pub weighting: Option<String>,
+    /// What an open or inconsistently oriented mesh becomes: `hull` (its convex hull's
+    /// solid), `surface` (its surface, ρ per m²) or `error`.
+    #[arg(long, value_parser = ["hull", "surface", "error"], default_value = "hull")]
+    pub mesh_policy: String,
+    /// Print JSON instead of a table (notices then go to standard error).
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Serialize)]
+struct LinkOut {
+    link: usize,
+    name: String,
+    m: f64,
+    h: [f64; 3],
+    #[serde(rename = "I")]
+    inertia: [[f64; 3]; 3],
+}
+
+#[derive(Serialize)]
+struct MomentsOut {
+    robot: String,
+    links: Vec<LinkOut>,
+}
+
+/// Runs `faultline moments` and returns what to print.
+pub fn run(args: &MomentsArgs) -> CliResult<String> {
+    let robot = args.robot.load()?;
+    let chain = &robot.chain;
+    let weighting: Weighting =
+        args.weighting.as_deref().or(robot.weighting.as_deref()).unwrap_or("geometry").parse()?;
+    let policy: MeshPolicy = args.mesh_policy.parse()?;
+    // index k of `moments` is link k (0 = the base, which no joint moves: not printed)
+    let (moments, notices) = link_moments(chain, weighting, policy)?;
+    let links: Vec<LinkOut> = chain
+        .bodies
+        .iter()
+        .zip(&moments)
+        .enumerate()
+        .skip(1)
+        .map(|(k, (body, m))| LinkOut {
+            link: k,
+            name: body.name.clone(),
+            m: m.m,
+            h: arr3(&m.h),
+            inertia: rows3(&m.inertia),
+        })
+        .collect();
+    let out = MomentsOut { robot: chain.name.clone(), links };
+    if args.json {
+        for n in &notices {
+            eprintln!("note: {n}");
+        }
+        return Ok(serde_json::to_string_pretty(&out)? + "\n");
+    }
+    let unit = match weighting {
+        Weighting::Geometry => {
+            "ρ = shape density or 1 (per m, m², m³): m in ρ·m³, h in ρ·m⁴, I in ρ·m⁵ for solids"
+        }
+        Weighting::Inertial => "ρ = mass density: m in kg, h in kg·m, I in kg·m²",
+    };
+    let mut s = String::new();
+    writeln!(
+        s,
+        "robot {}: moments of each link's object in its own frame ({} weighting)",
+        out.robot,
+        weighting.as_str()
+    )?;
+    writeln!(s, "{unit}; I about the link frame origin")?;
+    writeln!(
+        s,
+        "{:>4}  {:<20} {:>12}  {:>12} {:>12} {:>12}  {:>12} {:>12} {:>12} {:>12} {:>12} {:>12}",
+        "link", "name", "m", "h_x", "h_y", "h_z", "I_xx", "I_yy", "I_zz", "I_xy", "I_xz", "I_yz"
+    )?;
+    for l in &out.links {
+        let i = &l.inertia;
+        writeln!(
+            s,
+            "{:>4}  {:<20} {:>12.5e}  {:>12.5e} {:>12.5e} {:>12.5e}  {:>12.5e} {:>12.5e} {:>12.5e} {:>12.5e} {:>12.5e} {:>12.5e}",
+            l.link, l.name, l.m, l.h[0], l.h[1], l.h[2], i[0][0], i[1][1], i[2][2], i[0][1], i[0][2], i[1][2]
+        )?;
+    }
+    for n in &notices {
+        writeln!(s, "note: {n}")?;
+    }
+    Ok(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use std::path::PathBuf;
+
+    use super::*;
+
+    fn panda_args(json: bool, weighting: Option<&str>) -> MomentsArgs {
+        let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
+        MomentsArgs {
+            robot: RobotArgs {
+                robot: root.join(
+                    "fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf",
+                ),
+                base: Some("panda_link0".into()),
+                tip: Some("panda_hand".into()),
+                package_path: vec![root.join("fixtures/robots/panda")],
+            },
+            weighting: weighting.map(String::from),
+            mesh_policy: "hull".into(),
+            json,
+        }
+    }
+
+    #[test]
+    fn panda_json_has_links_1_to_n() {
+        let text = run(&panda_args(true, None)).unwrap();
+        let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let links = v["links"].as_array().unwrap();
+        assert_eq!(links.len(), 7);
+        assert_eq!(links[0]["link"], 1);
+        assert_eq!(links[0]["name"], "panda_link1");
+        // ρ = 1 m⁻³: m is the collision mesh's volume (trimesh: 2.975037899e-3 m³)
+        assert!((links[0]["m"].as_f64().unwrap() - 2.975037899e-3).abs() < 1e-11);
+        assert_eq!(links[0]["I"].as_array().unwrap().len(), 3);
+        assert_eq!(links[0]["h"].as_array().unwrap().len(), 3);
+    }
+
+    #[test]
+    fn panda_table_and_inertial() {
+        let text = run(&panda_args(false, Some("inertial"))).unwrap();
+        assert!(text.contains("panda_link7") && text.contains("inertial weighting"));
+        assert!(!text.contains("panda_link0 "));
+    }
+}
