@@ -257,15 +257,23 @@ impl TriangleMesh {
             return true;
         }
         let mean: Vector3<f64> = used.iter().sum::<Vector3<f64>>() / used.len() as f64;
+        // normalise so that the covariance cannot overflow
+        let scale = used.iter().map(|p| (p - mean).amax()).fold(0.0, f64::max);
+        if !(scale.is_finite() && scale > 0.0) {
+            return true;
+        }
         let mut cov = nalgebra::Matrix3::zeros();
         for p in &used {
-            let d = p - mean;
+            let d = (p - mean) / scale;
             cov += d * d.transpose();
         }
-        let eig = cov.symmetric_eigen().eigenvalues;
-        let max = eig.max();
-        let min = eig.min();
-        max.is_nan() || max <= 0.0 || min <= max * 1e-18
+        match cov.try_symmetric_eigen(f64::EPSILON, 1000) {
+            Some(e) => {
+                let (max, min) = (e.eigenvalues.max(), e.eigenvalues.min());
+                max.is_nan() || max <= 0.0 || min <= max * 1e-18
+            }
+            None => true,
+        }
     }
 
     /// A path to name this mesh by in messages when it has no file.

@@ -190,7 +190,7 @@ pub fn principal_of(tensor: &Matrix3<f64>) -> Option<Principal> {
         return None;
     }
     let sym = (tensor + tensor.transpose()) * 0.5;
-    let eig = sym.symmetric_eigen();
+    let eig = sym.try_symmetric_eigen(f64::EPSILON, 1000)?;
     let mut order = [0usize, 1, 2];
     order.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
     let values =

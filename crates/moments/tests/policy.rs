@@ -73,3 +73,32 @@ fn closed_meshes_ignore_the_policy_and_degenerate_triangles_are_dropped() {
     assert_eq!("surface".parse::<MeshPolicy>().unwrap(), MeshPolicy::Surface);
     assert!("nope".parse::<MeshPolicy>().is_err());
 }
+
+mod random_meshes {
+    use faultline_moments::{MeshObject, MeshPolicy, Source, TriangleMesh};
+    use nalgebra::Point3;
+    use proptest::prelude::*;
+
+    fn coord() -> impl Strategy<Value = f64> {
+        prop_oneof![-1.0..1.0f64, Just(0.0), Just(1e300), Just(-1e300), Just(1e-300), any::<f64>()]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+
+        /// Any vertices (huge, tiny, non-finite) and any indices: an error or moments, never a panic.
+        #[test]
+        fn never_panics(
+            v in prop::collection::vec((coord(), coord(), coord()), 0..12),
+            t in prop::collection::vec((0usize..14, 0usize..14, 0usize..14), 0..20),
+        ) {
+            let vertices = v.into_iter().map(|(x, y, z)| Point3::new(x, y, z)).collect();
+            let triangles = t.into_iter().map(|(a, b, c)| [a, b, c]).collect();
+            if let Ok(mesh) = TriangleMesh::new(vertices, triangles) {
+                for policy in [MeshPolicy::Error, MeshPolicy::Hull, MeshPolicy::Surface] {
+                    let _ = MeshObject::from_mesh(&mesh, policy, "random".as_ref(), &mut Vec::new()).map(|o| o.moments(1.0).principal());
+                }
+            }
+        }
+    }
+}

@@ -4,7 +4,7 @@ use std::f64::consts::PI;
 
 use nalgebra::{Isometry3, Matrix3, Vector3};
 
-use super::cylinder::revolve;
+use super::cylinder::{revolve, MAX_SEGMENTS};
 use super::{check_pose, check_positive};
 use crate::error::{MomentsError, Result};
 use crate::mesh::TriangleMesh;
@@ -71,7 +71,7 @@ impl Capsule {
     /// An inscribed mesh (`segments` ≥ 3 around, `segments/4` rings per cap) in the object
     /// frame.
     pub fn mesh(&self, segments: usize) -> TriangleMesh {
-        let rings = (segments / 4).max(1);
+        let rings = (segments.min(MAX_SEGMENTS) / 4).max(1);
         let (r, h) = (self.radius, self.length / 2.0);
         let mut profile: Vec<(f64, f64)> = (0..=rings)
             .map(|i| {

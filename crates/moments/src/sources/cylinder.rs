@@ -56,18 +56,21 @@ impl Cylinder {
         Moments::from_inertial(m, Vector3::zeros(), ic).transformed(&self.pose)
     }
 
-    /// The inscribed regular `segments`-gon prism (at least 3) as a closed mesh in the
-    /// object frame.
+    /// The inscribed regular `segments`-gon prism (3..=[`MAX_SEGMENTS`]) as a closed mesh
+    /// in the object frame.
     pub fn mesh(&self, segments: usize) -> TriangleMesh {
         let (r, h) = (self.radius, self.length / 2.0);
         revolve(&[(0.0, -h), (r, -h), (r, h), (0.0, h)], segments, &self.pose)
     }
 }
 
+/// Most segments around a tessellated round primitive (larger requests are clamped).
+pub const MAX_SEGMENTS: usize = 4096;
+
 /// A closed mesh of revolution about z: the profile (radius, z) from the bottom pole to the
 /// top pole, swept through `segments` (≥ 3) equal steps, placed by `pose`.
 pub(crate) fn revolve(profile: &[(f64, f64)], segments: usize, pose: &Isometry3<f64>) -> TriangleMesh {
-    let n = segments.max(3);
+    let n = segments.clamp(3, MAX_SEGMENTS);
     let mut vertices = Vec::with_capacity(profile.len() * n);
     for &(r, z) in profile {
         for j in 0..n {

@@ -4,7 +4,7 @@ use std::f64::consts::PI;
 
 use nalgebra::{Isometry3, Matrix3, Vector3};
 
-use super::cylinder::revolve;
+use super::cylinder::{revolve, MAX_SEGMENTS};
 use super::{check_pose, check_positive};
 use crate::error::Result;
 use crate::mesh::TriangleMesh;
@@ -56,7 +56,7 @@ impl Sphere {
     /// An inscribed latitude–longitude mesh (`segments` ≥ 3 around, `segments/2` rings) in
     /// the object frame.
     pub fn mesh(&self, segments: usize) -> TriangleMesh {
-        let rings = (segments / 2).max(2);
+        let rings = (segments.min(MAX_SEGMENTS) / 2).max(2);
         let profile: Vec<(f64, f64)> = (0..=rings)
             .map(|i| {
                 let phi = PI * i as f64 / rings as f64;
