@@ -21,6 +21,8 @@ enum Command {
     Frames(cli::frames::FramesArgs),
     /// Failure measures δ̂_i (or o_i of one link's object) and their gradients at q.
     Measure(cli::measure::MeasureArgs),
+    /// Interest parameters m, h, I of every link's object, each in its own link frame.
+    Moments(cli::moments::MomentsArgs),
 }
 
 fn main() -> ExitCode {
@@ -28,6 +30,7 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Frames(a) => cli::frames::run(a),
         Command::Measure(a) => cli::measure::run(a),
+        Command::Moments(a) => cli::moments::run(a),
     };
     match result {
         Ok(text) => {

@@ -3,3 +3,4 @@
 pub mod common;
 pub mod frames;
 pub mod measure;
+pub mod moments;
