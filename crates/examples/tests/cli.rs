@@ -1,0 +1,167 @@
+//! The command line end to end: JSON shapes (contracts other tools read), exit codes and
+//! one-line errors on bad input.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn faultline(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_faultline")).args(args).current_dir(root()).output().unwrap()
+}
+
+fn json(args: &[&str]) -> Value {
+    let out = faultline(args);
+    assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+fn keys(v: &Value) -> Vec<&str> {
+    let mut k: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
+    k.sort();
+    k
+}
+
+const PANDA: &str = "fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf";
+
+#[test]
+fn frames_json_shape() {
+    let v = json(&["frames", "--robot", "fixtures/robots/k1207i.toml", "--q", "home", "--json"]);
+    assert_eq!(keys(&v), ["dof", "jacobian", "joints", "links", "robot"]);
+    assert_eq!(v["robot"], "k1207i");
+    assert_eq!(v["dof"], 7);
+    let j = &v["joints"][0];
+    assert_eq!(keys(j), ["axis_direction", "axis_point", "joint", "kind", "name"]);
+    assert_eq!(j["joint"], 1);
+    assert_eq!(j["kind"], "revolute");
+    assert_eq!(j["axis_direction"], serde_json::json!([0.0, 0.0, 1.0]));
+    let l = &v["links"][6];
+    assert_eq!(keys(l), ["link", "name", "position", "rotation"]);
+    assert_eq!(l["link"], 7);
+    // home is the paper's pose (37): the tool (= link 7) origin is at (-0.25, -0.60, 0).
+    let p: Vec<f64> = l["position"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    assert!((p[0] + 0.25).abs() < 1e-8 && (p[1] + 0.60).abs() < 1e-8 && p[2].abs() < 1e-8, "{p:?}");
+    assert_eq!(v["jacobian"].as_array().unwrap().len(), 6);
+    assert_eq!(v["jacobian"][0].as_array().unwrap().len(), 7);
+}
+
+#[test]
+fn frames_reads_urdf_with_tip() {
+    let v = json(&["frames", "--robot", PANDA, "--tip", "panda_hand", "--q", "zeros", "--json"]);
+    assert_eq!(v["dof"], 7);
+    assert_eq!(v["links"][0]["name"], "panda_link1");
+}
+
+#[test]
+fn measure_json_shape_and_total() {
+    let v = json(&[
+        "measure",
+        "--robot",
+        "fixtures/robots/k1207i.toml",
+        "--q",
+        "home",
+        "--phi",
+        "euclidean",
+        "--failure",
+        "calibration:0.1",
+        "--link",
+        "7",
+        "--json",
+    ]);
+    assert_eq!(keys(&v), ["failure", "joints", "link", "phi", "robot", "total", "weighting"]);
+    assert_eq!(v["phi"], "euclidean");
+    assert_eq!(v["failure"], "calibration:0.1");
+    assert_eq!(v["weighting"], "geometry");
+    assert_eq!(v["link"], 7);
+    let joints = v["joints"].as_array().unwrap();
+    assert_eq!(joints.len(), 7);
+    assert_eq!(keys(&joints[0]), ["gradient", "joint", "joint_error", "measure"]);
+    assert_eq!(joints[0]["joint_error"], 0.1);
+    assert_eq!(joints[0]["gradient"].as_array().unwrap().len(), 7);
+    let sum: f64 = joints.iter().map(|j| j["measure"].as_f64().unwrap()).sum();
+    assert!((sum - v["total"].as_f64().unwrap()).abs() <= 1e-15 * sum.abs());
+    assert!(joints.iter().all(|j| j["measure"].as_f64().unwrap() > 0.0));
+    let all = json(&[
+        "measure",
+        "--robot",
+        "fixtures/robots/k1207i.toml",
+        "--q",
+        "home",
+        "--phi",
+        "path-length",
+        "--failure",
+        "calibration:1",
+        "--weighting",
+        "inertial",
+        "--json",
+    ]);
+    assert_eq!(all["link"], Value::Null);
+    assert_eq!(all["weighting"], "inertial");
+}
+
+#[test]
+fn moments_json_shape() {
+    let v = json(&["moments", "--robot", "fixtures/robots/planar3.toml", "--json"]);
+    assert_eq!(keys(&v), ["links", "robot"]);
+    let l = &v["links"][0];
+    assert_eq!(keys(l), ["I", "h", "link", "m", "name"]);
+    // each link's unit segment from (-1,0,0) to the origin, ρ = 1 m⁻¹: m = 1, h = (-1/2, 0, 0)
+    assert!((l["m"].as_f64().unwrap() - 1.0).abs() < 1e-12);
+    assert!((l["h"][0].as_f64().unwrap() + 0.5).abs() < 1e-12);
+    assert!((l["I"][1][1].as_f64().unwrap() - 1.0 / 3.0).abs() < 1e-12);
+}
+
+#[test]
+fn bad_input_is_one_line_and_nonzero() {
+    let cases: &[&[&str]] = &[
+        &["frames", "--robot", "no/such.toml", "--q", "zeros"],
+        &["frames", "--robot", "fixtures/robots/k1207i.toml", "--q", "1,2"],
+        &["frames", "--robot", "fixtures/robots/k1207i.toml", "--q", "nan,0,0,0,0,0,0"],
+        &["frames", "--robot", "fixtures/robots/k1207i.toml", "--q", "sleeping"],
+        &["frames", "--robot", PANDA, "--tip", "no_such_link", "--q", "zeros"],
+        &["measure", "--robot", "fixtures/robots/k1207i.toml", "--q", "home", "--failure", "calibration:-1"],
+        &[
+            "measure",
+            "--robot",
+            "fixtures/robots/k1207i.toml",
+            "--q",
+            "home",
+            "--failure",
+            "calibration:0.1,0.2",
+        ],
+        &[
+            "measure",
+            "--robot",
+            "fixtures/robots/k1207i.toml",
+            "--q",
+            "home",
+            "--failure",
+            "calibration:0.1",
+            "--phi",
+            "cubic",
+        ],
+        &[
+            "measure",
+            "--robot",
+            "fixtures/robots/k1207i.toml",
+            "--q",
+            "home",
+            "--failure",
+            "calibration:0.1",
+            "--link",
+            "9",
+        ],
+    ];
+    for args in cases {
+        let out = faultline(args);
+        assert!(!out.status.success(), "{args:?} should fail");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.starts_with("error: "), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+}
