@@ -1,1 +1,29 @@
-//! Failure models giving each joint's error q̃_i(q) and its gradient: locked, free-swinging, calibration.
+//! Failure models for faultline: each joint's error q̃_i(q) (rad or m, actual − desired,
+//! about or along +z_{i−1}) and its gradient ∂q̃_i/∂q_j, the input of the measures crate.
+//!
+//! | module | what |
+//! |---|---|
+//! | [`model`] | the [`FailureModel`] trait, its reusable [`Workspace`], per-joint [`Status`] ([`Stop`], [`Neutral`]), [`failed_configuration`] |
+//! | [`calibration`] | [`Calibration`]: a fixed bound per joint, zero gradient (Sec. VI-A) |
+//! | [`locked`] | [`Locked`]: q̃_i = locked − q_i, ∂q̃_i/∂q_j = −δ_ij |
+//! | [`free_swinging`] | [`FreeSwinging`]: gravity settles the outboard centre of mass at its lowest point, or a stop comes first (Sec. VI-B); values O(n), gradients O(n²) |
+//! | [`spec`] | [`FailureSpec`], [`parse_failure`]: `calibration:B`, `locked:J=V`, `free-swinging`, ... |
+//! | [`error`] | [`FailuresError`] |
+//!
+//! Every model reads the desired configuration's [`faultline_kinematics::Frames`] (world
+//! axes) and fills a [`faultline_measures::JointErrors`] without allocating.
+#![forbid(unsafe_code)]
+
+pub mod calibration;
+pub mod error;
+pub mod free_swinging;
+pub mod locked;
+pub mod model;
+pub mod spec;
+
+pub use calibration::Calibration;
+pub use error::{FailuresError, Result};
+pub use free_swinging::{FreeSwinging, DEFAULT_TOLERANCE};
+pub use locked::Locked;
+pub use model::{failed_configuration, FailureModel, Neutral, Status, Stop, Workspace};
+pub use spec::{parse_failure, FailureSpec};

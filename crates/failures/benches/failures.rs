@@ -1,0 +1,68 @@
+//! Benchmarks: free-swinging q̃ and ∇q̃ for every joint (O(n²)) and values only (O(n)),
+//! on the K-1207i and on long chains.
+//!
+//! Run: `cargo bench -p faultline-failures --bench failures`.
+//!
+//! Medians of one short run (warm-up 0.5 s, 1 s measurement, the project's machine):
+//!
+//! | case   | evaluate (q̃, ∇q̃, all i) | values (q̃, all i) |
+//! |--------|--------------------------|-------------------|
+//! | k1207i | 655 ns                   | 430 ns            |
+//! | n=10   | 1.09 µs                  | 592 ns            |
+//! | n=100  | 60.3 µs                  | 6.45 µs           |
+//! | n=1000 | 5.71 ms                  | 65.3 µs           |
+#![allow(missing_docs)]
+
+use std::hint::black_box;
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use faultline_failures::{FailureModel, FreeSwinging, Workspace};
+use faultline_kinematics::{dh_chain, Chain, DhLink, Frames, Inertial, LoadOptions, Robot};
+use faultline_measures::JointErrors;
+use nalgebra::{Isometry3, Matrix3, Vector3};
+
+fn long_chain(n: usize) -> Chain {
+    let links: Vec<DhLink> = (0..n)
+        .map(|i| DhLink::revolute(0.1 + 0.01 * (i % 7) as f64, 0.02 * (i % 3) as f64, 0.3 * (i % 5) as f64))
+        .collect();
+    let mut chain = dh_chain("long", &links).expect("finite D-H");
+    for body in chain.bodies.iter_mut().skip(1) {
+        body.inertials.push((
+            Isometry3::identity(),
+            Inertial {
+                mass: 1.0,
+                com: Vector3::new(-0.05, 0.01, 0.0),
+                inertia_com: Matrix3::identity() * 1e-3,
+            },
+        ));
+    }
+    chain
+}
+
+fn bench(c: &mut Criterion) {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../fixtures/robots/k1207i.toml");
+    let robot = Robot::load(path.as_ref(), &LoadOptions::default()).expect("fixture");
+    let mut group = c.benchmark_group("free_swinging");
+    let mut cases = vec![("k1207i".to_string(), robot.chain.clone(), robot.configurations["home"].clone())];
+    for n in [10, 100, 1000] {
+        cases.push((format!("chain{n}"), long_chain(n), (0..n).map(|i| 0.1 * (i % 11) as f64).collect()));
+    }
+    for (name, chain, q) in cases {
+        let n = chain.dof();
+        let model = FreeSwinging::from_chain(&chain, Vector3::new(0.0, 0.0, -9.81)).expect("model");
+        let frames = Frames::at(&chain, &q).expect("frames");
+        let mut ws = Workspace::new(n);
+        let mut out = JointErrors::zeros(n);
+        group.bench_function(BenchmarkId::new("evaluate", &name), |b| {
+            b.iter(|| model.evaluate(black_box(&frames), &mut ws, &mut out).expect("evaluate"))
+        });
+        let mut values = vec![0.0; n];
+        group.bench_function(BenchmarkId::new("values", &name), |b| {
+            b.iter(|| model.values(black_box(&frames), &mut ws, &mut values).expect("values"))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -1,0 +1,68 @@
+//! Calibration failures (Sec. VI-A): a fixed bound on a possibly time-varying joint error.
+
+use faultline_kinematics::Frames;
+use faultline_measures::JointErrors;
+
+use crate::error::{FailuresError, Result};
+use crate::model::{check_inputs, FailureModel, Status, Workspace};
+
+/// q̃_i = B_i, a fixed non-negative bound per joint (rad or m), with ∇q̃_i = 0.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Calibration {
+    bounds: Vec<f64>,
+}
+
+impl Calibration {
+    /// One bound per joint (rad or m); each must be finite and non-negative.
+    ///
+    /// ```
+    /// use faultline_failures::{Calibration, FailureModel};
+    /// let model = Calibration::new(vec![0.1, 0.1, 0.05]).unwrap();
+    /// assert_eq!(model.dof(), 3);
+    /// ```
+    pub fn new(bounds: Vec<f64>) -> Result<Self> {
+        for (i, &b) in bounds.iter().enumerate() {
+            if !b.is_finite() {
+                return Err(FailuresError::NonFinite { joint: i + 1, what: "calibration bound", value: b });
+            }
+            if b < 0.0 {
+                return Err(FailuresError::NegativeBound { joint: i + 1, value: b });
+            }
+        }
+        Ok(Calibration { bounds })
+    }
+
+    /// The same bound (rad or m) for each of n joints.
+    ///
+    /// ```
+    /// let model = faultline_failures::Calibration::uniform(7, 0.1).unwrap();
+    /// assert_eq!(model.bounds(), &[0.1; 7]);
+    /// ```
+    pub fn uniform(n: usize, bound: f64) -> Result<Self> {
+        Calibration::new(vec![bound; n])
+    }
+
+    /// The bounds, `bounds()[i-1]` for joint i (rad or m).
+    pub fn bounds(&self) -> &[f64] {
+        &self.bounds
+    }
+}
+
+impl FailureModel for Calibration {
+    fn name(&self) -> &str {
+        "calibration"
+    }
+
+    fn dof(&self) -> usize {
+        self.bounds.len()
+    }
+
+    fn evaluate(&self, frames: &Frames, ws: &mut Workspace, out: &mut JointErrors) -> Result<()> {
+        check_inputs(self.dof(), frames, ws, out)?;
+        ws.reset();
+        out.value.copy_from_slice(&self.bounds);
+        out.gradient.fill(0.0);
+        ws.status.fill(Status::Bounded);
+        Ok(())
+    }
+}

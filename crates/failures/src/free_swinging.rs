@@ -1,0 +1,413 @@
+//! Free-swinging failures (Sec. VI-B): the failed joint loses actuator torque, the links
+//! outboard of it turn (or slide) rigidly under gravity with the healthy joints held, and
+//! come to rest with their centre of mass at its lowest point — unless a joint stop comes
+//! first.
+//!
+//! # The model
+//!
+//! For joint i with axis point p_i and unit axis z (world), let U_i, h*_i be the outboard
+//! mass and first moment about p_i of links i..n (physical moments; measures crate,
+//! [`faultline_measures::outboard_moments`]) and g the gravity vector (world, m/s²). The
+//! outboard centre of mass is p_i + c with c = h*_i/U_i.
+//!
+//! - **Revolute i**: turning the outboard set by θ about z changes its potential energy by
+//!   −U_i g·(R(z,θ)c − c), lowest when R c_⊥ points along g_⊥ (⊥: the component normal
+//!   to z). The rest angle, the shorter way down from q_i, is
+//!   `q̃ = atan2(z·(h* × g), h*_⊥·g_⊥)` in (−π, π] (exactly upside down gives +π).
+//!   If q_i + q̃ lies beyond a limit, the joint stops there on the way: q̃ = limit − q_i.
+//! - **Prismatic i**: the outboard set slides along z in the sense of g·z, to the stop on
+//!   that side (q̃ = limit − q_i); no stop there is [`FailuresError::Unbounded`].
+//!
+//! Values take one O(n) outboard pass and O(1) per joint.
+//!
+//! # The gradient (O(n²) for all joints)
+//!
+//! With s = z·(h × g) and k = h·g − (h·z)(g·z), q̃ = atan2(s, k) and
+//! dq̃ = (k ds − s dk)/(s² + k²). What changes with q_j, revolute i:
+//! - j > i: only the outboard set S_j of joint j moves, so only h = h*_i changes:
+//!   dh/dq_j = z_j × h*_j for revolute j (each point x of S_j moves by z_j × (x − p_j);
+//!   summed, Σ m z_j × (x − p_j) = z_j × h*_j — p_i plays no part), and U_j z_j for
+//!   prismatic j.
+//! - j = i: the outboard set turns about z itself, so q̃ falls one for one: −1.
+//! - j < i: joint j carries z, p_i and the whole outboard set rigidly; s and k are
+//!   rotation invariants of (z, h, g), so turning the chain by +dq_j about z_j is the same
+//!   as turning gravity by −dq_j: dg/dq_j = −z_j × g = g × z_j (h, z fixed); a prismatic
+//!   j < i translates everything and changes nothing: 0.
+//!
+//! At a stop q̃ = limit − q_i, so ∂q̃_i/∂q_j = −δ_ij; a prismatic joint's q̃ is always a
+//! stop (or neutral). Every formula is checked against central finite differences in
+//! the tests.
+//!
+//! # Neutral, near-neutral and edge cases
+//!
+//! - **Neutral** ([`Neutral`]): no gravity; U_i = 0; axis parallel to gravity
+//!   (|g_⊥| ≤ tol·|g|); outboard centre of mass on the axis
+//!   (|h*_⊥| ≤ tol·√(U_i·tr(I*_i)/2), i.e. |c_⊥| ≤ tol × the outboard links' RMS distance
+//!   from p_i); prismatic axis horizontal (|g·z| ≤ tol·|g|). Then q̃_i = 0 and ∇q̃_i = 0
+//!   ([`Status::Neutral`]): every value is an equilibrium and the rest value is not a
+//!   function of q there, so no gradient exists; "it stays" invents no direction.
+//!   `tol` is [`FreeSwinging::tolerance`], default [`DEFAULT_TOLERANCE`].
+//! - **Near-neutral** (just above the tolerance): q̃_i is the exact rest angle, which
+//!   jumps as the configuration passes through neutral, and ∇q̃_i is exact but grows like
+//!   1/(|h*_⊥||g_⊥|). [`Workspace::gravity_load`] reports U_i|c_⊥||g_⊥| (N·m) so callers
+//!   can see it.
+//! - **Already at rest** (centre of mass straight below the axis): q̃_i = 0 with the
+//!   finite gradient above.
+//! - **Upside down** (centre of mass straight above): q̃_i = +π (an unstable
+//!   equilibrium; the model assumes the arm falls, positive sense), with the one-sided
+//!   gradient of atan2 (finite; q̃ jumps to −π on one side).
+//! - **At or beyond a stop already** (q_i at the limit it would swing toward, or past
+//!   it): q̃_i = limit − q_i, gradient −δ_ij, while q_i ≤ upper (or ≥ lower); strictly
+//!   past the limit q̃_i = 0 with zero gradient (the joint is pressed against the stop).
+
+use faultline_kinematics::{Chain, Frames, JointKind, Limits, Robot};
+use faultline_measures::{outboard_moments, JointErrors};
+use faultline_moments::{link_moments, MeshPolicy, Moments, Weighting};
+use nalgebra::Vector3;
+
+use crate::error::{FailuresError, Result};
+use crate::model::{check_frames, check_inputs, check_joint, FailureModel, Neutral, Status, Stop, Workspace};
+
+/// The default relative tolerance of the neutral tests (see the module docs).
+pub const DEFAULT_TOLERANCE: f64 = 1e-9;
+
+/// The free-swinging failure model for an n-joint chain: physical link moments, joint
+/// limits and gravity (world axes), and which joints it fails.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FreeSwinging {
+    moments: Vec<Moments>,
+    limits: Vec<Option<Limits>>,
+    gravity: Vector3<f64>,
+    failed: Vec<bool>,
+    tolerance: f64,
+}
+
+/// The outcome for one joint before the gradient: value, status, drive, and the
+/// quantities the gradient needs.
+struct Swing {
+    value: f64,
+    status: Status,
+    load: f64,
+    /// `Some(-1.0)` or `Some(0.0)` at a stop: ∂q̃_i/∂q_i, the rest of the row zero.
+    stop_slope: Option<f64>,
+    /// s, k of the atan2 when settled.
+    sk: (f64, f64),
+}
+
+impl FreeSwinging {
+    /// A model from the chain's limits, one physical [`Moments`] per link 1..n
+    /// (`moments[k-1]` in link frame k: kg, kg·m, kg·m²) and gravity in the frames'
+    /// world axes (m/s²); every joint fails.
+    ///
+    /// ```
+    /// use faultline_failures::FreeSwinging;
+    /// use faultline_kinematics::{dh_chain, DhLink};
+    /// use faultline_moments::Moments;
+    /// use nalgebra::{Matrix3, Vector3};
+    /// let chain = dh_chain("pendulum", &[DhLink::revolute(1.0, 0.0, 0.0)]).unwrap();
+    /// let bob = Moments::from_inertial(1.0, Vector3::zeros(), Matrix3::zeros());
+    /// let model = FreeSwinging::new(&chain, vec![bob], Vector3::new(0.0, -9.81, 0.0)).unwrap();
+    /// assert_eq!(model.tolerance(), faultline_failures::DEFAULT_TOLERANCE);
+    /// ```
+    pub fn new(chain: &Chain, moments: Vec<Moments>, gravity: Vector3<f64>) -> Result<Self> {
+        let n = chain.dof();
+        if moments.len() != n {
+            return Err(FailuresError::WrongLength { what: "link moments", expected: n, got: moments.len() });
+        }
+        for (k, m) in moments.iter().enumerate() {
+            let finite = m.m.is_finite()
+                && m.h.iter().all(|v| v.is_finite())
+                && m.inertia.iter().all(|v| v.is_finite());
+            if !finite || m.m < 0.0 {
+                return Err(FailuresError::BadMoments { link: k + 1 });
+            }
+        }
+        for (axis, v) in gravity.iter().enumerate() {
+            if !v.is_finite() {
+                return Err(FailuresError::NonFinite {
+                    joint: 0,
+                    what: ["gravity x", "gravity y", "gravity z"][axis],
+                    value: *v,
+                });
+            }
+        }
+        Ok(FreeSwinging {
+            moments,
+            limits: chain.joints.iter().map(|j| j.limits).collect(),
+            gravity,
+            failed: vec![true; n],
+            tolerance: DEFAULT_TOLERANCE,
+        })
+    }
+
+    /// A model from the chain's own physical inertials (URDF `<inertial>`, D-H
+    /// `[link.inertial]`) through the moments crate's inertial weighting, with `gravity`
+    /// in world axes (m/s²); every joint fails.
+    ///
+    /// ```
+    /// use faultline_failures::FreeSwinging;
+    /// use faultline_kinematics::{dh_chain, DhLink};
+    /// let chain = dh_chain("massless", &[DhLink::revolute(1.0, 0.0, 0.0)]).unwrap();
+    /// let model = FreeSwinging::from_chain(&chain, nalgebra::Vector3::new(0.0, 0.0, -9.81)).unwrap();
+    /// assert_eq!(model.moments()[0].m, 0.0);
+    /// ```
+    pub fn from_chain(chain: &Chain, gravity: Vector3<f64>) -> Result<Self> {
+        let (all, _notices) = link_moments(chain, Weighting::Inertial, MeshPolicy::default())?;
+        let moments = all.into_iter().skip(1).collect();
+        FreeSwinging::new(chain, moments, gravity)
+    }
+
+    /// A model from a loaded robot: its chain's inertials and its file's gravity (taken in
+    /// the world axes of the chain's frames, which are the base axes as loaded).
+    ///
+    /// ```
+    /// use faultline_failures::{FailureModel, FreeSwinging};
+    /// use faultline_kinematics::{LoadOptions, Robot};
+    /// let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../fixtures/robots/planar3.toml");
+    /// let robot = Robot::load(path.as_ref(), &LoadOptions::default()).unwrap();
+    /// let model = FreeSwinging::from_robot(&robot).unwrap();
+    /// assert_eq!(model.dof(), 3);
+    /// ```
+    pub fn from_robot(robot: &Robot) -> Result<Self> {
+        FreeSwinging::from_chain(&robot.chain, robot.gravity)
+    }
+
+    /// The same model failing only joint `joint` (1..n); the others report
+    /// [`Status::Healthy`] with q̃ = 0 and ∇q̃ = 0.
+    ///
+    /// ```
+    /// use faultline_failures::FreeSwinging;
+    /// use faultline_kinematics::{dh_chain, DhLink};
+    /// let chain = dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
+    /// let model = FreeSwinging::from_chain(&chain, nalgebra::Vector3::new(0.0, -9.81, 0.0)).unwrap();
+    /// assert_eq!(model.only(2).unwrap().failed_joints(), vec![2]);
+    /// ```
+    pub fn only(mut self, joint: usize) -> Result<Self> {
+        check_joint(joint, self.failed.len())?;
+        self.failed.fill(false);
+        self.failed[joint - 1] = true;
+        Ok(self)
+    }
+
+    /// The same model with another neutral tolerance (finite, ≥ 0; see the module docs).
+    ///
+    /// ```
+    /// use faultline_failures::FreeSwinging;
+    /// use faultline_kinematics::{dh_chain, DhLink};
+    /// let chain = dh_chain("one", &[DhLink::revolute(1.0, 0.0, 0.0)]).unwrap();
+    /// let model = FreeSwinging::from_chain(&chain, nalgebra::Vector3::new(0.0, -9.81, 0.0)).unwrap();
+    /// assert_eq!(model.with_tolerance(1e-6).unwrap().tolerance(), 1e-6);
+    /// ```
+    pub fn with_tolerance(mut self, tolerance: f64) -> Result<Self> {
+        if !tolerance.is_finite() || tolerance < 0.0 {
+            return Err(FailuresError::NonFinite { joint: 0, what: "neutral tolerance", value: tolerance });
+        }
+        self.tolerance = tolerance;
+        Ok(self)
+    }
+
+    /// The relative tolerance of the neutral tests (dimensionless).
+    pub fn tolerance(&self) -> f64 {
+        self.tolerance
+    }
+
+    /// Gravity, world axes, m/s².
+    pub fn gravity(&self) -> &Vector3<f64> {
+        &self.gravity
+    }
+
+    /// The physical moments of links 1..n, `moments()[k-1]` in link frame k (kg, kg·m, kg·m²).
+    pub fn moments(&self) -> &[Moments] {
+        &self.moments
+    }
+
+    /// The joints (1..n) this model fails, ascending.
+    pub fn failed_joints(&self) -> Vec<usize> {
+        self.failed.iter().enumerate().filter(|(_, &f)| f).map(|(i, _)| i + 1).collect()
+    }
+
+    /// Only the values q̃_i (rad or m) for every joint, in O(n), into `value` (n
+    /// entries), with each joint's status and gravity load in `ws`; no gradient.
+    pub fn values(&self, frames: &Frames, ws: &mut Workspace, value: &mut [f64]) -> Result<()> {
+        let n = self.dof();
+        self.prepare(frames, ws)?;
+        if value.len() != n {
+            return Err(FailuresError::WrongLength {
+                what: "joint-error values",
+                expected: n,
+                got: value.len(),
+            });
+        }
+        for (i, v) in value.iter_mut().enumerate() {
+            let swing = self.swing(frames, ws, i)?;
+            *v = swing.value;
+            ws.status[i] = swing.status;
+            ws.gravity_load[i] = swing.load;
+        }
+        Ok(())
+    }
+
+    /// Checks the inputs' shapes and fills the outboard pass.
+    fn prepare(&self, frames: &Frames, ws: &mut Workspace) -> Result<()> {
+        check_frames(self.dof(), frames, ws)?;
+        ws.reset();
+        outboard_moments(frames, &self.moments, &mut ws.outboard)?;
+        Ok(())
+    }
+
+    /// Joint i (0-based): its value, status and drive.
+    fn swing(&self, frames: &Frames, ws: &Workspace, i: usize) -> Result<Swing> {
+        let healthy =
+            Swing { value: 0.0, status: Status::Healthy, load: 0.0, stop_slope: None, sk: (0.0, 0.0) };
+        if !self.failed[i] {
+            return Ok(healthy);
+        }
+        let neutral = |why| Swing { status: Status::Neutral(why), ..healthy };
+        let g = self.gravity;
+        let g_norm = g.norm();
+        let ob = &ws.outboard[i];
+        let z: Vector3<f64> = frames.axes[i].direction.into_inner();
+        let q = frames.q[i];
+        let tol = self.tolerance;
+        if g_norm == 0.0 {
+            return Ok(neutral(Neutral::NoGravity));
+        }
+        if ob.mass <= 0.0 {
+            return Ok(neutral(Neutral::NoMass));
+        }
+        let swing = match frames.kinds[i] {
+            JointKind::Prismatic => {
+                let gz = g.dot(&z);
+                if gz.abs() <= tol * g_norm {
+                    return Ok(neutral(Neutral::AxisHorizontal));
+                }
+                let load = ob.mass * gz.abs();
+                let limits = self.limits[i];
+                if gz > 0.0 {
+                    let upper = limits
+                        .map(|l| l.upper)
+                        .ok_or(FailuresError::Unbounded { joint: i + 1, direction: "up" })?;
+                    stop(q, upper, Stop::Upper, load)
+                } else {
+                    let lower = limits
+                        .map(|l| l.lower)
+                        .ok_or(FailuresError::Unbounded { joint: i + 1, direction: "down" })?;
+                    stop(q, lower, Stop::Lower, load)
+                }
+            }
+            JointKind::Revolute => {
+                let g_perp = g - z * g.dot(&z);
+                if g_perp.norm() <= tol * g_norm {
+                    return Ok(neutral(Neutral::AxisAlongGravity));
+                }
+                let h = ob.first_moment;
+                let h_perp = h - z * h.dot(&z);
+                let spread = (ob.mass * 0.5 * ob.inertia.trace()).max(0.0).sqrt();
+                if h_perp.norm() <= tol * spread {
+                    return Ok(neutral(Neutral::CentreOnAxis));
+                }
+                let s = z.dot(&h.cross(&g));
+                let k = h_perp.dot(&g_perp);
+                let load = h_perp.norm() * g_perp.norm();
+                let mut rest = s.atan2(k);
+                if rest <= -std::f64::consts::PI {
+                    rest += 2.0 * std::f64::consts::PI;
+                }
+                match self.limits[i] {
+                    Some(l) if rest > 0.0 && q + rest > l.upper => stop(q, l.upper, Stop::Upper, load),
+                    Some(l) if rest < 0.0 && q + rest < l.lower => stop(q, l.lower, Stop::Lower, load),
+                    _ => Swing { value: rest, status: Status::Settled, load, stop_slope: None, sk: (s, k) },
+                }
+            }
+        };
+        if !swing.value.is_finite() || !swing.load.is_finite() {
+            return Err(FailuresError::NonFinite {
+                joint: i + 1,
+                what: "free-swinging joint error",
+                value: swing.value,
+            });
+        }
+        Ok(swing)
+    }
+
+    /// Row i (0-based) of the gradient for a settled revolute joint.
+    fn settled_row(&self, frames: &Frames, ws: &Workspace, i: usize, (s, k): (f64, f64), row: &mut [f64]) {
+        let g = self.gravity;
+        let z: Vector3<f64> = frames.axes[i].direction.into_inner();
+        let h = ws.outboard[i].first_moment;
+        let r2 = s * s + k * k;
+        let gz = g.dot(&z);
+        let hz = h.dot(&z);
+        for (j, d) in row.iter_mut().enumerate() {
+            let zj: Vector3<f64> = frames.axes[j].direction.into_inner();
+            let (ds, dk) = if j < i {
+                match frames.kinds[j] {
+                    JointKind::Prismatic => (0.0, 0.0),
+                    JointKind::Revolute => {
+                        let dg = g.cross(&zj);
+                        (z.dot(&h.cross(&dg)), h.dot(&dg) - hz * dg.dot(&z))
+                    }
+                }
+            } else if j == i {
+                *d = -1.0;
+                continue;
+            } else {
+                let ob = &ws.outboard[j];
+                let dh = match frames.kinds[j] {
+                    JointKind::Revolute => zj.cross(&ob.first_moment),
+                    JointKind::Prismatic => zj * ob.mass,
+                };
+                (z.dot(&dh.cross(&g)), dh.dot(&g) - dh.dot(&z) * gz)
+            };
+            *d = (k * ds - s * dk) / r2;
+        }
+    }
+}
+
+/// The swing that stops at `limit` from q: q̃ = limit − q and slope −1, unless q is
+/// strictly past the limit already (q̃ = 0, slope 0).
+fn stop(q: f64, limit: f64, which: Stop, load: f64) -> Swing {
+    let past = match which {
+        Stop::Upper => q > limit,
+        Stop::Lower => q < limit,
+    };
+    let (value, slope) = if past { (0.0, 0.0) } else { (limit - q, -1.0) };
+    Swing { value, status: Status::Stop(which), load, stop_slope: Some(slope), sk: (0.0, 0.0) }
+}
+
+impl FailureModel for FreeSwinging {
+    fn name(&self) -> &str {
+        "free-swinging"
+    }
+
+    fn dof(&self) -> usize {
+        self.failed.len()
+    }
+
+    fn evaluate(&self, frames: &Frames, ws: &mut Workspace, out: &mut JointErrors) -> Result<()> {
+        let n = self.dof();
+        check_inputs(n, frames, ws, out)?;
+        self.prepare(frames, ws)?;
+        out.gradient.fill(0.0);
+        for i in 0..n {
+            let swing = self.swing(frames, ws, i)?;
+            out.value[i] = swing.value;
+            ws.status[i] = swing.status;
+            ws.gravity_load[i] = swing.load;
+            let row = &mut out.gradient[i * n..(i + 1) * n];
+            if let Some(slope) = swing.stop_slope {
+                row[i] = slope;
+            } else if swing.status == Status::Settled {
+                self.settled_row(frames, ws, i, swing.sk, row);
+            }
+        }
+        if let Some((idx, &v)) = out.gradient.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(FailuresError::NonFinite {
+                joint: idx / n.max(1) + 1,
+                what: "free-swinging gradient",
+                value: v,
+            });
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,58 @@
+//! The calibration model: fixed bounds, zero gradient, typed errors for bad bounds.
+
+mod common;
+
+use common::fixture;
+use faultline_failures::{Calibration, FailureModel, FailuresError, Status, Workspace};
+use faultline_kinematics::Frames;
+use faultline_measures::JointErrors;
+use proptest::prelude::*;
+
+#[test]
+fn bounds_are_the_errors_and_the_gradient_is_zero() {
+    let robot = fixture("k1207i.toml");
+    let model = Calibration::uniform(7, 0.1).unwrap();
+    let frames = Frames::at(&robot.chain, &robot.configurations["home"]).unwrap();
+    let (e, ws) = model.joint_errors(&frames).unwrap();
+    assert_eq!(e.value, vec![0.1; 7]);
+    assert!(e.gradient.iter().all(|g| *g == 0.0));
+    assert!(ws.status.iter().all(|s| *s == Status::Bounded));
+    assert_eq!(model.name(), "calibration");
+    // The same as the measures crate's own calibration errors.
+    assert_eq!(e, JointErrors::calibration(&[0.1; 7]).unwrap());
+}
+
+#[test]
+fn bad_bounds_and_shapes_are_typed_errors() {
+    assert!(matches!(Calibration::new(vec![0.1, -0.2]), Err(FailuresError::NegativeBound { joint: 2, .. })));
+    assert!(matches!(Calibration::new(vec![f64::NAN]), Err(FailuresError::NonFinite { joint: 1, .. })));
+    assert!(matches!(Calibration::uniform(3, f64::INFINITY), Err(FailuresError::NonFinite { joint: 1, .. })));
+    let robot = fixture("planar3.toml");
+    let frames = Frames::at(&robot.chain, &[0.0; 3]).unwrap();
+    let model = Calibration::uniform(2, 0.1).unwrap();
+    let err = model.evaluate(&frames, &mut Workspace::new(2), &mut JointErrors::zeros(2)).unwrap_err();
+    assert!(matches!(err, FailuresError::WrongLength { expected: 2, got: 3, .. }), "{err}");
+    let mut frames = frames;
+    frames.q[0] = f64::NAN;
+    let model = Calibration::uniform(3, 0.1).unwrap();
+    let err = model.evaluate(&frames, &mut Workspace::new(3), &mut JointErrors::zeros(3)).unwrap_err();
+    assert!(matches!(err, FailuresError::NonFinite { joint: 1, .. }), "{err}");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(common::cases(32)))]
+
+    /// Whatever the configuration, q̃ is the bound and ∇q̃ is zero; the workspace is reused.
+    #[test]
+    fn independent_of_configuration((chain, q) in faultline_kinematics::strategies::chain_and_q(1, 8), b in 0.0..1.0f64) {
+        let n = chain.dof();
+        let model = Calibration::uniform(n, b).unwrap();
+        let frames = Frames::at(&chain, &q).unwrap();
+        let mut ws = Workspace::new(n);
+        let mut out = JointErrors::zeros(n);
+        out.gradient.fill(7.0);
+        model.evaluate(&frames, &mut ws, &mut out).unwrap();
+        prop_assert!(out.value.iter().all(|v| *v == b));
+        prop_assert!(out.gradient.iter().all(|v| *v == 0.0));
+    }
+}

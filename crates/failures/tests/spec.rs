@@ -1,0 +1,101 @@
+//! Failure spec strings: every form, and bad strings as typed errors.
+
+mod common;
+
+use common::fixture;
+use faultline_failures::{parse_failure, FailureSpec, FailuresError, Status};
+use faultline_kinematics::Frames;
+use proptest::prelude::*;
+
+#[test]
+fn every_form_parses() {
+    use FailureSpec::*;
+    assert_eq!(FailureSpec::parse("calibration:0.1").unwrap(), CalibrationUniform(0.1));
+    assert_eq!(FailureSpec::parse(" calibration : 0.1, 0.2 ,0").unwrap(), Calibration(vec![0.1, 0.2, 0.0]));
+    assert_eq!(FailureSpec::parse("locked:2=0.5").unwrap(), LockedJoints(vec![(2, 0.5)]));
+    assert_eq!(FailureSpec::parse("locked:1=-0.5, 3=1e-1").unwrap(), LockedJoints(vec![(1, -0.5), (3, 0.1)]));
+    assert_eq!(FailureSpec::parse("locked:-,0.3,-").unwrap(), Locked(vec![None, Some(0.3), None]));
+    assert_eq!(FailureSpec::parse("locked:-0.3").unwrap(), Locked(vec![Some(-0.3)]));
+    assert_eq!(FailureSpec::parse("free-swinging").unwrap(), FreeSwinging(None));
+    assert_eq!(FailureSpec::parse("free_swinging:2").unwrap(), FreeSwinging(Some(2)));
+    assert_eq!("free-swinging:3".parse::<FailureSpec>().unwrap(), FreeSwinging(Some(3)));
+}
+
+#[test]
+fn bad_strings_are_typed_errors() {
+    for bad in [
+        "",
+        "stuck",
+        "calibration",
+        "calibration:",
+        "calibration:-0.1",
+        "calibration:0.1,x",
+        "calibration:nan",
+        "calibration:inf",
+        "locked",
+        "locked:",
+        "locked:0=0.1",
+        "locked:x=0.1",
+        "locked:1=0.1,1=0.2",
+        "locked:1=0.1,0.2",
+        "locked:-,-",
+        "locked:nan,0.1",
+        "locked:1=nan",
+        "free-swinging:0",
+        "free-swinging:x",
+        "free-swinging:-1",
+    ] {
+        let err = FailureSpec::parse(bad).unwrap_err();
+        assert!(matches!(err, FailuresError::BadSpec { .. }), "{bad}: {err}");
+        assert!(err.to_string().contains("bad failure spec"), "{err}");
+    }
+}
+
+#[test]
+fn builds_against_the_robot() {
+    let robot = fixture("planar3.toml");
+    let frames = Frames::at(&robot.chain, &[0.0, 0.0, 0.0]).unwrap();
+    let (e, _) = parse_failure("calibration:0.1,0.2,0.3", &robot).unwrap().joint_errors(&frames).unwrap();
+    assert_eq!(e.value, vec![0.1, 0.2, 0.3]);
+    let (e, _) = parse_failure("locked:3=0.25", &robot).unwrap().joint_errors(&frames).unwrap();
+    assert_eq!(e.value, vec![0.0, 0.0, 0.25]);
+    let (e, _) = parse_failure("locked:0.5,-,-", &robot).unwrap().joint_errors(&frames).unwrap();
+    assert_eq!(e.value, vec![0.5, 0.0, 0.0]);
+    let model = parse_failure("free-swinging", &robot).unwrap();
+    assert_eq!(model.name(), "free-swinging");
+    let (e, ws) = model.joint_errors(&frames).unwrap();
+    assert!(e.value.iter().all(|v| (v + std::f64::consts::FRAC_PI_2).abs() < 1e-12));
+    let (e, ws2) = parse_failure("free-swinging:2", &robot).unwrap().joint_errors(&frames).unwrap();
+    assert_eq!(ws2.status, vec![Status::Healthy, ws.status[1], Status::Healthy]);
+    assert_eq!(e.value[0], 0.0);
+
+    let wrong = [("calibration:0.1,0.2", 3, 2), ("locked:0.1,-", 3, 2), ("locked:0.1,-,-,-", 3, 4)];
+    for (spec, expected, got) in wrong {
+        let err = parse_failure(spec, &robot).unwrap_err();
+        assert!(
+            matches!(err, FailuresError::WrongLength { expected: e, got: g, .. } if e == expected && g == got),
+            "{spec}: {err}"
+        );
+    }
+    for spec in ["locked:4=0.1", "free-swinging:4"] {
+        let err = parse_failure(spec, &robot).unwrap_err();
+        assert!(matches!(err, FailuresError::JointOutOfRange { joint: 4, n: 3 }), "{spec}: {err}");
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(common::cases(64)))]
+
+    /// No string panics the parser: it parses or gives a typed error.
+    #[test]
+    fn arbitrary_strings_never_panic(s in "\\PC{0,40}", tail in "[-0-9.,=:a-z ]{0,20}") {
+        let _ = FailureSpec::parse(&s);
+        for head in ["calibration:", "locked:", "free-swinging:"] {
+            match FailureSpec::parse(&format!("{head}{tail}")) {
+                Ok(_) => {}
+                Err(FailuresError::BadSpec { .. }) => {}
+                Err(e) => prop_assert!(false, "unexpected error kind {e}"),
+            }
+        }
+    }
+}
