@@ -129,7 +129,14 @@ pub fn run(args: &MeasureArgs) -> CliResult<String> {
         "phi {} — failure {} — weighting {} — q = {:?}",
         report.phi, report.failure, report.weighting, q
     )?;
-    for note in chain.notices.iter().chain(&notices) {
+    // Only the notices of the links measured: the base (never moved) and, with --link K,
+    // the other links do not enter the numbers.
+    let measured: Vec<String> = match args.link {
+        Some(k) => vec![format!("link {}:", chain.bodies[k].name)],
+        None => chain.bodies[1..].iter().map(|b| format!("link {}:", b.name)).collect(),
+    };
+    let relevant = |n: &&String| measured.iter().any(|p| n.starts_with(p.as_str()));
+    for note in chain.notices.iter().chain(notices.iter().filter(relevant)) {
         writeln!(s, "note: {note}")?;
     }
     writeln!(s, "\n{:>5} {:>12} {:>14}  gradient ∂/∂q_1..q_{n}", "joint", "q̃_i", "measure")?;
