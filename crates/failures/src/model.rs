@@ -47,7 +47,8 @@ pub enum Status {
     /// Free-swinging, at rest with the outboard centre of mass at its lowest point.
     Settled,
     /// Free-swinging, stopped at a joint limit on the way: q̃_i = limit − q_i,
-    /// ∂q̃_i/∂q_j = −δ_ij (or q̃_i = 0, ∇q̃_i = 0 when q_i is already at or beyond the stop).
+    /// ∂q̃_i/∂q_j = −δ_ij (q̃_i = 0 with that slope when q_i is exactly at the stop; q̃_i = 0
+    /// and ∇q̃_i = 0 when q_i is strictly beyond it, pressed against it).
     Stop(Stop),
     /// Free-swinging with no gravity drive: q̃_i = 0, ∇q̃_i = 0.
     Neutral(Neutral),

@@ -1,0 +1,99 @@
+//! `faultline settle`: where a free-swinging joint comes to rest under gravity at q.
+
+use std::fmt::Write;
+
+use faultline_failures::{failed_configuration, FailureModel, FreeSwinging, Status, Stop};
+use faultline_kinematics::{Frames, JointKind};
+use serde::Serialize;
+
+use super::common::{CliResult, RobotArgs};
+
+/// Arguments of `faultline settle`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct SettleArgs {
+    #[command(flatten)]
+    robot: RobotArgs,
+    /// Configuration: `zeros`, a named one (`home`), or n comma-separated values (rad or m).
+    #[arg(long, allow_hyphen_values = true)]
+    q: String,
+    /// The joint that loses its actuator torque, 1..n.
+    #[arg(long)]
+    joint: usize,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    json: bool,
+}
+
+/// The JSON of `faultline settle --json`.
+#[derive(Serialize)]
+struct SettleOut {
+    robot: String,
+    joint: usize,
+    joint_error: f64,
+    gradient: Vec<f64>,
+    hit_stop: bool,
+    neutral: bool,
+    settled_q: Vec<f64>,
+}
+
+/// Runs `faultline settle` and returns what to print.
+pub fn run(args: &SettleArgs) -> CliResult<String> {
+    let robot = args.robot.load()?;
+    let chain = &robot.chain;
+    let q = robot.parse_q(&args.q)?;
+    let model = FreeSwinging::from_robot(&robot)?.only(args.joint)?;
+    let frames = Frames::at(chain, &q)?;
+    let (errors, ws) = model.joint_errors(&frames)?;
+    let i = args.joint;
+    let status = ws.status_of(i)?;
+    let out = SettleOut {
+        robot: chain.name.clone(),
+        joint: i,
+        joint_error: errors.value[i - 1],
+        gradient: errors.gradient_of(i).to_vec(),
+        hit_stop: status.hit_stop(),
+        neutral: status.is_neutral(),
+        settled_q: failed_configuration(&q, i, &errors)?,
+    };
+    if args.json {
+        return Ok(serde_json::to_string_pretty(&out)? + "\n");
+    }
+    let joint = &chain.joints[i - 1];
+    let (unit, load_unit) = match joint.kind {
+        JointKind::Revolute => ("rad", "N·m"),
+        JointKind::Prismatic => ("m", "N"),
+    };
+    let mut s = String::new();
+    writeln!(
+        s,
+        "robot {} — joint {} ('{}', {}) free-swinging — q = {:?}",
+        out.robot,
+        i,
+        joint.name,
+        joint.kind.as_str(),
+        q
+    )?;
+    writeln!(s, "gravity {:?} m/s² (base frame)", [robot.gravity.x, robot.gravity.y, robot.gravity.z])?;
+    let degrees = match joint.kind {
+        JointKind::Revolute => format!(" ({:+.3}°)", out.joint_error.to_degrees()),
+        JointKind::Prismatic => String::new(),
+    };
+    writeln!(s, "joint error q̃_{i} = {:+.9} {unit}{degrees}", out.joint_error)?;
+    let what = match status {
+        Status::Settled => "settles with the outboard centre of mass at its lowest point".to_string(),
+        Status::Stop(Stop::Lower) => "stops at its lower limit on the way down".to_string(),
+        Status::Stop(Stop::Upper) => "stops at its upper limit on the way down".to_string(),
+        Status::Neutral(_) => {
+            format!("neutral ({}): no gravity drive, q̃ = 0 and ∇q̃ = 0 by convention", status.as_str())
+        }
+        other => other.as_str().to_string(),
+    };
+    writeln!(s, "outcome: {what}")?;
+    writeln!(s, "gravity load (drive amplitude): {:.6} {load_unit}", ws.gravity_load[i - 1])?;
+    writeln!(s, "hit stop: {} — neutral: {}", out.hit_stop, out.neutral)?;
+    let cells: Vec<String> = out.settled_q.iter().map(|v| format!("{v:.6}")).collect();
+    writeln!(s, "settled q: [{}]", cells.join(", "))?;
+    let cells: Vec<String> = out.gradient.iter().map(|v| format!("{v:+.6}")).collect();
+    writeln!(s, "∂q̃_{i}/∂q_j, j = 1..{}: [{}]", out.gradient.len(), cells.join(", "))?;
+    Ok(s)
+}
