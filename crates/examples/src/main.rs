@@ -23,6 +23,8 @@ enum Command {
     Measure(cli::measure::MeasureArgs),
     /// Interest parameters m, h, I of every link's object, each in its own link frame.
     Moments(cli::moments::MomentsArgs),
+    /// Where a free-swinging joint comes to rest under gravity at q.
+    Settle(cli::settle::SettleArgs),
 }
 
 fn main() -> ExitCode {
@@ -31,6 +33,7 @@ fn main() -> ExitCode {
         Command::Frames(a) => cli::frames::run(a),
         Command::Measure(a) => cli::measure::run(a),
         Command::Moments(a) => cli::moments::run(a),
+        Command::Settle(a) => cli::settle::run(a),
     };
     match result {
         Ok(text) => {

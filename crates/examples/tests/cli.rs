@@ -79,7 +79,8 @@ fn measure_json_shape_and_total() {
     assert_eq!(v["link"], 7);
     let joints = v["joints"].as_array().unwrap();
     assert_eq!(joints.len(), 7);
-    assert_eq!(keys(&joints[0]), ["gradient", "joint", "joint_error", "measure"]);
+    assert_eq!(keys(&joints[0]), ["gradient", "joint", "joint_error", "measure", "status"]);
+    assert_eq!(joints[0]["status"], "bounded");
     assert_eq!(joints[0]["joint_error"], 0.1);
     assert_eq!(joints[0]["gradient"].as_array().unwrap().len(), 7);
     let sum: f64 = joints.iter().map(|j| j["measure"].as_f64().unwrap()).sum();
@@ -113,6 +114,44 @@ fn moments_json_shape() {
     assert!((l["m"].as_f64().unwrap() - 1.0).abs() < 1e-12);
     assert!((l["h"][0].as_f64().unwrap() + 0.5).abs() < 1e-12);
     assert!((l["I"][1][1].as_f64().unwrap() - 1.0 / 3.0).abs() < 1e-12);
+}
+
+#[test]
+fn settle_json_shape_and_consistency() {
+    let v =
+        json(&["settle", "--robot", "fixtures/robots/k1207i.toml", "--q", "home", "--joint", "3", "--json"]);
+    assert_eq!(keys(&v), ["gradient", "hit_stop", "joint", "joint_error", "neutral", "robot", "settled_q"]);
+    assert_eq!(v["joint"], 3);
+    let settled: Vec<f64> = v["settled_q"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    let home = [2.5004179367100297, -1.9364026672397647, -1.5167802160027795];
+    let e = v["joint_error"].as_f64().unwrap();
+    assert!((settled[2] - (home[2] + e)).abs() < 1e-12);
+    assert!((settled[0] - home[0]).abs() < 1e-15);
+    // joint 1 of the K-1207i turns about the vertical: no gravity torque, neutral.
+    let n =
+        json(&["settle", "--robot", "fixtures/robots/k1207i.toml", "--q", "home", "--joint", "1", "--json"]);
+    assert_eq!(n["neutral"], true);
+    assert_eq!(n["joint_error"], 0.0);
+}
+
+#[test]
+fn measure_with_free_swinging_reports_status() {
+    let v = json(&[
+        "measure",
+        "--robot",
+        "fixtures/robots/planar3.toml",
+        "--q",
+        "home",
+        "--failure",
+        "free-swinging",
+        "--json",
+    ]);
+    let joints = v["joints"].as_array().unwrap();
+    assert!(joints.iter().all(|j| j["status"] == "settled"), "{joints:?}");
+    // The planar arm's last link hangs straight down at rest: q̃_3 = −π/2 at home.
+    let s =
+        json(&["settle", "--robot", "fixtures/robots/planar3.toml", "--q", "home", "--joint", "3", "--json"]);
+    assert!((s["joint_error"].as_f64().unwrap() - joints[2]["joint_error"].as_f64().unwrap()).abs() < 1e-15);
 }
 
 #[test]

@@ -3,6 +3,7 @@
 
 use std::fmt::Write;
 
+use faultline_failures::{parse_failure, Workspace as FailureWorkspace};
 use faultline_kinematics::Frames;
 use faultline_measures::{
     multi_object_gradients, object_gradients, JointErrors, Measures, PhiKind, Workspace,
@@ -23,7 +24,8 @@ pub struct MeasureArgs {
     /// Point-error shape: `euclidean` (2(1 − cos q̃), eq. 3) or `path-length` (q̃², eq. 2).
     #[arg(long, default_value = "euclidean")]
     phi: String,
-    /// Failure model: `calibration:B` (one bound B for every joint, or n comma-separated).
+    /// Failure model: `calibration:B` (one bound, or n), `locked:J=V[,K=W]` or `locked:V1,..,Vn`
+    /// (`-` for a free joint), `free-swinging` (every joint) or `free-swinging:J`.
     #[arg(long, allow_hyphen_values = true)]
     failure: String,
     /// Interest objects: `geometry` (objects/collision/visual, ρ = 1) or `inertial` (ρ = mass density).
@@ -40,6 +42,8 @@ pub struct MeasureArgs {
 #[derive(Serialize)]
 struct JointOut {
     joint: usize,
+    /// The failure model's outcome for this joint (`bounded`, `settled`, `stop-lower`, `neutral-...`).
+    status: &'static str,
     joint_error: f64,
     measure: f64,
     gradient: Vec<f64>,
@@ -56,23 +60,6 @@ struct MeasureOut {
     total: f64,
 }
 
-/// Parses `calibration:B`: one bound for every joint or n comma-separated bounds.
-pub fn parse_calibration(spec: &str, n: usize) -> CliResult<JointErrors> {
-    let Some(rest) = spec.strip_prefix("calibration:") else {
-        return Err(format!("unknown failure '{spec}': expected calibration:B").into());
-    };
-    let bounds: Vec<f64> = rest
-        .split(',')
-        .map(|s| s.trim().parse::<f64>().map_err(|e| format!("failure '{spec}': bound '{}': {e}", s.trim())))
-        .collect::<Result<_, _>>()?;
-    let bounds = match bounds.len() {
-        1 => vec![bounds[0]; n],
-        m if m == n => bounds,
-        m => return Err(format!("failure '{spec}': {m} bounds for {n} joints (give 1 or {n})").into()),
-    };
-    Ok(JointErrors::calibration(&bounds)?)
-}
-
 /// Runs `faultline measure` and returns what to print.
 pub fn run(args: &MeasureArgs) -> CliResult<String> {
     let robot = args.robot.load()?;
@@ -83,8 +70,11 @@ pub fn run(args: &MeasureArgs) -> CliResult<String> {
     let weighting: Weighting =
         args.weighting.as_deref().or(robot.weighting.as_deref()).unwrap_or("geometry").parse()?;
     let (moments, notices) = link_moments(chain, weighting, MeshPolicy::Hull)?;
-    let errors = parse_calibration(&args.failure, n)?;
+    let model = parse_failure(&args.failure, &robot)?;
     let frames = Frames::at(chain, &q)?;
+    let mut failure_ws = FailureWorkspace::new(n);
+    let mut errors = JointErrors::zeros(n);
+    model.evaluate(&frames, &mut failure_ws, &mut errors)?;
     let mut ws = Workspace::new(n);
     let mut out = Measures::new(n);
     let phi = phi_kind.phi();
@@ -108,6 +98,7 @@ pub fn run(args: &MeasureArgs) -> CliResult<String> {
         joints: (0..n)
             .map(|i| JointOut {
                 joint: i + 1,
+                status: failure_ws.status[i].as_str(),
                 joint_error: errors.value[i],
                 measure: out.value[i],
                 gradient: out.gradient_of(i + 1).to_vec(),
@@ -139,10 +130,18 @@ pub fn run(args: &MeasureArgs) -> CliResult<String> {
     for note in chain.notices.iter().chain(notices.iter().filter(relevant)) {
         writeln!(s, "note: {note}")?;
     }
-    writeln!(s, "\n{:>5} {:>12} {:>14}  gradient ∂/∂q_1..q_{n}", "joint", "q̃_i", "measure")?;
+    writeln!(s, "\n{:>5} {:<26} {:>12} {:>14}  gradient ∂/∂q_1..q_{n}", "joint", "status", "q̃_i", "measure")?;
     for j in &report.joints {
         let g: Vec<String> = j.gradient.iter().map(|v| format!("{v:>10.3e}")).collect();
-        writeln!(s, "{:>5} {:>12.6} {:>14.6e}  {}", j.joint, j.joint_error, j.measure, g.join(" "))?;
+        writeln!(
+            s,
+            "{:>5} {:<26} {:>12.6} {:>14.6e}  {}",
+            j.joint,
+            j.status,
+            j.joint_error,
+            j.measure,
+            g.join(" ")
+        )?;
     }
     writeln!(s, "\ntotal Σ measure = {:.6e}", report.total)?;
     Ok(s)

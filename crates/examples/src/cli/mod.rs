@@ -4,3 +4,4 @@ pub mod common;
 pub mod frames;
 pub mod measure;
 pub mod moments;
+pub mod settle;
