@@ -75,25 +75,7 @@ impl JointErrors {
 
     /// Checks the shape and that every value and gradient entry is finite, in O(n²).
     pub fn check(&self, n: usize) -> Result<()> {
-        if self.value.len() != n {
-            return Err(MeasuresError::WrongLength {
-                what: "joint errors",
-                expected: n,
-                got: self.value.len(),
-            });
-        }
-        if self.gradient.len() != n * n {
-            return Err(MeasuresError::WrongLength {
-                what: "joint-error gradient",
-                expected: n * n,
-                got: self.gradient.len(),
-            });
-        }
-        for (i, &v) in self.value.iter().enumerate() {
-            if !v.is_finite() {
-                return Err(MeasuresError::NonFinite { joint: i + 1, what: "joint error", value: v });
-            }
-        }
+        self.check_values(n)?;
         for (idx, &v) in self.gradient.iter().enumerate() {
             if !v.is_finite() {
                 return Err(MeasuresError::NonFinite {

@@ -56,13 +56,44 @@ impl Measures {
     }
 }
 
-fn check_all(frames: &Frames, errors: &JointErrors, ws: &Workspace, out: &Measures) -> Result<()> {
+/// Checks the inputs every measure shares (joint errors — their gradient too when
+/// `gradients` — workspace and output sizes).
+pub(crate) fn check_inputs(
+    frames: &Frames,
+    errors: &JointErrors,
+    ws: &Workspace,
+    out: &Measures,
+    gradients: bool,
+) -> Result<()> {
     let n = frames.dof();
-    errors.check_values(n)?;
+    if gradients {
+        errors.check(n)?;
+    } else {
+        errors.check_values(n)?;
+    }
     if ws.outboard.len() != n {
         return Err(MeasuresError::WrongLength { what: "workspace", expected: n, got: ws.outboard.len() });
     }
     out.check(n)
+}
+
+/// The one evaluation behind every measure: the outboard pass over the links that
+/// `link(k)` gives, the values, and — with `gradients_upto = Some(last)` — the gradients
+/// for the joints j ≤ last that move an object. Inputs are already checked.
+pub(crate) fn evaluate<'a>(
+    frames: &Frames,
+    link: impl Fn(usize) -> Option<&'a Moments>,
+    phi: &dyn Phi,
+    errors: &JointErrors,
+    ws: &mut Workspace,
+    out: &mut Measures,
+    gradients_upto: Option<usize>,
+) {
+    outboard_pass(frames, link, &mut ws.outboard);
+    values_from_outboard(frames, phi, errors, &ws.outboard, &mut out.value);
+    if let Some(last) = gradients_upto {
+        gradients_from_outboard(frames, phi, errors, &ws.outboard, last, &mut out.gradient);
+    }
 }
 
 /// δ̂_i for all joints i in O(n): φ(q̃_i)·ẑ·I*ẑ for revolute i (26), q̃_i²·U_i for
@@ -76,9 +107,8 @@ pub fn multi_object_measures(
     out: &mut Measures,
 ) -> Result<()> {
     check_moments(frames, moments)?;
-    check_all(frames, errors, ws, out)?;
-    outboard_pass(frames, |k| moments.get(k - 1), &mut ws.outboard);
-    values_from_outboard(frames, phi, errors, &ws.outboard, &mut out.value);
+    check_inputs(frames, errors, ws, out, false)?;
+    evaluate(frames, |k| moments.get(k - 1), phi, errors, ws, out, None);
     Ok(())
 }
 
@@ -92,11 +122,8 @@ pub fn multi_object_gradients(
     out: &mut Measures,
 ) -> Result<()> {
     check_moments(frames, moments)?;
-    check_all(frames, errors, ws, out)?;
-    errors.check(frames.dof())?;
-    outboard_pass(frames, |k| moments.get(k - 1), &mut ws.outboard);
-    values_from_outboard(frames, phi, errors, &ws.outboard, &mut out.value);
-    gradients_from_outboard(frames, phi, errors, &ws.outboard, frames.dof(), &mut out.gradient);
+    check_inputs(frames, errors, ws, out, true)?;
+    evaluate(frames, |k| moments.get(k - 1), phi, errors, ws, out, Some(frames.dof()));
     Ok(())
 }
 

@@ -10,38 +10,16 @@ use faultline_moments::Moments;
 
 use crate::error::{MeasuresError, Result};
 use crate::joint_errors::JointErrors;
-use crate::multi::{gradients_from_outboard, values_from_outboard, Measures, Workspace};
-use crate::outboard::outboard_pass;
+use crate::multi::{check_inputs, evaluate, Measures, Workspace};
 use crate::phi::Phi;
 
-fn check(
-    frames: &Frames,
-    link: usize,
-    moments: &Moments,
-    errors: &JointErrors,
-    ws: &Workspace,
-    out: &Measures,
-) -> Result<()> {
+fn check_object(frames: &Frames, link: usize, moments: &Moments) -> Result<()> {
     let n = frames.dof();
     if link == 0 || link > n {
         return Err(MeasuresError::LinkOutOfRange { link, n });
     }
-    if !(moments.m.is_finite()
-        && moments.h.iter().all(|v| v.is_finite())
-        && moments.inertia.iter().all(|v| v.is_finite()))
-    {
+    if !moments.is_finite() {
         return Err(MeasuresError::NonFiniteMoments { link });
-    }
-    errors.check_values(n)?;
-    if ws.outboard.len() != n {
-        return Err(MeasuresError::WrongLength { what: "workspace", expected: n, got: ws.outboard.len() });
-    }
-    if out.value.len() != n || out.gradient.len() != n * n {
-        return Err(MeasuresError::WrongLength {
-            what: "measures output",
-            expected: n,
-            got: out.value.len(),
-        });
     }
     Ok(())
 }
@@ -56,9 +34,9 @@ pub fn object_measures(
     ws: &mut Workspace,
     out: &mut Measures,
 ) -> Result<()> {
-    check(frames, link, moments, errors, ws, out)?;
-    outboard_pass(frames, |k| (k == link).then_some(moments), &mut ws.outboard);
-    values_from_outboard(frames, phi, errors, &ws.outboard, &mut out.value);
+    check_object(frames, link, moments)?;
+    check_inputs(frames, errors, ws, out, false)?;
+    evaluate(frames, |k| (k == link).then_some(moments), phi, errors, ws, out, None);
     Ok(())
 }
 
@@ -72,10 +50,8 @@ pub fn object_gradients(
     ws: &mut Workspace,
     out: &mut Measures,
 ) -> Result<()> {
-    check(frames, link, moments, errors, ws, out)?;
-    errors.check(frames.dof())?;
-    outboard_pass(frames, |k| (k == link).then_some(moments), &mut ws.outboard);
-    values_from_outboard(frames, phi, errors, &ws.outboard, &mut out.value);
-    gradients_from_outboard(frames, phi, errors, &ws.outboard, link, &mut out.gradient);
+    check_object(frames, link, moments)?;
+    check_inputs(frames, errors, ws, out, true)?;
+    evaluate(frames, |k| (k == link).then_some(moments), phi, errors, ws, out, Some(link));
     Ok(())
 }
