@@ -11,6 +11,9 @@
 //! | n=10   | 1.09 µs                  | 592 ns            |
 //! | n=100  | 60.3 µs                  | 6.45 µs           |
 //! | n=1000 | 5.71 ms                  | 65.3 µs           |
+//!
+//! `control_step/panda` (FK + free-swinging q̃, ∇q̃ + δ̂_i, ∇δ̂_i, all joints, 7 DOF):
+//! 1.25 µs median (2026-12-12, default criterion settings).
 #![allow(missing_docs)]
 
 use std::hint::black_box;
@@ -64,5 +67,38 @@ fn bench(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench);
+/// One control-loop step on the Franka Panda (URDF, collision-mesh moments at ρ = 1 m⁻³):
+/// forward kinematics, free-swinging q̃ and ∇q̃ of every joint, then δ̂_i and ∇δ̂_i of every
+/// joint (path length) — everything a 1 kHz gradient-projection loop needs per tick.
+fn control_step(c: &mut Criterion) {
+    use faultline_measures::{multi_object_gradients, Measures, PathLength, Workspace as MeasuresWorkspace};
+    use faultline_moments::{link_moments, MeshPolicy, Weighting};
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf"
+    );
+    let options = LoadOptions { tip: Some("panda_hand".into()), ..LoadOptions::default() };
+    let robot = Robot::load(path.as_ref(), &options).expect("panda");
+    let chain = &robot.chain;
+    let n = chain.dof();
+    let (moments, _) = link_moments(chain, Weighting::Geometry, MeshPolicy::Hull).expect("moments");
+    let model = FreeSwinging::from_chain(chain, robot.gravity).expect("model");
+    let q = [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785];
+    let mut frames = Frames::new(chain);
+    let mut fws = Workspace::new(n);
+    let mut errors = JointErrors::zeros(n);
+    let mut mws = MeasuresWorkspace::new(n);
+    let mut out = Measures::new(n);
+    c.bench_function("control_step/panda", |b| {
+        b.iter(|| {
+            frames.update(chain, black_box(&q)).expect("fk");
+            model.evaluate(&frames, &mut fws, &mut errors).expect("failure model");
+            multi_object_gradients(&frames, &moments[1..], &PathLength, &errors, &mut mws, &mut out)
+                .expect("measures");
+            black_box(out.value[1])
+        })
+    });
+}
+
+criterion_group!(benches, bench, control_step);
 criterion_main!(benches);
