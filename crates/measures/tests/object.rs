@@ -74,3 +74,44 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    /// (38): for a fixed error, o_i ≥ φ·λ_min(I_c) with I_c = I − (1/m)HᵀH the object's
+    /// inertia about its centroid, with equality exactly when joint i's axis passes through
+    /// the centroid along I_c's smallest-eigenvalue eigenvector.
+    #[test]
+    fn equation_38_global_minimum(cloud in common::cloud(), t in proptest::array::uniform3(-1.0..1.0f64), r in proptest::array::uniform3(-3.0..3.0f64), qe in 0.05..1.0f64) {
+        use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
+        let m = cloud_moments(&cloud);
+        let c = m.h / m.m;
+        let hh = {
+            let h = m.h;
+            Matrix3::new(0.0, -h.z, h.y, h.z, 0.0, -h.x, -h.y, h.x, 0.0)
+        };
+        let ic = m.inertia - hh.transpose() * hh / m.m;
+        let eig = ic.symmetric_eigen();
+        let (kmin, lmin) = eig.eigenvalues.iter().enumerate().fold((0, f64::INFINITY), |b, (i, &v)| if v < b.1 { (i, v) } else { b });
+        let v3 = eig.eigenvectors.column(kmin).into_owned();
+        let bound = EuclideanDistance.value(qe) * lmin;
+        // One revolute joint with a zero-length link, so link 1's frame is frame 0 turned by q.
+        let chain = faultline_kinematics::dh_chain("one", &[faultline_kinematics::DhLink::revolute(0.0, 0.0, 0.0)]).unwrap();
+        let errors = JointErrors::calibration(&[qe]).unwrap();
+        let mut ws = Workspace::new(1);
+        let mut out = Measures::new(1);
+        // Any axis placement: the measure is at least the bound.
+        let any = chain.clone().with_base(Isometry3::new(Vector3::from(t), Vector3::from(r)));
+        let f = Frames::at(&any, &[0.0]).unwrap();
+        // The object is given in link frame 1; express it in that frame for this base.
+        object_measures(&f, 1, &m, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
+        prop_assert!(out.value[0] >= bound * (1.0 - 1e-9) - 1e-15, "{} < bound {}", out.value[0], bound);
+        // The axis through the centroid along v3 (in link-1 coordinates, which at q = 0 and
+        // base = identity are the world's): place frame 0 there, so z_0 = v3 through c.
+        let rot = UnitQuaternion::from_rotation_matrix(&Rotation3::rotation_between(&Vector3::z(), &v3).unwrap_or_else(|| Rotation3::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)));
+        let place = Isometry3::from_parts(Translation3::from(c), rot);
+        // Re-express the object in the new link frame so it stays where it was in the world.
+        let m_local = m.transformed(&place.inverse());
+        let f = Frames::at(&chain.clone().with_base(place), &[0.0]).unwrap();
+        object_measures(&f, 1, &m_local, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
+        prop_assert!((out.value[0] - bound).abs() <= 1e-9 * bound.max(1e-12) + 1e-14, "{} vs bound {}", out.value[0], bound);
+    }
+}
