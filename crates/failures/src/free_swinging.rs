@@ -157,8 +157,11 @@ impl FreeSwinging {
         FreeSwinging::new(chain, moments, gravity)
     }
 
-    /// A model from a loaded robot: its chain's inertials and its file's gravity (taken in
-    /// the world axes of the chain's frames, which are the base axes as loaded).
+    /// A model from a loaded robot: its chain's inertials and its file's gravity. The file
+    /// gives gravity in the base frame (frame 0, [`Robot::gravity`]) while the frames are
+    /// in world axes, so the model's gravity is R_base·g with R_base the rotation of the
+    /// chain's base pose (a D-H file's `[base]`): re-placing frame 0 moves gravity with it
+    /// and changes no q̃_i.
     ///
     /// ```
     /// use faultline_failures::{FailureModel, FreeSwinging};
@@ -169,7 +172,7 @@ impl FreeSwinging {
     /// assert_eq!(model.dof(), 3);
     /// ```
     pub fn from_robot(robot: &Robot) -> Result<Self> {
-        FreeSwinging::from_chain(&robot.chain, robot.gravity)
+        FreeSwinging::from_chain(&robot.chain, robot.chain.base.rotation * robot.gravity)
     }
 
     /// The same model failing only joint `joint` (1..n); the others report

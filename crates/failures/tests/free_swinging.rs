@@ -251,6 +251,46 @@ fn prismatic_slides_to_the_stop() {
     assert!(matches!(err, FailuresError::Unbounded { joint: 1, direction: "down" }), "{err}");
 }
 
+/// A robot file's gravity is in the base frame (frame 0; `Robot::gravity`, docs/robot-file.md)
+/// while the frames are in world axes, which differ when the file places frame 0 with
+/// `[base]`. Re-placing the base moves gravity with it, so q̃ and ∇q̃ from `from_robot` (and
+/// so from the `free-swinging` spec) must not change; the world gravity is R_base·g.
+#[test]
+fn from_robot_takes_file_gravity_in_the_base_frame_not_world_axes() {
+    let path =
+        std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/robots/planar3.toml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let placed = text.replacen(
+        "[configurations]",
+        "[base]\nxyz = [0.4, -1.0, 2.0]\nrpy = [0.3, -0.2, 1.1]\n\n[configurations]",
+        1,
+    );
+    let dir = std::env::temp_dir().join(format!("faultline-failures-base-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("planar3-placed.toml");
+    std::fs::write(&file, placed).unwrap();
+    let moved = faultline_kinematics::Robot::load(&file, &Default::default()).unwrap();
+    std::fs::remove_dir_all(&dir).ok();
+    assert!(moved.chain.base.rotation.angle() > 0.1, "the file rotates frame 0");
+
+    let plain = fixture("planar3.toml");
+    let q = [0.3, -0.8, 1.2];
+    let at = |robot: &faultline_kinematics::Robot, model: &dyn FailureModel| {
+        model.joint_errors(&Frames::at(&robot.chain, &q).unwrap()).unwrap()
+    };
+    let (want, want_ws) = at(&plain, &FreeSwinging::from_robot(&plain).unwrap());
+    let from_robot = FreeSwinging::from_robot(&moved).unwrap();
+    let world = moved.chain.base.rotation * moved.gravity;
+    assert!((from_robot.gravity() - world).norm() < 1e-12, "{:?} vs {world:?}", from_robot.gravity());
+    let spec = faultline_failures::parse_failure("free-swinging", &moved).unwrap();
+    for (e, ws) in [at(&moved, &from_robot), at(&moved, spec.as_ref())] {
+        assert_eq!(ws.status, want_ws.status);
+        for (a, b) in e.value.iter().zip(&want.value).chain(e.gradient.iter().zip(&want.gradient)) {
+            assert!((a - b).abs() < 1e-12, "{a} vs {b}");
+        }
+    }
+}
+
 /// `values` (O(n), no gradient) gives the same values and statuses as `evaluate`; `only`
 /// fails one joint and leaves the others healthy.
 #[test]
