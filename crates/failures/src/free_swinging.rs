@@ -78,6 +78,11 @@ pub struct FreeSwinging {
     moments: Vec<Moments>,
     limits: Vec<Option<Limits>>,
     gravity: Vector3<f64>,
+    /// ĝ = g/|g| (zero when g is), computed without squaring g: the rest angle, the neutral
+    /// tests and ∇q̃ use the direction only, so no finite |g| over- or underflows them.
+    gravity_unit: Vector3<f64>,
+    /// |g| (m/s²), for the gravity loads.
+    gravity_norm: f64,
     failed: Vec<bool>,
     tolerance: f64,
 }
@@ -131,10 +136,20 @@ impl FreeSwinging {
                 });
             }
         }
+        let (gravity_unit, gravity_norm) = direction_and_norm(&gravity);
+        if !gravity_norm.is_finite() {
+            return Err(FailuresError::NonFinite {
+                joint: 0,
+                what: "gravity magnitude",
+                value: gravity_norm,
+            });
+        }
         Ok(FreeSwinging {
             moments,
             limits: chain.joints.iter().map(|j| j.limits).collect(),
             gravity,
+            gravity_unit,
+            gravity_norm,
             failed: vec![true; n],
             tolerance: DEFAULT_TOLERANCE,
         })
@@ -266,8 +281,9 @@ impl FreeSwinging {
             return Ok(healthy);
         }
         let neutral = |why| Swing { status: Status::Neutral(why), ..healthy };
-        let g = self.gravity;
-        let g_norm = g.norm();
+        // Unit gravity: every test below is relative to |g| = 1; loads are scaled back.
+        let g = self.gravity_unit;
+        let g_norm = self.gravity_norm;
         let ob = &ws.outboard[i];
         let z: Vector3<f64> = frames.axes[i].direction.into_inner();
         let q = frames.q[i];
@@ -281,10 +297,10 @@ impl FreeSwinging {
         let swing = match frames.kinds[i] {
             JointKind::Prismatic => {
                 let gz = g.dot(&z);
-                if gz.abs() <= tol * g_norm {
+                if gz.abs() <= tol {
                     return Ok(neutral(Neutral::AxisHorizontal));
                 }
-                let load = ob.mass * gz.abs();
+                let load = ob.mass * gz.abs() * g_norm;
                 let limits = self.limits[i];
                 if gz > 0.0 {
                     let upper = limits
@@ -300,7 +316,7 @@ impl FreeSwinging {
             }
             JointKind::Revolute => {
                 let g_perp = g - z * g.dot(&z);
-                if g_perp.norm() <= tol * g_norm {
+                if g_perp.norm() <= tol {
                     return Ok(neutral(Neutral::AxisAlongGravity));
                 }
                 let h = ob.first_moment;
@@ -311,7 +327,7 @@ impl FreeSwinging {
                 }
                 let s = z.dot(&h.cross(&g));
                 let k = h_perp.dot(&g_perp);
-                let load = h_perp.norm() * g_perp.norm();
+                let load = h_perp.norm() * g_perp.norm() * g_norm;
                 let mut rest = s.atan2(k);
                 if rest <= -std::f64::consts::PI {
                     rest += 2.0 * std::f64::consts::PI;
@@ -333,9 +349,10 @@ impl FreeSwinging {
         Ok(swing)
     }
 
-    /// Row i (0-based) of the gradient for a settled revolute joint.
+    /// Row i (0-based) of the gradient for a settled revolute joint; (s, k) with unit
+    /// gravity, as the row (homogeneous of degree 0 in g) also uses.
     fn settled_row(&self, frames: &Frames, ws: &Workspace, i: usize, (s, k): (f64, f64), row: &mut [f64]) {
-        let g = self.gravity;
+        let g = self.gravity_unit;
         let z: Vector3<f64> = frames.axes[i].direction.into_inner();
         let h = ws.outboard[i].first_moment;
         let r2 = s * s + k * k;
@@ -365,6 +382,18 @@ impl FreeSwinging {
             *d = (k * ds - s * dk) / r2;
         }
     }
+}
+
+/// `v`'s unit direction and length without squaring `v` (no overflow or underflow for
+/// any finite `v` whose length is representable); zero for the zero vector.
+fn direction_and_norm(v: &Vector3<f64>) -> (Vector3<f64>, f64) {
+    let scale = v.amax();
+    if scale == 0.0 {
+        return (Vector3::zeros(), 0.0);
+    }
+    let w = v / scale;
+    let len = w.norm();
+    (w / len, scale * len)
 }
 
 /// The swing that stops at `limit` from q: q̃ = limit − q and slope −1, unless q is

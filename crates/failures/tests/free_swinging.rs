@@ -291,6 +291,33 @@ fn from_robot_takes_file_gravity_in_the_base_frame_not_world_axes() {
     }
 }
 
+/// The rest angle depends on gravity's direction only, so any finite, non-zero gravity
+/// gives the same q̃, ∇q̃ and statuses as Earth's, with the gravity load in proportion.
+/// |g| = 1e200 m/s² once overflowed |g|² and made every horizontal axis "along gravity";
+/// |g| = 1e-200 m/s² underflowed it and reported "no gravity" for a non-zero vector.
+#[test]
+fn extreme_gravity_magnitudes_are_not_misread_as_neutral() {
+    let robot = fixture("planar3.toml");
+    let q = [0.3, -0.8, 1.2];
+    let dir = Vector3::new(0.2, -1.0, 0.1).normalize();
+    let (want, want_ws) = evaluate(&robot.chain, &q, &(dir * 9.81));
+    assert!(want_ws.status.iter().all(|s| *s == Status::Settled));
+    for scale in [1e200, 1e-200, 1e-300] {
+        let (e, ws) = evaluate(&robot.chain, &q, &(dir * scale));
+        assert_eq!(ws.status, want_ws.status, "|g| = {scale}");
+        for (a, b) in e.value.iter().zip(&want.value).chain(e.gradient.iter().zip(&want.gradient)) {
+            assert!((a - b).abs() < 1e-12, "|g| = {scale}: {a} vs {b}");
+        }
+        for i in 0..3 {
+            let expected = want_ws.gravity_load[i] * scale / 9.81;
+            assert!((ws.gravity_load[i] - expected).abs() <= 1e-12 * expected, "|g| = {scale}");
+        }
+    }
+    // Finite components whose length is not representable: a typed error, not a guess.
+    let err = FreeSwinging::from_chain(&robot.chain, Vector3::new(1.5e308, -1.5e308, 0.0)).unwrap_err();
+    assert!(matches!(err, FailuresError::NonFinite { what: "gravity magnitude", .. }), "{err}");
+}
+
 /// `values` (O(n), no gradient) gives the same values and statuses as `evaluate`; `only`
 /// fails one joint and leaves the others healthy.
 #[test]
