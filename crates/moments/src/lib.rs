@@ -21,6 +21,7 @@
 //! | `strategies` | proptest strategies (feature `proptest`) |
 #![forbid(unsafe_code)]
 
+mod collada;
 pub mod density;
 pub mod error;
 pub mod hull;

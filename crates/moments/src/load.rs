@@ -1,5 +1,8 @@
 //! Mesh files: STL (ASCII and binary), OBJ and COLLADA (DAE) through `mesh-loader`, with a
-//! per-axis scale, every sub-mesh of the file merged and coincident vertices welded.
+//! per-axis scale, every sub-mesh of the file merged and coincident vertices welded. A
+//! COLLADA file's geometry instances are placed by this crate (node transforms parent
+//! first, `<unit meter>` outermost, every instance counted; `<up_axis>` ignored as in ROS),
+//! not by mesh-loader, which misplaces them.
 
 use std::path::Path;
 
@@ -38,31 +41,124 @@ pub fn parse_mesh(bytes: &[u8], path: &Path, scale: &Vector3<f64>) -> Result<Tri
     if bytes.iter().all(|b| b.is_ascii_whitespace()) {
         return Err(MomentsError::NoVolume { path: p(), reason: "the file is empty".into() });
     }
-    let owned = bytes.to_vec();
-    let name = path.to_path_buf();
-    let scene =
-        std::panic::catch_unwind(move || mesh_loader::Loader::default().load_from_slice(&owned, &name))
-            .map_err(|_| MomentsError::Parse { path: p(), message: "the mesh parser panicked".into() })?
-            .map_err(|e| MomentsError::Parse { path: p(), message: e.to_string() })?;
+    let parts = if is_collada(bytes, path) { collada_parts(bytes, path)? } else { plain_parts(bytes, path)? };
     let mut vertices: Vec<Point3<f64>> = Vec::new();
     let mut triangles: Vec<[usize; 3]> = Vec::new();
-    for m in &scene.meshes {
+    let mirror_scale = scale.x * scale.y * scale.z < 0.0;
+    for part in parts {
         let off = vertices.len();
-        vertices.extend(m.vertices.iter().map(|v| {
-            Point3::new(f64::from(v[0]) * scale.x, f64::from(v[1]) * scale.y, f64::from(v[2]) * scale.z)
+        vertices.extend(part.vertices.iter().map(|v| Point3::from(v.coords.component_mul(scale))));
+        let flip = part.mirrored != mirror_scale;
+        triangles.extend(part.faces.iter().map(|f| {
+            let [a, b, c] = [f[0] as usize + off, f[1] as usize + off, f[2] as usize + off];
+            if flip {
+                [a, c, b]
+            } else {
+                [a, b, c]
+            }
         }));
-        triangles
-            .extend(m.faces.iter().map(|f| [f[0] as usize + off, f[1] as usize + off, f[2] as usize + off]));
     }
     if triangles.is_empty() {
         return Err(MomentsError::NoVolume { path: p(), reason: "the file holds no triangles".into() });
     }
-    if scale.x * scale.y * scale.z < 0.0 {
-        for t in &mut triangles {
-            t.swap(1, 2);
-        }
-    }
     Ok(TriangleMesh::named(vertices, triangles, path)?.welded())
+}
+
+/// One placed sub-mesh of a file, in the file's frame (m, before the URDF scale).
+struct Part {
+    vertices: Vec<Point3<f64>>,
+    faces: Vec<[u32; 3]>,
+    /// Whether its placement mirrors (then its triangles are reversed to stay outward).
+    mirrored: bool,
+}
+
+fn load_scene(bytes: &[u8], path: &Path) -> Result<mesh_loader::Scene> {
+    let owned = bytes.to_vec();
+    let name = path.to_path_buf();
+    std::panic::catch_unwind(move || mesh_loader::Loader::default().load_from_slice(&owned, &name))
+        .map_err(|_| MomentsError::Parse {
+            path: path.to_path_buf(),
+            message: "the mesh parser panicked".into(),
+        })?
+        .map_err(|e| MomentsError::Parse { path: path.to_path_buf(), message: e.to_string() })
+}
+
+/// STL and OBJ: every sub-mesh as it is.
+fn plain_parts(bytes: &[u8], path: &Path) -> Result<Vec<Part>> {
+    let scene = load_scene(bytes, path)?;
+    Ok(scene
+        .meshes
+        .into_iter()
+        .map(|m| Part {
+            vertices: m
+                .vertices
+                .iter()
+                .map(|v| Point3::new(f64::from(v[0]), f64::from(v[1]), f64::from(v[2])))
+                .collect(),
+            faces: m.faces,
+            mirrored: false,
+        })
+        .collect())
+}
+
+/// Whether the file is COLLADA: by extension (any case), else by a `<COLLADA` near the start.
+fn is_collada(bytes: &[u8], path: &Path) -> bool {
+    let ext = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    match ext.as_deref() {
+        Some("dae") => true,
+        Some("stl" | "obj") => false,
+        _ => bytes[..bytes.len().min(1024)].windows(8).any(|w| w == b"<COLLADA"),
+    }
+}
+
+/// COLLADA: each geometry instance of the visual scene, placed by its node transforms and
+/// `<unit meter>` (see `crate::collada`); mesh-loader reads the geometries only.
+fn collada_parts(bytes: &[u8], path: &Path) -> Result<Vec<Part>> {
+    let bad = |message: String| MomentsError::Parse { path: path.to_path_buf(), message };
+    let text = decode_text(bytes).ok_or_else(|| bad("the file is not UTF-8 or UTF-16 text".into()))?;
+    let scene = crate::collada::read(&text).map_err(bad)?;
+    let geometry = load_scene(scene.stripped.as_bytes(), &path.with_extension("dae"))?;
+    let by_id: std::collections::HashMap<&str, &mesh_loader::Mesh> =
+        geometry.meshes.iter().map(|m| (m.name.as_str(), m)).collect();
+    let place = |m: &mesh_loader::Mesh, t: &nalgebra::Matrix4<f64>| Part {
+        vertices: m
+            .vertices
+            .iter()
+            .map(|v| {
+                let p = Point3::new(f64::from(v[0]), f64::from(v[1]), f64::from(v[2]));
+                Point3::from(t.fixed_view::<3, 3>(0, 0) * p.coords + t.fixed_view::<3, 1>(0, 3))
+            })
+            .collect(),
+        faces: m.faces.clone(),
+        mirrored: t.fixed_view::<3, 3>(0, 0).determinant() < 0.0,
+    };
+    if scene.instances.is_empty() {
+        // no visual scene, or one that places nothing: every geometry once, in metres
+        let unit = nalgebra::Matrix4::new_nonuniform_scaling(&Vector3::repeat(scene.unit));
+        return Ok(geometry.meshes.iter().map(|m| place(m, &unit)).collect());
+    }
+    // instances of geometries mesh-loader could not read (splines, ...) are skipped
+    Ok(scene.instances.iter().filter_map(|(id, t)| by_id.get(id.as_str()).map(|m| place(m, t))).collect())
+}
+
+/// Text of a file in UTF-8 (optional BOM) or UTF-16 with a BOM.
+fn decode_text(bytes: &[u8]) -> Option<String> {
+    let utf16 = |b: &[u8], le: bool| {
+        let units: Vec<u16> = b
+            .chunks_exact(2)
+            .map(|c| if le { u16::from_le_bytes([c[0], c[1]]) } else { u16::from_be_bytes([c[0], c[1]]) })
+            .collect();
+        String::from_utf16(&units).ok()
+    };
+    if let Some(rest) = bytes.strip_prefix(&[0xEF, 0xBB, 0xBF]) {
+        std::str::from_utf8(rest).ok().map(str::to_string)
+    } else if let Some(rest) = bytes.strip_prefix(&[0xFF, 0xFE]) {
+        utf16(rest, true)
+    } else if let Some(rest) = bytes.strip_prefix(&[0xFE, 0xFF]) {
+        utf16(rest, false)
+    } else {
+        std::str::from_utf8(bytes).ok().map(str::to_string)
+    }
 }
 
 /// Reads the mesh file at `path` scaled by `scale` and interprets it under `policy`

@@ -59,6 +59,12 @@ fn obj(mesh: &TriangleMesh) -> String {
 }
 
 fn dae(mesh: &TriangleMesh, unit: f64) -> String {
+    dae_scene(mesh, unit, r##"<node id="n" name="n"><instance_geometry url="#m"/></node>"##, "")
+}
+
+/// A COLLADA file holding `mesh` as geometry `m`, with `<unit meter>` = `unit`, the visual
+/// scene's nodes `nodes` and `<library_nodes>` holding `library`.
+fn dae_scene(mesh: &TriangleMesh, unit: f64, nodes: &str, library: &str) -> String {
     let pos: Vec<String> =
         mesh.vertices().iter().flat_map(|p| [p.x, p.y, p.z]).map(|c| c.to_string()).collect();
     let idx: Vec<String> = mesh.triangles().iter().flatten().map(|i| i.to_string()).collect();
@@ -78,7 +84,8 @@ fn dae(mesh: &TriangleMesh, unit: f64) -> String {
       <triangles count="{nt}"><input semantic="VERTEX" source="#m-vtx" offset="0"/><p>{idx}</p></triangles>
     </mesh></geometry>
   </library_geometries>
-  <library_visual_scenes><visual_scene id="s"><node id="n" name="n"><instance_geometry url="#m"/></node></visual_scene></library_visual_scenes>
+  <library_nodes>{library}</library_nodes>
+  <library_visual_scenes><visual_scene id="s">{nodes}</visual_scene></library_visual_scenes>
   <scene><instance_visual_scene url="#s"/></scene>
 </COLLADA>
 "##,
@@ -148,6 +155,114 @@ fn scale_is_applied_per_axis_and_mirrors_stay_outward() {
     std::fs::write(&dae_path, dae(&Cuboid::new(Vector3::repeat(100.0)).unwrap().mesh(), 0.001)).unwrap();
     let (mm, _) = solid_of(&dae_path, Vector3::repeat(1.0), MeshPolicy::Error).unwrap();
     assert!((mm.moments(1.0).m - 1e-3).abs() < 1e-9, "{}", mm.moments(1.0).m);
+}
+
+/// The moments of a COLLADA file's text, read as a solid (it must be closed and oriented).
+fn dae_moments(text: &str) -> faultline_moments::Moments {
+    let mesh = parse_mesh(text.as_bytes(), "scene.dae".as_ref(), &Vector3::repeat(1.0)).unwrap();
+    let obj = MeshObject::from_mesh(&mesh, MeshPolicy::Error, "scene.dae".as_ref(), &mut Vec::new()).unwrap();
+    obj.moments(1.0)
+}
+
+/// A 100 mm cube with a corner at the origin, in millimetres (unit 0.001).
+fn mm_cube() -> TriangleMesh {
+    Cuboid::new(Vector3::repeat(100.0))
+        .unwrap()
+        .with_pose(Isometry3::translation(50.0, 50.0, 50.0))
+        .unwrap()
+        .mesh()
+}
+
+/// mesh-loader applied `<unit meter>` to the vertices only: node translations stayed in
+/// file units (a 1000 mm offset became 1000 m).
+#[test]
+fn collada_unit_scales_node_translations_too() {
+    let nodes = r##"<node id="a"><translate>1000 0 0</translate><instance_geometry url="#m"/></node>"##;
+    let m = dae_moments(&dae_scene(&mm_cube(), 0.001, nodes, ""));
+    assert!((m.m - 1e-3).abs() < 1e-12, "{}", m.m);
+    assert!((m.centroid().unwrap() - Vector3::new(1.05, 0.05, 0.05)).norm() < 1e-9, "{:?}", m.centroid());
+}
+
+/// mesh-loader composed nested nodes child-first (child · parent): a child translated in a
+/// rotated parent was translated in the unrotated frame.
+#[test]
+fn collada_nested_nodes_compose_parent_first() {
+    let nodes = r##"<node id="a"><rotate>0 0 1 90</rotate>
+        <node id="b"><translate>1000 0 0</translate><instance_geometry url="#m"/></node></node>"##;
+    let m = dae_moments(&dae_scene(&mm_cube(), 0.001, nodes, ""));
+    // Rz(90°) · (1.05, 0.05, 0.05)
+    assert!((m.centroid().unwrap() - Vector3::new(-0.05, 1.05, 0.05)).norm() < 1e-9, "{:?}", m.centroid());
+}
+
+/// mesh-loader dropped every placement within 0.01 of the identity matrix (the Panda's
+/// link4.dae places its parts 3 mm along y).
+#[test]
+fn collada_small_node_offsets_are_kept() {
+    let cube = Cuboid::new(Vector3::repeat(0.1)).unwrap().mesh();
+    let nodes = r##"<node id="a"><matrix sid="transform">1 0 0 0 0 1 0 0.003 0 0 1 0 0 0 0 1</matrix><instance_geometry url="#m"/></node>"##;
+    let m = dae_moments(&dae_scene(&cube, 1.0, nodes, ""));
+    assert!((m.centroid().unwrap() - Vector3::new(0.0, 0.003, 0.0)).norm() < 1e-9, "{:?}", m.centroid());
+
+    // the vendored Panda link4.dae: every vertex 3 mm along y from its raw geometry
+    let path = common::repo()
+        .join("fixtures/robots/panda/example-robot-data/robots/panda_description/meshes/visual/link4.dae");
+    let text = std::fs::read_to_string(&path).unwrap();
+    assert_eq!(
+        text.matches("<matrix sid=\"transform\">1 0 0 0 0 1 0 0.003 0 0 1 0 0 0 0 1</matrix>").count(),
+        4
+    );
+    let raw_text = format!("{}</COLLADA>", &text[..text.find("<library_visual_scenes").unwrap()]);
+    let raw = mesh_loader::collada::from_str(&raw_text).unwrap();
+    let lowest_y =
+        raw.meshes.iter().flat_map(|m| &m.vertices).map(|v| f64::from(v[1])).fold(f64::INFINITY, f64::min);
+    let loaded = load_mesh(&path, &Vector3::repeat(1.0)).unwrap();
+    let loaded_y = loaded.vertices().iter().map(|v| v.y).fold(f64::INFINITY, f64::min);
+    assert!((loaded_y - (lowest_y + 0.003)).abs() < 1e-9, "{loaded_y} vs {lowest_y} + 0.003");
+}
+
+/// mesh-loader kept one placement per geometry and ignored `<instance_node>`: a geometry
+/// used twice counted once.
+#[test]
+fn collada_every_instance_counts() {
+    let cube = Cuboid::new(Vector3::repeat(0.1)).unwrap().mesh();
+    let one = Cuboid::new(Vector3::repeat(0.1)).unwrap().moments(1.0);
+    let nodes = r##"<node id="a"><instance_geometry url="#m"/></node>
+        <node id="b"><translate>1 0 0</translate><instance_geometry url="#m"/></node>
+        <node id="c"><translate>0 2 0</translate><instance_node url="#lib"/></node>"##;
+    let library = r##"<node id="lib"><translate>0 0 3</translate><instance_geometry url="#m"/></node>"##;
+    let m = dae_moments(&dae_scene(&cube, 1.0, nodes, library));
+    let expect = one
+        + one.transformed(&Isometry3::translation(1.0, 0.0, 0.0))
+        + one.transformed(&Isometry3::translation(0.0, 2.0, 3.0));
+    assert_close(&m, &expect, 1e-7);
+    // a cyclic <instance_node> is a parse error, not a hang
+    let cyclic = r##"<node id="c"><instance_node url="#c"/></node>"##;
+    let e = parse_mesh(dae_scene(&cube, 1.0, cyclic, "").as_bytes(), "c.dae".as_ref(), &Vector3::repeat(1.0));
+    assert!(matches!(e, Err(MomentsError::Parse { .. })), "{e:?}");
+}
+
+/// `<up_axis>` is ignored, as RViz and MoveIt ignore it: coordinates are read as they are.
+#[test]
+fn collada_up_axis_is_ignored_as_in_ros() {
+    let b = test_box();
+    let z_up = dae_moments(&dae(&b.mesh(), 1.0));
+    let y_up =
+        dae_moments(&dae(&b.mesh(), 1.0).replace("<up_axis>Z_UP</up_axis>", "<up_axis>Y_UP</up_axis>"));
+    assert_eq!(z_up, y_up);
+}
+
+/// A mirroring node placement keeps the triangles outward-oriented (no shell needs
+/// reversing).
+#[test]
+fn collada_mirroring_node_stays_outward() {
+    let b = test_box();
+    let nodes = r##"<node id="a"><scale>-1 1 1</scale><instance_geometry url="#m"/></node>"##;
+    let text = dae_scene(&b.mesh(), 1.0, nodes, "");
+    let mesh = parse_mesh(text.as_bytes(), "mirror.dae".as_ref(), &Vector3::repeat(1.0)).unwrap();
+    let mut notices = Vec::new();
+    let obj = MeshObject::from_mesh(&mesh, MeshPolicy::Error, "mirror.dae".as_ref(), &mut notices).unwrap();
+    assert!(notices.is_empty(), "{notices:?}");
+    assert!((obj.moments(1.0).m - b.moments(1.0).m).abs() < 1e-7);
 }
 
 #[test]
@@ -252,6 +367,16 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
 
     /// Random bytes (plain, or behind each format's magic) never panic any loader.
+    /// Random XML-like text inside a COLLADA root never panics the scene reader.
+    #[test]
+    fn random_collada_markup_never_panics(body in "[<>/=\"' a-z0-9#:!?-]{0,300}") {
+        let text = format!("<COLLADA version=\"1.4.1\">{body}</COLLADA>");
+        let _ = parse_mesh(text.as_bytes(), Path::new("r.dae"), &Vector3::repeat(1.0));
+        let nodes = format!("<node id=\"n\">{body}<instance_geometry url=\"#m\"/></node>");
+        let cube = Cuboid::new(Vector3::repeat(1.0)).unwrap().mesh();
+        let _ = parse_mesh(dae_scene(&cube, 1.0, &nodes, "").as_bytes(), Path::new("r.dae"), &Vector3::repeat(1.0));
+    }
+
     #[test]
     fn random_bytes_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..600), prefix in 0usize..5, ext in 0usize..5) {
         let prefixes: [&[u8]; 5] = [b"", b"solid x\n facet normal 0 0 0\n outer loop\n vertex ", b"<COLLADA version=\"1.4.1\"><library_geometries>", b"v 0 0 0\nv 1 0 0\nf 1 2 ", &[0u8; 80]];
