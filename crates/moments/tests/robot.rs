@@ -91,7 +91,7 @@ fn panda_collision_meshes_match_trimesh() {
     }
 }
 
-fn panda() -> Option<Robot> {
+fn panda() -> Robot {
     let urdf =
         repo().join("fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf");
     let options = LoadOptions {
@@ -99,13 +99,7 @@ fn panda() -> Option<Robot> {
         tip: Some("panda_hand".into()),
         package_paths: vec![repo().join("fixtures/robots/panda")],
     };
-    match Robot::load(&urdf, &options) {
-        Ok(r) => Some(r),
-        Err(e) => {
-            eprintln!("skipping the URDF part: {e}");
-            None
-        }
-    }
+    Robot::load(&urdf, &options).expect("the vendored Panda URDF loads")
 }
 
 /// Per-link m at ρ = 1 m⁻³ of the Panda URDF (collision geometry) against the trimesh
@@ -113,7 +107,7 @@ fn panda() -> Option<Robot> {
 /// the fixed joints) and the finger boxes.
 #[test]
 fn panda_link_moments_geometry() {
-    let Some(robot) = panda() else { return };
+    let robot = panda();
     let reference = json("panda_trimesh.json");
     let (moments, notices) = link_moments(&robot.chain, Weighting::Geometry, MeshPolicy::Hull).unwrap();
     assert_eq!(moments.len(), robot.chain.dof() + 1);
@@ -152,7 +146,7 @@ fn panda_link_moments_geometry() {
 /// Pinocchio's reference gives in the chain link frames.
 #[test]
 fn panda_link_moments_inertial_match_pinocchio() {
-    let Some(robot) = panda() else { return };
+    let robot = panda();
     let reference = json("panda_pinocchio.json");
     let (moments, _) = link_moments(&robot.chain, Weighting::Inertial, MeshPolicy::Hull).unwrap();
     for li in reference["link_inertials"].as_array().unwrap() {
