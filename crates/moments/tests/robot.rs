@@ -142,6 +142,77 @@ fn panda_link_moments_geometry() {
     println!("notices: {notices:?}");
 }
 
+/// Full moments (m, h, I about the link origin) of the Panda's collision geometry against
+/// trimesh's mass properties, each mesh placed where the URDF puts it: links 0..=6 hold
+/// their mesh at the link origin; link 7 holds link7.stl there and hand.stl at the hand
+/// frame Tz(0.107)·Rz(−π/4) (panda_joint8, panda_hand_joint), plus the finger boxes.
+#[test]
+fn panda_link_moments_geometry_place_every_mesh() {
+    let robot = panda();
+    let reference = json("panda_trimesh.json");
+    let (moments, _) = link_moments(&robot.chain, Weighting::Geometry, MeshPolicy::Error).unwrap();
+    let trimesh = |file: &str| {
+        let (_, e) = reference["meshes"]
+            .as_object()
+            .unwrap()
+            .iter()
+            .find(|(k, _)| k.ends_with(&format!("collision/{file}")))
+            .unwrap();
+        Moments::from_inertial(
+            e["volume"].as_f64().unwrap(),
+            vec3(&e["center_mass"]),
+            mat3(&e["inertia_com"]),
+        )
+    };
+    for k in 0..=6 {
+        assert_close(&moments[k], &trimesh(&format!("link{k}.stl")), 1e-6);
+    }
+    let hand =
+        Isometry3::new(Vector3::new(0.0, 0.0, 0.107), Vector3::new(0.0, 0.0, -std::f64::consts::FRAC_PI_4));
+    let boxes: Moments = robot.chain.bodies[7]
+        .collision
+        .iter()
+        .filter_map(|s| match s.geometry {
+            Geometry::Box { size } => {
+                Some(faultline_moments::Cuboid::new(size).unwrap().moments(1.0).transformed(&s.pose))
+            }
+            _ => None,
+        })
+        .sum();
+    let expect = trimesh("link7.stl") + trimesh("hand.stl").transformed(&hand) + boxes;
+    assert_close(&moments[7], &expect, 1e-6);
+    // the hand's mesh matters: without its placement the sum would be far off
+    let misplaced = trimesh("link7.stl") + trimesh("hand.stl") + boxes;
+    assert!(moments[7].relative_difference(&misplaced) > 1e-3);
+}
+
+/// A rotated `<inertial><origin rpy>` is applied once: the URDF tensor is in the rotated
+/// inertial frame, so the link-frame inertia is R I Rᵀ about the placed centre of mass.
+#[test]
+fn rotated_inertial_origin_is_applied_once() {
+    let urdf = r#"<robot name="r">
+      <link name="base"/>
+      <link name="arm">
+        <inertial>
+          <origin xyz="0.1 0.2 0.3" rpy="0 0 1.5707963267948966"/>
+          <mass value="2"/>
+          <inertia ixx="1" ixy="0" ixz="0" iyy="2" iyz="0" izz="3"/>
+        </inertial>
+      </link>
+      <joint name="j" type="revolute"><parent link="base"/><child link="arm"/>
+        <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+    </robot>"#;
+    let robot = faultline_kinematics::parse_urdf(urdf, "r.urdf".as_ref(), &LoadOptions::default()).unwrap();
+    let (m, _) = link_moments(&robot.chain, Weighting::Inertial, MeshPolicy::Hull).unwrap();
+    // yaw 90°: the inertial frame's x is the link's y, so I_xx and I_yy swap
+    let expect = Moments::from_inertial(
+        2.0,
+        Vector3::new(0.1, 0.2, 0.3),
+        Matrix3::from_diagonal(&Vector3::new(2.0, 1.0, 3.0)),
+    );
+    assert_close(&m[1], &expect, 1e-12);
+}
+
 /// With the inertial weighting, each link's moments are its merged URDF inertials, which
 /// Pinocchio's reference gives in the chain link frames.
 #[test]
