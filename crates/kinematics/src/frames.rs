@@ -55,11 +55,17 @@ impl Frames {
         Ok(f)
     }
 
-    /// Recomputes every frame for q in place (no allocation); checks length and finiteness.
+    /// Recomputes every frame for q in place (no allocation), for `chain` (joint kinds
+    /// included); checks length and finiteness.
     pub fn update(&mut self, chain: &Chain, q: &[f64]) -> Result<()> {
         chain.check_q(q)?;
-        if self.q.len() != chain.dof() {
-            return Err(KinematicsError::WrongLength { expected: chain.dof(), got: self.q.len() });
+        let n = chain.dof();
+        if self.q.len() != n
+            || self.axes.len() != n
+            || self.kinds.len() != n
+            || self.link_poses.len() != n + 1
+        {
+            return Err(KinematicsError::WrongLength { expected: n, got: self.q.len() });
         }
         self.q.copy_from_slice(q);
         self.fill(chain);
@@ -70,6 +76,7 @@ impl Frames {
         let mut t = chain.base;
         self.link_poses[0] = t;
         for (i, j) in chain.joints.iter().enumerate() {
+            self.kinds[i] = j.kind;
             let joint_frame = t * j.before;
             self.axes[i] = Axis {
                 point: Point3::from(joint_frame.translation.vector),

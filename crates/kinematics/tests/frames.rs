@@ -177,3 +177,21 @@ fn prismatic_column_is_the_axis() {
     assert!((jac.fixed_view::<3, 1>(0, 1) - z1).norm() < 1e-14);
     assert!(jac.fixed_view::<3, 1>(3, 1).norm() < 1e-14);
 }
+
+/// `Frames::update` refreshes the joint kinds too: frames made for one chain and updated
+/// for another of the same size gave the old chain's Jacobian columns (kinds were copied
+/// only by `Frames::new`).
+#[test]
+fn update_for_another_chain_uses_its_joint_kinds() {
+    let revolute =
+        dh_chain("rr", &[DhLink::revolute(0.5, 0.0, FRAC_PI_2), DhLink::revolute(0.3, 0.1, 0.0)]).unwrap();
+    let prismatic =
+        dh_chain("pp", &[DhLink::prismatic(0.5, 0.0, FRAC_PI_2, 0.0), DhLink::prismatic(0.3, 0.1, 0.0, 0.2)])
+            .unwrap();
+    let q = [0.4, 0.3];
+    let mut f = Frames::new(&revolute);
+    f.update(&prismatic, &q).unwrap();
+    let fresh = Frames::at(&prismatic, &q).unwrap();
+    assert_eq!(f.kinds, fresh.kinds);
+    assert_eq!(f.tool_jacobian(), fresh.tool_jacobian());
+}
