@@ -93,9 +93,13 @@ impl Frames {
         self.axes.len()
     }
 
-    /// The world position of a point given in link frame `link` (0..=n).
-    pub fn point_in_world(&self, link: usize, point: &Point3<f64>) -> Point3<f64> {
-        self.link_poses[link] * point
+    /// The world position of a point given in link frame `link` (0..=n);
+    /// [`KinematicsError::LinkOutOfRange`] for a link beyond n.
+    pub fn point_in_world(&self, link: usize, point: &Point3<f64>) -> Result<Point3<f64>> {
+        match self.link_poses.get(link) {
+            Some(pose) => Ok(pose * point),
+            None => Err(KinematicsError::LinkOutOfRange { link, n: self.dof() }),
+        }
     }
 
     /// Fills `jacobian` (6 × n, linear rows first, world axes) with the geometric

@@ -195,3 +195,16 @@ fn update_for_another_chain_uses_its_joint_kinds() {
     assert_eq!(f.kinds, fresh.kinds);
     assert_eq!(f.tool_jacobian(), fresh.tool_jacobian());
 }
+
+/// `point_in_world` indexed the link poses directly and panicked for a link beyond n.
+#[test]
+fn point_in_world_out_of_range_is_an_error_not_a_panic() {
+    let chain = dh_chain("r", &[DhLink::revolute(1.0, 0.0, 0.0)]).unwrap();
+    let f = Frames::at(&chain, &[FRAC_PI_2]).unwrap();
+    let p = f.point_in_world(1, &Point3::new(1.0, 0.0, 0.0)).unwrap();
+    assert!((p.coords - Vector3::new(0.0, 2.0, 0.0)).norm() < 1e-12);
+    assert!(matches!(
+        f.point_in_world(2, &Point3::origin()),
+        Err(faultline_kinematics::KinematicsError::LinkOutOfRange { link: 2, n: 1 })
+    ));
+}
