@@ -148,6 +148,13 @@ pub enum KinematicsError {
         /// The chain's degrees of freedom.
         n: usize,
     },
+    /// Inverse kinematics was given a target or settings it cannot work with (not finite,
+    /// a non-positive step, negative tolerances or damping).
+    #[error("inverse kinematics: {message}")]
+    InvalidIkRequest {
+        /// What is wrong.
+        message: String,
+    },
     /// Inverse kinematics did not reach the pose within tolerance.
     #[error("inverse kinematics did not reach the pose after {iterations} iterations: position residual {position_residual:.3e} m, orientation residual {orientation_residual:.3e} rad")]
     Unreachable {

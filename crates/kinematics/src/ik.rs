@@ -57,10 +57,39 @@ pub fn pose_error(current: &Isometry3<f64>, target: &Isometry3<f64>) -> Vector6<
     Vector6::new(dp.x, dp.y, dp.z, dr.x, dr.y, dr.z)
 }
 
+/// Rejects a non-finite target and settings the iteration cannot use.
+fn check_request(target: &Isometry3<f64>, o: &IkOptions) -> Result<()> {
+    let bad = |message: String| Err(KinematicsError::InvalidIkRequest { message });
+    let t = target.translation.vector;
+    let r = target.rotation.coords;
+    if !t.iter().chain(r.iter()).all(|v| v.is_finite()) {
+        return bad(format!(
+            "target pose (translation {:?}, rotation {:?}) is not finite",
+            t.as_slice(),
+            r.as_slice()
+        ));
+    }
+    for (what, v) in
+        [("position_tolerance", o.position_tolerance), ("orientation_tolerance", o.orientation_tolerance)]
+    {
+        if v.is_nan() || v < 0.0 {
+            return bad(format!("{what} = {v} must be a non-negative number"));
+        }
+    }
+    if !(o.damping.is_finite() && o.damping >= 0.0) {
+        return bad(format!("damping = {} must be finite and non-negative", o.damping));
+    }
+    if !(o.max_step.is_finite() && o.max_step > 0.0) {
+        return bad(format!("max_step = {} must be finite and positive", o.max_step));
+    }
+    Ok(())
+}
+
 /// Solves for q with the tool frame at `target` (world frame), starting from `start`,
 /// by damped least squares `Δq = Jᵀ(JJᵀ + λ²E)⁻¹e` with adaptive λ, clamping every
 /// iterate into the joint limits. Returns [`KinematicsError::Unreachable`] with the
-/// residuals and the best configuration when the tolerance is not met.
+/// residuals and the best configuration when the tolerance is not met, and
+/// [`KinematicsError::InvalidIkRequest`] for a non-finite target or unusable options.
 ///
 /// ```
 /// use faultline_kinematics::{dh_chain, solve_ik, DhLink, Frames, IkOptions};
@@ -76,6 +105,7 @@ pub fn solve_ik(
     options: &IkOptions,
 ) -> Result<IkSolution> {
     chain.check_q(start)?;
+    check_request(target, options)?;
     let n = chain.dof();
     let mut q = start.to_vec();
     chain.clamp_to_limits(&mut q);

@@ -80,3 +80,31 @@ fn rotation_helpers_are_consistent() {
     let e = faultline_kinematics::pose_error(&Isometry3::identity(), &a);
     assert!((e.fixed_rows::<3>(3) - Vector3::new(0.0, 0.3, 0.0)).norm() < 1e-14);
 }
+
+/// A non-finite target (or unusable settings) was reported as a non-finite value of
+/// joint 1, which the caller never gave; it is now its own error kind.
+#[test]
+fn non_finite_target_or_bad_options_are_invalid_requests() {
+    let chain = dh_chain("planar", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
+    let nan_goal = Isometry3::translation(f64::NAN, 1.0, 0.0);
+    assert!(matches!(
+        solve_ik(&chain, &nan_goal, &[0.1, 0.2], &IkOptions::default()),
+        Err(KinematicsError::InvalidIkRequest { .. })
+    ));
+    let goal = Isometry3::translation(1.0, 1.0, 0.0);
+    for opts in [
+        IkOptions { max_step: f64::NAN, ..IkOptions::default() },
+        IkOptions { max_step: 0.0, ..IkOptions::default() },
+        IkOptions { damping: f64::INFINITY, ..IkOptions::default() },
+        IkOptions { position_tolerance: -1.0, ..IkOptions::default() },
+        IkOptions { orientation_tolerance: f64::NAN, ..IkOptions::default() },
+    ] {
+        assert!(
+            matches!(
+                solve_ik(&chain, &goal, &[0.1, 0.2], &opts),
+                Err(KinematicsError::InvalidIkRequest { .. })
+            ),
+            "{opts:?}"
+        );
+    }
+}
