@@ -78,11 +78,15 @@ pub fn link_moments(
     Ok((out, notices))
 }
 
-/// Reads each mesh file (per scale) once.
+/// Reads each mesh file (per scale and policy) once, and remembers the notices reading it
+/// gave, so that every link using the mesh reports them.
 #[derive(Debug, Default)]
 pub struct MeshCache {
-    meshes: HashMap<(PathBuf, [u64; 3]), MeshObject>,
+    meshes: HashMap<MeshKey, (MeshObject, Vec<String>)>,
 }
+
+/// A mesh file, its scale (bit patterns) and the policy it was read under.
+type MeshKey = (PathBuf, [u64; 3], &'static str);
 
 /// The moments of one link body's object in the link frame (see [`link_moments`]), notices
 /// appended to `notices`; meshes are read through `cache`.
@@ -145,13 +149,17 @@ pub fn shape_moments(
     }
     let local = match &shape.geometry {
         Geometry::Mesh { path, scale, .. } => {
-            let key = (path.clone(), [scale.x.to_bits(), scale.y.to_bits(), scale.z.to_bits()]);
-            if let Some(obj) = cache.meshes.get(&key) {
+            let key =
+                (path.clone(), [scale.x.to_bits(), scale.y.to_bits(), scale.z.to_bits()], policy.as_str());
+            if let Some((obj, read)) = cache.meshes.get(&key) {
+                notices.extend(read.iter().cloned());
                 obj.moments(rho)
             } else {
-                let obj = load_mesh_object(path, scale, policy, notices)?;
+                let mut read = Vec::new();
+                let obj = load_mesh_object(path, scale, policy, &mut read)?;
                 let m = obj.moments(rho);
-                cache.meshes.insert(key, obj);
+                notices.extend(read.iter().cloned());
+                cache.meshes.insert(key, (obj, read));
                 m
             }
         }

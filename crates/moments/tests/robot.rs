@@ -326,3 +326,70 @@ fn weighting_names() {
     assert_eq!(Weighting::default().as_str(), "geometry");
     assert!("x".parse::<Weighting>().is_err());
 }
+
+/// The mesh cache was keyed by file and scale only: a mesh read under one policy was
+/// reused under another (an open mesh accepted as its hull under `Error`), and a mesh's
+/// notices (the policy warning naming it) reached only the first link that used it.
+#[test]
+fn mesh_cache_keys_on_the_policy_and_repeats_notices() {
+    let dir = common::temp_dir("cache");
+    let cube = faultline_moments::Cuboid::new(Vector3::repeat(1.0)).unwrap().mesh();
+    let v = cube.vertices();
+    let mut stl = String::from("solid open\n");
+    for t in &cube.triangles()[1..] {
+        stl += "facet normal 0 0 0\nouter loop\n";
+        for &i in t {
+            stl += &format!("vertex {} {} {}\n", v[i].x, v[i].y, v[i].z);
+        }
+        stl += "endloop\nendfacet\n";
+    }
+    stl += "endsolid open\n";
+    let path = dir.join("open.stl");
+    std::fs::write(&path, stl).unwrap();
+    let mesh = Shape {
+        pose: Isometry3::identity(),
+        geometry: Geometry::Mesh { path: path.clone(), uri: "open.stl".into(), scale: Vector3::repeat(1.0) },
+        density: None,
+    };
+    let body =
+        |name: &str| LinkBody { name: name.into(), collision: vec![mesh.clone()], ..Default::default() };
+    let mut cache = faultline_moments::MeshCache::default();
+    let mut notices = Vec::new();
+    let hull = faultline_moments::body_moments(
+        &body("a"),
+        Weighting::Geometry,
+        MeshPolicy::Hull,
+        &mut cache,
+        &mut notices,
+    )
+    .unwrap();
+    assert!((hull.m - 1.0).abs() < 1e-12);
+    let e = faultline_moments::body_moments(
+        &body("b"),
+        Weighting::Geometry,
+        MeshPolicy::Error,
+        &mut cache,
+        &mut notices,
+    );
+    assert!(matches!(e, Err(MomentsError::OpenMesh { .. })), "{e:?}");
+    // both links using the mesh report the hull choice
+    let joint = faultline_kinematics::Joint {
+        name: "j".into(),
+        kind: faultline_kinematics::JointKind::Revolute,
+        limits: None,
+        before: Isometry3::identity(),
+        axis: Vector3::z_axis(),
+        after: Isometry3::identity(),
+    };
+    let chain =
+        Chain::new("two", vec![joint], vec![body("first"), body("second")], Isometry3::identity()).unwrap();
+    let (_, notices) = link_moments(&chain, Weighting::Geometry, MeshPolicy::Hull).unwrap();
+    for link in ["first", "second"] {
+        assert!(
+            notices.iter().any(|n| n.starts_with(&format!("link {link}:"))
+                && n.contains("open.stl")
+                && n.contains("hull")),
+            "{link}: {notices:?}"
+        );
+    }
+}
