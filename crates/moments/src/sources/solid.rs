@@ -36,9 +36,11 @@ impl Solid {
         Self::from_mesh(mesh, &TriangleMesh::memory_path()).map(|(s, _)| s)
     }
 
-    /// As [`Solid::new`], naming `path` in errors and notices. Shells of negative volume are
-    /// reversed (notice), unless their bounds lie inside a positive shell's bounds: those are
-    /// kept as cavities (notice).
+    /// As [`Solid::new`], naming `path` in errors and notices. A shell inside no other is a
+    /// solid, reversed when oriented inward (notice); a shell inside others keeps its
+    /// orientation (inward: a cavity, notice) unless the shell containing it was reversed,
+    /// then it is reversed too (notice). Containment is tested by winding number, not by
+    /// bounding boxes.
     ///
     /// ```
     /// use faultline_moments::{Cuboid, Solid};
@@ -69,37 +71,26 @@ impl Solid {
         let apex = mesh.bounds().map_or(Vector3::zeros(), |(lo, hi)| (lo + hi) * 0.5);
         let shells = mesh.shells();
         let vols: Vec<f64> = shells.iter().map(|s| volume_of(&mesh, s, &apex)).collect();
-        let bounds: Vec<_> = shells.iter().map(|s| mesh.subset(s).bounds()).collect();
+        let flips = shell_orientations(&mesh, &shells, &vols);
         let mut notices = Vec::new();
         let mut triangles = Vec::with_capacity(mesh.triangles().len());
         for (i, shell) in shells.iter().enumerate() {
-            let inside_positive = |b: &Option<Bounds>| {
-                vols.iter().zip(&bounds).enumerate().any(|(j, (&v, ob))| {
-                    j != i
-                        && v > 0.0
-                        && matches!((b, ob), (Some(inner), Some(outer)) if contains(outer, inner))
-                })
+            let (flip, cavity) = flips[i];
+            let what = match (flip, cavity) {
+                (false, false) => None,
+                (false, true) => Some("is oriented inward inside another shell: kept as a cavity"),
+                (true, false) => Some("is oriented inward: reversed"),
+                (true, true) => Some("lies inside a reversed shell: reversed into a cavity"),
             };
-            let flip = if vols[i] < 0.0 {
-                if inside_positive(&bounds[i]) {
-                    notices.push(format!(
-                        "{}: shell {} of {} is oriented inward inside another shell: kept as a cavity (volume {:.6e} m³)",
-                        path.display(), i + 1, shells.len(), vols[i]
-                    ));
-                    false
-                } else {
-                    notices.push(format!(
-                        "{}: shell {} of {} is oriented inward (volume {:.6e} m³): reversed",
-                        path.display(),
-                        i + 1,
-                        shells.len(),
-                        vols[i]
-                    ));
-                    true
-                }
-            } else {
-                false
-            };
+            if let Some(what) = what {
+                notices.push(format!(
+                    "{}: shell {} of {} {what} (volume {:.6e} m³ as written)",
+                    path.display(),
+                    i + 1,
+                    shells.len(),
+                    vols[i]
+                ));
+            }
             for &t in shell {
                 let tri = mesh.triangles()[t];
                 triangles.push(if flip { [tri[0], tri[2], tri[1]] } else { tri });
@@ -141,6 +132,75 @@ type Bounds = (Vector3<f64>, Vector3<f64>);
 
 fn contains(outer: &Bounds, inner: &Bounds) -> bool {
     (0..3).all(|k| inner.0[k] >= outer.0[k] && inner.1[k] <= outer.1[k])
+}
+
+/// Most vertices of a shell tested for lying inside another shell.
+const CONTAINMENT_SAMPLES: usize = 8;
+
+/// Per shell: (reverse it?, is it a cavity?). A shell lies inside another when its bounds
+/// do and the first of its sampled vertices not on the other's surface has a winding
+/// number of magnitude > 3/4 about it (surface points, |w| ≈ 1/2, are skipped). Shells inside no other are solids,
+/// reversed when inward. A shell inside others is judged against the smallest of them
+/// (its container): it inherits the container's reversal (a whole nest written inside
+/// out), otherwise it is kept as written (inward: a cavity; outward: a solid in a cavity
+/// or overlapping its container, as the file says).
+fn shell_orientations(mesh: &TriangleMesh, shells: &[Vec<usize>], vols: &[f64]) -> Vec<(bool, bool)> {
+    let bounds: Vec<Option<Bounds>> = shells.iter().map(|s| mesh.subset(s).bounds()).collect();
+    let v = mesh.vertices();
+    let samples: Vec<Vec<Vector3<f64>>> = shells
+        .iter()
+        .map(|s| {
+            let step = (s.len() / CONTAINMENT_SAMPLES).max(1);
+            s.iter()
+                .step_by(step)
+                .take(CONTAINMENT_SAMPLES)
+                .map(|&t| v[mesh.triangles()[t][0]].coords)
+                .collect()
+        })
+        .collect();
+    let inside = |i: usize, j: usize| {
+        matches!((&bounds[j], &bounds[i]), (Some(outer), Some(inner)) if contains(outer, inner))
+            && samples[i]
+                .iter()
+                .map(|p| winding_number(mesh, &shells[j], p).abs())
+                .find(|w| !(0.25..=0.75).contains(w))
+                .is_some_and(|w| w > 0.75)
+    };
+    let containers: Vec<Vec<usize>> =
+        (0..shells.len()).map(|i| (0..shells.len()).filter(|&j| j != i && inside(i, j)).collect()).collect();
+    // outermost first: a container has fewer containers than what it contains
+    let mut order: Vec<usize> = (0..shells.len()).collect();
+    order.sort_by_key(|&i| containers[i].len());
+    let mut out = vec![(false, false); shells.len()];
+    for i in order {
+        let container =
+            containers[i].iter().copied().min_by(|&a, &b| vols[a].abs().total_cmp(&vols[b].abs()));
+        let flip = match container {
+            None => vols[i] < 0.0,
+            Some(c) => out[c].0,
+        };
+        let signed = if flip { -vols[i] } else { vols[i] };
+        out[i] = (flip, signed < 0.0);
+    }
+    out
+}
+
+/// The winding number of the closed shell `tris` about the point `p` (+1 inside an
+/// outward shell, −1 inside an inward one, 0 outside), by signed solid angles.
+fn winding_number(mesh: &TriangleMesh, tris: &[usize], p: &Vector3<f64>) -> f64 {
+    let v = mesh.vertices();
+    let total: f64 = tris
+        .iter()
+        .map(|&t| {
+            let t = mesh.triangles()[t];
+            let (a, b, c) = (v[t[0]].coords - p, v[t[1]].coords - p, v[t[2]].coords - p);
+            let (la, lb, lc) = (a.norm(), b.norm(), c.norm());
+            let num = a.dot(&b.cross(&c));
+            let den = la * lb * lc + a.dot(&b) * lc + a.dot(&c) * lb + b.dot(&c) * la;
+            2.0 * num.atan2(den)
+        })
+        .sum();
+    total / (4.0 * std::f64::consts::PI)
 }
 
 fn volume_of(mesh: &TriangleMesh, tris: &[usize], apex: &Vector3<f64>) -> f64 {

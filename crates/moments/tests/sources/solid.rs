@@ -102,3 +102,42 @@ fn open_and_flat_meshes_are_rejected() {
     assert!(matches!(Solid::new(&flat), Err(MomentsError::NoVolume { .. })));
     assert!(matches!(Solid::new(&TriangleMesh::default()), Err(MomentsError::NoVolume { .. })));
 }
+
+/// Cavities were decided by bounding boxes: an inward-oriented part lying in the notch of
+/// an L (inside the L's box, outside the L) was subtracted as a cavity instead of being
+/// reversed and added.
+#[test]
+fn an_inverted_part_beside_a_solid_is_not_a_cavity() {
+    let a = 0.06;
+    let (v, t) = voxel_mesh(&L_CELLS, a);
+    let l = TriangleMesh::new(v, t).unwrap();
+    let part = Cuboid::new(Vector3::repeat(0.2 * a))
+        .unwrap()
+        .with_pose(Isometry3::translation(1.5 * a, 0.5 * a, 2.0 * a))
+        .unwrap();
+    let (s, notices) =
+        Solid::from_mesh(&l.clone().merged(&part.mesh().flipped()), "notch.stl".as_ref()).unwrap();
+    let expect = Solid::new(&l).unwrap().moments(1.0) + part.moments(1.0);
+    assert_close(&s.moments(1.0), &expect, 1e-12);
+    assert!(notices.iter().any(|n| n.contains("reversed")), "{notices:?}");
+}
+
+/// A hollow solid whose every triangle is reversed (outer shell inward, cavity outward) is
+/// the same hollow solid, not the outer solid plus the cavity's volume.
+#[test]
+fn an_inverted_hollow_solid_keeps_its_cavity() {
+    let outer = Cuboid::new(Vector3::repeat(1.0)).unwrap();
+    let inner = Cuboid::new(Vector3::repeat(0.5)).unwrap();
+    let hollow = outer.mesh().merged(&inner.mesh().flipped());
+    let (s, notices) = Solid::from_mesh(&hollow.flipped(), "inverted.stl".as_ref()).unwrap();
+    assert_close(&s.moments(1.0), &(outer.moments(1.0) - inner.moments(1.0)), 1e-14);
+    assert!(notices.iter().any(|n| n.contains("cavity")), "{notices:?}");
+    // a solid inside the cavity (three nested shells, all reversed) is solid again
+    let core = Cuboid::new(Vector3::repeat(0.2)).unwrap();
+    let nested = hollow.clone().merged(&core.mesh());
+    let expect = outer.moments(1.0) - inner.moments(1.0) + core.moments(1.0);
+    let (s, _) = Solid::from_mesh(&nested, "nested.stl".as_ref()).unwrap();
+    assert_close(&s.moments(1.0), &expect, 1e-14);
+    let (s, _) = Solid::from_mesh(&nested.flipped(), "nested-inverted.stl".as_ref()).unwrap();
+    assert_close(&s.moments(1.0), &expect, 1e-14);
+}
