@@ -15,6 +15,7 @@
 use std::collections::HashMap;
 
 use nalgebra::{Matrix4, Rotation3, Unit, Vector3};
+use roxmltree::{Document, Node, ParsingOptions};
 
 /// Deepest node nesting (through `<node>` and `<instance_node>`) accepted.
 const MAX_DEPTH: usize = 64;
@@ -35,28 +36,17 @@ pub(crate) struct Scene {
     pub stripped: String,
 }
 
-struct Element<'a> {
-    /// Local name (any namespace prefix removed).
-    name: &'a str,
-    /// The text after the name inside the start tag.
-    attrs: &'a str,
-    /// The first text chunk directly inside the element.
-    text: &'a str,
-    children: Vec<usize>,
-    /// Byte span of the whole element, start tag to end tag.
-    span: (usize, usize),
-}
-
 /// Reads the scene of COLLADA text; errors are messages for [`crate::MomentsError::Parse`].
 pub(crate) fn read(text: &str) -> Result<Scene, String> {
-    let els = parse_tree(text)?;
-    let root = &els[0];
-    if root.name != "COLLADA" {
-        return Err(format!("root element is <{}>, not <COLLADA>", root.name));
+    // Some exporters write a DOCTYPE; roxmltree refuses DTDs unless asked.
+    let options = ParsingOptions { allow_dtd: true, ..ParsingOptions::default() };
+    let doc = Document::parse_with_options(text, options).map_err(|e| e.to_string())?;
+    let root = doc.root_element();
+    if name(root) != "COLLADA" {
+        return Err(format!("root element is <{}>, not <COLLADA>", name(root)));
     }
-    let child = |e: usize, name: &str| els[e].children.iter().copied().find(|&c| els[c].name == name);
-    let unit = match child(0, "asset").and_then(|a| child(a, "unit")) {
-        Some(u) => match attr(els[u].attrs, "meter") {
+    let unit = match child(root, "asset").and_then(|a| child(a, "unit")) {
+        Some(u) => match attr(u, "meter") {
             Some(v) => {
                 let m: f64 = v.trim().parse().map_err(|_| format!("<unit meter=\"{v}\"> is not a number"))?;
                 if !(m.is_finite() && m > 0.0) {
@@ -68,49 +58,45 @@ pub(crate) fn read(text: &str) -> Result<Scene, String> {
         },
         None => 1.0,
     };
-    let mut ids: HashMap<&str, usize> = HashMap::new();
-    for (i, e) in els.iter().enumerate() {
-        if let Some(id) = attr(e.attrs, "id") {
-            ids.entry(id).or_insert(i);
+    let mut ids: HashMap<&str, Node<'_, '_>> = HashMap::new();
+    for e in doc.descendants().filter(Node::is_element) {
+        if let Some(id) = attr(e, "id") {
+            ids.entry(id).or_insert(e);
         }
     }
-    let top_level: Vec<usize> = els[0].children.clone();
-    let visual_scene = match child(0, "scene").and_then(|s| child(s, "instance_visual_scene")) {
-        Some(ivs) => {
-            let url = attr(els[ivs].attrs, "url").unwrap_or("");
-            Some(lookup(&ids, url, "instance_visual_scene")?)
-        }
+    let visual_scene = match child(root, "scene").and_then(|s| child(s, "instance_visual_scene")) {
+        Some(ivs) => Some(lookup(&ids, attr(ivs, "url").unwrap_or(""), "instance_visual_scene")?),
         // No <scene>: the first visual scene, if any.
-        None => top_level
-            .iter()
-            .filter(|&&c| els[c].name == "library_visual_scenes")
-            .flat_map(|&c| els[c].children.iter().copied())
-            .find(|&c| els[c].name == "visual_scene"),
+        None => elements(root)
+            .filter(|&c| name(c) == "library_visual_scenes")
+            .flat_map(elements)
+            .find(|&c| name(c) == "visual_scene"),
     };
     let mut instances = Vec::new();
     if let Some(vs) = visual_scene {
         let m = Matrix4::new_nonuniform_scaling(&Vector3::repeat(unit));
-        let mut stack: Vec<(usize, Matrix4<f64>, usize)> =
-            els[vs].children.iter().rev().filter(|&&c| els[c].name == "node").map(|&c| (c, m, 1)).collect();
+        let mut stack: Vec<(Node<'_, '_>, Matrix4<f64>, usize)> =
+            elements(vs).filter(|&c| name(c) == "node").map(|c| (c, m, 1)).collect();
+        stack.reverse();
         while let Some((node, parent, depth)) = stack.pop() {
             if depth > MAX_DEPTH {
                 return Err(format!("nodes nested deeper than {MAX_DEPTH} (or a cyclic <instance_node>)"));
             }
             let mut placement = parent;
-            for &c in &els[node].children {
-                if let Some(t) = transform(&els[c])? {
+            for c in elements(node) {
+                if let Some(t) = transform(c)? {
                     placement *= t;
                 }
             }
             let mut below = Vec::new();
-            for &c in &els[node].children {
-                match els[c].name {
+            for c in elements(node) {
+                match name(c) {
                     "node" => below.push(c),
                     "instance_node" => {
-                        below.push(lookup(&ids, attr(els[c].attrs, "url").unwrap_or(""), "instance_node")?)
+                        below.push(lookup(&ids, attr(c, "url").unwrap_or(""), "instance_node")?)
                     }
                     "instance_geometry" => {
-                        let url = attr(els[c].attrs, "url").unwrap_or("");
+                        let url = attr(c, "url").unwrap_or("");
                         let Some(id) = url.strip_prefix('#') else {
                             return Err(format!("<instance_geometry url=\"{url}\">: only local references (#id) are supported"));
                         };
@@ -130,18 +116,42 @@ pub(crate) fn read(text: &str) -> Result<Scene, String> {
     }
     let mut stripped = String::with_capacity(text.len());
     let mut at = 0;
-    for &c in &top_level {
-        if matches!(els[c].name, "library_visual_scenes" | "library_nodes" | "scene") {
-            let (start, end) = els[c].span;
-            stripped.push_str(&text[at..start]);
-            at = end;
+    for c in elements(root) {
+        if matches!(name(c), "library_visual_scenes" | "library_nodes" | "scene") {
+            let span = c.range();
+            stripped.push_str(&text[at..span.start]);
+            at = span.end;
         }
     }
     stripped.push_str(&text[at..]);
     Ok(Scene { instances, unit, stripped })
 }
 
-fn lookup(ids: &HashMap<&str, usize>, url: &str, what: &str) -> Result<usize, String> {
+/// The element children of `e`.
+fn elements<'a, 'input>(e: Node<'a, 'input>) -> impl Iterator<Item = Node<'a, 'input>> {
+    e.children().filter(Node::is_element)
+}
+
+/// The first element child of `e` with local name `local`.
+fn child<'a, 'input>(e: Node<'a, 'input>, local: &str) -> Option<Node<'a, 'input>> {
+    elements(e).find(|&c| name(c) == local)
+}
+
+/// The local name of an element (any namespace ignored).
+fn name<'input>(e: Node<'_, 'input>) -> &'input str {
+    e.tag_name().name()
+}
+
+/// The value of the first attribute of `e` with local name `key` (any namespace).
+fn attr<'a>(e: Node<'a, '_>, key: &str) -> Option<&'a str> {
+    e.attributes().find(|a| a.name() == key).map(|a| a.value())
+}
+
+fn lookup<'a, 'input>(
+    ids: &HashMap<&str, Node<'a, 'input>>,
+    url: &str,
+    what: &str,
+) -> Result<Node<'a, 'input>, String> {
     let id = url
         .strip_prefix('#')
         .ok_or_else(|| format!("<{what} url=\"{url}\">: only local references (#id) are supported"))?;
@@ -150,8 +160,8 @@ fn lookup(ids: &HashMap<&str, usize>, url: &str, what: &str) -> Result<usize, St
 
 /// The matrix of a node's transform element (`None` for other elements), COLLADA's
 /// column-vector convention: a node's transforms post-multiply in document order.
-fn transform(e: &Element<'_>) -> Result<Option<Matrix4<f64>>, String> {
-    let m = match e.name {
+fn transform(e: Node<'_, '_>) -> Result<Option<Matrix4<f64>>, String> {
+    let m = match name(e) {
         "translate" => {
             let v = floats(e, 3)?;
             Matrix4::new_translation(&Vector3::new(v[0], v[1], v[2]))
@@ -196,131 +206,21 @@ fn transform(e: &Element<'_>) -> Result<Option<Matrix4<f64>>, String> {
     Ok(Some(m))
 }
 
-fn floats(e: &Element<'_>, n: usize) -> Result<Vec<f64>, String> {
-    let v = e
-        .text
+fn floats(e: Node<'_, '_>, n: usize) -> Result<Vec<f64>, String> {
+    // the first text chunk directly inside the element that is not blank (comments and
+    // processing instructions split text; CDATA joins it)
+    let text =
+        e.children().filter_map(|c| if c.is_text() { c.text() } else { None }).find(|t| !t.trim().is_empty());
+    let v = text
+        .unwrap_or("")
         .split_whitespace()
         .map(|s| s.parse::<f64>().ok().filter(|x| x.is_finite()))
         .collect::<Option<Vec<f64>>>()
-        .ok_or_else(|| format!("<{}> holds something other than finite numbers", e.name))?;
+        .ok_or_else(|| format!("<{}> holds something other than finite numbers", name(e)))?;
     if v.len() != n {
-        return Err(format!("<{}> holds {} numbers, not {n}", e.name, v.len()));
+        return Err(format!("<{}> holds {} numbers, not {n}", name(e), v.len()));
     }
     Ok(v)
-}
-
-/// The element tree of XML text (element 0 is the root); comments, processing
-/// instructions, declarations and CDATA are skipped. Lenient, but never accepts unbalanced
-/// tags; never panics.
-fn parse_tree(s: &str) -> Result<Vec<Element<'_>>, String> {
-    let mut els: Vec<Element<'_>> = Vec::new();
-    let mut stack: Vec<usize> = Vec::new();
-    let mut i = 0;
-    while i < s.len() {
-        let lt = match s[i..].find('<') {
-            Some(k) => i + k,
-            None => s.len(),
-        };
-        if lt > i {
-            if let Some(&top) = stack.last() {
-                if els[top].text.trim().is_empty() {
-                    els[top].text = &s[i..lt];
-                }
-            }
-        }
-        if lt == s.len() {
-            break;
-        }
-        let rest = &s[lt..];
-        let skip = [("<!--", "-->"), ("<![CDATA[", "]]>"), ("<?", "?>"), ("<!", ">")]
-            .iter()
-            .find(|(open, _)| rest.starts_with(open));
-        if let Some((open, close)) = skip {
-            let end = rest[open.len()..].find(close).ok_or_else(|| format!("unterminated {open}"))?;
-            i = lt + open.len() + end + close.len();
-            continue;
-        }
-        let gt = lt + tag_end(rest).ok_or("unterminated tag")?;
-        let inner = &s[lt + 1..gt];
-        if let Some(name) = inner.strip_prefix('/') {
-            let name = local(name.trim());
-            let top = stack.pop().ok_or_else(|| format!("unexpected </{name}>"))?;
-            if els[top].name != name {
-                return Err(format!("</{name}> closes <{}>", els[top].name));
-            }
-            els[top].span.1 = gt + 1;
-        } else {
-            let (inner, closed) = match inner.strip_suffix('/') {
-                Some(inner) => (inner, true),
-                None => (inner, false),
-            };
-            let name_end = inner.find(char::is_whitespace).unwrap_or(inner.len());
-            let name = local(&inner[..name_end]);
-            if name.is_empty() {
-                return Err("a tag without a name".into());
-            }
-            let index = els.len();
-            match stack.last() {
-                Some(&parent) => els[parent].children.push(index),
-                None if index > 0 => return Err("more than one root element".into()),
-                None => {}
-            }
-            els.push(Element {
-                name,
-                attrs: &inner[name_end..],
-                text: "",
-                children: Vec::new(),
-                span: (lt, gt + 1),
-            });
-            if !closed {
-                stack.push(index);
-            }
-        }
-        i = gt + 1;
-    }
-    if let Some(&open) = stack.last() {
-        return Err(format!("<{}> is not closed", els[open].name));
-    }
-    if els.is_empty() {
-        return Err("no XML element".into());
-    }
-    Ok(els)
-}
-
-/// The offset of the `>` closing the tag that starts `tag` (quotes respected).
-fn tag_end(tag: &str) -> Option<usize> {
-    let mut quote = None;
-    for (k, c) in tag.char_indices().skip(1) {
-        match (quote, c) {
-            (None, '"' | '\'') => quote = Some(c),
-            (Some(q), _) if c == q => quote = None,
-            (None, '>') => return Some(k),
-            _ => {}
-        }
-    }
-    None
-}
-
-fn local(name: &str) -> &str {
-    name.rsplit(':').next().unwrap_or(name)
-}
-
-/// The value of attribute `key` (local name) in the attribute text of a start tag.
-fn attr<'a>(attrs: &'a str, key: &str) -> Option<&'a str> {
-    let mut rest = attrs;
-    loop {
-        rest = rest.trim_start();
-        let eq = rest.find('=')?;
-        let name = rest[..eq].trim();
-        let after = rest[eq + 1..].trim_start();
-        let quote = after.chars().next().filter(|c| *c == '"' || *c == '\'')?;
-        let body = &after[1..];
-        let close = body.find(quote)?;
-        if local(name) == key {
-            return Some(&body[..close]);
-        }
-        rest = &body[close + 1..];
-    }
 }
 
 #[cfg(test)]
@@ -328,15 +228,34 @@ mod tests {
     use super::*;
 
     #[test]
-    fn tree_skips_comments_and_keeps_spans() {
-        let t = "<?xml version='1.0'?><!-- <x> --><a k='v>w'><b>1 2</b><c/></a>";
-        let els = parse_tree(t).unwrap();
-        assert_eq!(els.iter().map(|e| e.name).collect::<Vec<_>>(), ["a", "b", "c"]);
-        assert_eq!(attr(els[0].attrs, "k"), Some("v>w"));
-        assert_eq!(els[1].text, "1 2");
-        assert_eq!(&t[els[0].span.0..els[0].span.1], "<a k='v>w'><b>1 2</b><c/></a>");
-        for bad in ["<a>", "<a></b>", "</a>", "<a/><b/>", "<a", "<!-- x", "", "< >"] {
-            assert!(parse_tree(bad).is_err(), "{bad}");
+    fn reads_prefixed_scenes_and_strips_them() {
+        let t = concat!(
+            "<?xml version='1.0'?><!DOCTYPE COLLADA><!-- <x> -->",
+            "<c:COLLADA xmlns:c='urn:c' k='v>w'><c:asset><c:unit c:meter=' 0.5 '/></c:asset>",
+            "<c:library_geometries><c:geometry id='g'/></c:library_geometries>",
+            "<c:library_nodes><c:node id='lib'><c:instance_geometry url='#g'/></c:node></c:library_nodes>",
+            "<c:library_visual_scenes><c:visual_scene id='vs'><c:node>",
+            "<c:translate><!-- t --> 1 2 3</c:translate><c:instance_node url='#lib'/>",
+            "</c:node></c:visual_scene></c:library_visual_scenes>",
+            "<c:scene><c:instance_visual_scene url='#vs'/></c:scene></c:COLLADA>"
+        );
+        let scene = read(t).unwrap();
+        assert_eq!(scene.unit, 0.5);
+        assert_eq!(scene.instances.len(), 1);
+        assert_eq!(scene.instances[0].0, "g");
+        let expect = Matrix4::new_scaling(0.5) * Matrix4::new_translation(&Vector3::new(1.0, 2.0, 3.0));
+        assert_eq!(scene.instances[0].1, expect);
+        assert_eq!(
+            scene.stripped,
+            concat!(
+                "<?xml version='1.0'?><!DOCTYPE COLLADA><!-- <x> -->",
+                "<c:COLLADA xmlns:c='urn:c' k='v>w'><c:asset><c:unit c:meter=' 0.5 '/></c:asset>",
+                "<c:library_geometries><c:geometry id='g'/></c:library_geometries></c:COLLADA>"
+            )
+        );
+        for bad in ["<a>", "<a></b>", "</a>", "<a/><b/>", "<a", "<!-- x", "", "< >", "<a/>"] {
+            assert!(read(bad).is_err(), "{bad}");
         }
+        assert_eq!(read("<x:a xmlns:x='u'/>").unwrap_err(), "root element is <a>, not <COLLADA>");
     }
 }
