@@ -19,6 +19,9 @@ use roxmltree::{Document, Node, ParsingOptions};
 
 /// Deepest node nesting (through `<node>` and `<instance_node>`) accepted.
 const MAX_DEPTH: usize = 64;
+
+/// The deepest XML element nesting accepted in a COLLADA file.
+const MAX_XML_DEPTH: usize = 512;
 /// Most geometry instances accepted (instance_node graphs can multiply them).
 const MAX_INSTANCES: usize = 100_000;
 
@@ -41,6 +44,14 @@ pub(crate) fn read(text: &str) -> Result<Scene, String> {
     // Some exporters write a DOCTYPE; roxmltree refuses DTDs unless asked.
     let options = ParsingOptions { allow_dtd: true, ..ParsingOptions::default() };
     let doc = Document::parse_with_options(text, options).map_err(|e| e.to_string())?;
+    // mesh-loader re-parses the text recursively: refuse markup deep enough to overflow
+    // its stack (an abort no error handling can catch). Real COLLADA nests a few dozen deep.
+    if let Some(deep) = doc.descendants().find(|n| n.ancestors().nth(MAX_XML_DEPTH).is_some()) {
+        return Err(format!(
+            "XML nested deeper than {MAX_XML_DEPTH} elements (at byte {})",
+            deep.range().start
+        ));
+    }
     let root = doc.root_element();
     if name(root) != "COLLADA" {
         return Err(format!("root element is <{}>, not <COLLADA>", name(root)));

@@ -404,3 +404,18 @@ fn panda_visual_collada_loads() {
     assert!(m.m > 1e-3 && m.m < 1e-2, "{} {notices:?}", m.m);
     println!("visual link1.dae: {} triangles, m = {:.6e}, {notices:?}", mesh.triangles().len(), m.m);
 }
+
+/// mesh-loader parses COLLADA recursively, so a deeply nested file used to overflow the
+/// stack and abort the process; it is now a typed parse error naming the file.
+#[test]
+fn deeply_nested_collada_is_an_error_not_a_stack_overflow() {
+    let depth = 40_000;
+    let text = format!(
+        "<COLLADA version=\"1.4.1\"><library_geometries>{}{}</library_geometries></COLLADA>",
+        "<extra>".repeat(depth),
+        "</extra>".repeat(depth)
+    );
+    let err = parse_mesh(text.as_bytes(), Path::new("deep.dae"), &Vector3::repeat(1.0)).unwrap_err();
+    assert!(err.to_string().contains("deep.dae"), "{err}");
+    assert!(err.to_string().contains("nested deeper"), "{err}");
+}
