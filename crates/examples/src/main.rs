@@ -19,6 +19,8 @@ struct Cli {
 enum Command {
     /// Forward kinematics: joint axes, link poses and the tool Jacobian at q (base frame).
     Frames(cli::frames::FramesArgs),
+    /// Inverse kinematics: a configuration within the limits that puts the tool at a pose.
+    Ik(cli::ik::IkArgs),
     /// Failure measures δ̂_i (or o_i of one link's object) and their gradients at q.
     Measure(cli::measure::MeasureArgs),
     /// Interest parameters m, h, I of every link's object, each in its own link frame.
@@ -31,6 +33,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Frames(a) => cli::frames::run(a),
+        Command::Ik(a) => cli::ik::run(a),
         Command::Measure(a) => cli::measure::run(a),
         Command::Moments(a) => cli::moments::run(a),
         Command::Settle(a) => cli::settle::run(a),

@@ -155,6 +155,27 @@ fn measure_with_free_swinging_reports_status() {
 }
 
 #[test]
+fn ik_json_reaches_pose_37() {
+    let v = json(&[
+        "ik",
+        "--robot",
+        "fixtures/robots/k1207i.toml",
+        "--xyz=-0.25,-0.60,0",
+        "--rotation",
+        "0,0,-1,0,1,0,1,0,0",
+        "--start",
+        "zeros",
+        "--json",
+    ]);
+    assert_eq!(keys(&v), ["iterations", "orientation_residual", "position_residual", "q", "robot"]);
+    let q: Vec<String> = v["q"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap().to_string()).collect();
+    let f = json(&["frames", "--robot", "fixtures/robots/k1207i.toml", "--q", &q.join(","), "--json"]);
+    let p: Vec<f64> =
+        f["links"][6]["position"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    assert!((p[0] + 0.25).abs() < 1e-8 && (p[1] + 0.60).abs() < 1e-8 && p[2].abs() < 1e-8, "{p:?}");
+}
+
+#[test]
 fn bad_input_is_one_line_and_nonzero() {
     let cases: &[&[&str]] = &[
         &["frames", "--robot", "no/such.toml", "--q", "zeros"],

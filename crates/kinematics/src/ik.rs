@@ -168,3 +168,73 @@ pub fn solve_ik(
         Err(KinematicsError::Unreachable { iterations, position_residual, orientation_residual, best_q: q })
     }
 }
+
+/// [`solve_ik`] from `start`, then, while it fails, from up to `restarts` further starts
+/// drawn uniformly inside the joint limits ([-π, π] rad or [-1, 1] m for unlimited joints)
+/// by a generator seeded with `seed` (so results repeat). Returns the first solution, or
+/// the attempt with the smallest residual as [`KinematicsError::Unreachable`].
+///
+/// ```
+/// use faultline_kinematics::{dh_chain, solve_ik_restarts, DhLink, IkOptions, Limits};
+/// let mut chain = dh_chain("planar", &[DhLink::revolute(1.0, 0.0, 0.0); 3]).unwrap();
+/// for j in &mut chain.joints { j.limits = Some(Limits { lower: -2.0, upper: 2.0 }); }
+/// let goal = nalgebra::Isometry3::translation(0.61, -1.92, 0.0);
+/// let opts = IkOptions { position_only: true, ..IkOptions::default() };
+/// let sol = solve_ik_restarts(&chain, &goal, &[0.0; 3], &opts, 50, 1).unwrap();
+/// assert!(sol.position_residual < 1e-9);
+/// ```
+pub fn solve_ik_restarts(
+    chain: &Chain,
+    target: &Isometry3<f64>,
+    start: &[f64],
+    options: &IkOptions,
+    restarts: usize,
+    seed: u64,
+) -> Result<IkSolution> {
+    let mut best = match solve_ik(chain, target, start, options) {
+        Ok(sol) => return Ok(sol),
+        Err(e @ KinematicsError::Unreachable { .. }) => e,
+        Err(e) => return Err(e),
+    };
+    let mut state = seed ^ 0x9e37_79b9_7f4a_7c15;
+    let mut uniform = move || {
+        // splitmix64
+        state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let score = |e: &KinematicsError| match e {
+        KinematicsError::Unreachable { position_residual, orientation_residual, .. } => {
+            position_residual + orientation_residual
+        }
+        _ => f64::INFINITY,
+    };
+    for _ in 0..restarts {
+        let q: Vec<f64> = chain
+            .joints
+            .iter()
+            .map(|j| {
+                let (lo, hi) = match (j.limits, j.kind) {
+                    (Some(l), _) => (l.lower, l.upper),
+                    (None, crate::chain::JointKind::Revolute) => {
+                        (-std::f64::consts::PI, std::f64::consts::PI)
+                    }
+                    (None, crate::chain::JointKind::Prismatic) => (-1.0, 1.0),
+                };
+                lo + uniform() * (hi - lo)
+            })
+            .collect();
+        match solve_ik(chain, target, &q, options) {
+            Ok(sol) => return Ok(sol),
+            Err(e @ KinematicsError::Unreachable { .. }) => {
+                if score(&e) < score(&best) {
+                    best = e;
+                }
+            }
+            Err(e) => return Err(e),
+        }
+    }
+    Err(best)
+}

@@ -22,7 +22,7 @@ pub use chain::{joint_motion, Chain, Geometry, Inertial, Joint, JointKind, Limit
 pub use dh::{dh_chain, load_dh_file, parse_dh_robot, DhLink};
 pub use error::{KinematicsError, Result};
 pub use frames::{Axis, Frames};
-pub use ik::{pose_error, solve_ik, IkOptions, IkSolution};
+pub use ik::{pose_error, solve_ik, solve_ik_restarts, IkOptions, IkSolution};
 pub use package::PackageResolver;
 pub use robot::{LoadOptions, Robot};
 pub use urdf::{load_urdf, parse_urdf};

@@ -108,3 +108,44 @@ fn non_finite_target_or_bad_options_are_invalid_requests() {
         );
     }
 }
+
+/// From q = 0 (outside the K-1207i's joint-2 limits, clamped) plain DLS stalls short of
+/// pose (37); random restarts inside the limits reach it, repeatably for a seed.
+#[test]
+fn restarts_reach_pose_37_from_a_bad_start() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/robots/k1207i.toml");
+    let robot = load_dh_file(&path).unwrap();
+    let zeros = [0.0; 7];
+    assert!(matches!(
+        solve_ik(&robot.chain, &pose37(), &zeros, &IkOptions::default()),
+        Err(KinematicsError::Unreachable { .. })
+    ));
+    let a = faultline_kinematics::solve_ik_restarts(
+        &robot.chain,
+        &pose37(),
+        &zeros,
+        &IkOptions::default(),
+        100,
+        7,
+    )
+    .unwrap();
+    let b = faultline_kinematics::solve_ik_restarts(
+        &robot.chain,
+        &pose37(),
+        &zeros,
+        &IkOptions::default(),
+        100,
+        7,
+    )
+    .unwrap();
+    assert_eq!(a, b);
+    assert!(robot.chain.within_limits(&a.q));
+    let f = Frames::at(&robot.chain, &a.q).unwrap();
+    assert!(faultline_kinematics::pose_error(&f.tool_pose, &pose37()).norm() < 1e-8);
+    // An unreachable pose still fails, with the best residual of all attempts.
+    let far = Isometry3::translation(5.0, 0.0, 0.0);
+    match faultline_kinematics::solve_ik_restarts(&robot.chain, &far, &zeros, &IkOptions::default(), 5, 7) {
+        Err(KinematicsError::Unreachable { position_residual, .. }) => assert!(position_residual > 3.0),
+        other => panic!("expected Unreachable, got {other:?}"),
+    }
+}

@@ -2,6 +2,7 @@
 
 pub mod common;
 pub mod frames;
+pub mod ik;
 pub mod measure;
 pub mod moments;
 pub mod settle;
