@@ -35,20 +35,33 @@ proptest! {
                 } else {
                     0.0
                 };
-                let expected = if i >= k {
-                    0.0
+                // (14) and the size of its terms: they can cancel, so the comparison is
+                // relative to the largest term, not to the (possibly much smaller) sum.
+                let (expected, size) = if i >= k {
+                    (0.0, 0.0)
                 } else {
                     match frames.kinds[i] {
                         JointKind::Revolute => {
                             let z = frames.axes[i].direction.into_inner();
                             let p = pose.translation.vector - frames.axes[i].point.coords;
-                            let eq14 = m.m * p.cross(&z).norm_squared() + 2.0 * z.cross(&p.cross(&z)).dot(&hw) + z.dot(&(iw * z));
-                            phi.value(qe) * eq14
+                            let terms = [
+                                m.m * p.cross(&z).norm_squared(),
+                                2.0 * z.cross(&p.cross(&z)).dot(&hw),
+                                z.dot(&(iw * z)),
+                            ];
+                            let f = phi.value(qe);
+                            (f * terms.iter().sum::<f64>(), f * terms.iter().map(|t| t.abs()).fold(0.0, f64::max))
                         }
-                        JointKind::Prismatic => qe * qe * m.m, // (15)
+                        JointKind::Prismatic => (qe * qe * m.m, qe * qe * m.m), // (15)
                     }
                 };
-                prop_assert!(close(out.value[i], expected, 1e-12, 1e-13), "joint {}: {} vs (14) {}", i + 1, out.value[i], expected);
+                prop_assert!(
+                    (out.value[i] - expected).abs() <= 1e-12 * size.max(1e-13),
+                    "joint {}: {} vs (14) {}",
+                    i + 1,
+                    out.value[i],
+                    expected
+                );
                 prop_assert!(close(expected, eq6, 1e-10, 1e-12), "joint {}: (14) {} vs (6) {}", i + 1, expected, eq6);
             }
         }
