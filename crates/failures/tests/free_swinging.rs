@@ -508,7 +508,7 @@ fn well_conditioned(e: &JointErrors, ws: &Workspace, g: &Vector3<f64>, i: usize)
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(cases(32)))]
+    #![proptest_config(ProptestConfig { max_global_rejects: 1_000_000, ..ProptestConfig::with_cases(cases(32)) })]
 
     /// The physical oracle: each revolute joint, simulated alone as a heavily damped
     /// pendulum of the outboard point masses (RK4, hard stops), comes to rest at q_i + q̃_i;

@@ -53,7 +53,7 @@ fn ik_rejects_bad_start() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 24, max_global_rejects: 1_000_000, ..ProptestConfig::default() })]
     /// Any position FK produces is reached from a nearby start where the chain is not
     /// near-singular there (position rows of J with smallest singular value > 0.05).
     #[test]
