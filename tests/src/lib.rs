@@ -37,3 +37,11 @@ pub fn pose37() -> nalgebra::Isometry3<f64> {
         nalgebra::UnitQuaternion::from_rotation_matrix(&nalgebra::Rotation3::from_matrix_unchecked(r)),
     )
 }
+
+/// Constant joint errors (one value per joint, zero gradient) for the measures' oracles.
+pub fn constant_errors(
+    values: &[f64],
+) -> faultline_composite::check::Result<faultline_composite::JointErrors> {
+    let n = values.len();
+    faultline_composite::JointErrors::new(values.to_vec(), vec![0.0; n * n])
+}

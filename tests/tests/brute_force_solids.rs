@@ -4,9 +4,7 @@
 //! hand pose (37), for both φ.
 
 use faultline_kinematics::{Frames, Geometry, LoadOptions, Robot};
-use faultline_measures::{
-    object_measures, EuclideanDistance, JointErrors, Measures, PathLength, Phi, Workspace,
-};
+use faultline_measures::{object_measures, EuclideanDistance, Measures, PathLength, Phi, Workspace};
 use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use faultline_tests::fixture;
 use nalgebra::{Point3, UnitQuaternion, Vector3};
@@ -19,7 +17,7 @@ fn l_object_measure_equals_monte_carlo_over_its_volume() {
     let q = robot.configurations["home"].clone();
     let frames = Frames::at(chain, &q).unwrap();
     let bounds = [0.1, 0.3, 0.5, 0.7, 0.9, 1.1, 1.3];
-    let errors = JointErrors::calibration(&bounds).unwrap();
+    let errors = faultline_tests::constant_errors(&bounds).unwrap();
     let mut ws = Workspace::new(7);
     let mut out = Measures::new(7);
     // Stratified samples: a regular grid of cell centres in every cube (exact for the

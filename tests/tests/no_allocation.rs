@@ -3,10 +3,11 @@
 //! 1 kHz loop runs per tick. Counted with dhat's heap profiler as the global allocator
 //! (this test binary only).
 
+use faultline_composite::JointErrors;
 use faultline_failures::{parse_failure, Workspace as FailureWorkspace};
 use faultline_kinematics::{Frames, LoadOptions, Robot};
 use faultline_measures::{
-    multi_object_gradients, object_gradients, EuclideanDistance, JointErrors, Measures, PathLength, Workspace,
+    multi_object_gradients, object_gradients, EuclideanDistance, Measures, PathLength, Workspace,
 };
 use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use faultline_tests::panda_urdf;
@@ -43,7 +44,7 @@ fn control_loop_tick_does_not_allocate() {
         frames.jacobian_into(n, &p, &mut jac).unwrap();
         for model in &models {
             model.evaluate(&frames, &mut fws, &mut errors).unwrap();
-            multi_object_gradients(&frames, &moments[1..], &PathLength, &errors, &mut ws, &mut out).unwrap();
+            multi_object_gradients(&frames, &moments, &PathLength, &errors, &mut ws, &mut out).unwrap();
             object_gradients(&frames, n, &moments[n], &EuclideanDistance, &errors, &mut ws, &mut out)
                 .unwrap();
         }

@@ -2,7 +2,7 @@
 //! the K-1207i's last frame do not change along the self-motion, while o_5 does.
 
 use faultline_kinematics::{solve_ik, Frames, IkOptions, LoadOptions, Robot};
-use faultline_measures::{object_gradients, EuclideanDistance, JointErrors, Measures, Workspace};
+use faultline_measures::{object_gradients, EuclideanDistance, Measures, Workspace};
 use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use faultline_tests::{fixture, pose37};
 use nalgebra::DVector;
@@ -64,7 +64,7 @@ fn first_and_last_joint_measures_are_constant_along_self_motion() {
     let (moments, _) = link_moments(chain, Weighting::Geometry, MeshPolicy::Hull).unwrap();
     let l = moments[7];
     assert!((l.m - 4.0 * 0.06f64.powi(3)).abs() < 1e-15, "the L is four 0.06 m cubes");
-    let errors = JointErrors::calibration(&[0.1; 7]).unwrap();
+    let errors = faultline_tests::constant_errors(&[0.1; 7]).unwrap();
     let mut ws = Workspace::new(7);
     let mut out = Measures::new(7);
     let mut q = interior_solution(&robot);
@@ -73,8 +73,9 @@ fn first_and_last_joint_measures_are_constant_along_self_motion() {
     let start = out.value.clone();
     // The gradients of o_1 and o_7 are orthogonal to the self-motion; o_5's is not.
     let v = null_direction(&frames);
-    let along =
-        |i: usize, out: &Measures| out.gradient_of(i).iter().zip(v.iter()).map(|(g, v)| g * v).sum::<f64>();
+    let along = |i: usize, out: &Measures| {
+        out.gradient_row(i - 1).iter().zip(v.iter()).map(|(g, v)| g * v).sum::<f64>()
+    };
     assert!(along(1, &out).abs() < 1e-12 * start[0], "∇o_1 · v = {}", along(1, &out));
     assert!(along(7, &out).abs() < 1e-12 * start[0].max(start[6]), "∇o_7 · v = {}", along(7, &out));
     assert!(along(5, &out).abs() > 1e-6 * start[4], "o_5 should change along the self-motion");

@@ -3,7 +3,7 @@
 //! (`fixtures/reference/panda_pinocchio.json`, made by `fixtures/reference/pinocchio_reference.py`).
 
 use faultline_kinematics::{Frames, LoadOptions, Robot};
-use faultline_measures::{multi_object_measures, JointErrors, Measures, PathLength, Workspace};
+use faultline_measures::{multi_object_measures, Measures, PathLength, Workspace};
 use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use faultline_tests::{floats, panda_urdf, reference_json};
 
@@ -15,7 +15,7 @@ fn panda_delta_hat_equals_crba_diagonal() {
     let n = robot.chain.dof();
     assert_eq!(n, 7);
     let (moments, _) = link_moments(&robot.chain, Weighting::Inertial, MeshPolicy::Hull).unwrap();
-    let errors = JointErrors::calibration(&[1.0; 7]).unwrap();
+    let errors = faultline_tests::constant_errors(&[1.0; 7]).unwrap();
     let mut ws = Workspace::new(n);
     let mut out = Measures::new(n);
     let configs = reference["configurations"].as_array().unwrap();
@@ -23,7 +23,7 @@ fn panda_delta_hat_equals_crba_diagonal() {
     for (c, config) in configs.iter().enumerate() {
         let q = floats(&config["q"]);
         let frames = Frames::at(&robot.chain, &q).unwrap();
-        multi_object_measures(&frames, &moments[1..], &PathLength, &errors, &mut ws, &mut out).unwrap();
+        multi_object_measures(&frames, &moments, &PathLength, &errors, &mut ws, &mut out).unwrap();
         let mass = config["mass_matrix"].as_array().unwrap();
         for i in 0..n {
             let mii = mass[i].as_array().unwrap()[i].as_f64().unwrap();

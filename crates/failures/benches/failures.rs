@@ -19,9 +19,9 @@
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use faultline_composite::JointErrors;
 use faultline_failures::{FailureModel, FreeSwinging, Workspace};
 use faultline_kinematics::{dh_chain, Chain, DhLink, Frames, Inertial, LoadOptions, Robot};
-use faultline_measures::JointErrors;
 use nalgebra::{Isometry3, Matrix3, Vector3};
 
 fn long_chain(n: usize) -> Chain {
@@ -93,7 +93,7 @@ fn control_step(c: &mut Criterion) {
         b.iter(|| {
             frames.update(chain, black_box(&q)).expect("fk");
             model.evaluate(&frames, &mut fws, &mut errors).expect("failure model");
-            multi_object_gradients(&frames, &moments[1..], &PathLength, &errors, &mut mws, &mut out)
+            multi_object_gradients(&frames, &moments, &PathLength, &errors, &mut mws, &mut out)
                 .expect("measures");
             black_box(out.value[1])
         })

@@ -1,12 +1,14 @@
 //! Calibration failures (Sec. VI-A): a fixed bound on a possibly time-varying joint error.
 
+use faultline_composite::check::{self, Quantity};
+use faultline_composite::JointErrors;
 use faultline_kinematics::Frames;
-use faultline_measures::JointErrors;
 
-use crate::error::{FailuresError, Result};
+use crate::error::Result;
 use crate::model::{check_inputs, FailureModel, Status, Workspace};
 
-/// q̃_i = B_i, a fixed non-negative bound per joint (rad or m), with ∇q̃_i = 0.
+/// q̃_i = B_i, a fixed non-negative bound per joint (rad or m), with ∇q̃_i = 0: the one
+/// calibration model of the workspace.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Calibration {
     bounds: Vec<f64>,
@@ -21,14 +23,7 @@ impl Calibration {
     /// assert_eq!(model.dof(), 3);
     /// ```
     pub fn new(bounds: Vec<f64>) -> Result<Self> {
-        for (i, &b) in bounds.iter().enumerate() {
-            if !b.is_finite() {
-                return Err(FailuresError::NonFinite { joint: i + 1, what: "calibration bound", value: b });
-            }
-            if b < 0.0 {
-                return Err(FailuresError::NegativeBound { joint: i + 1, value: b });
-            }
-        }
+        check::magnitudes(Quantity::CalibrationBound, &bounds)?;
         Ok(Calibration { bounds })
     }
 

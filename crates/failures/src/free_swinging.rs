@@ -6,8 +6,8 @@
 //! # The model
 //!
 //! For joint i with axis point p_i and unit axis z (world), let U_i, h*_i be the outboard
-//! mass and first moment about p_i of links i..n (physical moments; measures crate,
-//! [`faultline_measures::outboard_moments`]) and g the gravity vector (world, m/s²). The
+//! mass and first moment about p_i of links i..n (physical moments; from the layer below,
+//! [`faultline_composite::outboard_moments`]) and g the gravity vector (world, m/s²). The
 //! outboard centre of mass is p_i + c with c = h*_i/U_i.
 //!
 //! - **Revolute i**: turning the outboard set by θ about z changes its potential energy by
@@ -60,13 +60,14 @@
 //!   it): q̃_i = limit − q_i, gradient −δ_ij, while q_i ≤ upper (or ≥ lower); strictly
 //!   past the limit q̃_i = 0 with zero gradient (the joint is pressed against the stop).
 
+use faultline_composite::check::{self, Input};
+use faultline_composite::{outboard_moments, JointErrors};
 use faultline_kinematics::{Chain, Frames, JointKind, Limits, Robot};
-use faultline_measures::{outboard_moments, JointErrors};
 use faultline_moments::{link_moments, MeshPolicy, Moments, Weighting};
 use nalgebra::Vector3;
 
 use crate::error::{FailuresError, Result};
-use crate::model::{check_frames, check_inputs, check_joint, FailureModel, Neutral, Status, Stop, Workspace};
+use crate::model::{check_frames, check_inputs, FailureModel, Neutral, Status, Stop, Workspace};
 
 /// The default relative tolerance of the neutral tests (see the module docs).
 pub const DEFAULT_TOLERANCE: f64 = 1e-9;
@@ -100,9 +101,9 @@ struct Swing {
 }
 
 impl FreeSwinging {
-    /// A model from the chain's limits, one physical [`Moments`] per link 1..n
-    /// (`moments[k-1]` in link frame k: kg, kg·m, kg·m²) and gravity in the frames'
-    /// world axes (m/s²); every joint fails.
+    /// A model from the chain's limits, the links' physical [`Moments`] (n + 1 entries,
+    /// link k's at `[k]` in link frame k, the base's at `[0]`; kg, kg·m, kg·m²) and gravity
+    /// in the frames' world axes (m/s²); every joint fails.
     ///
     /// ```
     /// use faultline_failures::FreeSwinging;
@@ -111,38 +112,27 @@ impl FreeSwinging {
     /// use nalgebra::{Matrix3, Vector3};
     /// let chain = dh_chain("pendulum", &[DhLink::revolute(1.0, 0.0, 0.0)]).unwrap();
     /// let bob = Moments::from_inertial(1.0, Vector3::zeros(), Matrix3::zeros());
-    /// let model = FreeSwinging::new(&chain, vec![bob], Vector3::new(0.0, -9.81, 0.0)).unwrap();
+    /// let model = FreeSwinging::new(&chain, vec![Moments::default(), bob], Vector3::new(0.0, -9.81, 0.0)).unwrap();
     /// assert_eq!(model.tolerance(), faultline_failures::DEFAULT_TOLERANCE);
     /// ```
     pub fn new(chain: &Chain, moments: Vec<Moments>, gravity: Vector3<f64>) -> Result<Self> {
         let n = chain.dof();
-        if moments.len() != n {
-            return Err(FailuresError::WrongLength { what: "link moments", expected: n, got: moments.len() });
-        }
+        check::length(Input::LinkMoments, n + 1, moments.len())?;
         for (k, m) in moments.iter().enumerate() {
             let finite = m.m.is_finite()
                 && m.h.iter().all(|v| v.is_finite())
                 && m.inertia.iter().all(|v| v.is_finite());
             if !finite || m.m < 0.0 {
-                return Err(FailuresError::BadMoments { link: k + 1 });
+                return Err(FailuresError::BadMoments { link: k });
             }
         }
-        for (axis, v) in gravity.iter().enumerate() {
-            if !v.is_finite() {
-                return Err(FailuresError::NonFinite {
-                    joint: 0,
-                    what: ["gravity x", "gravity y", "gravity z"][axis],
-                    value: *v,
-                });
-            }
+        let bad_gravity = FailuresError::BadGravity { gravity: [gravity.x, gravity.y, gravity.z] };
+        if !gravity.iter().all(|v| v.is_finite()) {
+            return Err(bad_gravity);
         }
         let (gravity_unit, gravity_norm) = direction_and_norm(&gravity);
         if !gravity_norm.is_finite() {
-            return Err(FailuresError::NonFinite {
-                joint: 0,
-                what: "gravity magnitude",
-                value: gravity_norm,
-            });
+            return Err(bad_gravity);
         }
         Ok(FreeSwinging {
             moments,
@@ -164,11 +154,10 @@ impl FreeSwinging {
     /// use faultline_kinematics::{dh_chain, DhLink};
     /// let chain = dh_chain("massless", &[DhLink::revolute(1.0, 0.0, 0.0)]).unwrap();
     /// let model = FreeSwinging::from_chain(&chain, nalgebra::Vector3::new(0.0, 0.0, -9.81)).unwrap();
-    /// assert_eq!(model.moments()[0].m, 0.0);
+    /// assert_eq!(model.moments()[1].m, 0.0);
     /// ```
     pub fn from_chain(chain: &Chain, gravity: Vector3<f64>) -> Result<Self> {
-        let (all, _notices) = link_moments(chain, Weighting::Inertial, MeshPolicy::default())?;
-        let moments = all.into_iter().skip(1).collect();
+        let (moments, _notices) = link_moments(chain, Weighting::Inertial, MeshPolicy::default())?;
         FreeSwinging::new(chain, moments, gravity)
     }
 
@@ -190,7 +179,7 @@ impl FreeSwinging {
         FreeSwinging::from_chain(&robot.chain, robot.chain.base.rotation * robot.gravity)
     }
 
-    /// The same model failing only joint `joint` (1..n); the others report
+    /// The same model failing only the joint at `index` (0..n, joint index+1); the others report
     /// [`Status::Healthy`] with q̃ = 0 and ∇q̃ = 0.
     ///
     /// ```
@@ -198,12 +187,12 @@ impl FreeSwinging {
     /// use faultline_kinematics::{dh_chain, DhLink};
     /// let chain = dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
     /// let model = FreeSwinging::from_chain(&chain, nalgebra::Vector3::new(0.0, -9.81, 0.0)).unwrap();
-    /// assert_eq!(model.only(2).unwrap().failed_joints(), vec![2]);
+    /// assert_eq!(model.only(1).unwrap().failed_joints(), vec![1]);
     /// ```
-    pub fn only(mut self, joint: usize) -> Result<Self> {
-        check_joint(joint, self.failed.len())?;
+    pub fn only(mut self, index: usize) -> Result<Self> {
+        check::joint_index(index, self.failed.len())?;
         self.failed.fill(false);
-        self.failed[joint - 1] = true;
+        self.failed[index] = true;
         Ok(self)
     }
 
@@ -218,7 +207,7 @@ impl FreeSwinging {
     /// ```
     pub fn with_tolerance(mut self, tolerance: f64) -> Result<Self> {
         if !tolerance.is_finite() || tolerance < 0.0 {
-            return Err(FailuresError::NonFinite { joint: 0, what: "neutral tolerance", value: tolerance });
+            return Err(FailuresError::BadTolerance { value: tolerance });
         }
         self.tolerance = tolerance;
         Ok(self)
@@ -234,14 +223,14 @@ impl FreeSwinging {
         &self.gravity
     }
 
-    /// The physical moments of links 1..n, `moments()[k-1]` in link frame k (kg, kg·m, kg·m²).
+    /// The physical moments of frames 0..=n, link k's at `[k]` in link frame k (kg, kg·m, kg·m²).
     pub fn moments(&self) -> &[Moments] {
         &self.moments
     }
 
-    /// The joints (1..n) this model fails, ascending.
+    /// The indices (0..n, joint index+1) of the joints this model fails, ascending.
     pub fn failed_joints(&self) -> Vec<usize> {
-        self.failed.iter().enumerate().filter(|(_, &f)| f).map(|(i, _)| i + 1).collect()
+        self.failed.iter().enumerate().filter(|(_, &f)| f).map(|(i, _)| i).collect()
     }
 
     /// Only the values q̃_i (rad or m) for every joint, in O(n), into `value` (n
@@ -249,13 +238,7 @@ impl FreeSwinging {
     pub fn values(&self, frames: &Frames, ws: &mut Workspace, value: &mut [f64]) -> Result<()> {
         let n = self.dof();
         self.prepare(frames, ws)?;
-        if value.len() != n {
-            return Err(FailuresError::WrongLength {
-                what: "joint-error values",
-                expected: n,
-                got: value.len(),
-            });
-        }
+        check::length(Input::JointErrors, n, value.len())?;
         for (i, v) in value.iter_mut().enumerate() {
             let swing = self.swing(frames, ws, i)?;
             *v = swing.value;
@@ -305,12 +288,12 @@ impl FreeSwinging {
                 if gz > 0.0 {
                     let upper = limits
                         .map(|l| l.upper)
-                        .ok_or(FailuresError::Unbounded { joint: i + 1, direction: "up" })?;
+                        .ok_or(FailuresError::Unbounded { joint: i + 1, upward: true })?;
                     stop(q, upper, Stop::Upper, load)
                 } else {
                     let lower = limits
                         .map(|l| l.lower)
-                        .ok_or(FailuresError::Unbounded { joint: i + 1, direction: "down" })?;
+                        .ok_or(FailuresError::Unbounded { joint: i + 1, upward: false })?;
                     stop(q, lower, Stop::Lower, load)
                 }
             }
@@ -340,11 +323,7 @@ impl FreeSwinging {
             }
         };
         if !swing.value.is_finite() || !swing.load.is_finite() {
-            return Err(FailuresError::NonFinite {
-                joint: i + 1,
-                what: "free-swinging joint error",
-                value: swing.value,
-            });
+            return Err(FailuresError::NonFiniteResult { joint: i + 1, gradient: false, value: swing.value });
         }
         Ok(swing)
     }
@@ -434,9 +413,9 @@ impl FailureModel for FreeSwinging {
             }
         }
         if let Some((idx, &v)) = out.gradient.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-            return Err(FailuresError::NonFinite {
+            return Err(FailuresError::NonFiniteResult {
                 joint: idx / n.max(1) + 1,
-                what: "free-swinging gradient",
+                gradient: true,
                 value: v,
             });
         }

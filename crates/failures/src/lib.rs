@@ -11,7 +11,9 @@
 //! | [`error`] | [`FailuresError`] |
 //!
 //! Every model reads the desired configuration's [`faultline_kinematics::Frames`] (world
-//! axes) and fills a [`faultline_measures::JointErrors`] without allocating.
+//! axes) and fills a [`faultline_composite::JointErrors`] without allocating; the
+//! free-swinging model reads the outboard sums from the same layer
+//! ([`faultline_composite::outboard_moments`]). Nothing here depends on the measures.
 #![forbid(unsafe_code)]
 
 pub mod calibration;
@@ -22,8 +24,8 @@ pub mod model;
 pub mod spec;
 
 pub use calibration::Calibration;
-pub use error::{FailuresError, Result};
+pub use error::{FailuresError, Result, SpecProblem};
 pub use free_swinging::{FreeSwinging, DEFAULT_TOLERANCE};
 pub use locked::Locked;
 pub use model::{failed_configuration, FailureModel, Neutral, Status, Stop, Workspace};
-pub use spec::{parse_failure, FailureSpec};
+pub use spec::{joint_index, parse_failure, FailureSpec};

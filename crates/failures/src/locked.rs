@@ -1,10 +1,11 @@
 //! Locked failures: a joint stuck at a value while the others follow a desired trajectory.
 
+use faultline_composite::check::{self, InputError, Quantity};
+use faultline_composite::JointErrors;
 use faultline_kinematics::Frames;
-use faultline_measures::JointErrors;
 
-use crate::error::{FailuresError, Result};
-use crate::model::{check_inputs, check_joint, FailureModel, Status, Workspace};
+use crate::error::Result;
+use crate::model::{check_inputs, FailureModel, Status, Workspace};
 
 /// Some joints locked at fixed values: q̃_i = locked_i − q_i (rad or m, no wrapping) and
 /// ∂q̃_i/∂q_j = −δ_ij for a locked joint i; q̃_i = 0 and ∇q̃_i = 0 for a free one.
@@ -25,23 +26,29 @@ impl Locked {
         for (i, v) in locked.iter().enumerate() {
             if let Some(v) = *v {
                 if !v.is_finite() {
-                    return Err(FailuresError::NonFinite { joint: i + 1, what: "locked value", value: v });
+                    return Err(InputError::NonFinite {
+                        quantity: Quantity::LockedValue,
+                        joint: i + 1,
+                        value: v,
+                    }
+                    .into());
                 }
             }
         }
         Ok(Locked { locked })
     }
 
-    /// Joint `joint` (1..n) of an n-joint chain locked at `value` (rad or m), the others free.
+    /// The joint at `index` (0..n, joint index+1) of an n-joint chain locked at `value`
+    /// (rad or m), the others free.
     ///
     /// ```
-    /// let model = faultline_failures::Locked::single(3, 2, 0.5).unwrap();
+    /// let model = faultline_failures::Locked::single(3, 1, 0.5).unwrap();
     /// assert_eq!(model.locked(), &[None, Some(0.5), None]);
     /// ```
-    pub fn single(n: usize, joint: usize, value: f64) -> Result<Self> {
-        check_joint(joint, n)?;
+    pub fn single(n: usize, index: usize, value: f64) -> Result<Self> {
+        check::joint_index(index, n)?;
         let mut locked = vec![None; n];
-        locked[joint - 1] = Some(value);
+        locked[index] = Some(value);
         Locked::new(locked)
     }
 

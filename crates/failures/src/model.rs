@@ -1,10 +1,11 @@
 //! The [`FailureModel`] trait every failure model implements, its reusable [`Workspace`],
 //! and the per-joint [`Status`] a model reports beside q̃_i.
 
+use faultline_composite::check::{self, Input};
+use faultline_composite::{JointErrors, Outboard};
 use faultline_kinematics::Frames;
-use faultline_measures::{JointErrors, Outboard};
 
-use crate::error::{FailuresError, Result};
+use crate::error::Result;
 
 /// Which joint stop a free-swinging joint came to rest against.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -119,10 +120,25 @@ impl Workspace {
         self.status.len()
     }
 
-    /// The status of joint `joint` (1..n), or an error when it does not exist.
-    pub fn status_of(&self, joint: usize) -> Result<Status> {
-        check_joint(joint, self.dof())?;
-        Ok(self.status[joint - 1])
+    /// The status of the joint at `index` (0..n, joint index+1), or an error when it
+    /// does not exist.
+    pub fn status_of(&self, index: usize) -> Result<Status> {
+        check::joint_index(index, self.dof())?;
+        Ok(self.status[index])
+    }
+
+    /// Checks that this workspace was made for an n-joint chain (Pinocchio's
+    /// `checkData`); every model's `evaluate` calls it at the door.
+    ///
+    /// ```
+    /// let ws = faultline_failures::Workspace::new(3);
+    /// assert!(ws.check(3).is_ok() && ws.check(4).is_err());
+    /// ```
+    pub fn check(&self, n: usize) -> Result<()> {
+        check::length(Input::Workspace, n, self.status.len())?;
+        check::length(Input::Workspace, n, self.outboard.len())?;
+        check::length(Input::Workspace, n, self.gravity_load.len())?;
+        Ok(())
     }
 
     pub(crate) fn reset(&mut self) {
@@ -135,8 +151,8 @@ impl Workspace {
 /// along +z_{i−1}) and its gradient ∂q̃_i/∂q_j from the desired configuration's frames.
 ///
 /// Implement it to add your own model: fill `out.value[i-1]` and row i−1 of
-/// `out.gradient` (row-major n × n) and `ws.status[i-1]` for every joint, without
-/// allocating. The desired configuration is `frames.q`.
+/// `out.gradient` (row-major n × n) and `ws.status[i-1]` for every joint i, without
+/// allocating; call [`Workspace::check`] first. The desired configuration is `frames.q`.
 pub trait FailureModel: std::fmt::Debug + Send + Sync {
     /// The model's name for output (`calibration`, `locked`, `free-swinging`, ...).
     fn name(&self) -> &str;
@@ -158,74 +174,36 @@ pub trait FailureModel: std::fmt::Debug + Send + Sync {
     }
 }
 
-/// The configuration after joint `joint` (1..n) fails: `desired` with entry `joint`
-/// replaced by its actual value q_i + q̃_i (rad or m), every other joint as desired.
+/// The configuration after the joint at `index` (0..n, joint index+1) fails: `desired`
+/// with that entry replaced by its actual value q_i + q̃_i (rad or m), every other joint
+/// as desired.
 ///
 /// ```
+/// use faultline_composite::JointErrors;
 /// use faultline_failures::failed_configuration;
-/// use faultline_measures::JointErrors;
-/// let e = JointErrors::calibration(&[0.1, 0.2]).unwrap();
-/// assert_eq!(failed_configuration(&[1.0, 1.0], 2, &e).unwrap(), vec![1.0, 1.2]);
+/// let e = JointErrors::new(vec![0.1, 0.2], vec![0.0; 4]).unwrap();
+/// assert_eq!(failed_configuration(&[1.0, 1.0], 1, &e).unwrap(), vec![1.0, 1.2]);
 /// ```
-pub fn failed_configuration(desired: &[f64], joint: usize, errors: &JointErrors) -> Result<Vec<f64>> {
+pub fn failed_configuration(desired: &[f64], index: usize, errors: &JointErrors) -> Result<Vec<f64>> {
     let n = desired.len();
-    check_joint(joint, n)?;
-    if errors.value.len() != n {
-        return Err(FailuresError::WrongLength {
-            what: "joint errors",
-            expected: n,
-            got: errors.value.len(),
-        });
-    }
+    check::joint_index(index, n)?;
+    check::length(Input::JointErrors, n, errors.value.len())?;
     let mut q = desired.to_vec();
-    q[joint - 1] += errors.value[joint - 1];
+    q[index] += errors.value[index];
     Ok(q)
-}
-
-/// Checks that `joint` lies in 1..=n.
-pub(crate) fn check_joint(joint: usize, n: usize) -> Result<()> {
-    if joint == 0 || joint > n {
-        return Err(FailuresError::JointOutOfRange { joint, n });
-    }
-    Ok(())
 }
 
 /// Checks the shapes of everything a model's `evaluate` receives, and that q is finite.
 pub(crate) fn check_inputs(n: usize, frames: &Frames, ws: &Workspace, out: &JointErrors) -> Result<()> {
     check_frames(n, frames, ws)?;
-    if out.value.len() != n {
-        return Err(FailuresError::WrongLength { what: "joint errors", expected: n, got: out.value.len() });
-    }
-    if out.gradient.len() != n * n {
-        return Err(FailuresError::WrongLength {
-            what: "joint-error gradient",
-            expected: n * n,
-            got: out.gradient.len(),
-        });
-    }
+    check::length(Input::JointErrors, n, out.value.len())?;
+    check::length(Input::JointErrorGradient, n * n, out.gradient.len())?;
     Ok(())
 }
 
-/// Checks the frames and the workspace against n joints, and that q is finite.
+/// Checks the frames (consistent, finite q, n joints) and the workspace against n joints.
 pub(crate) fn check_frames(n: usize, frames: &Frames, ws: &Workspace) -> Result<()> {
-    let lengths: [(&'static str, usize, usize); 7] = [
-        ("frames (axes)", n, frames.axes.len()),
-        ("frames (q)", n, frames.q.len()),
-        ("frames (kinds)", n, frames.kinds.len()),
-        ("frames (link poses)", n + 1, frames.link_poses.len()),
-        ("workspace (status)", n, ws.status.len()),
-        ("workspace (outboard)", n, ws.outboard.len()),
-        ("workspace (gravity load)", n, ws.gravity_load.len()),
-    ];
-    for (what, expected, got) in lengths {
-        if expected != got {
-            return Err(FailuresError::WrongLength { what, expected, got });
-        }
-    }
-    for (i, &v) in frames.q.iter().enumerate() {
-        if !v.is_finite() {
-            return Err(FailuresError::NonFinite { joint: i + 1, what: "joint value q", value: v });
-        }
-    }
-    Ok(())
+    check::frames(frames)?;
+    check::length(Input::FramesQ, n, frames.dof())?;
+    ws.check(n)
 }

@@ -16,15 +16,17 @@
 
 use std::str::FromStr;
 
+use faultline_composite::check::{self, Input};
 use faultline_kinematics::Robot;
 
 use crate::calibration::Calibration;
-use crate::error::{FailuresError, Result};
+use crate::error::{FailuresError, Result, SpecProblem};
 use crate::free_swinging::FreeSwinging;
 use crate::locked::Locked;
-use crate::model::{check_joint, FailureModel};
+use crate::model::FailureModel;
 
 /// A parsed failure spec, not yet tied to a robot (see the module docs for the syntax).
+/// Joint numbers here are as written, 1..n.
 #[derive(Debug, Clone, PartialEq)]
 pub enum FailureSpec {
     /// `calibration:B`: the same bound for every joint (rad or m).
@@ -48,7 +50,7 @@ impl FailureSpec {
     /// assert!(FailureSpec::parse("stuck").is_err());
     /// ```
     pub fn parse(spec: &str) -> Result<Self> {
-        let bad = |message: String| FailuresError::BadSpec { spec: spec.to_string(), message };
+        let bad = |problem: SpecProblem| FailuresError::BadSpec { spec: spec.to_string(), problem };
         let text = spec.trim();
         let (name, args) = match text.split_once(':') {
             Some((name, args)) => (name.trim(), Some(args.trim())),
@@ -56,71 +58,47 @@ impl FailureSpec {
         };
         match name {
             "calibration" => {
-                let args = args.ok_or_else(|| bad("calibration needs bounds: calibration:B".into()))?;
-                let bounds = args
-                    .split(',')
-                    .map(|s| number(s, "bound").map_err(&bad))
-                    .collect::<Result<Vec<f64>>>()?;
-                if let Some(b) = bounds.iter().find(|b| **b < 0.0) {
-                    return Err(bad(format!("bound {b} is negative (a bound is a magnitude)")));
-                }
-                Ok(match bounds.as_slice() {
+                let args = args.ok_or(bad(SpecProblem::MissingArguments { model: "calibration" }))?;
+                // Bounds are checked (finite, non-negative) once, by `Calibration::new`.
+                let bounds = args.split(',').map(number).collect::<std::result::Result<Vec<f64>, _>>();
+                Ok(match bounds.map_err(bad)?.as_slice() {
                     [b] => FailureSpec::CalibrationUniform(*b),
-                    _ => FailureSpec::Calibration(bounds),
+                    bounds => FailureSpec::Calibration(bounds.to_vec()),
                 })
             }
             "locked" => {
-                let args =
-                    args.ok_or_else(|| bad("locked needs values: locked:J=V or locked:V1,...,Vn".into()))?;
+                let args = args.ok_or(bad(SpecProblem::MissingArguments { model: "locked" }))?;
                 let items: Vec<&str> = args.split(',').map(str::trim).collect();
                 if items.iter().any(|s| s.contains('=')) {
-                    let mut pairs = Vec::with_capacity(items.len());
+                    let mut pairs: Vec<(usize, f64)> = Vec::with_capacity(items.len());
                     for item in items {
-                        let (j, v) = item.split_once('=').ok_or_else(|| {
-                            bad(format!("'{item}' is not J=V (do not mix J=V and positional values)"))
-                        })?;
-                        let j: usize = j
-                            .trim()
-                            .parse()
-                            .map_err(|_| bad(format!("'{}' is not a joint number 1..n", j.trim())))?;
-                        if j == 0 {
-                            return Err(bad("joints are numbered from 1".into()));
-                        }
+                        let (j, v) =
+                            item.split_once('=').ok_or(bad(SpecProblem::Mixed { item: item.to_string() }))?;
+                        let j = joint_number(j).map_err(bad)?;
                         if pairs.iter().any(|(k, _)| *k == j) {
-                            return Err(bad(format!("joint {j} is locked twice")));
+                            return Err(bad(SpecProblem::LockedTwice { joint: j }));
                         }
-                        pairs.push((j, number(v, "locked value").map_err(&bad)?));
+                        pairs.push((j, number(v).map_err(bad)?));
                     }
                     Ok(FailureSpec::LockedJoints(pairs))
                 } else {
                     let values = items
                         .iter()
-                        .map(|s| {
-                            if *s == "-" {
-                                Ok(None)
-                            } else {
-                                number(s, "locked value").map(Some).map_err(&bad)
-                            }
-                        })
-                        .collect::<Result<Vec<Option<f64>>>>()?;
+                        .map(|s| if *s == "-" { Ok(None) } else { number(s).map(Some) })
+                        .collect::<std::result::Result<Vec<Option<f64>>, _>>()
+                        .map_err(bad)?;
                     if values.iter().all(Option::is_none) {
-                        return Err(bad("locks no joint (every entry is -)".into()));
+                        return Err(bad(SpecProblem::LocksNothing));
                     }
                     Ok(FailureSpec::Locked(values))
                 }
             }
             "free-swinging" | "free_swinging" => match args {
                 None => Ok(FailureSpec::FreeSwinging(None)),
-                Some(j) => {
-                    let j: usize = j.parse().map_err(|_| bad(format!("'{j}' is not a joint number 1..n")))?;
-                    if j == 0 {
-                        return Err(bad("joints are numbered from 1".into()));
-                    }
-                    Ok(FailureSpec::FreeSwinging(Some(j)))
-                }
+                Some(j) => Ok(FailureSpec::FreeSwinging(Some(joint_number(j).map_err(bad)?))),
             },
-            "" => Err(bad("empty spec".into())),
-            other => Err(bad(format!("unknown failure model '{other}'"))),
+            "" => Err(bad(SpecProblem::Empty)),
+            other => Err(bad(SpecProblem::UnknownModel { name: other.to_string() })),
         }
     }
 
@@ -140,37 +118,24 @@ impl FailureSpec {
         Ok(match self {
             FailureSpec::CalibrationUniform(b) => Box::new(Calibration::uniform(n, *b)?),
             FailureSpec::Calibration(bounds) => {
-                if bounds.len() != n {
-                    return Err(FailuresError::WrongLength {
-                        what: "calibration bounds",
-                        expected: n,
-                        got: bounds.len(),
-                    });
-                }
+                check::length(Input::JointValues, n, bounds.len())?;
                 Box::new(Calibration::new(bounds.clone())?)
             }
             FailureSpec::LockedJoints(pairs) => {
                 let mut locked = vec![None; n];
                 for &(j, v) in pairs {
-                    check_joint(j, n)?;
-                    locked[j - 1] = Some(v);
+                    locked[joint_index(j, n)?] = Some(v);
                 }
                 Box::new(Locked::new(locked)?)
             }
             FailureSpec::Locked(values) => {
-                if values.len() != n {
-                    return Err(FailuresError::WrongLength {
-                        what: "locked values",
-                        expected: n,
-                        got: values.len(),
-                    });
-                }
+                check::length(Input::JointValues, n, values.len())?;
                 Box::new(Locked::new(values.clone())?)
             }
             FailureSpec::FreeSwinging(joint) => {
                 let model = FreeSwinging::from_robot(robot)?;
                 Box::new(match joint {
-                    Some(j) => model.only(*j)?,
+                    Some(j) => model.only(joint_index(*j, n)?)?,
                     None => model,
                 })
             }
@@ -199,12 +164,28 @@ pub fn parse_failure(spec: &str, robot: &Robot) -> Result<Box<dyn FailureModel>>
     FailureSpec::parse(spec)?.build(robot)
 }
 
-/// A finite decimal number, or a message saying why `text` is not one.
-fn number(text: &str, what: &str) -> std::result::Result<f64, String> {
+/// A finite decimal number, or the problem with `text`.
+fn number(text: &str) -> std::result::Result<f64, SpecProblem> {
     let t = text.trim();
-    let v: f64 = t.parse().map_err(|_| format!("{what} '{t}' is not a number"))?;
-    if !v.is_finite() {
-        return Err(format!("{what} '{t}' is not finite"));
+    match t.parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        _ => Err(SpecProblem::NotANumber { text: t.to_string() }),
     }
-    Ok(v)
+}
+
+/// A joint number 1..n as written (not yet checked against n).
+fn joint_number(text: &str) -> std::result::Result<usize, SpecProblem> {
+    let t = text.trim();
+    match t.parse::<usize>() {
+        Ok(j) if j >= 1 => Ok(j),
+        _ => Err(SpecProblem::NotAJoint { text: t.to_string() }),
+    }
+}
+
+/// The index (0..n) of joint number `joint` (1..n), or [`FailuresError::NoSuchJoint`].
+pub fn joint_index(joint: usize, n: usize) -> Result<usize> {
+    if joint == 0 || joint > n {
+        return Err(FailuresError::NoSuchJoint { joint, n });
+    }
+    Ok(joint - 1)
 }

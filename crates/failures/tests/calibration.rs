@@ -3,9 +3,9 @@
 mod common;
 
 use common::fixture;
+use faultline_composite::{Input, InputError, JointErrors, Quantity};
 use faultline_failures::{Calibration, FailureModel, FailuresError, Status, Workspace};
 use faultline_kinematics::Frames;
-use faultline_measures::JointErrors;
 use proptest::prelude::*;
 
 #[test]
@@ -18,25 +18,57 @@ fn bounds_are_the_errors_and_the_gradient_is_zero() {
     assert!(e.gradient.iter().all(|g| *g == 0.0));
     assert!(ws.status.iter().all(|s| *s == Status::Bounded));
     assert_eq!(model.name(), "calibration");
-    // The same as the measures crate's own calibration errors.
-    assert_eq!(e, JointErrors::calibration(&[0.1; 7]).unwrap());
+    assert_eq!(e, JointErrors::new(vec![0.1; 7], vec![0.0; 49]).unwrap());
 }
 
 #[test]
 fn bad_bounds_and_shapes_are_typed_errors() {
-    assert!(matches!(Calibration::new(vec![0.1, -0.2]), Err(FailuresError::NegativeBound { joint: 2, .. })));
-    assert!(matches!(Calibration::new(vec![f64::NAN]), Err(FailuresError::NonFinite { joint: 1, .. })));
-    assert!(matches!(Calibration::uniform(3, f64::INFINITY), Err(FailuresError::NonFinite { joint: 1, .. })));
+    assert!(matches!(
+        Calibration::new(vec![0.1, -0.2]),
+        Err(FailuresError::Input(InputError::Negative {
+            quantity: Quantity::CalibrationBound,
+            joint: 2,
+            ..
+        }))
+    ));
+    assert!(matches!(
+        Calibration::new(vec![f64::NAN]),
+        Err(FailuresError::Input(InputError::NonFinite {
+            quantity: Quantity::CalibrationBound,
+            joint: 1,
+            ..
+        }))
+    ));
+    assert!(matches!(
+        Calibration::uniform(3, f64::INFINITY),
+        Err(FailuresError::Input(InputError::NonFinite {
+            quantity: Quantity::CalibrationBound,
+            joint: 1,
+            ..
+        }))
+    ));
     let robot = fixture("planar3.toml");
     let frames = Frames::at(&robot.chain, &[0.0; 3]).unwrap();
     let model = Calibration::uniform(2, 0.1).unwrap();
     let err = model.evaluate(&frames, &mut Workspace::new(2), &mut JointErrors::zeros(2)).unwrap_err();
-    assert!(matches!(err, FailuresError::WrongLength { expected: 2, got: 3, .. }), "{err}");
+    assert!(
+        matches!(
+            err,
+            FailuresError::Input(InputError::WrongLength { input: Input::FramesQ, expected: 2, got: 3 })
+        ),
+        "{err}"
+    );
     let mut frames = frames;
     frames.q[0] = f64::NAN;
     let model = Calibration::uniform(3, 0.1).unwrap();
     let err = model.evaluate(&frames, &mut Workspace::new(3), &mut JointErrors::zeros(3)).unwrap_err();
-    assert!(matches!(err, FailuresError::NonFinite { joint: 1, .. }), "{err}");
+    assert!(
+        matches!(
+            err,
+            FailuresError::Input(InputError::NonFinite { quantity: Quantity::JointValue, joint: 1, .. })
+        ),
+        "{err}"
+    );
 }
 
 proptest! {

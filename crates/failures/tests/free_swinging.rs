@@ -9,11 +9,13 @@ use std::f64::consts::{FRAC_PI_2, PI};
 use common::{
     cases, close, evaluate, fd4, fd_row, fixture, scene, simulate_revolute, spread, with_point_masses, Masses,
 };
+use faultline_composite::JointErrors;
+use faultline_composite::{Input, InputError, Quantity};
 use faultline_failures::{
     FailureModel, FailuresError, FreeSwinging, Neutral, Status, Stop, Workspace, DEFAULT_TOLERANCE,
 };
 use faultline_kinematics::{dh_chain, DhLink, Frames, JointKind, Limits};
-use faultline_measures::{multi_object_gradients, EuclideanDistance, JointErrors, Measures, PathLength, Phi};
+use faultline_measures::{multi_object_gradients, EuclideanDistance, Measures, PathLength, Phi};
 use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use nalgebra::Vector3;
 use proptest::prelude::*;
@@ -60,7 +62,7 @@ fn planar3_hand_gradients_at_zero() {
     let expected = [[-1.0, -4.0 / 9.0, -1.0 / 9.0], [-1.0, -1.0, -0.25], [-1.0, -1.0, -1.0]];
     for (i, row) in expected.iter().enumerate() {
         for (j, want) in row.iter().enumerate() {
-            assert!((e.gradient_of(i + 1)[j] - want).abs() < 1e-12, "∂q̃_{}/∂q_{}", i + 1, j + 1);
+            assert!((e.gradient_row(i)[j] - want).abs() < 1e-12, "∂q̃_{}/∂q_{}", i + 1, j + 1);
         }
     }
 }
@@ -77,8 +79,8 @@ fn planar3_hanging_is_at_rest_with_finite_gradient() {
         assert_eq!(ws.status[i], Status::Settled);
         let fd = fd_row(&robot.chain, &q, &robot.gravity, i, 1e-4).unwrap();
         for j in 0..3 {
-            assert!(e.gradient_of(i + 1)[j].is_finite());
-            assert!(close(e.gradient_of(i + 1)[j], fd[j], 1e-7, 1.0));
+            assert!(e.gradient_row(i)[j].is_finite());
+            assert!(close(e.gradient_row(i)[j], fd[j], 1e-7, 1.0));
         }
     }
 }
@@ -99,7 +101,7 @@ fn planar3_hand_values_bent() {
     for i in 1..3 {
         assert!((e.value[i].abs() - PI).abs() < 1e-12, "joint {}: {}", i + 1, e.value[i]);
         assert_eq!(ws.status[i], Status::Settled);
-        assert!(e.gradient_of(i + 1).iter().all(|g| g.is_finite()));
+        assert!(e.gradient_row(i).iter().all(|g| g.is_finite()));
     }
 }
 
@@ -123,7 +125,7 @@ fn planar3_stop_on_the_way() {
     let (e, ws) = evaluate(&robot.chain, &[0.0, 0.0, 0.0], &robot.gravity);
     assert_eq!(ws.status[1], Status::Stop(Stop::Lower));
     assert!((e.value[1] + 0.3).abs() < 1e-15);
-    assert_eq!(e.gradient_of(2), &[0.0, -1.0, 0.0]);
+    assert_eq!(e.gradient_row(1), &[0.0, -1.0, 0.0]);
     // The stop on the far side is not on the way.
     robot.chain.joints[1].limits = Some(Limits { lower: -2.0, upper: 0.1 });
     let (e, ws) = evaluate(&robot.chain, &[0.0, 0.0, 0.0], &robot.gravity);
@@ -140,11 +142,11 @@ fn at_and_beyond_the_stop() {
     let (e, ws) = evaluate(&robot.chain, &[0.0, 0.0, 0.0], &robot.gravity);
     assert_eq!(ws.status[2], Status::Stop(Stop::Lower));
     assert_eq!(e.value[2], 0.0);
-    assert_eq!(e.gradient_of(3), &[0.0, 0.0, -1.0]);
+    assert_eq!(e.gradient_row(2), &[0.0, 0.0, -1.0]);
     let (e, ws) = evaluate(&robot.chain, &[0.0, 0.0, -0.2], &robot.gravity);
     assert_eq!(ws.status[2], Status::Stop(Stop::Lower));
     assert_eq!(e.value[2], 0.0);
-    assert_eq!(e.gradient_of(3), &[0.0, 0.0, 0.0]);
+    assert_eq!(e.gradient_row(2), &[0.0, 0.0, 0.0]);
 }
 
 /// Neutral: axis parallel to gravity (the K-1207i's joint 1 under its file's gravity −z),
@@ -156,7 +158,7 @@ fn axis_along_gravity_is_neutral() {
     let (e, ws) = evaluate(&robot.chain, &q, &robot.gravity);
     assert_eq!(ws.status[0], Status::Neutral(Neutral::AxisAlongGravity));
     assert_eq!(e.value[0], 0.0);
-    assert!(e.gradient_of(1).iter().all(|g| *g == 0.0));
+    assert!(e.gradient_row(0).iter().all(|g| *g == 0.0));
     assert!(ws.status[0].is_neutral() && !ws.status[0].hit_stop());
 
     let planar = fixture("planar3.toml");
@@ -181,7 +183,7 @@ fn centre_on_axis_no_mass_and_no_gravity_are_neutral() {
     let (e, ws) = evaluate(&balanced, &[0.0, 0.0], &g);
     assert_eq!(ws.status[1], Status::Neutral(Neutral::CentreOnAxis));
     assert_eq!(e.value[1], 0.0);
-    assert!(e.gradient_of(2).iter().all(|v| *v == 0.0));
+    assert!(e.gradient_row(1).iter().all(|v| *v == 0.0));
     assert_eq!(ws.status[0], Status::Settled);
 
     let (e, ws) = evaluate(&chain, &[0.3, -0.2], &g);
@@ -218,8 +220,8 @@ fn near_neutral_is_exact_with_a_large_gradient() {
         assert!((e.value[1] - (-FRAC_PI_2 - 0.4)).abs() < 1e-9);
         assert!(ws.gravity_load[1] < 1e-4);
         // ∂q̃_2/∂q_1 is −1 still (rigid); the gradient stays finite.
-        assert!(e.gradient_of(2).iter().all(|v| v.is_finite()));
-        assert!((e.gradient_of(2)[0] + 1.0).abs() < 1e-9);
+        assert!(e.gradient_row(1).iter().all(|v| v.is_finite()));
+        assert!((e.gradient_row(1)[0] + 1.0).abs() < 1e-9);
     }
 }
 
@@ -248,7 +250,7 @@ fn prismatic_slides_to_the_stop() {
     let model = FreeSwinging::from_chain(&chain, Vector3::new(0.0, 0.0, -9.81)).unwrap();
     let frames = Frames::at(&chain, &[0.1]).unwrap();
     let err = model.joint_errors(&frames).unwrap_err();
-    assert!(matches!(err, FailuresError::Unbounded { joint: 1, direction: "down" }), "{err}");
+    assert!(matches!(err, FailuresError::Unbounded { joint: 1, upward: false }), "{err}");
 }
 
 /// A robot file's gravity is in the base frame (frame 0; `Robot::gravity`, docs/robot-file.md)
@@ -315,7 +317,7 @@ fn extreme_gravity_magnitudes_are_not_misread_as_neutral() {
     }
     // Finite components whose length is not representable: a typed error, not a guess.
     let err = FreeSwinging::from_chain(&robot.chain, Vector3::new(1.5e308, -1.5e308, 0.0)).unwrap_err();
-    assert!(matches!(err, FailuresError::NonFinite { what: "gravity magnitude", .. }), "{err}");
+    assert!(matches!(err, FailuresError::BadGravity { .. }), "{err}");
 }
 
 /// `values` (O(n), no gradient) gives the same values and statuses as `evaluate`; `only`
@@ -331,13 +333,13 @@ fn values_and_only_agree_with_evaluate() {
     model.values(&frames, &mut ws2, &mut v).unwrap();
     assert_eq!(v, e.value);
     assert_eq!(ws2.status, ws.status);
-    let only = model.clone().only(2).unwrap();
+    let only = model.clone().only(1).unwrap();
     let (e2, ws3) = only.joint_errors(&frames).unwrap();
     assert_eq!(ws3.status[0], Status::Healthy);
     assert_eq!(ws3.status[2], Status::Healthy);
     assert_eq!(e2.value, vec![0.0, e.value[1], 0.0]);
-    assert_eq!(e2.gradient_of(2), e.gradient_of(2));
-    assert!(e2.gradient_of(1).iter().chain(e2.gradient_of(3)).all(|g| *g == 0.0));
+    assert_eq!(e2.gradient_row(1), e.gradient_row(1));
+    assert!(e2.gradient_row(0).iter().chain(e2.gradient_row(2)).all(|g| *g == 0.0));
 }
 
 /// Bad input: NaN q, wrong lengths everywhere, joint numbers 0 and n + 1, bad moments,
@@ -352,46 +354,58 @@ fn bad_input_is_a_typed_error() {
 
     frames.q[1] = f64::NAN;
     let err = model.evaluate(&frames, &mut ws, &mut out).unwrap_err();
-    assert!(matches!(err, FailuresError::NonFinite { joint: 2, .. }), "{err}");
+    assert!(
+        matches!(
+            err,
+            FailuresError::Input(InputError::NonFinite { quantity: Quantity::JointValue, joint: 2, .. })
+        ),
+        "{err}"
+    );
     frames.q[1] = 0.2;
 
+    let wrong = |e: &FailuresError, which: Input, want: usize, have: usize| {
+        matches!(e, FailuresError::Input(InputError::WrongLength { input, expected, got })
+            if *input == which && *expected == want && *got == have)
+    };
     let err = model.evaluate(&frames, &mut Workspace::new(2), &mut out).unwrap_err();
-    assert!(matches!(err, FailuresError::WrongLength { expected: 3, got: 2, .. }), "{err}");
+    assert!(wrong(&err, Input::Workspace, 3, 2), "{err}");
     let err = model.evaluate(&frames, &mut ws, &mut JointErrors::zeros(4)).unwrap_err();
-    assert!(matches!(err, FailuresError::WrongLength { expected: 3, got: 4, .. }), "{err}");
+    assert!(wrong(&err, Input::JointErrors, 3, 4), "{err}");
     let other = dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
     let err = model.evaluate(&Frames::at(&other, &[0.0, 0.0]).unwrap(), &mut ws, &mut out).unwrap_err();
-    assert!(matches!(err, FailuresError::WrongLength { expected: 3, got: 2, .. }), "{err}");
+    assert!(wrong(&err, Input::FramesQ, 3, 2), "{err}");
     let mut v = vec![0.0; 2];
-    assert!(matches!(model.values(&frames, &mut ws, &mut v), Err(FailuresError::WrongLength { .. })));
+    let err = model.values(&frames, &mut ws, &mut v).unwrap_err();
+    assert!(wrong(&err, Input::JointErrors, 3, 2), "{err}");
 
-    for j in [0, 4] {
-        let err = model.clone().only(j).unwrap_err();
-        assert!(matches!(err, FailuresError::JointOutOfRange { n: 3, .. }), "{err}");
-    }
+    let err = model.clone().only(3).unwrap_err();
+    assert!(
+        matches!(err, FailuresError::Input(InputError::JointIndexOutOfRange { index: 3, n: 3 })),
+        "{err}"
+    );
 
     let (moments, _) = link_moments(&robot.chain, Weighting::Inertial, MeshPolicy::Hull).unwrap();
-    let err = FreeSwinging::new(&robot.chain, moments[1..3].to_vec(), robot.gravity).unwrap_err();
-    assert!(matches!(err, FailuresError::WrongLength { expected: 3, got: 2, .. }), "{err}");
-    let mut bad = moments[1..].to_vec();
-    bad[2].m = -1.0;
+    let err = FreeSwinging::new(&robot.chain, moments[..3].to_vec(), robot.gravity).unwrap_err();
+    assert!(wrong(&err, Input::LinkMoments, 4, 3), "{err}");
+    let mut bad = moments.clone();
+    bad[3].m = -1.0;
     assert!(matches!(
         FreeSwinging::new(&robot.chain, bad.clone(), robot.gravity),
         Err(FailuresError::BadMoments { link: 3 })
     ));
-    bad[2].m = 1.0;
-    bad[1].h.x = f64::INFINITY;
+    bad[3].m = 1.0;
+    bad[2].h.x = f64::INFINITY;
     assert!(matches!(
         FreeSwinging::new(&robot.chain, bad, robot.gravity),
         Err(FailuresError::BadMoments { link: 2 })
     ));
     assert!(matches!(
         FreeSwinging::from_robot(&robot).unwrap().with_tolerance(f64::NAN),
-        Err(FailuresError::NonFinite { .. })
+        Err(FailuresError::BadTolerance { .. })
     ));
     assert!(matches!(
         FreeSwinging::from_chain(&robot.chain, Vector3::new(0.0, f64::NAN, 0.0)),
-        Err(FailuresError::NonFinite { what: "gravity y", .. })
+        Err(FailuresError::BadGravity { .. })
     ));
     assert_eq!(model.tolerance(), DEFAULT_TOLERANCE);
 }
@@ -425,7 +439,7 @@ fn k1207i_at_the_paper_pose() {
         if ws.status[i] == Status::Settled {
             if let Some(fd) = fd_row(&robot.chain, &sol.q, &robot.gravity, i, 1e-5) {
                 for j in 0..7 {
-                    assert!(close(e.gradient_of(i + 1)[j], fd[j], 1e-7, 1.0), "∂q̃_{}/∂q_{}", i + 1, j + 1);
+                    assert!(close(e.gradient_row(i)[j], fd[j], 1e-7, 1.0), "∂q̃_{}/∂q_{}", i + 1, j + 1);
                 }
             }
         }
@@ -470,7 +484,7 @@ fn delta_hat(
     let frames = Frames::at(chain, q).unwrap();
     let mut mws = faultline_measures::Workspace::new(n);
     let mut out = Measures::new(n);
-    multi_object_gradients(&frames, &moments[1..], phi, &e, &mut mws, &mut out).unwrap();
+    multi_object_gradients(&frames, &moments, phi, &e, &mut mws, &mut out).unwrap();
     Some((out, ws.status))
 }
 
@@ -485,15 +499,15 @@ fn check_delta_hat(
     for i in 0..chain.dof() {
         let fd = fd4(q, 1e-4, |x| delta_hat(chain, x, g, phi, Some(&status)).map(|(m, _)| m.value[i]));
         let Some(fd) = fd else { continue };
-        let scale = m.gradient_of(i + 1).iter().fold(floor, |a, b| a.max(b.abs()));
+        let scale = m.gradient_row(i).iter().fold(floor, |a, b| a.max(b.abs()));
         for j in 0..chain.dof() {
             assert!(
-                close(m.gradient_of(i + 1)[j], fd[j], 1e-7, scale),
+                close(m.gradient_row(i)[j], fd[j], 1e-7, scale),
                 "{} ∂δ̂_{}/∂q_{}: {} vs {} ({:?})",
                 phi.name(),
                 i + 1,
                 j + 1,
-                m.gradient_of(i + 1)[j],
+                m.gradient_row(i)[j],
                 fd[j],
                 status[i]
             );
@@ -550,7 +564,7 @@ proptest! {
         prop_assert!(ws.status[i].hit_stop());
         prop_assert!((e.value[i] - 0.5 * free.value[i]).abs() < 1e-12);
         for j in 0..n {
-            prop_assert_eq!(e.gradient_of(i + 1)[j], if j == i { -1.0 } else { 0.0 });
+            prop_assert_eq!(e.gradient_row(i)[j], if j == i { -1.0 } else { 0.0 });
         }
         let sim = simulate_revolute(&chain, &q, &g, i).expect("not neutral");
         prop_assert!(sim.at_stop);
@@ -569,7 +583,7 @@ proptest! {
             }
             let Some(fd) = fd_row(&chain, &q, &g, i, 1e-4) else { continue };
             for j in 0..chain.dof() {
-                let a = e.gradient_of(i + 1)[j];
+                let a = e.gradient_row(i)[j];
                 prop_assert!(close(a, fd[j], 1e-7, 1.0), "∂q̃_{}/∂q_{}: {} vs {}", i + 1, j + 1, a, fd[j]);
             }
         }
@@ -615,7 +629,7 @@ proptest! {
         for i in 0..chain.dof() {
             if ws.status[i].is_neutral() {
                 prop_assert_eq!(e.value[i], 0.0);
-                prop_assert!(e.gradient_of(i + 1).iter().all(|v| *v == 0.0));
+                prop_assert!(e.gradient_row(i).iter().all(|v| *v == 0.0));
             }
             prop_assert!(e.value[i] > -PI && e.value[i] <= PI || ws.status[i].hit_stop());
             prop_assert!(wrapped(e.value[i]) == e.value[i] || ws.status[i].hit_stop());

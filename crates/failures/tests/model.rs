@@ -2,11 +2,11 @@
 
 mod common;
 
+use faultline_composite::{Input, InputError, JointErrors};
 use faultline_failures::{
     failed_configuration, FailureModel, FailuresError, Neutral, Result, Status, Stop, Workspace,
 };
 use faultline_kinematics::Frames;
-use faultline_measures::JointErrors;
 
 /// A user's own model: q̃_i = 0.1 sin q_i, written against the public trait only.
 #[derive(Debug)]
@@ -21,8 +21,11 @@ impl FailureModel for Wobble {
     }
     fn evaluate(&self, frames: &Frames, ws: &mut Workspace, out: &mut JointErrors) -> Result<()> {
         let n = self.0;
+        ws.check(n)?;
         if frames.dof() != n {
-            return Err(FailuresError::WrongLength { what: "frames", expected: n, got: frames.dof() });
+            return Err(
+                InputError::WrongLength { input: Input::FramesQ, expected: n, got: frames.dof() }.into()
+            );
         }
         out.gradient.fill(0.0);
         for i in 0..n {
@@ -40,9 +43,18 @@ fn user_models_box_and_evaluate() {
     let model: Box<dyn FailureModel> = Box::new(Wobble(3));
     let (e, ws) = model.joint_errors(&Frames::at(&robot.chain, &[0.0, 0.5, 1.0]).unwrap()).unwrap();
     assert!((e.value[1] - 0.1 * 0.5f64.sin()).abs() < 1e-15);
-    assert_eq!(ws.status_of(3).unwrap(), Status::Bounded);
-    assert!(matches!(ws.status_of(0), Err(FailuresError::JointOutOfRange { joint: 0, n: 3 })));
-    assert!(matches!(ws.status_of(4), Err(FailuresError::JointOutOfRange { joint: 4, n: 3 })));
+    assert_eq!(ws.status_of(2).unwrap(), Status::Bounded);
+    assert!(matches!(
+        ws.status_of(3),
+        Err(FailuresError::Input(InputError::JointIndexOutOfRange { index: 3, n: 3 }))
+    ));
+    // A workspace made for another chain is refused at the door.
+    let mut e = JointErrors::zeros(3);
+    let frames = Frames::at(&robot.chain, &[0.0; 3]).unwrap();
+    assert!(matches!(
+        model.evaluate(&frames, &mut Workspace::new(2), &mut e),
+        Err(FailuresError::Input(InputError::WrongLength { input: Input::Workspace, expected: 3, got: 2 }))
+    ));
 }
 
 #[test]
@@ -58,11 +70,13 @@ fn statuses_name_themselves() {
 #[test]
 fn failed_configuration_moves_one_joint() {
     let e = JointErrors { value: vec![0.0, -0.4, 0.0], gradient: vec![0.0; 9] };
-    assert_eq!(failed_configuration(&[1.0, 1.0, 1.0], 2, &e).unwrap(), vec![1.0, 0.6, 1.0]);
-    assert!(matches!(failed_configuration(&[1.0; 3], 0, &e), Err(FailuresError::JointOutOfRange { .. })));
-    assert!(matches!(failed_configuration(&[1.0; 3], 4, &e), Err(FailuresError::JointOutOfRange { .. })));
+    assert_eq!(failed_configuration(&[1.0, 1.0, 1.0], 1, &e).unwrap(), vec![1.0, 0.6, 1.0]);
+    assert!(matches!(
+        failed_configuration(&[1.0; 3], 3, &e),
+        Err(FailuresError::Input(InputError::JointIndexOutOfRange { index: 3, n: 3 }))
+    ));
     assert!(matches!(
         failed_configuration(&[1.0; 2], 1, &e),
-        Err(FailuresError::WrongLength { expected: 2, got: 3, .. })
+        Err(FailuresError::Input(InputError::WrongLength { input: Input::JointErrors, expected: 2, got: 3 }))
     ));
 }

@@ -3,7 +3,8 @@
 mod common;
 
 use common::fixture;
-use faultline_failures::{parse_failure, FailureSpec, FailuresError, Status};
+use faultline_composite::{Input, InputError, Quantity};
+use faultline_failures::{parse_failure, FailureSpec, FailuresError, SpecProblem, Status};
 use faultline_kinematics::Frames;
 use proptest::prelude::*;
 
@@ -23,32 +24,52 @@ fn every_form_parses() {
 
 #[test]
 fn bad_strings_are_typed_errors() {
-    for bad in [
-        "",
-        "stuck",
-        "calibration",
-        "calibration:",
-        "calibration:-0.1",
-        "calibration:0.1,x",
-        "calibration:nan",
-        "calibration:inf",
-        "locked",
-        "locked:",
-        "locked:0=0.1",
-        "locked:x=0.1",
-        "locked:1=0.1,1=0.2",
-        "locked:1=0.1,0.2",
-        "locked:-,-",
-        "locked:nan,0.1",
-        "locked:1=nan",
-        "free-swinging:0",
-        "free-swinging:x",
-        "free-swinging:-1",
-    ] {
+    use SpecProblem::*;
+    let nan = |t: &str| NotANumber { text: t.to_string() };
+    let joint = |t: &str| NotAJoint { text: t.to_string() };
+    let cases: Vec<(&str, SpecProblem)> = vec![
+        ("", Empty),
+        ("stuck", UnknownModel { name: "stuck".into() }),
+        ("calibration", MissingArguments { model: "calibration" }),
+        ("calibration:", nan("")),
+        ("calibration:0.1,x", nan("x")),
+        ("calibration:nan", nan("nan")),
+        ("calibration:inf", nan("inf")),
+        ("locked", MissingArguments { model: "locked" }),
+        ("locked:", nan("")),
+        ("locked:0=0.1", joint("0")),
+        ("locked:x=0.1", joint("x")),
+        ("locked:1=0.1,1=0.2", LockedTwice { joint: 1 }),
+        ("locked:1=0.1,0.2", Mixed { item: "0.2".into() }),
+        ("locked:-,-", LocksNothing),
+        ("locked:nan,0.1", nan("nan")),
+        ("locked:1=nan", nan("nan")),
+        ("free-swinging:0", joint("0")),
+        ("free-swinging:x", joint("x")),
+        ("free-swinging:-1", joint("-1")),
+    ];
+    for (bad, want) in cases {
+        match FailureSpec::parse(bad) {
+            Err(FailuresError::BadSpec { spec, problem }) => {
+                assert_eq!(spec, bad);
+                assert_eq!(problem, want, "{bad}");
+            }
+            other => panic!("{bad}: expected BadSpec, got {other:?}"),
+        }
         let err = FailureSpec::parse(bad).unwrap_err();
-        assert!(matches!(err, FailuresError::BadSpec { .. }), "{bad}: {err}");
         assert!(err.to_string().contains("bad failure spec"), "{err}");
     }
+    // A negative bound parses (it is a number) and is refused once, by the calibration
+    // model itself, when the spec is built for a robot.
+    let robot = fixture("planar3.toml");
+    let err = parse_failure("calibration:-0.1", &robot).unwrap_err();
+    assert!(
+        matches!(
+            err,
+            FailuresError::Input(InputError::Negative { quantity: Quantity::CalibrationBound, joint: 1, .. })
+        ),
+        "{err}"
+    );
 }
 
 #[test]
@@ -73,13 +94,14 @@ fn builds_against_the_robot() {
     for (spec, expected, got) in wrong {
         let err = parse_failure(spec, &robot).unwrap_err();
         assert!(
-            matches!(err, FailuresError::WrongLength { expected: e, got: g, .. } if e == expected && g == got),
+            matches!(err, FailuresError::Input(InputError::WrongLength { input: Input::JointValues, expected: e, got: g })
+                if e == expected && g == got),
             "{spec}: {err}"
         );
     }
     for spec in ["locked:4=0.1", "free-swinging:4"] {
         let err = parse_failure(spec, &robot).unwrap_err();
-        assert!(matches!(err, FailuresError::JointOutOfRange { joint: 4, n: 3 }), "{spec}: {err}");
+        assert!(matches!(err, FailuresError::NoSuchJoint { joint: 4, n: 3 }), "{spec}: {err}");
     }
 }
 

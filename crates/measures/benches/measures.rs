@@ -18,9 +18,10 @@ use std::hint::black_box;
 use std::path::Path;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use faultline_composite::JointErrors;
 use faultline_kinematics::{dh_chain, load_dh_file, Chain, DhLink, Frames, JointKind};
 use faultline_measures::{
-    multi_object_gradients, multi_object_measures, EuclideanDistance, JointErrors, Measures, Workspace,
+    multi_object_gradients, multi_object_measures, EuclideanDistance, Measures, Workspace,
 };
 use faultline_moments::Moments;
 use nalgebra::{Matrix3, Vector3};
@@ -45,15 +46,15 @@ fn random_chain(n: usize) -> (Chain, Vec<f64>, Vec<Moments>) {
         .collect();
     let chain = dh_chain("random", &links).unwrap();
     let q = (0..n).map(|_| 3.0 * next()).collect();
-    let moments = (0..n)
-        .map(|_| {
+    let moments = std::iter::once(Moments::default()) // the base: moved by no joint
+        .chain((0..n).map(|_| {
             let c = Vector3::new(next(), next(), next()) * 0.3;
             Moments::from_inertial(
                 1.0 + next().abs(),
                 c,
                 Matrix3::from_diagonal(&Vector3::new(0.2, 0.3, 0.4)),
             )
-        })
+        }))
         .collect();
     (chain, q, moments)
 }
@@ -61,7 +62,7 @@ fn random_chain(n: usize) -> (Chain, Vec<f64>, Vec<Moments>) {
 fn bench_case(c: &mut Criterion, label: &str, chain: &Chain, q: &[f64], moments: &[Moments]) {
     let n = chain.dof();
     let frames = Frames::at(chain, q).unwrap();
-    let errors = JointErrors::calibration(&vec![0.1; n]).unwrap();
+    let errors = JointErrors::new(vec![0.1; n], vec![0.0; n * n]).unwrap();
     let mut ws = Workspace::new(n);
     let mut out = Measures::new(n);
     let mut group = c.benchmark_group("measures");
@@ -106,7 +107,9 @@ fn bench_case(c: &mut Criterion, label: &str, chain: &Chain, q: &[f64], moments:
 fn benches(c: &mut Criterion) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/robots/k1207i.toml");
     let robot = load_dh_file(&path).unwrap();
-    let moments: Vec<Moments> = robot.chain.bodies[1..]
+    let moments: Vec<Moments> = robot
+        .chain
+        .bodies
         .iter()
         .map(|b| b.inertials.iter().map(|(_, i)| Moments::from_inertial(i.mass, i.com, i.inertia_com)).sum())
         .collect();

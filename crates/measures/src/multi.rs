@@ -1,13 +1,13 @@
 //! The multi-object measure δ̂_i = Σ_{k≥i} o_i(Ω_k) (22) for every joint in O(n) (26), (31),
 //! and every gradient ∇δ̂_i in O(n²) (32)-(36).
 
+use faultline_composite::check::{self, Input};
+use faultline_composite::{outboard_moments_of, JointErrors, Outboard};
 use faultline_kinematics::{Frames, JointKind};
 use faultline_moments::Moments;
 use nalgebra::Vector3;
 
-use crate::error::{MeasuresError, Result};
-use crate::joint_errors::JointErrors;
-use crate::outboard::{check_moments, outboard_pass, Outboard};
+use crate::error::Result;
 use crate::phi::Phi;
 
 /// Reusable scratch memory for the measures of one chain: nothing allocates per call.
@@ -19,13 +19,24 @@ pub struct Workspace {
 
 impl Workspace {
     /// Scratch memory for an n-joint chain.
+    ///
+    /// ```
+    /// let ws = faultline_measures::Workspace::new(7);
+    /// assert!(ws.check(7).is_ok() && ws.check(6).is_err());
+    /// ```
     pub fn new(n: usize) -> Self {
         Workspace { outboard: vec![Outboard::ZERO; n] }
     }
+
+    /// Checks that this workspace was made for an n-joint chain (Pinocchio's
+    /// `checkData`): every measure calls it at the door.
+    pub fn check(&self, n: usize) -> Result<()> {
+        Ok(check::length(Input::Workspace, n, self.outboard.len())?)
+    }
 }
 
-/// The measures of every joint: `value[i-1]` = δ̂_i (or o_i), and row-major n × n
-/// `gradient[(i-1)*n + (j-1)]` = ∂δ̂_i/∂q_j (per rad or per m of q_j).
+/// The measures of every joint: `value[i-1]` = δ̂_i (or o_i) for joint i, and row-major
+/// n × n `gradient[(i-1)*n + (j-1)]` = ∂δ̂_i/∂q_j (per rad or per m of q_j).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Measures {
     /// One value per joint, in ρ-units × m² (e.g. m⁵ for ρ = 1 m⁻³ on solids).
@@ -39,20 +50,17 @@ impl Measures {
     pub fn new(n: usize) -> Self {
         Measures { value: vec![0.0; n], gradient: vec![0.0; n * n] }
     }
-    /// ∇ of joint i's measure (i in 1..n).
-    pub fn gradient_of(&self, i: usize) -> &[f64] {
+    /// ∇ of the measure of the joint at `index` (0..n, joint index+1): n values,
+    /// ∂/∂q_j at `[j-1]`. Panics if `index` ≥ n, like slice indexing.
+    pub fn gradient_row(&self, index: usize) -> &[f64] {
         let n = self.value.len();
-        &self.gradient[(i - 1) * n..i * n]
+        &self.gradient[index * n..(index + 1) * n]
     }
-    fn check(&self, n: usize) -> Result<()> {
-        if self.value.len() != n || self.gradient.len() != n * n {
-            return Err(MeasuresError::WrongLength {
-                what: "measures output",
-                expected: n,
-                got: self.value.len(),
-            });
-        }
-        Ok(())
+
+    /// Checks that this output was made for an n-joint chain.
+    pub fn check(&self, n: usize) -> Result<()> {
+        check::length(Input::MeasureValues, n, self.value.len())?;
+        Ok(check::length(Input::MeasureGradients, n * n, self.gradient.len())?)
     }
 }
 
@@ -65,15 +73,14 @@ pub(crate) fn check_inputs(
     out: &Measures,
     gradients: bool,
 ) -> Result<()> {
+    check::frames(frames)?;
     let n = frames.dof();
     if gradients {
         errors.check(n)?;
     } else {
         errors.check_values(n)?;
     }
-    if ws.outboard.len() != n {
-        return Err(MeasuresError::WrongLength { what: "workspace", expected: n, got: ws.outboard.len() });
-    }
+    ws.check(n)?;
     out.check(n)
 }
 
@@ -88,16 +95,18 @@ pub(crate) fn evaluate<'a>(
     ws: &mut Workspace,
     out: &mut Measures,
     gradients_upto: Option<usize>,
-) {
-    outboard_pass(frames, link, &mut ws.outboard);
+) -> Result<()> {
+    outboard_moments_of(frames, link, &mut ws.outboard)?;
     values_from_outboard(frames, phi, errors, &ws.outboard, &mut out.value);
     if let Some(last) = gradients_upto {
         gradients_from_outboard(frames, phi, errors, &ws.outboard, last, &mut out.gradient);
     }
+    Ok(())
 }
 
 /// δ̂_i for all joints i in O(n): φ(q̃_i)·ẑ·I*ẑ for revolute i (26), q̃_i²·U_i for
-/// prismatic i (31). `moments[k-1]` is link k's, in link frame k.
+/// prismatic i (31). `moments` has n + 1 entries, link k's at `[k]` in link frame k (the
+/// base's at `[0]` is checked but moves with no joint). Fills `out.value`.
 pub fn multi_object_measures(
     frames: &Frames,
     moments: &[Moments],
@@ -106,10 +115,9 @@ pub fn multi_object_measures(
     ws: &mut Workspace,
     out: &mut Measures,
 ) -> Result<()> {
-    check_moments(frames, moments)?;
     check_inputs(frames, errors, ws, out, false)?;
-    evaluate(frames, |k| moments.get(k - 1), phi, errors, ws, out, None);
-    Ok(())
+    check::link_moments(moments, frames.dof())?;
+    evaluate(frames, |k| moments.get(k), phi, errors, ws, out, None)
 }
 
 /// δ̂_i and ∇δ̂_i for all joints in O(n²) (32)-(36); `out.value` is filled too.
@@ -121,10 +129,9 @@ pub fn multi_object_gradients(
     ws: &mut Workspace,
     out: &mut Measures,
 ) -> Result<()> {
-    check_moments(frames, moments)?;
     check_inputs(frames, errors, ws, out, true)?;
-    evaluate(frames, |k| moments.get(k - 1), phi, errors, ws, out, Some(frames.dof()));
-    Ok(())
+    check::link_moments(moments, frames.dof())?;
+    evaluate(frames, |k| moments.get(k), phi, errors, ws, out, Some(frames.dof()))
 }
 
 /// Values from outboard quantities: (26) and (31).
@@ -163,7 +170,7 @@ pub(crate) fn gradients_from_outboard(
     let n = frames.dof();
     for i in 0..n {
         let q = errors.value[i];
-        let dq = errors.gradient_of(i + 1);
+        let dq = errors.gradient_row(i);
         let row = &mut gradient[i * n..(i + 1) * n];
         match frames.kinds[i] {
             JointKind::Prismatic => {

@@ -5,26 +5,25 @@
 //! O(n²) gradients as [`crate::multi`] with every other link empty: o_i = 0 for i > K
 //! (16), and ∂o_i/∂q_j = 0 unless i < j ≤ K (18), apart from the φ′·∇q̃ term (17).
 
+use faultline_composite::check::{self, InputError};
+use faultline_composite::JointErrors;
 use faultline_kinematics::Frames;
 use faultline_moments::Moments;
 
-use crate::error::{MeasuresError, Result};
-use crate::joint_errors::JointErrors;
+use crate::error::Result;
 use crate::multi::{check_inputs, evaluate, Measures, Workspace};
 use crate::phi::Phi;
 
 fn check_object(frames: &Frames, link: usize, moments: &Moments) -> Result<()> {
-    let n = frames.dof();
-    if link == 0 || link > n {
-        return Err(MeasuresError::LinkOutOfRange { link, n });
-    }
+    check::link(link, frames.dof())?;
     if !moments.is_finite() {
-        return Err(MeasuresError::NonFiniteMoments { link });
+        return Err(InputError::NonFiniteMoments { link }.into());
     }
     Ok(())
 }
 
-/// o_i(Ω_K) for all joints i, for the object with `moments` (in link frame `link` = K, 1..n).
+/// o_i(Ω_K) for all joints i, for the object with `moments` (in link frame `link` = K,
+/// 0..=n; an object on the base, K = 0, moves with no joint and measures 0).
 pub fn object_measures(
     frames: &Frames,
     link: usize,
@@ -34,10 +33,9 @@ pub fn object_measures(
     ws: &mut Workspace,
     out: &mut Measures,
 ) -> Result<()> {
-    check_object(frames, link, moments)?;
     check_inputs(frames, errors, ws, out, false)?;
-    evaluate(frames, |k| (k == link).then_some(moments), phi, errors, ws, out, None);
-    Ok(())
+    check_object(frames, link, moments)?;
+    evaluate(frames, |k| (k == link).then_some(moments), phi, errors, ws, out, None)
 }
 
 /// o_i(Ω_K) and ∂o_i/∂q_j for all i, j (16)-(21); `out.value` is filled too.
@@ -50,8 +48,7 @@ pub fn object_gradients(
     ws: &mut Workspace,
     out: &mut Measures,
 ) -> Result<()> {
-    check_object(frames, link, moments)?;
     check_inputs(frames, errors, ws, out, true)?;
-    evaluate(frames, |k| (k == link).then_some(moments), phi, errors, ws, out, Some(link));
-    Ok(())
+    check_object(frames, link, moments)?;
+    evaluate(frames, |k| (k == link).then_some(moments), phi, errors, ws, out, Some(link))
 }

@@ -63,13 +63,21 @@ impl PhiKind {
     }
 }
 
+impl PhiKind {
+    /// The name used in output and on the command line (`path-length`, `euclidean`).
+    pub fn as_str(self) -> &'static str {
+        self.phi().name()
+    }
+}
+
 impl std::str::FromStr for PhiKind {
-    type Err = String;
-    fn from_str(s: &str) -> std::result::Result<Self, String> {
+    type Err = crate::error::MeasuresError;
+    /// `path-length` (or `path_length`, `pathlength`) and `euclidean` (or `distance`).
+    fn from_str(s: &str) -> crate::error::Result<Self> {
         match s {
             "path-length" | "path_length" | "pathlength" => Ok(PhiKind::PathLength),
             "euclidean" | "distance" => Ok(PhiKind::Euclidean),
-            _ => Err(format!("unknown phi '{s}': use euclidean or path-length")),
+            _ => Err(crate::error::MeasuresError::UnknownPhi { name: s.to_string() }),
         }
     }
 }

@@ -1,5 +1,6 @@
 //! Costs over several anticipated failures.
 
+use faultline_composite::{Input, InputError, Quantity};
 use faultline_measures::{weighted_cost, Measures, MeasuresError};
 
 #[test]
@@ -13,10 +14,10 @@ fn weighted_sum_of_values_and_gradients() {
     assert_eq!(g, vec![3.5, 6.0]);
     assert!(matches!(
         weighted_cost(&[1.0], &m, &mut g),
-        Err(MeasuresError::WrongLength { what: "weights", .. })
+        Err(MeasuresError::Input(InputError::WrongLength { input: Input::Weights, expected: 2, got: 1 }))
     ));
     assert!(matches!(
         weighted_cost(&[1.0, f64::NAN], &m, &mut g),
-        Err(MeasuresError::NonFinite { joint: 2, .. })
+        Err(MeasuresError::Input(InputError::NonFinite { quantity: Quantity::Weight, joint: 2, .. }))
     ));
 }

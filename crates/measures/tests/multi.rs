@@ -2,11 +2,12 @@
 
 mod common;
 
-use common::{brute_e2, close, cloud_moments, scene};
+use common::{brute_e2, chain_moments, close, scene};
+use faultline_composite::JointErrors;
 use faultline_kinematics::Frames;
 use faultline_measures::{
-    multi_object_gradients, multi_object_measures, object_measures, EuclideanDistance, JointErrors, Measures,
-    PathLength, Phi, Workspace,
+    multi_object_gradients, multi_object_measures, object_measures, EuclideanDistance, Measures, PathLength,
+    Phi, Workspace,
 };
 use faultline_moments::Moments;
 use proptest::prelude::*;
@@ -41,7 +42,7 @@ proptest! {
     #[test]
     fn equals_brute_force((chain, q, clouds, bounds) in scene(1, 12)) {
         let frames = Frames::at(&chain, &q).unwrap();
-        let moments: Vec<Moments> = clouds.iter().map(cloud_moments).collect();
+        let moments = chain_moments(&clouds);
         let errors = JointErrors { value: bounds.clone(), gradient: vec![0.0; q.len() * q.len()] };
         for (phi, euclid) in [(&EuclideanDistance as &dyn Phi, true), (&PathLength as &dyn Phi, false)] {
             let got = values(&frames, &moments, phi, &errors);
@@ -63,14 +64,14 @@ proptest! {
     fn recursion_equals_plain_sum((chain, q, clouds, bounds) in scene(1, 12)) {
         let frames = Frames::at(&chain, &q).unwrap();
         let n = q.len();
-        let moments: Vec<Moments> = clouds.iter().map(cloud_moments).collect();
+        let moments = chain_moments(&clouds);
         let errors = JointErrors { value: bounds, gradient: vec![0.0; n * n] };
         let multi = values(&frames, &moments, &EuclideanDistance, &errors);
         let mut sum = vec![0.0; n];
         let mut ws = Workspace::new(n);
         let mut out = Measures::new(n);
         for (k, m) in moments.iter().enumerate() {
-            object_measures(&frames, k + 1, m, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
+            object_measures(&frames, k, m, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
             for i in 0..n {
                 sum[i] += out.value[i];
             }
@@ -85,7 +86,7 @@ proptest! {
     #[test]
     fn gradients_equal_finite_differences((chain, q, clouds, bounds) in scene(1, 12)) {
         let n = q.len();
-        let moments: Vec<Moments> = clouds.iter().map(cloud_moments).collect();
+        let moments = chain_moments(&clouds);
         let frames = Frames::at(&chain, &q).unwrap();
         for phi in [&EuclideanDistance as &dyn Phi, &PathLength] {
             let errors = synthetic_errors(&bounds, &q);
@@ -114,7 +115,7 @@ proptest! {
     #[test]
     fn invariant_under_base_motion((chain, q, clouds, bounds) in scene(1, 10), t in proptest::array::uniform3(-3.0..3.0f64), r in proptest::array::uniform3(-3.0..3.0f64)) {
         let n = q.len();
-        let moments: Vec<Moments> = clouds.iter().map(cloud_moments).collect();
+        let moments = chain_moments(&clouds);
         let errors = synthetic_errors(&bounds, &q);
         let base = nalgebra::Isometry3::new(t.into(), r.into());
         let mut a = Measures::new(n);
@@ -131,7 +132,9 @@ proptest! {
 
 #[test]
 fn bad_input_gets_typed_errors() {
+    use faultline_composite::{Input, InputError, Quantity};
     use faultline_measures::MeasuresError;
+    let wrong = |r: faultline_measures::Result<()>, which: Input| matches!(r, Err(MeasuresError::Input(InputError::WrongLength { input, .. })) if input == which);
     let chain =
         faultline_kinematics::dh_chain("two", &[faultline_kinematics::DhLink::revolute(1.0, 0.0, 0.0); 2])
             .unwrap();
@@ -139,44 +142,62 @@ fn bad_input_gets_typed_errors() {
     let m = Moments { m: 1.0, h: nalgebra::Vector3::zeros(), inertia: nalgebra::Matrix3::zeros() };
     let mut ws = Workspace::new(2);
     let mut out = Measures::new(2);
-    let ok = JointErrors::calibration(&[0.1, 0.1]).unwrap();
-    let r = multi_object_measures(&frames, &[m], &PathLength, &ok, &mut ws, &mut out);
-    assert!(matches!(r, Err(MeasuresError::WrongLength { what: "link moments", expected: 2, got: 1 })));
-    let r = multi_object_measures(
-        &frames,
-        &[m, m],
-        &PathLength,
-        &JointErrors::calibration(&[0.1]).unwrap(),
-        &mut ws,
-        &mut out,
-    );
-    assert!(matches!(r, Err(MeasuresError::WrongLength { what: "joint errors", .. })));
+    let ok = common::constant_errors(&[0.1, 0.1]).unwrap();
+    // n moments where n + 1 (base, links 1..n) are needed.
+    let r = multi_object_measures(&frames, &[m, m], &PathLength, &ok, &mut ws, &mut out);
     assert!(matches!(
-        JointErrors::calibration(&[0.1, -0.2]),
-        Err(MeasuresError::NegativeBound { joint: 2, .. })
+        r,
+        Err(MeasuresError::Input(InputError::WrongLength { input: Input::LinkMoments, expected: 3, got: 2 }))
+    ));
+    let one = common::constant_errors(&[0.1]).unwrap();
+    assert!(wrong(
+        multi_object_measures(&frames, &[m; 3], &PathLength, &one, &mut ws, &mut out),
+        Input::JointErrors
     ));
     assert!(matches!(
-        JointErrors::calibration(&[f64::NAN, 0.2]),
-        Err(MeasuresError::NonFinite { joint: 1, .. })
+        common::constant_errors(&[f64::NAN, 0.2]),
+        Err(InputError::NonFinite { quantity: Quantity::JointError, joint: 1, .. })
     ));
     let nan = JointErrors { value: vec![0.1, f64::NAN], gradient: vec![0.0; 4] };
     assert!(matches!(
-        multi_object_measures(&frames, &[m, m], &PathLength, &nan, &mut ws, &mut out),
-        Err(MeasuresError::NonFinite { joint: 2, .. })
+        multi_object_measures(&frames, &[m; 3], &PathLength, &nan, &mut ws, &mut out),
+        Err(MeasuresError::Input(InputError::NonFinite { quantity: Quantity::JointError, joint: 2, .. }))
+    ));
+    let nan_gradient = JointErrors { value: vec![0.1, 0.1], gradient: vec![0.0, 0.0, f64::NAN, 0.0] };
+    assert!(multi_object_measures(&frames, &[m; 3], &PathLength, &nan_gradient, &mut ws, &mut out).is_ok());
+    assert!(matches!(
+        multi_object_gradients(&frames, &[m; 3], &PathLength, &nan_gradient, &mut ws, &mut out),
+        Err(MeasuresError::Input(InputError::NonFinite {
+            quantity: Quantity::JointErrorGradient,
+            joint: 2,
+            ..
+        }))
     ));
     let bad = Moments { m: f64::INFINITY, ..m };
     assert!(matches!(
-        multi_object_measures(&frames, &[m, bad], &PathLength, &ok, &mut ws, &mut out),
-        Err(MeasuresError::NonFiniteMoments { link: 2 })
+        multi_object_measures(&frames, &[m, m, bad], &PathLength, &ok, &mut ws, &mut out),
+        Err(MeasuresError::Input(InputError::NonFiniteMoments { link: 2 }))
     ));
     assert!(matches!(
         object_measures(&frames, 3, &m, &PathLength, &ok, &mut ws, &mut out),
-        Err(MeasuresError::LinkOutOfRange { link: 3, n: 2 })
+        Err(MeasuresError::Input(InputError::LinkOutOfRange { link: 3, n: 2 }))
     ));
     let mut small = Workspace::new(1);
-    assert!(matches!(
-        multi_object_measures(&frames, &[m, m], &PathLength, &ok, &mut small, &mut out),
-        Err(MeasuresError::WrongLength { what: "workspace", .. })
+    assert!(wrong(
+        multi_object_measures(&frames, &[m; 3], &PathLength, &ok, &mut small, &mut out),
+        Input::Workspace
+    ));
+    let mut short = Measures::new(1);
+    assert!(wrong(
+        multi_object_measures(&frames, &[m; 3], &PathLength, &ok, &mut ws, &mut short),
+        Input::MeasureValues
+    ));
+    // Frames edited by hand out of shape are refused at the door, not indexed out of bounds.
+    let mut broken = frames.clone();
+    broken.link_poses.pop();
+    assert!(wrong(
+        multi_object_measures(&broken, &[m; 3], &PathLength, &ok, &mut ws, &mut out),
+        Input::FramesPoses
     ));
 }
 
@@ -190,8 +211,8 @@ fn planar_two_masses_by_hand() {
     let q = [0.0, std::f64::consts::FRAC_PI_2];
     let frames = Frames::at(&chain, &q).unwrap();
     let m = Moments { m: 1.0, h: nalgebra::Vector3::zeros(), inertia: nalgebra::Matrix3::zeros() };
-    let errors = JointErrors::calibration(&[1.0, 1.0]).unwrap();
-    let v = values(&frames, &[m, m], &PathLength, &errors);
+    let errors = common::constant_errors(&[1.0, 1.0]).unwrap();
+    let v = values(&frames, &[Moments::default(), m, m], &PathLength, &errors);
     assert!((v[0] - 3.0).abs() < 1e-14, "{v:?}"); // 1 + (√2)²
     assert!((v[1] - 1.0).abs() < 1e-14, "{v:?}");
 }

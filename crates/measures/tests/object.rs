@@ -6,7 +6,7 @@ mod common;
 use common::{brute_e2, close, cloud_moments, scene};
 use faultline_kinematics::{Frames, JointKind};
 use faultline_measures::{
-    object_gradients, object_measures, EuclideanDistance, JointErrors, Measures, PathLength, Phi, Workspace,
+    object_gradients, object_measures, EuclideanDistance, Measures, PathLength, Phi, Workspace,
 };
 use proptest::prelude::*;
 
@@ -19,7 +19,7 @@ proptest! {
         let k = 1 + pick % n;
         let frames = Frames::at(&chain, &q).unwrap();
         let m = cloud_moments(&clouds[k - 1]);
-        let errors = JointErrors::calibration(&bounds.iter().map(|b| b.abs()).collect::<Vec<_>>()).unwrap();
+        let errors = common::constant_errors(&bounds.iter().map(|b| b.abs()).collect::<Vec<_>>()).unwrap();
         let mut ws = Workspace::new(n);
         let mut out = Measures::new(n);
         for (phi, euclid) in [(&EuclideanDistance as &dyn Phi, true), (&PathLength as &dyn Phi, false)] {
@@ -74,14 +74,14 @@ proptest! {
         let k = 1 + pick % n;
         let frames = Frames::at(&chain, &q).unwrap();
         let m = cloud_moments(&clouds[k - 1]);
-        let errors = JointErrors::calibration(&bounds.iter().map(|b| b.abs()).collect::<Vec<_>>()).unwrap();
+        let errors = common::constant_errors(&bounds.iter().map(|b| b.abs()).collect::<Vec<_>>()).unwrap();
         let mut ws = Workspace::new(n);
         let mut out = Measures::new(n);
         object_gradients(&frames, k, &m, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
         for i in 1..=n {
             for j in 1..=n {
                 if !(i < j && j <= k) {
-                    prop_assert_eq!(out.gradient_of(i)[j - 1], 0.0, "d o_{}/dq_{} with k = {}", i, j, k);
+                    prop_assert_eq!(out.gradient_row(i - 1)[j - 1], 0.0, "d o_{}/dq_{} with k = {}", i, j, k);
                 }
             }
         }
@@ -108,7 +108,7 @@ proptest! {
         let bound = EuclideanDistance.value(qe) * lmin;
         // One revolute joint with a zero-length link, so link 1's frame is frame 0 turned by q.
         let chain = faultline_kinematics::dh_chain("one", &[faultline_kinematics::DhLink::revolute(0.0, 0.0, 0.0)]).unwrap();
-        let errors = JointErrors::calibration(&[qe]).unwrap();
+        let errors = common::constant_errors(&[qe]).unwrap();
         let mut ws = Workspace::new(1);
         let mut out = Measures::new(1);
         // Any axis placement: the measure is at least the bound.

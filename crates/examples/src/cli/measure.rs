@@ -3,11 +3,10 @@
 
 use std::fmt::Write;
 
+use faultline_composite::JointErrors;
 use faultline_failures::{parse_failure, Workspace as FailureWorkspace};
 use faultline_kinematics::Frames;
-use faultline_measures::{
-    multi_object_gradients, object_gradients, JointErrors, Measures, PhiKind, Workspace,
-};
+use faultline_measures::{multi_object_gradients, object_gradients, Measures, PhiKind, Workspace};
 use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use serde::Serialize;
 
@@ -79,7 +78,7 @@ pub fn run(args: &MeasureArgs) -> CliResult<String> {
     let mut out = Measures::new(n);
     let phi = phi_kind.phi();
     match args.link {
-        None => multi_object_gradients(&frames, &moments[1..], phi, &errors, &mut ws, &mut out)?,
+        None => multi_object_gradients(&frames, &moments, phi, &errors, &mut ws, &mut out)?,
         Some(k) => {
             let m =
                 moments.get(k).filter(|_| k >= 1).ok_or_else(|| format!("--link {k}: links are 1..={n}"))?;
@@ -101,7 +100,7 @@ pub fn run(args: &MeasureArgs) -> CliResult<String> {
                 status: failure_ws.status[i].as_str(),
                 joint_error: errors.value[i],
                 measure: out.value[i],
-                gradient: out.gradient_of(i + 1).to_vec(),
+                gradient: out.gradient_row(i).to_vec(),
             })
             .collect(),
         total: out.value.iter().sum(),

@@ -2,7 +2,7 @@
 
 use std::fmt::Write;
 
-use faultline_failures::{failed_configuration, FailureModel, FreeSwinging, Status, Stop};
+use faultline_failures::{failed_configuration, joint_index, FailureModel, FreeSwinging, Status, Stop};
 use faultline_kinematics::{Frames, JointKind};
 use serde::Serialize;
 
@@ -41,19 +41,20 @@ pub fn run(args: &SettleArgs) -> CliResult<String> {
     let robot = args.robot.load()?;
     let chain = &robot.chain;
     let q = robot.parse_q(&args.q)?;
-    let model = FreeSwinging::from_robot(&robot)?.only(args.joint)?;
+    let i = args.joint;
+    let index = joint_index(i, chain.dof())?;
+    let model = FreeSwinging::from_robot(&robot)?.only(index)?;
     let frames = Frames::at(chain, &q)?;
     let (errors, ws) = model.joint_errors(&frames)?;
-    let i = args.joint;
-    let status = ws.status_of(i)?;
+    let status = ws.status_of(index)?;
     let out = SettleOut {
         robot: chain.name.clone(),
         joint: i,
-        joint_error: errors.value[i - 1],
-        gradient: errors.gradient_of(i).to_vec(),
+        joint_error: errors.value[index],
+        gradient: errors.gradient_row(index).to_vec(),
         hit_stop: status.hit_stop(),
         neutral: status.is_neutral(),
-        settled_q: failed_configuration(&q, i, &errors)?,
+        settled_q: failed_configuration(&q, index, &errors)?,
     };
     if args.json {
         return Ok(serde_json::to_string_pretty(&out)? + "\n");

@@ -4,9 +4,9 @@
 
 use std::path::PathBuf;
 
+use faultline_composite::JointErrors;
 use faultline_failures::{FailureModel, FreeSwinging, Status, Workspace};
 use faultline_kinematics::{Chain, Frames, Inertial, JointKind, Limits, LoadOptions, Robot};
-use faultline_measures::JointErrors;
 use nalgebra::{Isometry3, Matrix3, Point3, UnitQuaternion, Vector3};
 use proptest::prelude::*;
 

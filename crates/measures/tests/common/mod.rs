@@ -74,3 +74,18 @@ pub fn brute_e2(frames: &Frames, i: usize, qe: f64, x: &Point3<f64>, euclidean: 
 pub fn close(a: f64, b: f64, rel: f64, scale: f64) -> bool {
     (a - b).abs() <= rel * (a.abs().max(b.abs()).max(scale))
 }
+
+/// Constant joint errors (one value per joint, zero gradient) for the measures' oracles.
+pub fn constant_errors(
+    values: &[f64],
+) -> faultline_composite::check::Result<faultline_composite::JointErrors> {
+    let n = values.len();
+    faultline_composite::JointErrors::new(values.to_vec(), vec![0.0; n * n])
+}
+
+/// Moments for frames 0..=n: a base object (a 5-unit point off the origin, which no joint
+/// moves and so no measure may count), then each link's cloud.
+pub fn chain_moments(clouds: &[Cloud]) -> Vec<Moments> {
+    let base = cloud_moments(&vec![(Point3::new(0.3, -0.2, 0.1), 5.0)]);
+    std::iter::once(base).chain(clouds.iter().map(cloud_moments)).collect()
+}

@@ -1,10 +1,11 @@
-//! The outboard quantities and the physics identity: with ρ the mass density, path length
-//! and q̃ = 1, δ̂_i is M_ii, the joint-space inertia matrix's diagonal.
+//! The physics identity: with ρ the mass density, path length and q̃ = 1, δ̂_i is M_ii,
+//! the joint-space inertia matrix's diagonal (the outboard pass itself is tested in
+//! faultline-composite).
+
+mod common;
 
 use faultline_kinematics::Frames;
-use faultline_measures::{
-    multi_object_measures, outboard_moments, JointErrors, Measures, Outboard, PathLength, Workspace,
-};
+use faultline_measures::{multi_object_measures, Measures, PathLength, Workspace};
 use faultline_moments::Moments;
 use nalgebra::{DMatrix, Matrix3, Matrix6xX, Point3, Vector3};
 use proptest::prelude::*;
@@ -55,41 +56,15 @@ proptest! {
         let n = chain.dof();
         let inertials = &inertials[..n];
         let frames = Frames::at(&chain, &q).unwrap();
-        let moments: Vec<Moments> = inertials.iter().map(|(m, c, i)| Moments::from_inertial(*m, *c, *i)).collect();
+        // The base (frame 0) carries a mass too, which moves with no joint and must not count.
+        let base = Moments::from_inertial(3.0, Vector3::new(0.1, 0.2, 0.3), Matrix3::identity());
+        let moments: Vec<Moments> = std::iter::once(base).chain(inertials.iter().map(|(m, c, i)| Moments::from_inertial(*m, *c, *i))).collect();
         let mut ws = Workspace::new(n);
         let mut out = Measures::new(n);
-        multi_object_measures(&frames, &moments, &PathLength, &JointErrors::calibration(&vec![1.0; n]).unwrap(), &mut ws, &mut out).unwrap();
+        multi_object_measures(&frames, &moments, &PathLength, &common::constant_errors(&vec![1.0; n]).unwrap(), &mut ws, &mut out).unwrap();
         let m = mass_matrix(&frames, inertials);
         for i in 0..n {
             prop_assert!((out.value[i] - m[(i, i)]).abs() <= 1e-10 * m[(i, i)].abs().max(1e-9), "joint {}: {} vs M_ii {}", i + 1, out.value[i], m[(i, i)]);
-        }
-    }
-
-    /// The outboard pass equals summing each link's shifted moments directly.
-    #[test]
-    fn outboard_equals_direct_sums(
-        (chain, q) in faultline_kinematics::strategies::chain_and_q(1, 10),
-        inertials in proptest::collection::vec(inertial(), 10),
-    ) {
-        let n = chain.dof();
-        let frames = Frames::at(&chain, &q).unwrap();
-        let moments: Vec<Moments> = inertials[..n].iter().map(|(m, c, i)| Moments::from_inertial(*m, *c, *i)).collect();
-        let mut out = vec![Outboard::ZERO; n];
-        outboard_moments(&frames, &moments, &mut out).unwrap();
-        for i in 0..n {
-            let p = frames.axes[i].point.coords;
-            let mut mass = 0.0;
-            let mut h = Vector3::zeros();
-            let mut inertia = Matrix3::zeros();
-            for (k, mk) in moments.iter().enumerate().skip(i) {
-                let w = mk.transformed(&frames.link_poses[k + 1]);
-                mass += w.m;
-                h += w.h - p * w.m;
-                inertia += w.inertia_about(&p);
-            }
-            prop_assert!((out[i].mass - mass).abs() < 1e-12 * mass.max(1.0));
-            prop_assert!((out[i].first_moment - h).norm() < 1e-10 * (1.0 + h.norm()));
-            prop_assert!((out[i].inertia - inertia).norm() < 1e-10 * (1.0 + inertia.norm()));
         }
     }
 }

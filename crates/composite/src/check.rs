@@ -1,0 +1,232 @@
+//! The input checks shared by every analysis crate: lengths, finiteness, bounds, joint and
+//! link indices, and the consistency of a [`Frames`] value — each once, each returning a
+//! typed [`InputError`] that names the joint or link (numbered 1..n) and the input.
+
+use faultline_kinematics::Frames;
+use faultline_moments::Moments;
+
+/// Which input a length check is about.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Input {
+    /// The joint errors q̃ (n values).
+    JointErrors,
+    /// The joint-error gradient ∇q̃ (n × n values).
+    JointErrorGradient,
+    /// The link moments (n + 1: the base, then links 1..n).
+    LinkMoments,
+    /// An output array of outboard quantities (n).
+    Outboard,
+    /// A measures output's values (n).
+    MeasureValues,
+    /// A measures output's gradients (n × n).
+    MeasureGradients,
+    /// A workspace made for another chain.
+    Workspace,
+    /// Weights over the joints (n).
+    Weights,
+    /// An output gradient over q (n).
+    Gradient,
+    /// The configuration q of a [`Frames`] value (n).
+    FramesQ,
+    /// The joint kinds of a [`Frames`] value (n).
+    FramesKinds,
+    /// The link poses of a [`Frames`] value (n + 1).
+    FramesPoses,
+    /// Per-joint values such as calibration bounds or locked values (n).
+    JointValues,
+    /// A configuration q (n).
+    Configuration,
+}
+
+impl std::fmt::Display for Input {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Input::JointErrors => "joint errors",
+            Input::JointErrorGradient => "joint-error gradient",
+            Input::LinkMoments => "link moments (base and links 1..n)",
+            Input::Outboard => "outboard output",
+            Input::MeasureValues => "measures output",
+            Input::MeasureGradients => "measures gradient output",
+            Input::Workspace => "workspace",
+            Input::Weights => "weights",
+            Input::Gradient => "gradient output",
+            Input::FramesQ => "frames (q)",
+            Input::FramesKinds => "frames (kinds)",
+            Input::FramesPoses => "frames (link poses)",
+            Input::JointValues => "per-joint values",
+            Input::Configuration => "configuration",
+        })
+    }
+}
+
+/// Which per-joint quantity a value check is about.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Quantity {
+    /// A joint error q̃_i.
+    JointError,
+    /// An entry ∂q̃_i/∂q_j of the joint-error gradient.
+    JointErrorGradient,
+    /// A calibration bound (rad or m).
+    CalibrationBound,
+    /// A locked joint's value (rad or m).
+    LockedValue,
+    /// A cost weight.
+    Weight,
+    /// A joint value q_i (rad or m).
+    JointValue,
+}
+
+impl std::fmt::Display for Quantity {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Quantity::JointError => "joint error",
+            Quantity::JointErrorGradient => "joint-error gradient",
+            Quantity::CalibrationBound => "calibration bound",
+            Quantity::LockedValue => "locked value",
+            Quantity::Weight => "weight",
+            Quantity::JointValue => "joint value q",
+        })
+    }
+}
+
+/// Bad input to an analysis routine; every variant names the input and the joint or link.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum InputError {
+    /// An input has the wrong number of entries for the chain.
+    #[error("{input} has {got} entries but the chain needs {expected}")]
+    WrongLength {
+        /// Which input.
+        input: Input,
+        /// Entries needed.
+        expected: usize,
+        /// Entries given.
+        got: usize,
+    },
+    /// A value is NaN or infinite.
+    #[error("joint {joint}: {quantity} is not finite ({value})")]
+    NonFinite {
+        /// Which quantity.
+        quantity: Quantity,
+        /// The joint it belongs to, numbered 1..n (for a gradient entry, its row).
+        joint: usize,
+        /// The value.
+        value: f64,
+    },
+    /// A value that is a magnitude is negative.
+    #[error("joint {joint}: {quantity} {value} is negative (it is a magnitude)")]
+    Negative {
+        /// Which quantity.
+        quantity: Quantity,
+        /// The joint, numbered 1..n.
+        joint: usize,
+        /// The value.
+        value: f64,
+    },
+    /// A joint index (a slice position, 0..n) is out of range.
+    #[error("joint index {index} is out of range: the chain has joints 1..={n} at indices 0..{n}")]
+    JointIndexOutOfRange {
+        /// The index given.
+        index: usize,
+        /// The chain's degrees of freedom.
+        n: usize,
+    },
+    /// A link index (0 the base, k for link k) is out of range.
+    #[error("link {link} does not exist (links are 0..={n}, 0 the base)")]
+    LinkOutOfRange {
+        /// The link asked for.
+        link: usize,
+        /// The chain's degrees of freedom.
+        n: usize,
+    },
+    /// A link's moments are not finite.
+    #[error("link {link}: moments are not finite")]
+    NonFiniteMoments {
+        /// The link, 0 (base) ..= n.
+        link: usize,
+    },
+}
+
+/// Shorthand for the checks' results.
+pub type Result<T> = std::result::Result<T, InputError>;
+
+/// `got == expected`, or [`InputError::WrongLength`] for `input`.
+///
+/// ```
+/// use faultline_composite::check::{length, Input};
+/// assert!(length(Input::Weights, 3, 3).is_ok());
+/// assert!(length(Input::Weights, 3, 2).is_err());
+/// ```
+pub fn length(input: Input, expected: usize, got: usize) -> Result<()> {
+    if expected != got {
+        return Err(InputError::WrongLength { input, expected, got });
+    }
+    Ok(())
+}
+
+/// Every value finite, or [`InputError::NonFinite`] naming the first bad one's joint
+/// (`values[i-1]` is joint i's; with `row_len = Some(n)` the values are an n × n
+/// row-major matrix and the joint is the row).
+pub fn finite(quantity: Quantity, values: &[f64], row_len: Option<usize>) -> Result<()> {
+    match values.iter().position(|v| !v.is_finite()) {
+        None => Ok(()),
+        Some(idx) => Err(InputError::NonFinite {
+            quantity,
+            joint: idx / row_len.unwrap_or(1).max(1) + 1,
+            value: values[idx],
+        }),
+    }
+}
+
+/// Every value finite and non-negative (a magnitude such as a calibration bound).
+///
+/// ```
+/// use faultline_composite::check::{magnitudes, Quantity};
+/// assert!(magnitudes(Quantity::CalibrationBound, &[0.1, 0.0]).is_ok());
+/// assert!(magnitudes(Quantity::CalibrationBound, &[0.1, -0.2]).is_err());
+/// ```
+pub fn magnitudes(quantity: Quantity, values: &[f64]) -> Result<()> {
+    finite(quantity, values, None)?;
+    match values.iter().position(|v| *v < 0.0) {
+        None => Ok(()),
+        Some(i) => Err(InputError::Negative { quantity, joint: i + 1, value: values[i] }),
+    }
+}
+
+/// `index < n`, or [`InputError::JointIndexOutOfRange`].
+pub fn joint_index(index: usize, n: usize) -> Result<()> {
+    if index >= n {
+        return Err(InputError::JointIndexOutOfRange { index, n });
+    }
+    Ok(())
+}
+
+/// `link <= n` (0 the base), or [`InputError::LinkOutOfRange`].
+pub fn link(link: usize, n: usize) -> Result<()> {
+    if link > n {
+        return Err(InputError::LinkOutOfRange { link, n });
+    }
+    Ok(())
+}
+
+/// One [`Moments`] per frame 0..=n (n + 1 entries), all finite.
+pub fn link_moments(moments: &[Moments], n: usize) -> Result<()> {
+    length(Input::LinkMoments, n + 1, moments.len())?;
+    match moments.iter().position(|m| !m.is_finite()) {
+        None => Ok(()),
+        Some(link) => Err(InputError::NonFiniteMoments { link }),
+    }
+}
+
+/// A [`Frames`] value is consistent with itself (n axes, kinds and q values, n + 1 link
+/// poses) and its q is finite; this is the check at the door of every routine that reads
+/// frames, so a hand-edited `Frames` cannot index out of bounds.
+pub fn frames(frames: &Frames) -> Result<()> {
+    let n = frames.dof();
+    length(Input::FramesQ, n, frames.q.len())?;
+    length(Input::FramesKinds, n, frames.kinds.len())?;
+    length(Input::FramesPoses, n + 1, frames.link_poses.len())?;
+    finite(Quantity::JointValue, &frames.q, None)
+}

@@ -1,0 +1,22 @@
+//! The per-configuration quantities that several faultline analysis crates share, one
+//! layer below them all (see `docs/architecture.md`):
+//!
+//! | module | what |
+//! |---|---|
+//! | [`outboard`] | [`Outboard`] U_i, h*_i, I*_i of links i..n about joint i's axis point (paper (25)-(30)), all i in one backward pass: [`outboard_moments`] — Pinocchio's composite-inertia accumulation, child into parent, in world axes |
+//! | [`joint_errors`] | [`JointErrors`]: each joint's error q̃_i (rad or m) and its gradient ∇q̃_i — what a failure model writes and a measure reads |
+//! | [`check`] | the input checks every crate above shares (lengths, finiteness, bounds, indices, frames), each returning an [`InputError`] |
+//!
+//! Index rule (every public API of the workspace): a Rust index is a slice position.
+//! Per-joint data has n entries, joint i at `[i-1]`; per-frame data (link poses, bodies,
+//! link moments) has n + 1 entries, link k at `[k]`, the base (frame 0) at `[0]`. Joint
+//! and link *numbers* 1..n appear only in text: docs, error messages, CLI output, JSON.
+#![forbid(unsafe_code)]
+
+pub mod check;
+pub mod joint_errors;
+pub mod outboard;
+
+pub use check::{Input, InputError, Quantity};
+pub use joint_errors::JointErrors;
+pub use outboard::{outboard_moments, outboard_moments_of, Outboard};

@@ -1,0 +1,126 @@
+//! The composite (outboard) quantities of the links beyond each joint, paper (25)-(30),
+//! in one backward pass — Pinocchio's composite-inertia accumulation (`crba.hxx`), child
+//! into parent, in world axes.
+//!
+//! They are a property of the chain's configuration and its link moments alone, and are
+//! read by the multi-object measures (weighting ρ of the interest objects), by the
+//! free-swinging failure model (physical masses), and by the redundancy resolvers through
+//! both; so they live here, below all three.
+
+use faultline_kinematics::Frames;
+use faultline_moments::Moments;
+use nalgebra::{Matrix3, Point3, Vector3};
+
+use crate::check::{self, Input, Result};
+
+/// The links i..n taken together, seen from joint i's axis point p_i (world axes).
+///
+/// With physical moments (ρ = mass density) these are the outboard mass, first moment and
+/// inertia that the free-swinging model and the joint-space inertia matrix use.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Outboard {
+    /// U_i = Σ_{k≥i} m_k (27): the net outboard interest parameter (kg for physical moments).
+    pub mass: f64,
+    /// h*_i = Σ_{k≥i} ∫ρ (x − p_i) dω (28), world axes; h*/U is the outboard centroid relative to p_i.
+    pub first_moment: Vector3<f64>,
+    /// I*_i = Σ_{k≥i} ∫ρ (‖x − p_i‖²E − (x − p_i)(x − p_i)ᵀ) dω (25), (29): about p_i, world axes.
+    pub inertia: Matrix3<f64>,
+}
+
+impl Outboard {
+    /// Nothing: zero mass and moments.
+    pub const ZERO: Outboard = Outboard {
+        mass: 0.0,
+        first_moment: Vector3::new(0.0, 0.0, 0.0),
+        inertia: Matrix3::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+    };
+
+    /// The same set seen from a point `offset` away: `offset = a − b` moves the reference
+    /// from a to b (parallel-axis shift of h and I), m.
+    ///
+    /// ```
+    /// use faultline_composite::Outboard;
+    /// use nalgebra::{Matrix3, Vector3};
+    /// let point = Outboard { mass: 2.0, first_moment: Vector3::zeros(), inertia: Matrix3::zeros() };
+    /// let seen = point.shifted(&Vector3::new(1.0, 0.0, 0.0));
+    /// assert_eq!(seen.about_axis(&Vector3::z()), 2.0); // m·d² about a parallel axis 1 m away
+    /// ```
+    pub fn shifted(&self, offset: &Vector3<f64>) -> Outboard {
+        let d = offset;
+        let h = &self.first_moment;
+        let inertia = self.inertia + Matrix3::identity() * (2.0 * d.dot(h) + self.mass * d.norm_squared())
+            - d * h.transpose()
+            - h * d.transpose()
+            - self.mass * d * d.transpose();
+        Outboard { mass: self.mass, first_moment: h + d * self.mass, inertia }
+    }
+
+    /// Adds another set seen from the same point.
+    pub fn add(&mut self, other: &Outboard) {
+        self.mass += other.mass;
+        self.first_moment += other.first_moment;
+        self.inertia += other.inertia;
+    }
+
+    /// The second moment about the line through the reference point along unit `z`:
+    /// z·I z = ∫ρ ‖(x − p) × z‖² dω (ρ-units × m²).
+    pub fn about_axis(&self, z: &Vector3<f64>) -> f64 {
+        z.dot(&(self.inertia * z))
+    }
+
+    /// Link k's moments (given in link frame k) in world axes, seen from frame k's origin.
+    pub fn of_link(frames: &Frames, k: usize, m: &Moments) -> Outboard {
+        let r = frames.link_poses[k].rotation.to_rotation_matrix();
+        let r = r.matrix();
+        Outboard { mass: m.m, first_moment: r * m.h, inertia: r * m.inertia * r.transpose() }
+    }
+}
+
+/// Fills `out[i-1]` with the outboard quantities of links i..n about joint i's axis point,
+/// for every joint i in O(n) (25)-(30). `moments` has n + 1 entries, link k's at `[k]` in
+/// link frame k (the base's at `[0]`, which no joint moves, is not read).
+///
+/// ```
+/// use faultline_composite::{outboard_moments, Outboard};
+/// use faultline_kinematics::{dh_chain, DhLink, Frames};
+/// use faultline_moments::Moments;
+/// use nalgebra::{Matrix3, Vector3};
+/// let chain = dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
+/// let frames = Frames::at(&chain, &[0.0, 0.0]).unwrap();
+/// let bob = Moments::from_inertial(1.0, Vector3::zeros(), Matrix3::zeros());
+/// let mut out = [Outboard::ZERO; 2];
+/// outboard_moments(&frames, &[Moments::default(), bob, bob], &mut out).unwrap();
+/// assert_eq!(out[0].mass, 2.0);
+/// assert!((out[0].about_axis(&Vector3::z()) - 5.0).abs() < 1e-12); // 1² + 2²
+/// ```
+pub fn outboard_moments(frames: &Frames, moments: &[Moments], out: &mut [Outboard]) -> Result<()> {
+    check::frames(frames)?;
+    check::link_moments(moments, frames.dof())?;
+    outboard_moments_of(frames, |k| moments.get(k), out)
+}
+
+/// The same backward pass with link k's moments given by `link(k)` for k = 1..n (`None`
+/// = an empty link), e.g. one object alone for the single-object measure; checks only
+/// `out`'s length (n) and the frames.
+pub fn outboard_moments_of<'a>(
+    frames: &Frames,
+    link: impl Fn(usize) -> Option<&'a Moments>,
+    out: &mut [Outboard],
+) -> Result<()> {
+    check::frames(frames)?;
+    let n = frames.dof();
+    check::length(Input::Outboard, n, out.len())?;
+    let mut acc = Outboard::ZERO;
+    let mut at = Point3::origin();
+    for i in (1..=n).rev() {
+        let p = frames.axes[i - 1].point;
+        acc = acc.shifted(&(at - p));
+        if let Some(m) = link(i) {
+            let o = Point3::from(frames.link_poses[i].translation.vector);
+            acc.add(&Outboard::of_link(frames, i, m).shifted(&(o - p)));
+        }
+        at = p;
+        out[i - 1] = acc;
+    }
+    Ok(())
+}

@@ -1,0 +1,110 @@
+//! The outboard pass (25)-(30) against direct sums of each link's moments moved to the
+//! world and shifted to the joint's axis point, and its typed input errors.
+
+use faultline_composite::{outboard_moments, outboard_moments_of, Input, InputError, Outboard};
+use faultline_kinematics::Frames;
+use faultline_moments::Moments;
+use nalgebra::{Matrix3, Vector3};
+use proptest::prelude::*;
+
+/// A random rigid-body inertial: mass, COM within 0.5 m, a valid inertia about the COM.
+fn inertial() -> impl Strategy<Value = (f64, Vector3<f64>, Matrix3<f64>)> {
+    (
+        0.1..5.0f64,
+        proptest::array::uniform3(-0.5..0.5f64),
+        proptest::array::uniform3(0.01..1.0f64),
+        proptest::array::uniform3(-3.0..3.0f64),
+    )
+        .prop_map(|(m, c, s, r)| {
+            let d = Matrix3::from_diagonal(&Vector3::new(s[1] + s[2], s[0] + s[2], s[0] + s[1]));
+            let rot = nalgebra::Rotation3::new(Vector3::from(r));
+            (m, Vector3::from(c), rot.matrix() * d * rot.matrix().transpose())
+        })
+}
+
+proptest! {
+    /// The outboard pass equals summing each link's shifted moments directly.
+    #[test]
+    fn outboard_equals_direct_sums(
+        (chain, q) in faultline_kinematics::strategies::chain_and_q(1, 10),
+        inertials in proptest::collection::vec(inertial(), 10),
+    ) {
+        let n = chain.dof();
+        let frames = Frames::at(&chain, &q).unwrap();
+        // Frame 0 (the base) carries a mass too: no joint moves it, so no sum may hold it.
+        let base = Moments::from_inertial(3.0, Vector3::new(0.1, 0.2, 0.3), Matrix3::identity());
+        let moments: Vec<Moments> = std::iter::once(base).chain(inertials[..n].iter().map(|(m, c, i)| Moments::from_inertial(*m, *c, *i))).collect();
+        let mut out = vec![Outboard::ZERO; n];
+        outboard_moments(&frames, &moments, &mut out).unwrap();
+        for i in 0..n {
+            let p = frames.axes[i].point.coords;
+            let mut mass = 0.0;
+            let mut h = Vector3::zeros();
+            let mut inertia = Matrix3::zeros();
+            for (k, mk) in moments.iter().enumerate().skip(i + 1) {
+                let w = mk.transformed(&frames.link_poses[k]);
+                mass += w.m;
+                h += w.h - p * w.m;
+                inertia += w.inertia_about(&p);
+            }
+            prop_assert!((out[i].mass - mass).abs() < 1e-12 * mass.max(1.0));
+            prop_assert!((out[i].first_moment - h).norm() < 1e-10 * (1.0 + h.norm()));
+            prop_assert!((out[i].inertia - inertia).norm() < 1e-10 * (1.0 + inertia.norm()));
+        }
+    }
+
+    /// With every link but one empty, the pass sees that link alone (what the
+    /// single-object measure uses).
+    #[test]
+    fn one_link_alone(
+        (chain, q) in faultline_kinematics::strategies::chain_and_q(1, 8),
+        (m, c, i) in inertial(),
+        pick in 0usize..100,
+    ) {
+        let n = chain.dof();
+        let k = 1 + pick % n;
+        let frames = Frames::at(&chain, &q).unwrap();
+        let mk = Moments::from_inertial(m, c, i);
+        let mut out = vec![Outboard::ZERO; n];
+        outboard_moments_of(&frames, |l| (l == k).then_some(&mk), &mut out).unwrap();
+        for j in 0..n {
+            if j + 1 > k {
+                prop_assert_eq!(out[j], Outboard::ZERO);
+            } else {
+                let p = frames.axes[j].point.coords;
+                let w = mk.transformed(&frames.link_poses[k]);
+                prop_assert!((out[j].mass - m).abs() < 1e-12 * m);
+                prop_assert!((out[j].first_moment - (w.h - p * w.m)).norm() < 1e-10 * (1.0 + w.h.norm()));
+            }
+        }
+    }
+}
+
+#[test]
+fn bad_shapes_are_typed_errors() {
+    let chain =
+        faultline_kinematics::dh_chain("two", &[faultline_kinematics::DhLink::revolute(1.0, 0.0, 0.0); 2])
+            .unwrap();
+    let frames = Frames::at(&chain, &[0.1, 0.2]).unwrap();
+    let m = Moments::from_inertial(1.0, Vector3::zeros(), Matrix3::zeros());
+    let mut out = [Outboard::ZERO; 2];
+    assert_eq!(
+        outboard_moments(&frames, &[m, m], &mut out),
+        Err(InputError::WrongLength { input: Input::LinkMoments, expected: 3, got: 2 })
+    );
+    assert_eq!(
+        outboard_moments(&frames, &[m, m, Moments { m: f64::NAN, ..m }], &mut out),
+        Err(InputError::NonFiniteMoments { link: 2 })
+    );
+    assert_eq!(
+        outboard_moments(&frames, &[m; 3], &mut out[..1]),
+        Err(InputError::WrongLength { input: Input::Outboard, expected: 2, got: 1 })
+    );
+    let mut broken = frames.clone();
+    broken.q[0] = f64::NAN;
+    assert!(matches!(outboard_moments(&frames, &[m; 3], &mut out), Ok(())));
+    assert!(matches!(
+        outboard_moments(&broken, &[m; 3], &mut out),
+        Err(InputError::NonFinite { joint: 1, .. })
+    ));
+}
