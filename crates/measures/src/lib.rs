@@ -3,7 +3,8 @@
 //!
 //! - [`phi`]: the point-error shape φ — path length (2), Euclidean distance (3), or yours.
 //! - [`point`]: the point error e_i (1)-(4).
-//! - [`multi`]: the multi-object measure δ̂_i for all i in O(n) (22)-(31) and all gradients in O(n²) (32)-(36).
+//! - [`multi`]: the multi-object measure δ̂_i for all i in O(n) (22)-(31) and all gradients in O(n²) (32)-(36);
+//!   [`measure`] over any [`Objects`] (all links, or one object) is the one evaluation behind every measure.
 //! - [`object`]: the single-object measure o_i(Ω_k) (7), (14), (15) and its gradient (16)-(21).
 //! - [`cost`]: costs over several anticipated failures, f = Σ w_i δ̂_i, and their gradients.
 //!
@@ -25,7 +26,7 @@ pub mod point;
 
 pub use cost::weighted_cost;
 pub use error::{MeasuresError, Result};
-pub use multi::{multi_object_gradients, multi_object_measures, Measures, Workspace};
+pub use multi::{measure, multi_object_gradients, multi_object_measures, Measures, Objects, Workspace};
 pub use object::{object_gradients, object_measures};
 pub use phi::{EuclideanDistance, PathLength, Phi, PhiKind};
 pub use point::point_error_squared;

@@ -1,7 +1,7 @@
 //! The multi-object measure δ̂_i = Σ_{k≥i} o_i(Ω_k) (22) for every joint in O(n) (26), (31),
 //! and every gradient ∇δ̂_i in O(n²) (32)-(36).
 
-use faultline_composite::check::{self, Input};
+use faultline_composite::check::{self, Input, InputError};
 use faultline_composite::{outboard_moments_of, JointErrors, Outboard};
 use faultline_kinematics::{Frames, JointKind};
 use faultline_moments::Moments;
@@ -64,41 +64,97 @@ impl Measures {
     }
 }
 
-/// Checks the inputs every measure shares (joint errors — their gradient too when
-/// `gradients` — workspace and output sizes).
-pub(crate) fn check_inputs(
+/// Which objects a measure is over: every link's (δ̂_i, (22)) or one object on one link
+/// (o_i(Ω_K), (7)).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Objects<'a> {
+    /// One object per frame 0..=n (n + 1 entries, link k's at `[k]` in link frame k; the
+    /// base's at `[0]` is checked but moves with no joint): the multi-object measure δ̂_i.
+    AllLinks(&'a [Moments]),
+    /// One object rigidly attached to link `link` (0..=n), its moments in that link's
+    /// frame: the single-object measure o_i(Ω_K).
+    One {
+        /// The link K it is attached to (0 the base: it moves with no joint).
+        link: usize,
+        /// Its moments in link frame K.
+        moments: &'a Moments,
+    },
+}
+
+impl<'a> Objects<'a> {
+    /// Checks the objects against an n-joint chain: lengths, link index, finiteness.
+    pub fn check(&self, n: usize) -> Result<()> {
+        match *self {
+            Objects::AllLinks(moments) => check::link_moments(moments, n)?,
+            Objects::One { link, moments } => {
+                check::link(link, n)?;
+                if !moments.is_finite() {
+                    return Err(InputError::NonFiniteMoments { link }.into());
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Link k's object (k = 1..n), if it has one.
+    fn of_link(&self, k: usize) -> Option<&'a Moments> {
+        match *self {
+            Objects::AllLinks(moments) => moments.get(k),
+            Objects::One { link, moments } => (k == link).then_some(moments),
+        }
+    }
+
+    /// The last joint that moves any object: n for all links, K for one object on link K.
+    fn last_moved(&self, n: usize) -> usize {
+        match *self {
+            Objects::AllLinks(_) => n,
+            Objects::One { link, .. } => link,
+        }
+    }
+}
+
+/// The one evaluation behind every measure, checked at the door: the outboard pass over
+/// `objects` (25)-(30), the values (26), (31) for every joint and, `with_gradients`,
+/// every gradient (32)-(36) (for one object on link K only the joints j ≤ K move it,
+/// (18)). `out.value[i-1]`, row i−1 of `out.gradient` for joint i.
+///
+/// ```
+/// use faultline_composite::JointErrors;
+/// use faultline_kinematics::{dh_chain, DhLink, Frames};
+/// use faultline_measures::{measure, Measures, Objects, PathLength, Workspace};
+/// use faultline_moments::Moments;
+/// use nalgebra::{Matrix3, Vector3};
+/// let chain = dh_chain("one", &[DhLink::revolute(1.0, 0.0, 0.0)]).unwrap();
+/// let frames = Frames::at(&chain, &[0.0]).unwrap();
+/// let bob = Moments::from_inertial(2.0, Vector3::zeros(), Matrix3::zeros()); // 1 m from the axis
+/// let errors = JointErrors::new(vec![0.5], vec![0.0]).unwrap();
+/// let (mut ws, mut out) = (Workspace::new(1), Measures::new(1));
+/// measure(&frames, Objects::One { link: 1, moments: &bob }, &PathLength, &errors, &mut ws, &mut out, true).unwrap();
+/// assert!((out.value[0] - 2.0 * 0.25).abs() < 1e-15); // m · q̃² · r²
+/// ```
+pub fn measure(
     frames: &Frames,
+    objects: Objects<'_>,
+    phi: &dyn Phi,
     errors: &JointErrors,
-    ws: &Workspace,
-    out: &Measures,
-    gradients: bool,
+    ws: &mut Workspace,
+    out: &mut Measures,
+    with_gradients: bool,
 ) -> Result<()> {
     check::frames(frames)?;
     let n = frames.dof();
-    if gradients {
+    if with_gradients {
         errors.check(n)?;
     } else {
         errors.check_values(n)?;
     }
     ws.check(n)?;
-    out.check(n)
-}
-
-/// The one evaluation behind every measure: the outboard pass over the links that
-/// `link(k)` gives, the values, and — with `gradients_upto = Some(last)` — the gradients
-/// for the joints j ≤ last that move an object. Inputs are already checked.
-pub(crate) fn evaluate<'a>(
-    frames: &Frames,
-    link: impl Fn(usize) -> Option<&'a Moments>,
-    phi: &dyn Phi,
-    errors: &JointErrors,
-    ws: &mut Workspace,
-    out: &mut Measures,
-    gradients_upto: Option<usize>,
-) -> Result<()> {
-    outboard_moments_of(frames, link, &mut ws.outboard)?;
+    out.check(n)?;
+    objects.check(n)?;
+    outboard_moments_of(frames, |k| objects.of_link(k), &mut ws.outboard)?;
     values_from_outboard(frames, phi, errors, &ws.outboard, &mut out.value);
-    if let Some(last) = gradients_upto {
+    if with_gradients {
+        let last = objects.last_moved(n);
         gradients_from_outboard(frames, phi, errors, &ws.outboard, last, &mut out.gradient);
     }
     Ok(())
@@ -115,9 +171,7 @@ pub fn multi_object_measures(
     ws: &mut Workspace,
     out: &mut Measures,
 ) -> Result<()> {
-    check_inputs(frames, errors, ws, out, false)?;
-    check::link_moments(moments, frames.dof())?;
-    evaluate(frames, |k| moments.get(k), phi, errors, ws, out, None)
+    measure(frames, Objects::AllLinks(moments), phi, errors, ws, out, false)
 }
 
 /// δ̂_i and ∇δ̂_i for all joints in O(n²) (32)-(36); `out.value` is filled too.
@@ -129,13 +183,11 @@ pub fn multi_object_gradients(
     ws: &mut Workspace,
     out: &mut Measures,
 ) -> Result<()> {
-    check_inputs(frames, errors, ws, out, true)?;
-    check::link_moments(moments, frames.dof())?;
-    evaluate(frames, |k| moments.get(k), phi, errors, ws, out, Some(frames.dof()))
+    measure(frames, Objects::AllLinks(moments), phi, errors, ws, out, true)
 }
 
 /// Values from outboard quantities: (26) and (31).
-pub(crate) fn values_from_outboard(
+fn values_from_outboard(
     frames: &Frames,
     phi: &dyn Phi,
     errors: &JointErrors,
@@ -159,7 +211,7 @@ pub(crate) fn values_from_outboard(
 /// - prismatic j: 2(h*_j + U_j d)ᵀ A ẑ_j. The paper's (35) prints only the U_j d term;
 ///   the h*_j term is needed whenever the outboard centroid is off joint j's axis point
 ///   (checked against finite differences in the tests).
-pub(crate) fn gradients_from_outboard(
+fn gradients_from_outboard(
     frames: &Frames,
     phi: &dyn Phi,
     errors: &JointErrors,
