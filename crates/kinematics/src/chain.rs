@@ -5,11 +5,13 @@ use std::path::PathBuf;
 
 use nalgebra::{Isometry3, Matrix3, Point3, Translation3, UnitQuaternion, UnitVector3, Vector3};
 
-use crate::error::{KinematicsError, Result};
+use crate::error::{Item, KinematicsError, ParameterProblem, Result};
+use crate::notice::Notice;
 
 /// How a joint moves: a rotation about its axis (rad) or a translation along it (m).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 pub enum JointKind {
     /// Rotation about the axis, q in radians.
     Revolute,
@@ -28,7 +30,8 @@ impl JointKind {
 }
 
 /// A joint's travel limits, in rad (revolute) or m (prismatic).
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Limits {
     /// Lowest allowed value.
     pub lower: f64,
@@ -185,7 +188,7 @@ pub struct Chain {
     /// Fixed transform from link frame n to the tool (end) frame.
     pub tool: Isometry3<f64>,
     /// Notices produced while building (merged side branches, ...), for the user.
-    pub notices: Vec<String>,
+    pub notices: Vec<Notice>,
 }
 
 impl Chain {
@@ -211,39 +214,39 @@ impl Chain {
 
     /// Checks the model: finite parameters, unit axes, ordered limits, one body per link.
     pub fn validate(&self, path: &std::path::Path) -> Result<()> {
-        let bad = |item: &'static str, name: &str, message: String| KinematicsError::InvalidParameter {
+        let bad = |item: Item, name: &str, problem: ParameterProblem| KinematicsError::InvalidParameter {
             path: path.to_path_buf(),
             item,
             name: name.to_string(),
-            message,
+            problem,
         };
         if self.bodies.len() != self.joints.len() + 1 {
             return Err(bad(
-                "link",
+                Item::Link,
                 &self.name,
-                format!("{} bodies for {} joints (need n + 1)", self.bodies.len(), self.joints.len()),
+                ParameterProblem::BodyCount { bodies: self.bodies.len(), joints: self.joints.len() },
             ));
         }
         for j in &self.joints {
             if !iso_finite(&j.before) || !iso_finite(&j.after) {
-                return Err(bad("joint", &j.name, "placement is not finite".into()));
+                return Err(bad(Item::Joint, &j.name, ParameterProblem::PlacementNotFinite));
             }
             let a = j.axis.into_inner();
             if !a.iter().all(|v| v.is_finite()) || (a.norm() - 1.0).abs() > 1e-9 {
-                return Err(bad("joint", &j.name, "axis is not a finite unit vector".into()));
+                return Err(bad(Item::Joint, &j.name, ParameterProblem::AxisNotUnit));
             }
             if let Some(l) = j.limits {
                 if !l.lower.is_finite() || !l.upper.is_finite() || l.lower > l.upper {
                     return Err(bad(
-                        "joint",
+                        Item::Joint,
                         &j.name,
-                        format!("limits [{}, {}] are not finite and ordered", l.lower, l.upper),
+                        ParameterProblem::LimitsInvalid { lower: l.lower, upper: l.upper },
                     ));
                 }
             }
         }
         if !iso_finite(&self.tool) || !iso_finite(&self.base) {
-            return Err(bad("link", &self.name, "tool or base pose is not finite".into()));
+            return Err(bad(Item::Link, &self.name, ParameterProblem::ToolOrBaseNotFinite));
         }
         for b in &self.bodies {
             for (pose, i) in &b.inertials {
@@ -253,7 +256,7 @@ impl Chain {
                     && i.com.iter().all(|v| v.is_finite())
                     && i.inertia_com.iter().all(|v| v.is_finite());
                 if !ok {
-                    return Err(bad("link", &b.name, "inertial is not finite or has negative mass".into()));
+                    return Err(bad(Item::Link, &b.name, ParameterProblem::InertialInvalid));
                 }
             }
         }

@@ -1,37 +1,106 @@
-//! The kinematics crate's error type.
+//! The kinematics crate's error type: every variant carries the data of what is wrong
+//! (file, link, joint, value), and its `Display` is one line naming them.
 
+use std::fmt;
 use std::path::PathBuf;
 
 /// Everything that can go wrong building a chain or evaluating it; each variant names
 /// the file, link or joint involved.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum KinematicsError {
     /// A robot file could not be read.
-    #[error("cannot read {path}: {source}")]
+    #[error("cannot read {}: {source}", .path.display())]
     Io {
         /// The file.
         path: PathBuf,
         /// The underlying I/O error.
         source: std::io::Error,
     },
-    /// A D-H robot file (TOML) is malformed.
-    #[error("{path}: malformed robot file: {message}")]
+    /// A D-H robot file is not valid TOML, or a value has the wrong type or is missing.
+    #[cfg(feature = "dh-file")]
+    #[error("{}{}: malformed robot file: {}", .path.display(), location(*.line, *.column), one_line(.source.message()))]
+    Toml {
+        /// The file.
+        path: PathBuf,
+        /// The line (1-based) of the problem, when known.
+        line: Option<usize>,
+        /// The column (1-based, in characters) of the problem, when known.
+        column: Option<usize>,
+        /// The TOML parser's error (boxed: it is large).
+        source: Box<toml::de::Error>,
+    },
+    /// A D-H robot file has a key the format does not define.
+    #[error("{}: malformed robot file: unknown key '{key}' in {table}", .path.display())]
+    UnknownKey {
+        /// The file.
+        path: PathBuf,
+        /// The table holding it (`the top level`, `link 2`, `link 2 inertial`, `tool`, ...).
+        table: String,
+        /// The key.
+        key: String,
+    },
+    /// A D-H robot file states a `weighting`: that is an analysis choice, not a robot property.
+    #[error("{}: the robot file sets 'weighting', which robot files no longer hold: remove it and pass --weighting geometry|inertial on the command line instead", .path.display())]
+    WeightingInRobotFile {
+        /// The file.
+        path: PathBuf,
+    },
+    /// A D-H robot file is well-formed TOML but describes no valid robot.
+    #[error("{}: malformed robot file: {problem}", .path.display())]
     RobotFile {
         /// The file.
         path: PathBuf,
-        /// What is wrong, with the TOML location when known.
-        message: String,
+        /// What is wrong.
+        problem: RobotFileProblem,
     },
-    /// A URDF file is malformed or unsupported.
-    #[error("{path}: malformed URDF: {message}")]
+    /// A URDF file is not XML, or not URDF as urdf-rs reads it.
+    #[cfg(feature = "urdf")]
+    #[error("{}: malformed URDF: {}", .path.display(), one_line(&.source.to_string()))]
+    UrdfXml {
+        /// The file.
+        path: PathBuf,
+        /// The URDF reader's error.
+        source: urdf_rs::UrdfError,
+    },
+    /// A URDF file is XML but its link tree is malformed.
+    #[error("{}: malformed URDF: {problem}", .path.display())]
     Urdf {
         /// The file.
         path: PathBuf,
         /// What is wrong.
-        message: String,
+        problem: UrdfProblem,
+    },
+    /// The robot file's extension names no format faultline reads.
+    #[error("{}: unknown robot file type '{extension}': expected .toml (D-H) or .urdf", .path.display())]
+    UnknownFileType {
+        /// The file.
+        path: PathBuf,
+        /// Its extension (lower case, possibly empty).
+        extension: String,
+    },
+    /// The robot file's format is known but its loader was not built in.
+    #[error("{}: {format} files cannot be read: faultline-kinematics was built without its '{feature}' feature", .path.display())]
+    FormatDisabled {
+        /// The file.
+        path: PathBuf,
+        /// The format (`D-H robot file`, `URDF`).
+        format: &'static str,
+        /// The cargo feature that brings its loader.
+        feature: &'static str,
+    },
+    /// A mesh reference uses a URI scheme other than `package://` or `file://`.
+    #[error("{}: mesh '{uri}': unsupported URI scheme '{scheme}://' (use package://, file:// or a path)", .path.display())]
+    UnsupportedUri {
+        /// The robot file.
+        path: PathBuf,
+        /// The mesh URI.
+        uri: String,
+        /// Its scheme.
+        scheme: String,
     },
     /// A link named on the command line or in a file does not exist.
-    #[error("{path}: no link named '{link}' (links: {candidates})")]
+    #[error("{}: no link named '{link}' (links: {candidates})", .path.display())]
     UnknownLink {
         /// The file.
         path: PathBuf,
@@ -42,7 +111,7 @@ pub enum KinematicsError {
     },
     /// The default base or tip link is ambiguous; the candidates are listed.
     #[error(
-        "{path}: cannot choose the {which} link: candidates are {candidates}; name one with --{which} LINK"
+        "{}: cannot choose the {which} link: candidates are {candidates}; name one with --{which} LINK", .path.display()
     )]
     Ambiguous {
         /// The file.
@@ -53,7 +122,7 @@ pub enum KinematicsError {
         candidates: String,
     },
     /// The tip link is not below the base link.
-    #[error("{path}: link '{tip}' is not below link '{base}'")]
+    #[error("{}: link '{tip}' is not below link '{base}'", .path.display())]
     NotAChain {
         /// The file.
         path: PathBuf,
@@ -63,7 +132,7 @@ pub enum KinematicsError {
         tip: String,
     },
     /// A joint on the chain has a type faultline does not model.
-    #[error("{path}: joint '{joint}' is {kind}; only revolute, continuous, prismatic and fixed joints can lie on the chain")]
+    #[error("{}: joint '{joint}' is {kind}; only revolute, continuous, prismatic and fixed joints can lie on the chain", .path.display())]
     UnsupportedJoint {
         /// The file.
         path: PathBuf,
@@ -73,7 +142,7 @@ pub enum KinematicsError {
         kind: String,
     },
     /// A mimic joint lies on the chain.
-    #[error("{path}: joint '{joint}' on the chain mimics '{mimicked}'; mimic joints on the chain are not supported")]
+    #[error("{}: joint '{joint}' on the chain mimics '{mimicked}'; mimic joints on the chain are not supported", .path.display())]
     MimicOnChain {
         /// The file.
         path: PathBuf,
@@ -83,19 +152,19 @@ pub enum KinematicsError {
         mimicked: String,
     },
     /// A numeric parameter of a joint or link is invalid (NaN, infinite, zero axis, lower > upper, ...).
-    #[error("{path}: {item} '{name}': {message}")]
+    #[error("{}: {item} '{name}': {problem}", .path.display())]
     InvalidParameter {
         /// The file (empty when the chain was built in code).
         path: PathBuf,
-        /// `joint` or `link`.
-        item: &'static str,
-        /// Its name.
+        /// A joint or a link.
+        item: Item,
+        /// Its name (the chain's name for problems of the whole chain).
         name: String,
         /// What is wrong.
-        message: String,
+        problem: ParameterProblem,
     },
     /// A `package://` mesh could not be resolved through the search paths.
-    #[error("{path}: cannot resolve '{uri}': package '{package}' not found (searched: {searched})")]
+    #[error("{}: cannot resolve '{uri}': package '{package}' not found (searched: {searched})", .path.display())]
     PackageNotFound {
         /// The URDF.
         path: PathBuf,
@@ -132,13 +201,15 @@ pub enum KinematicsError {
         /// The named configurations, comma separated.
         known: String,
     },
-    /// A configuration string could not be parsed.
-    #[error("cannot parse configuration '{text}': {message}")]
+    /// An entry of a configuration string is not a number.
+    #[error("cannot parse configuration '{text}': '{entry}': {source}")]
     BadConfiguration {
         /// The text given.
         text: String,
-        /// What is wrong.
-        message: String,
+        /// The entry that is not a number.
+        entry: String,
+        /// The number parser's error.
+        source: std::num::ParseFloatError,
     },
     /// A link index is out of range.
     #[error("link {link} does not exist (the chain has links 0..={n})")]
@@ -148,12 +219,11 @@ pub enum KinematicsError {
         /// The chain's degrees of freedom.
         n: usize,
     },
-    /// Inverse kinematics was given a target or settings it cannot work with (not finite,
-    /// a non-positive step, negative tolerances or damping).
-    #[error("inverse kinematics: {message}")]
+    /// Inverse kinematics was given a target or settings it cannot work with.
+    #[error("inverse kinematics: {problem}")]
     InvalidIkRequest {
         /// What is wrong.
-        message: String,
+        problem: IkProblem,
     },
     /// Inverse kinematics did not reach the pose within tolerance.
     #[error("inverse kinematics did not reach the pose after {iterations} iterations: position residual {position_residual:.3e} m, orientation residual {orientation_residual:.3e} rad")]
@@ -167,6 +237,328 @@ pub enum KinematicsError {
         /// The best configuration found.
         best_q: Vec<f64>,
     },
+}
+
+/// What a parameter error is about: a joint or a link.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Item {
+    /// A joint.
+    Joint,
+    /// A link (or the chain as a whole, named by the chain's name).
+    Link,
+}
+
+impl fmt::Display for Item {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Item::Joint => "joint",
+            Item::Link => "link",
+        })
+    }
+}
+
+/// What is wrong with a joint's or link's numbers.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ParameterProblem {
+    /// `bodies.len() != joints.len() + 1`.
+    #[error("{bodies} bodies for {joints} joints (need n + 1)")]
+    BodyCount {
+        /// Bodies given.
+        bodies: usize,
+        /// Joints given.
+        joints: usize,
+    },
+    /// A joint's `before`/`after` placement is not finite.
+    #[error("placement is not finite")]
+    PlacementNotFinite,
+    /// A joint axis is not a finite unit vector.
+    #[error("axis is not a finite unit vector")]
+    AxisNotUnit,
+    /// A URDF `<axis>` is zero or not finite.
+    #[error("<axis> {axis:?} is zero or not finite")]
+    AxisZero {
+        /// The axis as written.
+        axis: [f64; 3],
+    },
+    /// Limits are not finite or lower > upper.
+    #[error("limits [{lower}, {upper}] are not finite and ordered")]
+    LimitsInvalid {
+        /// Lower limit.
+        lower: f64,
+        /// Upper limit.
+        upper: f64,
+    },
+    /// A URDF `<limit>` has a NaN.
+    #[error("<limit> [{lower}, {upper}] is not a number")]
+    LimitNotANumber {
+        /// Lower limit.
+        lower: f64,
+        /// Upper limit.
+        upper: f64,
+    },
+    /// A URDF `<limit>` has lower above upper.
+    #[error("<limit> lower {lower} is above upper {upper}")]
+    LimitReversed {
+        /// Lower limit.
+        lower: f64,
+        /// Upper limit.
+        upper: f64,
+    },
+    /// A URDF `<limit>` is bounded on one side only.
+    #[error("<limit> [{lower}, {upper}] is bounded on one side only; give both or neither")]
+    LimitOneSided {
+        /// Lower limit.
+        lower: f64,
+        /// Upper limit.
+        upper: f64,
+    },
+    /// A D-H link gives one of `lower`/`upper` without the other.
+    #[error("give both lower and upper, or neither")]
+    HalfLimits,
+    /// The tool or base pose is not finite.
+    #[error("tool or base pose is not finite")]
+    ToolOrBaseNotFinite,
+    /// An inertial is not finite or has a negative mass.
+    #[error("inertial is not finite or has negative mass")]
+    InertialInvalid,
+    /// A D-H parameter (`a`, `d`, `alpha`, `theta`) is not finite.
+    #[error("{parameter} = {value} is not finite")]
+    DhNotFinite {
+        /// The parameter's name.
+        parameter: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// A D-H link's inertia tensor is not symmetric.
+    #[error("inertia is not symmetric")]
+    InertiaNotSymmetric,
+    /// A URDF `<origin>` (of the element named) is not finite.
+    #[error("{}<origin> xyz {xyz:?} rpy {rpy:?} is not finite", .element.prefix())]
+    OriginNotFinite {
+        /// The element holding the origin (the joint itself, or an element of a link).
+        element: Element,
+        /// xyz as written, m.
+        xyz: [f64; 3],
+        /// rpy as written, rad.
+        rpy: [f64; 3],
+    },
+    /// A URDF `<mimic>` multiplier or offset is not finite.
+    #[error("<mimic> {attribute} is not finite")]
+    MimicNotFinite {
+        /// `multiplier` or `offset`.
+        attribute: &'static str,
+    },
+    /// A URDF `<inertial>` mass or inertia is not finite.
+    #[error("<inertial> mass or inertia is not finite")]
+    InertialNotFinite,
+    /// A URDF `<inertial>` mass is negative.
+    #[error("<inertial> mass {mass} is negative")]
+    NegativeMass {
+        /// The mass, kg.
+        mass: f64,
+    },
+    /// A URDF geometry's sizes are negative or not finite.
+    #[error("{}{geometry} {values:?} must be finite and not negative", .element.prefix())]
+    GeometryInvalid {
+        /// [`Element::Collision`] or [`Element::Visual`].
+        element: Element,
+        /// The shape and its attributes (`<box> size`, `<cylinder> radius/length`, ...).
+        geometry: &'static str,
+        /// The values as written, m.
+        values: Vec<f64>,
+    },
+    /// A URDF `<mesh>` scale is not finite.
+    #[error("{}<mesh> scale {scale:?} is not finite", .element.prefix())]
+    MeshScaleNotFinite {
+        /// [`Element::Collision`] or [`Element::Visual`].
+        element: Element,
+        /// The scale as written.
+        scale: [f64; 3],
+    },
+    /// A placement composed while merging links overflowed.
+    #[error("a merged placement is not finite")]
+    MergedPlacementNotFinite,
+}
+
+/// The URDF element a parameter problem lies in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Element {
+    /// The joint itself (its `<origin>`).
+    Joint,
+    /// A link's `<inertial>`.
+    Inertial,
+    /// A link's `<collision>`.
+    Collision,
+    /// A link's `<visual>`.
+    Visual,
+}
+
+impl Element {
+    /// The element's tag followed by a space (`""` for the joint itself), to prefix a message.
+    pub fn prefix(self) -> &'static str {
+        match self {
+            Element::Joint => "",
+            Element::Inertial => "<inertial> ",
+            Element::Collision => "<collision> ",
+            Element::Visual => "<visual> ",
+        }
+    }
+}
+
+/// What is wrong with a D-H robot file that is well-formed TOML.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum RobotFileProblem {
+    /// The file has no `[[link]]`.
+    #[error("the robot has no [[link]]")]
+    NoLinks,
+    /// `gravity` is not finite.
+    #[error("gravity {gravity:?} is not finite")]
+    GravityNotFinite {
+        /// The gravity as written, m/s².
+        gravity: [f64; 3],
+    },
+    /// A named configuration does not fit the chain.
+    #[error("configuration '{name}': {source}")]
+    Configuration {
+        /// The configuration's name.
+        name: String,
+        /// Why it does not fit (length, finiteness).
+        source: Box<KinematicsError>,
+    },
+}
+
+/// Which end of a URDF joint a link is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LinkRole {
+    /// `<parent link>`.
+    Parent,
+    /// `<child link>`.
+    Child,
+}
+
+impl fmt::Display for LinkRole {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            LinkRole::Parent => "parent",
+            LinkRole::Child => "child",
+        })
+    }
+}
+
+/// What is wrong with a URDF's link tree.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum UrdfProblem {
+    /// The XML nests deeper than the reader accepts.
+    #[error("XML nested deeper than {max} elements")]
+    TooDeep {
+        /// The deepest nesting accepted.
+        max: usize,
+    },
+    /// The robot has no `<link>`.
+    #[error("the robot has no <link>")]
+    NoLinks,
+    /// Two links share a name.
+    #[error("two links are named '{link}'")]
+    DuplicateLink {
+        /// The name.
+        link: String,
+    },
+    /// Two joints share a name.
+    #[error("two joints are named '{joint}'")]
+    DuplicateJoint {
+        /// The name.
+        joint: String,
+    },
+    /// A joint names a link that does not exist.
+    #[error("joint '{joint}' names {role} link '{link}', which does not exist")]
+    MissingLink {
+        /// The joint.
+        joint: String,
+        /// Parent or child.
+        role: LinkRole,
+        /// The link named.
+        link: String,
+    },
+    /// A joint connects a link to itself.
+    #[error("joint '{joint}' connects link '{link}' to itself (a cycle)")]
+    SelfLoop {
+        /// The joint.
+        joint: String,
+        /// The link.
+        link: String,
+    },
+    /// A link is the child of two joints.
+    #[error("link '{link}' has two parents: joints '{first}' and '{second}'")]
+    TwoParents {
+        /// The link.
+        link: String,
+        /// The first joint naming it as child.
+        first: String,
+        /// The second.
+        second: String,
+    },
+    /// Every link has a parent.
+    #[error("the links form a cycle: no link is without a parent")]
+    NoRoot,
+    /// Some links are not reachable from any root.
+    #[error("the links {} form a cycle", .links.join(", "))]
+    Cycle {
+        /// The links on cycles.
+        links: Vec<String>,
+    },
+}
+
+/// What is wrong with an inverse kinematics request.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum IkProblem {
+    /// The target pose is not finite.
+    #[error("target pose (translation {translation:?}, rotation {rotation:?}) is not finite")]
+    TargetNotFinite {
+        /// Translation, m.
+        translation: [f64; 3],
+        /// Rotation quaternion coordinates (i, j, k, w).
+        rotation: [f64; 4],
+    },
+    /// A tolerance is NaN or negative.
+    #[error("{option} = {value} must be a non-negative number")]
+    Tolerance {
+        /// `position_tolerance` or `orientation_tolerance`.
+        option: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// The damping is not finite or negative.
+    #[error("damping = {value} must be finite and non-negative")]
+    Damping {
+        /// The value given.
+        value: f64,
+    },
+    /// The largest step is not finite or not positive.
+    #[error("max_step = {value} must be finite and positive")]
+    MaxStep {
+        /// The value given.
+        value: f64,
+    },
+}
+
+/// `:LINE:COLUMN` when known, else nothing.
+#[cfg(feature = "dh-file")]
+fn location(line: Option<usize>, column: Option<usize>) -> String {
+    match (line, column) {
+        (Some(l), Some(c)) => format!(":{l}:{c}"),
+        (Some(l), None) => format!(":{l}"),
+        _ => String::new(),
+    }
+}
+
+/// The text on one line (runs of whitespace, newlines included, become one space).
+#[cfg(any(feature = "dh-file", feature = "urdf"))]
+pub(crate) fn one_line(s: &str) -> String {
+    s.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 
 /// Shorthand for results of this crate.

@@ -3,7 +3,7 @@
 use nalgebra::{Isometry3, Matrix6, Matrix6xX, Vector6};
 
 use crate::chain::Chain;
-use crate::error::{KinematicsError, Result};
+use crate::error::{IkProblem, KinematicsError, Result};
 use crate::frames::Frames;
 
 /// Settings of [`solve_ik`].
@@ -59,28 +59,24 @@ pub fn pose_error(current: &Isometry3<f64>, target: &Isometry3<f64>) -> Vector6<
 
 /// Rejects a non-finite target and settings the iteration cannot use.
 fn check_request(target: &Isometry3<f64>, o: &IkOptions) -> Result<()> {
-    let bad = |message: String| Err(KinematicsError::InvalidIkRequest { message });
+    let bad = |problem: IkProblem| Err(KinematicsError::InvalidIkRequest { problem });
     let t = target.translation.vector;
     let r = target.rotation.coords;
     if !t.iter().chain(r.iter()).all(|v| v.is_finite()) {
-        return bad(format!(
-            "target pose (translation {:?}, rotation {:?}) is not finite",
-            t.as_slice(),
-            r.as_slice()
-        ));
+        return bad(IkProblem::TargetNotFinite { translation: t.into(), rotation: r.into() });
     }
-    for (what, v) in
+    for (option, value) in
         [("position_tolerance", o.position_tolerance), ("orientation_tolerance", o.orientation_tolerance)]
     {
-        if v.is_nan() || v < 0.0 {
-            return bad(format!("{what} = {v} must be a non-negative number"));
+        if value.is_nan() || value < 0.0 {
+            return bad(IkProblem::Tolerance { option, value });
         }
     }
     if !(o.damping.is_finite() && o.damping >= 0.0) {
-        return bad(format!("damping = {} must be finite and non-negative", o.damping));
+        return bad(IkProblem::Damping { value: o.damping });
     }
     if !(o.max_step.is_finite() && o.max_step > 0.0) {
-        return bad(format!("max_step = {} must be finite and positive", o.max_step));
+        return bad(IkProblem::MaxStep { value: o.max_step });
     }
     Ok(())
 }

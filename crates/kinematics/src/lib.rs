@@ -5,24 +5,42 @@
 //!
 //! Joints and links are numbered 1..n in docs and output; joint i moves about
 //! z_{i-1} through o_{i-1} (D-H) or about its URDF axis. Units are SI (m, rad).
+//!
+//! Modules depend one way: `chain`, `notice`, `error` at the bottom; `frames`, `ik`, `dh`
+//! and `package` on them; the parsers `dh_file` (feature `dh-file`) and `urdf` (feature
+//! `urdf`) return a [`RobotDescription`]; `robot` ([`Robot::load`]) sits on top. With
+//! `default-features = false` the crate needs neither urdf-rs, toml nor serde.
 #![forbid(unsafe_code)]
 
 pub mod chain;
+pub mod description;
 pub mod dh;
+#[cfg(feature = "dh-file")]
+pub mod dh_file;
 pub mod error;
 pub mod frames;
 pub mod ik;
+pub mod notice;
 pub mod package;
 pub mod robot;
 #[cfg(feature = "proptest")]
 pub mod strategies;
+#[cfg(feature = "urdf")]
 pub mod urdf;
 
 pub use chain::{joint_motion, Chain, Geometry, Inertial, Joint, JointKind, Limits, LinkBody, Shape};
-pub use dh::{dh_chain, load_dh_file, parse_dh_robot, DhLink};
-pub use error::{KinematicsError, Result};
+pub use description::{LoadOptions, RobotDescription, Settings};
+pub use dh::{dh_chain, DhLink};
+#[cfg(feature = "dh-file")]
+pub use dh_file::{load_dh_file, parse_dh_robot};
+pub use error::{
+    Element, IkProblem, Item, KinematicsError, LinkRole, ParameterProblem, Result, RobotFileProblem,
+    UrdfProblem,
+};
 pub use frames::{Axis, Frames};
 pub use ik::{pose_error, solve_ik, solve_ik_restarts, IkOptions, IkSolution};
+pub use notice::Notice;
 pub use package::PackageResolver;
-pub use robot::{LoadOptions, Robot};
+pub use robot::Robot;
+#[cfg(feature = "urdf")]
 pub use urdf::{load_urdf, parse_urdf};

@@ -158,11 +158,10 @@ impl PackageResolver {
         }
         if let Some((scheme, _)) = uri.split_once("://") {
             if !scheme.is_empty() && scheme.chars().all(|c| c.is_ascii_alphanumeric() || "+-.".contains(c)) {
-                return Err(KinematicsError::Urdf {
+                return Err(KinematicsError::UnsupportedUri {
                     path: self.source.clone(),
-                    message: format!(
-                        "mesh '{uri}': unsupported URI scheme '{scheme}://' (use package://, file:// or a path)"
-                    ),
+                    uri: uri.to_string(),
+                    scheme: scheme.to_string(),
                 });
             }
         }
@@ -266,7 +265,7 @@ mod tests {
     #[test]
     fn unsupported_scheme_is_an_error() {
         let r = PackageResolver::with_search_path(Path::new("/r/u.urdf"), vec![]);
-        assert!(matches!(r.resolve("http://example.com/a.stl"), Err(KinematicsError::Urdf { .. })));
+        assert!(matches!(r.resolve("http://example.com/a.stl"), Err(KinematicsError::UnsupportedUri { .. })));
         assert_eq!(r.resolve("mesh.stl").unwrap(), PathBuf::from("/r/mesh.stl"));
         assert_eq!(r.resolve("/abs/m.stl").unwrap(), PathBuf::from("/abs/m.stl"));
         assert_eq!(r.resolve("file://localhost/abs/m.stl").unwrap(), PathBuf::from("/abs/m.stl"));

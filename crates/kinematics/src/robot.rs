@@ -1,4 +1,5 @@
-//! A robot: its chain plus what the files say around it (gravity, named configurations).
+//! A robot: its chain plus what its file says around it (gravity, named configurations),
+//! loaded from a D-H robot file or a URDF by [`Robot::load`] on top of the parsers.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -6,6 +7,7 @@ use std::path::{Path, PathBuf};
 use nalgebra::Vector3;
 
 use crate::chain::Chain;
+use crate::description::{LoadOptions, RobotDescription};
 use crate::error::{KinematicsError, Result};
 
 /// A loaded robot: the kinematic chain and the robot-level settings of its file.
@@ -19,37 +21,35 @@ pub struct Robot {
     pub configurations: BTreeMap<String, Vec<f64>>,
     /// The file it was read from.
     pub source: PathBuf,
-    /// The file's weighting choice (`geometry` or `inertial`), if it states one.
-    pub weighting: Option<String>,
-}
-
-/// How to pick the chain out of a robot description, and where to find packages.
-#[derive(Debug, Clone, Default)]
-pub struct LoadOptions {
-    /// The base link (URDF); default the root link.
-    pub base: Option<String>,
-    /// The tip link (URDF); default the end of the longest chain of movable joints.
-    pub tip: Option<String>,
-    /// Extra folders searched for `package://NAME/...` (before `FAULTLINE_PACKAGE_PATH` and `ROS_PACKAGE_PATH`).
-    pub package_paths: Vec<PathBuf>,
 }
 
 impl Robot {
-    /// Loads a robot file: `.toml` is a D-H robot file, `.urdf`/`.xml` a URDF.
+    /// Loads a robot file: `.toml` is a D-H robot file (feature `dh-file`), `.urdf`/`.xml`
+    /// a URDF (feature `urdf`); a format whose feature is off is
+    /// [`KinematicsError::FormatDisabled`], any other extension
+    /// [`KinematicsError::UnknownFileType`].
     pub fn load(path: &Path, options: &LoadOptions) -> Result<Self> {
         let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
-        let mut robot = match ext.as_str() {
-            "toml" => crate::dh::load_dh_file(path)?,
-            "urdf" | "xml" => crate::urdf::load_urdf(path, options)?,
-            _ => {
-                return Err(KinematicsError::RobotFile {
-                    path: path.to_path_buf(),
-                    message: "unknown robot file type: expected .toml (D-H) or .urdf".into(),
-                })
-            }
+        let description = match ext.as_str() {
+            "toml" => load_dh(path)?,
+            "urdf" | "xml" => load_urdf(path, options)?,
+            _ => return Err(KinematicsError::UnknownFileType { path: path.to_path_buf(), extension: ext }),
+        };
+        Ok(Robot::from_description(description, path))
+    }
+
+    /// The robot of a parsed description read from `source`, with a `home` configuration
+    /// added when the file names none ([`Robot::ensure_home`]).
+    pub fn from_description(description: RobotDescription, source: &Path) -> Self {
+        let RobotDescription { chain, settings } = description;
+        let mut robot = Robot {
+            chain,
+            gravity: settings.gravity,
+            configurations: settings.configurations,
+            source: source.to_path_buf(),
         };
         robot.ensure_home();
-        Ok(robot)
+        robot
     }
 
     /// Adds a `home` configuration when the file names none: q = 0 clamped into the limits.
@@ -83,9 +83,10 @@ impl Robot {
         } else {
             t.split(',')
                 .map(|s| {
-                    s.trim().parse::<f64>().map_err(|e| KinematicsError::BadConfiguration {
+                    s.trim().parse::<f64>().map_err(|source| KinematicsError::BadConfiguration {
                         text: text.to_string(),
-                        message: format!("'{}': {e}", s.trim()),
+                        entry: s.trim().to_string(),
+                        source,
                     })
                 })
                 .collect::<Result<Vec<_>>>()?
@@ -93,4 +94,28 @@ impl Robot {
         self.chain.check_q(&q)?;
         Ok(q)
     }
+}
+
+#[cfg(feature = "dh-file")]
+fn load_dh(path: &Path) -> Result<RobotDescription> {
+    crate::dh_file::load_dh_file(path)
+}
+
+#[cfg(not(feature = "dh-file"))]
+fn load_dh(path: &Path) -> Result<RobotDescription> {
+    Err(KinematicsError::FormatDisabled {
+        path: path.to_path_buf(),
+        format: "D-H robot file",
+        feature: "dh-file",
+    })
+}
+
+#[cfg(feature = "urdf")]
+fn load_urdf(path: &Path, options: &LoadOptions) -> Result<RobotDescription> {
+    crate::urdf::load_urdf(path, options)
+}
+
+#[cfg(not(feature = "urdf"))]
+fn load_urdf(path: &Path, _options: &LoadOptions) -> Result<RobotDescription> {
+    Err(KinematicsError::FormatDisabled { path: path.to_path_buf(), format: "URDF", feature: "urdf" })
 }

@@ -31,19 +31,20 @@
 //!
 //! urdf-rs types stay private to this module.
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::HashMap;
 use std::path::Path;
 
 use nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, UnitVector3, Vector3};
 
 use crate::chain::{joint_motion, Chain, Geometry, Inertial, Joint, JointKind, Limits, LinkBody, Shape};
-use crate::error::{KinematicsError, Result};
+use crate::description::{LoadOptions, RobotDescription, Settings};
+use crate::error::{Element, Item, KinematicsError, LinkRole, ParameterProblem, Result, UrdfProblem};
+use crate::notice::Notice;
 use crate::package::PackageResolver;
-use crate::robot::{LoadOptions, Robot};
 
 /// Reads a URDF and extracts the serial chain from the base link to the tip link (see the
 /// module docs for the rules).
-pub fn load_urdf(path: &Path, options: &LoadOptions) -> Result<Robot> {
+pub fn load_urdf(path: &Path, options: &LoadOptions) -> Result<RobotDescription> {
     let text = std::fs::read_to_string(path)
         .map_err(|source| KinematicsError::Io { path: path.to_path_buf(), source })?;
     parse_urdf(&text, path, options)
@@ -51,17 +52,12 @@ pub fn load_urdf(path: &Path, options: &LoadOptions) -> Result<Robot> {
 
 /// Parses URDF text; `path` names the file in errors and anchors relative mesh paths and
 /// the package search (see [`PackageResolver::new`]).
-pub fn parse_urdf(text: &str, path: &Path, options: &LoadOptions) -> Result<Robot> {
+/// URDF states neither gravity nor configurations: the settings are the defaults.
+pub fn parse_urdf(text: &str, path: &Path, options: &LoadOptions) -> Result<RobotDescription> {
     let urdf = Urdf::parse(text, path)?;
     let resolver = PackageResolver::new(path, &options.package_paths);
     let chain = urdf.build_chain(options, &resolver)?;
-    Ok(Robot {
-        chain,
-        gravity: Vector3::new(0.0, 0.0, -9.81),
-        configurations: BTreeMap::new(),
-        source: path.to_path_buf(),
-        weighting: None,
-    })
+    Ok(RobotDescription { chain, settings: Settings::default() })
 }
 
 /// Nesting depth beyond which the XML is rejected before parsing (the parser recurses).
@@ -92,24 +88,25 @@ struct Urdf<'p> {
 
 impl<'p> Urdf<'p> {
     fn parse(text: &str, path: &'p Path) -> Result<Self> {
-        let bad = |message: String| KinematicsError::Urdf { path: path.to_path_buf(), message };
+        let bad = |problem: UrdfProblem| KinematicsError::Urdf { path: path.to_path_buf(), problem };
         if xml_depth(text) > MAX_DEPTH {
-            return Err(bad(format!("XML nested deeper than {MAX_DEPTH} elements")));
+            return Err(bad(UrdfProblem::TooDeep { max: MAX_DEPTH }));
         }
-        let robot = urdf_rs::read_from_string(text).map_err(|e| bad(one_line(&e.to_string())))?;
+        let robot = urdf_rs::read_from_string(text)
+            .map_err(|source| KinematicsError::UrdfXml { path: path.to_path_buf(), source })?;
         if robot.links.is_empty() {
-            return Err(bad("the robot has no <link>".into()));
+            return Err(bad(UrdfProblem::NoLinks));
         }
         let mut link_index = HashMap::with_capacity(robot.links.len());
         for (i, l) in robot.links.iter().enumerate() {
             if link_index.insert(l.name.clone(), i).is_some() {
-                return Err(bad(format!("two links are named '{}'", l.name)));
+                return Err(bad(UrdfProblem::DuplicateLink { link: l.name.clone() }));
             }
         }
         let mut joint_names = HashMap::with_capacity(robot.joints.len());
         for j in &robot.joints {
             if joint_names.insert(j.name.as_str(), ()).is_some() {
-                return Err(bad(format!("two joints are named '{}'", j.name)));
+                return Err(bad(UrdfProblem::DuplicateJoint { joint: j.name.clone() }));
             }
         }
         let n_links = robot.links.len();
@@ -117,24 +114,25 @@ impl<'p> Urdf<'p> {
         let mut child_joints = vec![Vec::new(); n_links];
         let mut ends = Vec::with_capacity(robot.joints.len());
         for (ji, j) in robot.joints.iter().enumerate() {
-            let find = |role: &str, name: &str| {
+            let find = |role: LinkRole, name: &str| {
                 link_index.get(name).copied().ok_or_else(|| {
-                    bad(format!("joint '{}' names {role} link '{name}', which does not exist", j.name))
+                    bad(UrdfProblem::MissingLink { joint: j.name.clone(), role, link: name.to_string() })
                 })
             };
-            let p = find("parent", &j.parent.link)?;
-            let c = find("child", &j.child.link)?;
+            let p = find(LinkRole::Parent, &j.parent.link)?;
+            let c = find(LinkRole::Child, &j.child.link)?;
             if p == c {
-                return Err(bad(format!(
-                    "joint '{}' connects link '{}' to itself (a cycle)",
-                    j.name, j.parent.link
-                )));
+                return Err(bad(UrdfProblem::SelfLoop {
+                    joint: j.name.clone(),
+                    link: j.parent.link.clone(),
+                }));
             }
             if let Some(other) = parent_joint[c] {
-                return Err(bad(format!(
-                    "link '{}' has two parents: joints '{}' and '{}'",
-                    j.child.link, robot.joints[other].name, j.name
-                )));
+                return Err(bad(UrdfProblem::TwoParents {
+                    link: j.child.link.clone(),
+                    first: robot.joints[other].name.clone(),
+                    second: j.name.clone(),
+                }));
             }
             parent_joint[c] = Some(ji);
             child_joints[p].push(ji);
@@ -143,7 +141,7 @@ impl<'p> Urdf<'p> {
         let urdf = Urdf { path, robot, link_index, parent_joint, child_joints, ends };
         let roots = urdf.roots();
         if roots.is_empty() {
-            return Err(bad("the links form a cycle: no link is without a parent".into()));
+            return Err(bad(UrdfProblem::NoRoot));
         }
         // Every link must be reachable from a root; otherwise it lies on a cycle.
         let mut reached = vec![false; n_links];
@@ -152,9 +150,10 @@ impl<'p> Urdf<'p> {
                 reached[l] = true;
             }
         }
-        let cyclic: Vec<&str> = (0..n_links).filter(|&l| !reached[l]).map(|l| urdf.name(l)).collect();
+        let cyclic: Vec<String> =
+            (0..n_links).filter(|&l| !reached[l]).map(|l| urdf.name(l).to_string()).collect();
         if !cyclic.is_empty() {
-            return Err(bad(format!("the links {} form a cycle", cyclic.join(", "))));
+            return Err(bad(UrdfProblem::Cycle { links: cyclic }));
         }
         urdf.check_numbers()?;
         Ok(urdf)
@@ -195,50 +194,54 @@ impl<'p> Urdf<'p> {
         }
     }
 
-    fn invalid(&self, item: &'static str, name: &str, message: String) -> KinematicsError {
+    fn invalid(&self, item: Item, name: &str, problem: ParameterProblem) -> KinematicsError {
         KinematicsError::InvalidParameter {
             path: self.path.to_path_buf(),
             item,
             name: name.to_string(),
-            message,
+            problem,
         }
     }
 
     /// Finite origins, unit-able axes, ordered limits, finite inertials and shapes, everywhere.
     fn check_numbers(&self) -> Result<()> {
         for (ji, j) in self.robot.joints.iter().enumerate() {
-            check_pose(&j.origin).map_err(|m| self.invalid("joint", &j.name, format!("<origin> {m}")))?;
+            check_pose(&j.origin, Element::Joint).map_err(|p| self.invalid(Item::Joint, &j.name, p))?;
             if let Motion::Movable(_) = self.motion(ji) {
                 self.axis(ji)?;
                 self.limits(ji)?;
             }
             if let Some(m) = &j.mimic {
-                for (what, v) in [("multiplier", m.multiplier), ("offset", m.offset)] {
+                for (attribute, v) in [("multiplier", m.multiplier), ("offset", m.offset)] {
                     if v.is_some_and(|v| !v.is_finite()) {
-                        return Err(self.invalid("joint", &j.name, format!("<mimic> {what} is not finite")));
+                        return Err(self.invalid(
+                            Item::Joint,
+                            &j.name,
+                            ParameterProblem::MimicNotFinite { attribute },
+                        ));
                     }
                 }
             }
         }
         for l in &self.robot.links {
-            let bad = |m: String| self.invalid("link", &l.name, m);
+            let bad = |p: ParameterProblem| self.invalid(Item::Link, &l.name, p);
             let i = &l.inertial;
-            check_pose(&i.origin).map_err(|m| bad(format!("<inertial> <origin> {m}")))?;
+            check_pose(&i.origin, Element::Inertial).map_err(bad)?;
             let t = &i.inertia;
             if ![i.mass.value, t.ixx, t.ixy, t.ixz, t.iyy, t.iyz, t.izz].iter().all(|v| v.is_finite()) {
-                return Err(bad("<inertial> mass or inertia is not finite".into()));
+                return Err(bad(ParameterProblem::InertialNotFinite));
             }
             if i.mass.value < 0.0 {
-                return Err(bad(format!("<inertial> mass {} is negative", i.mass.value)));
+                return Err(bad(ParameterProblem::NegativeMass { mass: i.mass.value }));
             }
             for (what, origin, g) in l
                 .collision
                 .iter()
-                .map(|c| ("<collision>", &c.origin, &c.geometry))
-                .chain(l.visual.iter().map(|v| ("<visual>", &v.origin, &v.geometry)))
+                .map(|c| (Element::Collision, &c.origin, &c.geometry))
+                .chain(l.visual.iter().map(|v| (Element::Visual, &v.origin, &v.geometry)))
             {
-                check_pose(origin).map_err(|m| bad(format!("{what} <origin> {m}")))?;
-                check_geometry(g).map_err(|m| bad(format!("{what} {m}")))?;
+                check_pose(origin, what).map_err(bad)?;
+                check_geometry(g, what).map_err(bad)?;
             }
         }
         Ok(())
@@ -252,9 +255,9 @@ impl<'p> Urdf<'p> {
         let largest = a.amax();
         if !largest.is_finite() || largest < 1e-12 {
             return Err(self.invalid(
-                "joint",
+                Item::Joint,
                 &j.name,
-                format!("<axis> {:?} is zero or not finite", j.axis.xyz.0),
+                ParameterProblem::AxisZero { axis: j.axis.xyz.0 },
             ));
         }
         Ok(UnitVector3::new_normalize(a / largest))
@@ -267,19 +270,17 @@ impl<'p> Urdf<'p> {
             return Ok(None);
         }
         let (lower, upper) = (j.limit.lower, j.limit.upper);
-        let bad = |m: String| self.invalid("joint", &j.name, m);
+        let bad = |p: ParameterProblem| self.invalid(Item::Joint, &j.name, p);
         if lower.is_nan() || upper.is_nan() {
-            return Err(bad(format!("<limit> [{lower}, {upper}] is not a number")));
+            return Err(bad(ParameterProblem::LimitNotANumber { lower, upper }));
         }
         if lower > upper {
-            return Err(bad(format!("<limit> lower {lower} is above upper {upper}")));
+            return Err(bad(ParameterProblem::LimitReversed { lower, upper }));
         }
         match (lower.is_finite(), upper.is_finite()) {
             (true, true) => Ok(Some(Limits { lower, upper })),
             (false, false) => Ok(None),
-            _ => Err(bad(format!(
-                "<limit> [{lower}, {upper}] is bounded on one side only; give both or neither"
-            ))),
+            _ => Err(bad(ParameterProblem::LimitOneSided { lower, upper })),
         }
     }
 
@@ -426,10 +427,11 @@ impl<'p> Urdf<'p> {
                     let limits = self.limits(j)?;
                     if let Some(lim) = limits {
                         if lim.lower == lim.upper {
-                            notices.push(format!(
-                                "joint '{}' has limits [{}, {}]: it cannot move (is its <limit> missing?)",
-                                joint.name, lim.lower, lim.upper
-                            ));
+                            notices.push(Notice::ImmovableJoint {
+                                joint: joint.name.clone(),
+                                lower: lim.lower,
+                                upper: lim.upper,
+                            });
                         }
                     }
                     joints[k] = Some(Joint {
@@ -447,27 +449,23 @@ impl<'p> Urdf<'p> {
                     Motion::Fixed => Isometry3::identity(),
                     Motion::Movable(kind) => {
                         let q = self.limits(j)?.map_or(0.0, |lim| lim.clamp(0.0));
-                        let mimic = joint
-                            .mimic
-                            .as_ref()
-                            .map(|m| format!(" (mimics '{}'; held regardless)", m.joint))
-                            .unwrap_or_default();
-                        let unit = if kind == JointKind::Revolute { "rad" } else { "m" };
-                        notices.push(format!(
-                            "joint '{}' is off the chain{mimic}: held rigid at q = {q} {unit}; link '{}' merged into '{}'",
-                            joint.name,
-                            self.name(child),
-                            bodies.get(body).map_or("", |b| b.name.as_str()),
-                        ));
+                        notices.push(Notice::HeldJoint {
+                            joint: joint.name.clone(),
+                            kind,
+                            q,
+                            mimics: joint.mimic.as_ref().map(|m| m.joint.clone()),
+                            link: self.name(child).to_string(),
+                            into: bodies.get(body).map_or_else(String::new, |b| b.name.clone()),
+                        });
                         joint_motion(kind, &self.axis(j)?, q)
                     }
                     Motion::Unsupported(kind) => {
-                        notices.push(format!(
-                            "joint '{}' ({kind}) is off the chain: held at its origin; link '{}' merged into '{}'",
-                            joint.name,
-                            self.name(child),
-                            bodies.get(body).map_or("", |b| b.name.as_str()),
-                        ));
+                        notices.push(Notice::HeldAtOrigin {
+                            joint: joint.name.clone(),
+                            kind,
+                            link: self.name(child).to_string(),
+                            into: bodies.get(body).map_or_else(String::new, |b| b.name.clone()),
+                        });
                         Isometry3::identity()
                     }
                 };
@@ -507,14 +505,11 @@ impl<'p> Urdf<'p> {
             for &l in &in_subtree {
                 inside[l] = true;
             }
-            let ignored: Vec<&str> =
-                (0..self.robot.links.len()).filter(|&l| !inside[l]).map(|l| self.name(l)).collect();
-            notices.push(format!(
-                "{} link(s) not below the base '{}' are ignored: {}",
-                ignored.len(),
-                self.name(base),
-                ignored.join(", ")
-            ));
+            let links: Vec<String> = (0..self.robot.links.len())
+                .filter(|&l| !inside[l])
+                .map(|l| self.name(l).to_string())
+                .collect();
+            notices.push(Notice::IgnoredLinks { base: self.name(base).to_string(), links });
         }
 
         let chain = Chain {
@@ -534,7 +529,7 @@ impl<'p> Urdf<'p> {
                 .map(|(p, _)| p)
                 .chain(b.collision.iter().chain(&b.visual).map(|s| &s.pose));
             if !poses.clone().all(iso_finite) {
-                return Err(self.invalid("link", &b.name, "a merged placement is not finite".into()));
+                return Err(self.invalid(Item::Link, &b.name, ParameterProblem::MergedPlacementNotFinite));
             }
         }
         Ok(chain)
@@ -553,15 +548,17 @@ fn iso(p: &urdf_rs::Pose) -> Isometry3<f64> {
     )
 }
 
-fn check_pose(p: &urdf_rs::Pose) -> std::result::Result<(), String> {
+/// Checks an `<origin>` of `element`.
+fn check_pose(p: &urdf_rs::Pose, element: Element) -> std::result::Result<(), ParameterProblem> {
     if p.xyz.iter().chain(p.rpy.iter()).all(|v| v.is_finite()) {
         Ok(())
     } else {
-        Err(format!("xyz {:?} rpy {:?} is not finite", p.xyz.0, p.rpy.0))
+        Err(ParameterProblem::OriginNotFinite { element, xyz: p.xyz.0, rpy: p.rpy.0 })
     }
 }
 
-fn check_geometry(g: &urdf_rs::Geometry) -> std::result::Result<(), String> {
+/// Checks the sizes of a geometry of `element` (`<collision>` or `<visual>`).
+fn check_geometry(g: &urdf_rs::Geometry, element: Element) -> std::result::Result<(), ParameterProblem> {
     use urdf_rs::Geometry as G;
     let (what, values): (&str, Vec<f64>) = match g {
         G::Box { size } => ("<box> size", size.to_vec()),
@@ -571,7 +568,7 @@ fn check_geometry(g: &urdf_rs::Geometry) -> std::result::Result<(), String> {
         G::Mesh { scale, .. } => {
             return match scale {
                 Some(s) if !s.iter().all(|v| v.is_finite()) => {
-                    Err(format!("<mesh> scale {:?} is not finite", s.0))
+                    Err(ParameterProblem::MeshScaleNotFinite { element, scale: s.0 })
                 }
                 _ => Ok(()),
             }
@@ -580,7 +577,7 @@ fn check_geometry(g: &urdf_rs::Geometry) -> std::result::Result<(), String> {
     if values.iter().all(|v| v.is_finite() && *v >= 0.0) {
         Ok(())
     } else {
-        Err(format!("{what} {values:?} must be finite and not negative"))
+        Err(ParameterProblem::GeometryInvalid { element, geometry: what, values })
     }
 }
 
@@ -632,10 +629,6 @@ fn xml_depth(text: &str) -> usize {
 
 fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {
     hay.windows(needle.len()).position(|w| w == needle)
-}
-
-fn one_line(s: &str) -> String {
-    s.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 
 #[cfg(test)]

@@ -1,18 +1,21 @@
 //! Forward kinematics and Jacobians: closed forms and finite differences.
 
 use std::f64::consts::FRAC_PI_2;
-use std::path::Path;
 
+#[cfg(feature = "dh-file")]
+use faultline_kinematics::load_dh_file;
 use faultline_kinematics::strategies::chain_and_q;
-use faultline_kinematics::{dh_chain, load_dh_file, DhLink, Frames, JointKind};
+use faultline_kinematics::{dh_chain, DhLink, Frames, JointKind};
 use nalgebra::{Matrix6xX, Point3, Vector3};
 use proptest::prelude::*;
 
+#[cfg(feature = "dh-file")]
 fn fixture(name: &str) -> std::path::PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/robots").join(name)
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/robots").join(name)
 }
 
 /// Hand-computed planar poses: link k ends at Σ (cos Σθ, sin Σθ) of the unit links.
+#[cfg(feature = "dh-file")]
 #[test]
 fn planar_arm_matches_hand_computed_poses() {
     let robot = load_dh_file(&fixture("planar3.toml")).unwrap();
@@ -69,6 +72,7 @@ fn dh_transform_matches_paul_matrix() {
 }
 
 /// The K-1207i at q = 0 from Table I, by multiplying the printed matrices.
+#[cfg(feature = "dh-file")]
 #[test]
 fn k1207i_zero_pose_matches_matrix_product() {
     let robot = load_dh_file(&fixture("k1207i.toml")).unwrap();

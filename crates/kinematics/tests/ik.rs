@@ -1,14 +1,14 @@
 //! Inverse kinematics: reaches reachable poses within limits, reports unreachable ones.
 
-use std::path::Path;
-
 use faultline_kinematics::strategies::chain_and_q;
-use faultline_kinematics::{dh_chain, load_dh_file, solve_ik, DhLink, Frames, IkOptions, KinematicsError};
-use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
+use faultline_kinematics::{dh_chain, solve_ik, DhLink, Frames, IkOptions, IkProblem, KinematicsError};
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use proptest::prelude::*;
 
 /// The paper's hand pose (37) for the K-1207i.
+#[cfg(feature = "dh-file")]
 fn pose37() -> Isometry3<f64> {
+    use nalgebra::{Matrix3, Rotation3};
     let r = Matrix3::new(0.0, 0.0, -1.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0);
     Isometry3::from_parts(
         Translation3::new(-0.25, -0.60, 0.0),
@@ -16,11 +16,12 @@ fn pose37() -> Isometry3<f64> {
     )
 }
 
+#[cfg(feature = "dh-file")]
 #[test]
 fn k1207i_reaches_pose_37_within_limits() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/robots/k1207i.toml");
-    let robot = load_dh_file(&path).unwrap();
-    let start = robot.configurations["home"].clone();
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/robots/k1207i.toml");
+    let robot = faultline_kinematics::load_dh_file(&path).unwrap();
+    let start = robot.settings.configurations["home"].clone();
     let sol = solve_ik(&robot.chain, &pose37(), &start, &IkOptions::default()).unwrap();
     assert!(robot.chain.within_limits(&sol.q));
     let f = Frames::at(&robot.chain, &sol.q).unwrap();
@@ -89,32 +90,40 @@ fn non_finite_target_or_bad_options_are_invalid_requests() {
     let nan_goal = Isometry3::translation(f64::NAN, 1.0, 0.0);
     assert!(matches!(
         solve_ik(&chain, &nan_goal, &[0.1, 0.2], &IkOptions::default()),
-        Err(KinematicsError::InvalidIkRequest { .. })
+        Err(KinematicsError::InvalidIkRequest { problem: IkProblem::TargetNotFinite { translation, .. } })
+            if translation[0].is_nan()
     ));
     let goal = Isometry3::translation(1.0, 1.0, 0.0);
-    for opts in [
-        IkOptions { max_step: f64::NAN, ..IkOptions::default() },
-        IkOptions { max_step: 0.0, ..IkOptions::default() },
-        IkOptions { damping: f64::INFINITY, ..IkOptions::default() },
-        IkOptions { position_tolerance: -1.0, ..IkOptions::default() },
-        IkOptions { orientation_tolerance: f64::NAN, ..IkOptions::default() },
-    ] {
-        assert!(
-            matches!(
-                solve_ik(&chain, &goal, &[0.1, 0.2], &opts),
-                Err(KinematicsError::InvalidIkRequest { .. })
-            ),
-            "{opts:?}"
-        );
+    let max_step = |p: &IkProblem| matches!(p, IkProblem::MaxStep { .. });
+    let damping = |p: &IkProblem| matches!(p, IkProblem::Damping { value } if value.is_infinite());
+    let position = |p: &IkProblem| matches!(p, IkProblem::Tolerance { option: "position_tolerance", value } if *value == -1.0);
+    let orientation =
+        |p: &IkProblem| matches!(p, IkProblem::Tolerance { option: "orientation_tolerance", .. });
+    type Expected<'a> = &'a dyn Fn(&IkProblem) -> bool;
+    let cases: [(IkOptions, Expected); 5] = [
+        (IkOptions { max_step: f64::NAN, ..IkOptions::default() }, &max_step),
+        (IkOptions { max_step: 0.0, ..IkOptions::default() }, &max_step),
+        (IkOptions { damping: f64::INFINITY, ..IkOptions::default() }, &damping),
+        (IkOptions { position_tolerance: -1.0, ..IkOptions::default() }, &position),
+        (IkOptions { orientation_tolerance: f64::NAN, ..IkOptions::default() }, &orientation),
+    ];
+    for (opts, expected) in cases {
+        match solve_ik(&chain, &goal, &[0.1, 0.2], &opts) {
+            Err(KinematicsError::InvalidIkRequest { problem }) => {
+                assert!(expected(&problem), "{opts:?}: {problem:?}")
+            }
+            other => panic!("{opts:?}: expected InvalidIkRequest, got {other:?}"),
+        }
     }
 }
 
 /// From q = 0 (outside the K-1207i's joint-2 limits, clamped) plain DLS stalls short of
 /// pose (37); random restarts inside the limits reach it, repeatably for a seed.
+#[cfg(feature = "dh-file")]
 #[test]
 fn restarts_reach_pose_37_from_a_bad_start() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/robots/k1207i.toml");
-    let robot = load_dh_file(&path).unwrap();
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/robots/k1207i.toml");
+    let robot = faultline_kinematics::load_dh_file(&path).unwrap();
     let zeros = [0.0; 7];
     assert!(matches!(
         solve_ik(&robot.chain, &pose37(), &zeros, &IkOptions::default()),

@@ -117,7 +117,10 @@ fn uri_forms() {
     assert_eq!(r.resolve("./a/./m.stl").unwrap(), PathBuf::from("/robots/arm/urdf/a/m.stl"));
     assert_eq!(r.resolve("../meshes/m.stl").unwrap(), PathBuf::from("/robots/arm/urdf/../meshes/m.stl"));
     assert_eq!(r.resolve("file://relative/m.stl").unwrap(), PathBuf::from("/robots/arm/urdf/relative/m.stl"));
-    assert!(matches!(r.resolve("https://example.invalid/m.stl"), Err(KinematicsError::Urdf { .. })));
+    assert!(matches!(
+        r.resolve("https://example.invalid/m.stl"),
+        Err(KinematicsError::UnsupportedUri { .. })
+    ));
     // Relative robot file names give relative mesh paths.
     let rel = PackageResolver::with_search_path(Path::new("robots/r.urdf"), vec![]);
     assert_eq!(rel.resolve("./m.stl").unwrap(), PathBuf::from("robots/m.stl"));

@@ -3,7 +3,9 @@
 
 use std::path::{Path, PathBuf};
 
-use faultline_kinematics::{parse_dh_robot, KinematicsError, LoadOptions, Robot};
+use faultline_kinematics::{
+    parse_dh_robot, Item, KinematicsError, LoadOptions, ParameterProblem, Robot, RobotFileProblem,
+};
 
 fn fixture(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/robots").join(name)
@@ -48,7 +50,7 @@ fn defaults_name_joints_and_links() {
     let r = parse_dh_robot(GOOD, Path::new("two.toml")).unwrap();
     assert_eq!(r.chain.joints[1].name, "joint2");
     assert_eq!(r.chain.link_names().collect::<Vec<_>>(), vec!["link1", "link2"]);
-    assert_eq!(r.gravity, nalgebra::Vector3::new(0.0, 0.0, -9.81));
+    assert_eq!(r.settings.gravity, nalgebra::Vector3::new(0.0, 0.0, -9.81));
     assert!(r.chain.joints[1].limits.is_none());
 }
 
@@ -59,43 +61,108 @@ fn err(text: &str) -> KinematicsError {
 #[test]
 fn malformed_toml_names_the_file() {
     let e = err("name = \"x\"\n[[link]]\na = ");
-    assert!(matches!(&e, KinematicsError::RobotFile { path, .. } if path == Path::new("bad.toml")), "{e}");
-    assert!(e.to_string().contains("bad.toml"));
+    assert!(
+        matches!(&e, KinematicsError::Toml { path, line: Some(3), .. } if path == Path::new("bad.toml")),
+        "{e:?}"
+    );
+    assert!(e.to_string().starts_with("bad.toml:3:"), "{e}");
+    assert!(!e.to_string().contains('\n'), "{e}");
 }
 
 #[test]
 fn missing_field_and_unknown_field_are_errors() {
-    assert!(matches!(err("name = \"x\"\n[[link]]\na = 1.0\nd = 0.0\n"), KinematicsError::RobotFile { .. }));
+    // a missing alpha: a TOML (serde) error
+    assert!(matches!(err("name = \"x\"\n[[link]]\na = 1.0\nd = 0.0\n"), KinematicsError::Toml { .. }));
+    let e = err("name = \"x\"\n[[link]]\na = 1.0\nd = 0.0\nalpha = 0.0\nalfa = 1.0\n");
+    assert!(
+        matches!(&e, KinematicsError::UnknownKey { table, key, .. } if table == "link 1" && key == "alfa"),
+        "{e}"
+    );
+    let e = err("name = \"x\"\ncolour = 1\n[[link]]\na = 1.0\nd = 0.0\nalpha = 0.0\n");
+    assert!(matches!(&e, KinematicsError::UnknownKey { key, .. } if key == "colour"), "{e}");
+    let e = err(
+        "name = \"x\"\n[[link]]\na = 1.0\nd = 0.0\nalpha = 0.0\n[link.inertial]\nmass = 1.0\nmas = 2.0\n",
+    );
+    assert!(
+        matches!(&e, KinematicsError::UnknownKey { table, key, .. } if table == "link 1 inertial" && key == "mas"),
+        "{e}"
+    );
+    // an unknown object key is still rejected (by serde)
+    let e = err("name = \"x\"\n[[link]]\na = 1.0\nd = 0.0\nalpha = 0.0\n[[link.objects]]\ntype = \"sphere\"\nradius = 1.0\nradios = 2.0\n");
+    assert!(matches!(&e, KinematicsError::Toml { .. }), "{e}");
     assert!(matches!(
-        err("name = \"x\"\n[[link]]\na = 1.0\nd = 0.0\nalpha = 0.0\nalfa = 1.0\n"),
-        KinematicsError::RobotFile { .. }
+        err("name = \"x\"\n"),
+        KinematicsError::Toml { .. } | KinematicsError::RobotFile { problem: RobotFileProblem::NoLinks, .. }
     ));
-    assert!(matches!(err("name = \"x\"\n"), KinematicsError::RobotFile { .. }));
+    assert!(matches!(
+        err("name = \"x\"\nlink = []\n"),
+        KinematicsError::RobotFile { problem: RobotFileProblem::NoLinks, .. }
+    ));
+}
+
+#[test]
+fn a_weighting_key_says_to_use_the_command_line() {
+    let e = err(&GOOD.replace("name = \"two\"", "name = \"two\"\nweighting = \"inertial\""));
+    assert!(
+        matches!(&e, KinematicsError::WeightingInRobotFile { path } if path == Path::new("bad.toml")),
+        "{e}"
+    );
+    assert!(e.to_string().contains("--weighting"), "{e}");
+}
+
+#[test]
+fn non_finite_gravity_is_an_error() {
+    let e = err(&GOOD.replace("name = \"two\"", "name = \"two\"\ngravity = [0.0, nan, -9.81]"));
+    assert!(
+        matches!(&e, KinematicsError::RobotFile { problem: RobotFileProblem::GravityNotFinite { .. }, .. }),
+        "{e}"
+    );
 }
 
 #[test]
 fn non_finite_parameter_names_the_link() {
     let e = err("name = \"x\"\n[[link]]\nname = \"upper_arm\"\na = nan\nd = 0.0\nalpha = 0.0\n");
-    assert!(matches!(&e, KinematicsError::InvalidParameter { name, .. } if name == "upper_arm"), "{e}");
+    assert!(
+        matches!(&e, KinematicsError::InvalidParameter {
+            name, item: Item::Link, problem: ParameterProblem::DhNotFinite { parameter: "a", .. }, ..
+        } if name == "upper_arm"),
+        "{e}"
+    );
+    assert!(e.to_string().contains("link 'upper_arm': a = NaN is not finite"), "{e}");
 }
 
 #[test]
 fn reversed_limits_name_the_joint() {
     let e = err("name = \"x\"\n[[link]]\njoint = \"shoulder\"\na = 1.0\nd = 0.0\nalpha = 0.0\nlower = 1.0\nupper = -1.0\n");
     assert!(
-        matches!(&e, KinematicsError::InvalidParameter { name, item: "joint", .. } if name == "shoulder"),
+        matches!(&e, KinematicsError::InvalidParameter {
+            name, item: Item::Joint, problem: ParameterProblem::LimitsInvalid { lower: 1.0, upper: -1.0 }, ..
+        } if name == "shoulder"),
         "{e}"
     );
     let e = err("name = \"x\"\n[[link]]\na = 1.0\nd = 0.0\nalpha = 0.0\nlower = 1.0\n");
-    assert!(matches!(&e, KinematicsError::InvalidParameter { item: "joint", .. }), "{e}");
+    assert!(
+        matches!(
+            &e,
+            KinematicsError::InvalidParameter {
+                item: Item::Joint,
+                problem: ParameterProblem::HalfLimits,
+                ..
+            }
+        ),
+        "{e}"
+    );
 }
 
 #[test]
 fn configuration_of_wrong_length_is_an_error() {
-    let e = err(&format!("{GOOD}\n[configurations]\nhome = [1.0]\n")
-        .replace("\n[configurations]", "")
-        .replace("name = \"two\"", "name = \"two\"\n[configurations]\nhome = [1.0]"));
-    assert!(matches!(&e, KinematicsError::RobotFile { message, .. } if message.contains("home")), "{e}");
+    // (the [configurations] table must come before the [[link]] tables it would otherwise end)
+    let e = err(&GOOD.replace("name = \"two\"", "name = \"two\"\n[configurations]\nhome = [1.0]"));
+    assert!(
+        matches!(&e, KinematicsError::RobotFile { problem: RobotFileProblem::Configuration { name, source }, .. }
+            if name == "home" && matches!(**source, KinematicsError::WrongLength { expected: 2, got: 1 })),
+        "{e}"
+    );
 }
 
 #[test]
@@ -103,18 +170,20 @@ fn missing_file_is_io_error_naming_it() {
     let e = Robot::load(Path::new("no/such/robot.toml"), &LoadOptions::default()).unwrap_err();
     assert!(matches!(&e, KinematicsError::Io { path, .. } if path.ends_with("robot.toml")));
     let e = Robot::load(Path::new("robot.yaml"), &LoadOptions::default()).unwrap_err();
-    assert!(matches!(e, KinematicsError::RobotFile { .. }));
+    assert!(matches!(&e, KinematicsError::UnknownFileType { extension, .. } if extension == "yaml"), "{e}");
 }
 
 #[test]
 fn parse_q_accepts_names_lists_and_rejects_bad_values() {
-    let mut r = parse_dh_robot(GOOD, Path::new("two.toml")).unwrap();
-    r.ensure_home();
+    let r =
+        Robot::from_description(parse_dh_robot(GOOD, Path::new("two.toml")).unwrap(), Path::new("two.toml"));
     assert_eq!(r.parse_q("zeros").unwrap(), vec![0.0, 0.0]);
     assert_eq!(r.parse_q("home").unwrap(), vec![0.0, 0.0]);
     assert_eq!(r.parse_q(" 0.5, -1e-3 ").unwrap(), vec![0.5, -1e-3]);
     assert!(matches!(r.parse_q("0.5"), Err(KinematicsError::WrongLength { expected: 2, got: 1 })));
-    assert!(matches!(r.parse_q("0.5,abc"), Err(KinematicsError::BadConfiguration { .. })));
+    assert!(
+        matches!(r.parse_q("0.5,abc"), Err(KinematicsError::BadConfiguration { entry, .. }) if entry == "abc")
+    );
     assert!(matches!(r.parse_q("sleep"), Err(KinematicsError::UnknownConfiguration { .. })));
     let e = r.parse_q("0.5,NaN").unwrap_err();
     assert!(matches!(&e, KinematicsError::NonFinite { joint: 2, name, .. } if name == "joint2"), "{e}");

@@ -3,14 +3,17 @@
 use std::path::{Path, PathBuf};
 
 use faultline_kinematics::urdf::{load_urdf, parse_urdf};
-use faultline_kinematics::{KinematicsError, LoadOptions, Robot};
+use faultline_kinematics::{
+    Element, Item, KinematicsError, LinkRole, LoadOptions, Notice, ParameterProblem as P, RobotDescription,
+    UrdfProblem,
+};
 use proptest::prelude::*;
 
 fn opts(base: Option<&str>, tip: Option<&str>) -> LoadOptions {
     LoadOptions { base: base.map(String::from), tip: tip.map(String::from), package_paths: vec![] }
 }
 
-fn parse(text: &str, options: &LoadOptions) -> Result<Robot, KinematicsError> {
+fn parse(text: &str, options: &LoadOptions) -> Result<RobotDescription, KinematicsError> {
     parse_urdf(text, Path::new("/nonexistent/test.urdf"), options)
 }
 
@@ -59,49 +62,61 @@ fn malformed_xml_is_a_urdf_error() {
         "<robot name=\"t\"></robot>",
     ] {
         match parse(text, &opts(None, None)) {
-            Err(KinematicsError::Urdf { path, .. }) => assert_eq!(path, PathBuf::from("/nonexistent/test.urdf")),
-            other => panic!("{text:?}: expected Urdf, got {other:?}"),
+            Err(KinematicsError::UrdfXml { path, .. })
+            | Err(KinematicsError::Urdf { path, problem: UrdfProblem::NoLinks }) => {
+                assert_eq!(path, PathBuf::from("/nonexistent/test.urdf"))
+            }
+            other => panic!("{text:?}: expected UrdfXml, got {other:?}"),
         }
     }
 }
 
 #[test]
 fn unknown_joint_type_or_missing_attribute_is_a_urdf_error() {
-    assert!(matches!(parse(&one_joint("hinge", ""), &opts(None, None)), Err(KinematicsError::Urdf { .. })));
+    assert!(matches!(
+        parse(&one_joint("hinge", ""), &opts(None, None)),
+        Err(KinematicsError::UrdfXml { .. })
+    ));
     let no_type = r#"<robot name="t"><link name="a"/><link name="b"/>
       <joint name="j"><parent link="a"/><child link="b"/></joint></robot>"#;
-    assert!(matches!(parse(no_type, &opts(None, None)), Err(KinematicsError::Urdf { .. })));
+    assert!(matches!(parse(no_type, &opts(None, None)), Err(KinematicsError::UrdfXml { .. })));
 }
 
 #[test]
 fn missing_joint_child_is_a_urdf_error() {
     let no_child = r#"<robot name="t"><link name="a"/><link name="b"/>
       <joint name="j" type="fixed"><parent link="a"/></joint></robot>"#;
-    assert!(matches!(parse(no_child, &opts(None, None)), Err(KinematicsError::Urdf { .. })));
+    assert!(matches!(parse(no_child, &opts(None, None)), Err(KinematicsError::UrdfXml { .. })));
     let missing = arm(r#"<joint name="j3" type="fixed"><parent link="c"/><child link="nowhere"/></joint>"#);
     match parse(&missing, &opts(None, None)) {
-        Err(KinematicsError::Urdf { message, .. }) => assert!(message.contains("nowhere"), "{message}"),
+        Err(KinematicsError::Urdf { problem: UrdfProblem::MissingLink { joint, role, link }, .. }) => {
+            assert_eq!((joint.as_str(), role, link.as_str()), ("j3", LinkRole::Child, "nowhere"))
+        }
         other => panic!("expected Urdf, got {other:?}"),
     }
     let missing_parent =
         arm(r#"<link name="d"/><joint name="j3" type="fixed"><parent link="x"/><child link="d"/></joint>"#);
-    assert!(matches!(parse(&missing_parent, &opts(None, None)), Err(KinematicsError::Urdf { .. })));
+    assert!(matches!(
+        parse(&missing_parent, &opts(None, None)),
+        Err(KinematicsError::Urdf { problem: UrdfProblem::MissingLink { role: LinkRole::Parent, link, .. }, .. }) if link == "x"
+    ));
 }
 
 #[test]
 fn duplicate_names_and_two_parents_are_urdf_errors() {
     let dup_link = arm(r#"<link name="b"/>"#);
     assert!(
-        matches!(parse(&dup_link, &opts(None, None)), Err(KinematicsError::Urdf { message, .. }) if message.contains("'b'"))
+        matches!(parse(&dup_link, &opts(None, None)), Err(KinematicsError::Urdf { problem: UrdfProblem::DuplicateLink { link }, .. }) if link == "b")
     );
     let dup_joint =
         arm(r#"<link name="d"/><joint name="j1" type="fixed"><parent link="c"/><child link="d"/></joint>"#);
     assert!(
-        matches!(parse(&dup_joint, &opts(None, None)), Err(KinematicsError::Urdf { message, .. }) if message.contains("j1"))
+        matches!(parse(&dup_joint, &opts(None, None)), Err(KinematicsError::Urdf { problem: UrdfProblem::DuplicateJoint { joint }, .. }) if joint == "j1")
     );
     let two_parents = arm(r#"<joint name="j3" type="fixed"><parent link="a"/><child link="c"/></joint>"#);
     assert!(
-        matches!(parse(&two_parents, &opts(None, None)), Err(KinematicsError::Urdf { message, .. }) if message.contains("two parents"))
+        matches!(parse(&two_parents, &opts(None, None)), Err(KinematicsError::Urdf { problem: UrdfProblem::TwoParents { link, first, second }, .. })
+            if (link.as_str(), first.as_str(), second.as_str()) == ("c", "j2", "j3"))
     );
 }
 
@@ -109,18 +124,22 @@ fn duplicate_names_and_two_parents_are_urdf_errors() {
 fn cycles_and_two_roots_are_rejected() {
     // a → b → c → a: every link has a parent.
     let cycle = arm(r#"<joint name="j3" type="fixed"><parent link="c"/><child link="a"/></joint>"#);
-    assert!(
-        matches!(parse(&cycle, &opts(None, None)), Err(KinematicsError::Urdf { message, .. }) if message.contains("cycle"))
-    );
+    assert!(matches!(
+        parse(&cycle, &opts(None, None)),
+        Err(KinematicsError::Urdf { problem: UrdfProblem::NoRoot, .. })
+    ));
     // a root plus a separate cycle d → e → d.
     let side_cycle = arm(r#"<link name="d"/><link name="e"/>
         <joint name="j3" type="fixed"><parent link="d"/><child link="e"/></joint>
         <joint name="j4" type="fixed"><parent link="e"/><child link="d"/></joint>"#);
     assert!(
-        matches!(parse(&side_cycle, &opts(None, None)), Err(KinematicsError::Urdf { message, .. }) if message.contains("cycle"))
+        matches!(parse(&side_cycle, &opts(None, None)), Err(KinematicsError::Urdf { problem: UrdfProblem::Cycle { links }, .. }) if links == ["d", "e"])
     );
     let self_loop = arm(r#"<joint name="j3" type="fixed"><parent link="c"/><child link="c"/></joint>"#);
-    assert!(matches!(parse(&self_loop, &opts(None, None)), Err(KinematicsError::Urdf { .. })));
+    assert!(matches!(
+        parse(&self_loop, &opts(None, None)),
+        Err(KinematicsError::Urdf { problem: UrdfProblem::SelfLoop { joint, link }, .. }) if joint == "j3" && link == "c"
+    ));
     // Two roots: the base is ambiguous unless named.
     let two_roots = arm(r#"<link name="z"/>"#);
     match parse(&two_roots, &opts(None, None)) {
@@ -129,7 +148,11 @@ fn cycles_and_two_roots_are_rejected() {
     }
     let named = parse(&two_roots, &opts(Some("a"), None)).unwrap();
     assert_eq!(named.chain.dof(), 2);
-    assert!(named.chain.notices.iter().any(|n| n.contains("ignored") && n.contains('z')));
+    assert!(named
+        .chain
+        .notices
+        .iter()
+        .any(|n| matches!(n, Notice::IgnoredLinks { base, links } if base == "a" && *links == ["z"])));
 }
 
 #[test]
@@ -208,7 +231,8 @@ fn floating_planar_spherical_on_the_chain_are_unsupported() {
     );
     let r = parse(&side, &opts(None, None)).unwrap();
     assert_eq!(r.chain.bodies[1].merged, ["d"]);
-    assert!(r.chain.notices.iter().any(|n| n.contains("jf") && n.contains("floating")));
+    assert!(r.chain.notices.iter().any(|n| matches!(n,
+        Notice::HeldAtOrigin { joint, kind: "floating", link, into } if joint == "jf" && link == "d" && into == "b")));
 }
 
 #[test]
@@ -223,11 +247,12 @@ fn mimic_on_the_chain_is_rejected() {
     }
 }
 
-fn assert_invalid(text: &str, item: &str, name: &str) {
+fn assert_invalid(text: &str, item: Item, name: &str, problem: impl Fn(&P) -> bool) {
     match parse(text, &opts(None, None)) {
-        Err(KinematicsError::InvalidParameter { item: i, name: n, path, .. }) => {
+        Err(KinematicsError::InvalidParameter { item: i, name: n, path, problem: p }) => {
             assert_eq!((i, n.as_str()), (item, name));
             assert_eq!(path, PathBuf::from("/nonexistent/test.urdf"));
+            assert!(problem(&p), "unexpected problem {p:?}");
         }
         other => panic!("expected InvalidParameter {item} {name}, got {other:?}"),
     }
@@ -237,23 +262,27 @@ fn assert_invalid(text: &str, item: &str, name: &str) {
 fn lower_above_upper_is_invalid() {
     assert_invalid(
         &one_joint("revolute", r#"<limit lower="1" upper="-1" effort="1" velocity="1"/>"#),
-        "joint",
+        Item::Joint,
         "j",
+        |p| matches!(p, P::LimitReversed { lower, upper } if (*lower, *upper) == (1.0, -1.0)),
     );
     assert_invalid(
         &one_joint("prismatic", r#"<limit lower="0.2" upper="0.1" effort="1" velocity="1"/>"#),
-        "joint",
+        Item::Joint,
         "j",
+        |p| matches!(p, P::LimitReversed { .. }),
     );
     assert_invalid(
         &one_joint("revolute", r#"<limit lower="nan" upper="1" effort="1" velocity="1"/>"#),
-        "joint",
+        Item::Joint,
         "j",
+        |p| matches!(p, P::LimitNotANumber { .. }),
     );
     assert_invalid(
         &one_joint("revolute", r#"<limit lower="-inf" upper="1" effort="1" velocity="1"/>"#),
-        "joint",
+        Item::Joint,
         "j",
+        |p| matches!(p, P::LimitOneSided { .. }),
     );
     // URDF 1.2: omitted bounds mean no limit; bounds on one side only are refused.
     let v12 = |inner: &str| {
@@ -261,48 +290,85 @@ fn lower_above_upper_is_invalid() {
     };
     let r = parse(&v12(r#"<limit effort="1" velocity="1"/>"#), &opts(None, None)).unwrap();
     assert!(r.chain.joints[0].limits.is_none());
-    assert_invalid(&v12(r#"<limit lower="0" effort="1" velocity="1"/>"#), "joint", "j");
+    assert_invalid(&v12(r#"<limit lower="0" effort="1" velocity="1"/>"#), Item::Joint, "j", |p| {
+        matches!(p, P::LimitOneSided { .. })
+    });
     // lower == upper == 0 (a missing <limit> in URDF 1.0) is kept, with a notice.
     let r = parse(&one_joint("revolute", ""), &opts(None, None)).unwrap();
     let l = r.chain.joints[0].limits.unwrap();
     assert_eq!((l.lower, l.upper), (0.0, 0.0));
-    assert!(r.chain.notices.iter().any(|n| n.contains("cannot move")));
+    assert!(r
+        .chain
+        .notices
+        .iter()
+        .any(|n| matches!(n, Notice::ImmovableJoint { joint, .. } if joint == "j")));
+    assert!(r.chain.notices.iter().any(|n| n.to_string().contains("cannot move")));
 }
 
 #[test]
 fn nan_or_infinite_numbers_are_invalid() {
-    assert_invalid(&one_joint("revolute", &format!(r#"<origin xyz="0 nan 0"/>{LIM}"#)), "joint", "j");
-    assert_invalid(&one_joint("fixed", r#"<origin xyz="0 0 0" rpy="inf 0 0"/>"#), "joint", "j");
-    assert_invalid(&one_joint("revolute", &format!(r#"<axis xyz="0 NaN 1"/>{LIM}"#)), "joint", "j");
+    let origin = |p: &P| matches!(p, P::OriginNotFinite { element: Element::Joint, .. });
+    assert_invalid(
+        &one_joint("revolute", &format!(r#"<origin xyz="0 nan 0"/>{LIM}"#)),
+        Item::Joint,
+        "j",
+        origin,
+    );
+    assert_invalid(&one_joint("fixed", r#"<origin xyz="0 0 0" rpy="inf 0 0"/>"#), Item::Joint, "j", origin);
+    // (amax skips the NaN: the normalized axis is caught by the chain's unit-axis check)
+    assert_invalid(
+        &one_joint("revolute", &format!(r#"<axis xyz="0 NaN 1"/>{LIM}"#)),
+        Item::Joint,
+        "j",
+        |p| matches!(p, P::AxisZero { .. } | P::AxisNotUnit),
+    );
     let bad_inertial = r#"<robot name="t"><link name="a"><inertial><origin xyz="nan 0 0"/><mass value="1"/>
       <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link></robot>"#;
-    assert_invalid(bad_inertial, "link", "a");
+    assert_invalid(bad_inertial, Item::Link, "a", |p| {
+        matches!(p, P::OriginNotFinite { element: Element::Inertial, .. })
+    });
     let bad_mass = r#"<robot name="t"><link name="a"><inertial><mass value="-1"/>
       <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link></robot>"#;
-    assert_invalid(bad_mass, "link", "a");
+    assert_invalid(bad_mass, Item::Link, "a", |p| matches!(p, P::NegativeMass { mass } if *mass == -1.0));
     let bad_shape = r#"<robot name="t"><link name="a"><collision><origin xyz="0 0 nan"/>
       <geometry><sphere radius="1"/></geometry></collision></link></robot>"#;
-    assert_invalid(bad_shape, "link", "a");
+    assert_invalid(bad_shape, Item::Link, "a", |p| {
+        matches!(p, P::OriginNotFinite { element: Element::Collision, .. })
+    });
     // Finite numbers whose composition overflows.
     let overflow = r#"<robot name="t"><link name="a"/><link name="b"/><link name="c"><visual>
       <geometry><sphere radius="1"/></geometry></visual></link>
       <joint name="f1" type="fixed"><parent link="a"/><child link="b"/><origin xyz="1e308 0 0"/></joint>
       <joint name="f2" type="fixed"><parent link="b"/><child link="c"/><origin xyz="1e308 0 0"/></joint></robot>"#;
-    assert!(matches!(parse(overflow, &opts(None, None)), Err(KinematicsError::InvalidParameter { .. })));
+    assert!(matches!(
+        parse(overflow, &opts(None, None)),
+        Err(KinematicsError::InvalidParameter {
+            problem: P::MergedPlacementNotFinite | P::ToolOrBaseNotFinite,
+            ..
+        })
+    ));
     assert!(matches!(
         parse(overflow, &opts(None, Some("b"))),
-        Err(KinematicsError::InvalidParameter { item: "link", name, .. }) if name == "a"
+        Err(KinematicsError::InvalidParameter { item: Item::Link, name, .. }) if name == "a"
     ));
     let bad_radius = r#"<robot name="t"><link name="a"><visual>
       <geometry><cylinder radius="-1" length="1"/></geometry></visual></link></robot>"#;
-    assert_invalid(bad_radius, "link", "a");
+    assert_invalid(bad_radius, Item::Link, "a", |p| {
+        matches!(p, P::GeometryInvalid { element: Element::Visual, geometry: "<cylinder> radius/length", .. })
+    });
 }
 
 #[test]
 fn zero_axis_is_invalid() {
-    assert_invalid(&one_joint("revolute", &format!(r#"<axis xyz="0 0 0"/>{LIM}"#)), "joint", "j");
-    assert_invalid(&one_joint("prismatic", &format!(r#"<axis xyz="0 0 1e-300"/>{LIM}"#)), "joint", "j");
-    assert_invalid(&one_joint("continuous", r#"<axis xyz="0 0 0"/>"#), "joint", "j");
+    let zero = |p: &P| matches!(p, P::AxisZero { .. });
+    assert_invalid(&one_joint("revolute", &format!(r#"<axis xyz="0 0 0"/>{LIM}"#)), Item::Joint, "j", zero);
+    assert_invalid(
+        &one_joint("prismatic", &format!(r#"<axis xyz="0 0 1e-300"/>{LIM}"#)),
+        Item::Joint,
+        "j",
+        zero,
+    );
+    assert_invalid(&one_joint("continuous", r#"<axis xyz="0 0 0"/>"#), Item::Joint, "j", zero);
     // Without <axis> the axis is x (URDF spec); a huge axis is fine.
     let r = parse(&one_joint("revolute", LIM), &opts(None, None)).unwrap();
     assert_eq!(r.chain.joints[0].axis.into_inner(), nalgebra::Vector3::x());
@@ -351,7 +417,10 @@ fn a_missing_file_is_an_io_error() {
 #[test]
 fn deep_nesting_is_rejected_without_recursion() {
     let deep = format!("<robot name=\"t\">{}{}</robot>", "<a>".repeat(100_000), "</a>".repeat(100_000));
-    assert!(matches!(parse(&deep, &opts(None, None)), Err(KinematicsError::Urdf { .. })));
+    assert!(matches!(
+        parse(&deep, &opts(None, None)),
+        Err(KinematicsError::Urdf { problem: UrdfProblem::TooDeep { max: 256 }, .. })
+    ));
 }
 
 fn panda_text() -> String {

@@ -6,7 +6,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 use std::path::PathBuf;
 
 use faultline_kinematics::{
-    Frames, Geometry, JointKind, KinematicsError, LinkBody, LoadOptions, Robot, Shape,
+    Frames, Geometry, JointKind, KinematicsError, LinkBody, LoadOptions, Notice, Robot, Shape,
 };
 use nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};
 
@@ -115,17 +115,30 @@ fn default_chain_structure() {
 fn held_side_joints_are_noticed() {
     let c = load(None, None).unwrap().chain;
     assert_eq!(c.notices.len(), 3, "{:#?}", c.notices);
-    let find = |joint: &str| {
+    let find = |name: &str| {
         c.notices
             .iter()
-            .find(|n| n.contains(&format!("'{joint}'")))
-            .unwrap_or_else(|| panic!("{joint}: {:?}", c.notices))
+            .find(|n| n.joint() == Some(name))
+            .unwrap_or_else(|| panic!("{name}: {:?}", c.notices))
     };
-    assert!(find("fan_spin").contains("q = 0 rad"));
+    let fan = find("fan_spin");
+    assert!(
+        matches!(fan, Notice::HeldJoint { kind: JointKind::Revolute, q, mimics: None, .. } if *q == 0.0),
+        "{fan:?}"
+    );
+    assert!(fan.to_string().contains("q = 0 rad"), "{fan}");
     let left = find("finger_left_joint");
-    assert!(left.contains("q = 0.01 m") && left.contains("mimics 'slide'"), "{left}");
+    assert!(
+        matches!(left, Notice::HeldJoint { kind: JointKind::Prismatic, q, mimics: Some(m), .. } if *q == 0.01 && m == "slide"),
+        "{left:?}"
+    );
+    assert!(left.to_string().contains("q = 0.01 m") && left.to_string().contains("mimics 'slide'"), "{left}");
     let right = find("finger_right_joint");
-    assert!(right.contains("q = 0 m") && right.contains("mimics 'finger_left_joint'"), "{right}");
+    assert!(
+        matches!(right, Notice::HeldJoint { q, mimics: Some(m), .. } if *q == 0.0 && m == "finger_left_joint"),
+        "{right:?}"
+    );
+    assert!(right.to_string().contains("q = 0 m"), "{right}");
 }
 
 #[test]
@@ -275,8 +288,13 @@ fn a_tip_inside_the_tree_holds_what_hangs_below_it() {
     let capsule =
         c.bodies[1].collision.iter().find(|s| matches!(s.geometry, Geometry::Capsule { .. })).unwrap();
     same("capsule", &capsule.pose, &(t(0.3, 0.0, 0.0) * rx(FRAC_PI_2) * t(0.5, 0.0, 0.05)));
-    assert!(c.notices.iter().any(|n| n.contains("'slide'") && n.contains("q = 0.1 m")), "{:?}", c.notices);
-    assert!(c.notices.iter().any(|n| n.contains("'elbow'") && n.contains("q = 0 rad")));
+    let held = |name: &str, value: f64| {
+        c.notices
+            .iter()
+            .any(|n| matches!(n, Notice::HeldJoint { joint, q, .. } if joint == name && *q == value))
+    };
+    assert!(held("slide", 0.1), "{:?}", c.notices);
+    assert!(held("elbow", 0.0), "{:?}", c.notices);
 }
 
 #[test]
@@ -285,12 +303,14 @@ fn a_base_below_the_root_ignores_the_links_above() {
     assert_eq!(c.bodies[0].name, "plate");
     assert!(c.bodies[0].merged.is_empty());
     same("shoulder before", &c.joints[0].before, &t(0.0, 0.0, 0.2));
+    let ignored = c.notices.iter().find(|n| matches!(n, Notice::IgnoredLinks { .. })).expect("a notice");
     assert!(
-        c.notices
-            .iter()
-            .any(|n| n.contains("3 link(s) not below the base 'plate' are ignored: base_link, sensor, fan")),
-        "{:?}",
-        c.notices
+        matches!(ignored, Notice::IgnoredLinks { base, links } if base == "plate" && *links == ["base_link", "sensor", "fan"]),
+        "{ignored:?}"
+    );
+    assert_eq!(
+        ignored.to_string(),
+        "3 link(s) not below the base 'plate' are ignored: base_link, sensor, fan"
     );
 }
 

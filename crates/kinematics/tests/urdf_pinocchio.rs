@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use faultline_kinematics::{Frames, KinematicsError, LoadOptions, Robot};
+use faultline_kinematics::{Frames, KinematicsError, LoadOptions, Notice, Robot};
 use nalgebra::{Isometry3, Matrix3, Vector3};
 use serde_json::Value;
 
@@ -182,7 +182,10 @@ fn panda_merged_inertials_match_pinocchio() {
     // The two finger joints are held at 0 and say so.
     for finger in ["panda_finger_joint1", "panda_finger_joint2"] {
         assert!(
-            chain.notices.iter().any(|n| n.contains(finger) && n.contains("q = 0")),
+            chain
+                .notices
+                .iter()
+                .any(|n| matches!(n, Notice::HeldJoint { joint, q, .. } if joint == finger && *q == 0.0)),
             "no notice for {finger}: {:?}",
             chain.notices
         );
@@ -213,7 +216,8 @@ fn panda_default_tip_is_the_left_finger() {
     assert_eq!(chain.bodies.last().unwrap().name, "panda_leftfinger");
     assert_eq!(chain.joints[7].name, "panda_finger_joint1");
     assert_eq!(chain.joints[7].kind, faultline_kinematics::JointKind::Prismatic);
-    assert!(chain.notices.iter().any(|n| n.contains("panda_finger_joint2") && n.contains("mimics")));
+    assert!(chain.notices.iter().any(|n| matches!(n,
+        Notice::HeldJoint { joint, mimics: Some(m), .. } if joint == "panda_finger_joint2" && m == "panda_finger_joint1")));
     assert_eq!(robot.configurations["home"].len(), 8);
     // Naming a link that does not exist lists the real ones.
     match Robot::load(&panda_path(), &options(Some("panda_hnd"))) {
