@@ -1,5 +1,5 @@
 //! The COLLADA scene graph: which geometries a DAE file's visual scene instantiates, and
-//! where. Crate-internal.
+//! where. Crate-internal, except its error type [`ColladaProblem`].
 //!
 //! mesh-loader 0.1 reads COLLADA geometry well but places it wrongly: it composes nested
 //! node transforms child-first (`child · parent`), applies `<unit meter>` to the vertices
@@ -39,29 +39,120 @@ pub(crate) struct Scene {
     pub stripped: String,
 }
 
-/// Reads the scene of COLLADA text; errors are messages for [`crate::MomentsError::Parse`].
-pub(crate) fn read(text: &str) -> Result<Scene, String> {
+/// What is wrong with a COLLADA file's XML or scene graph.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ColladaProblem {
+    /// The text is not well-formed XML.
+    #[error("{0}")]
+    Xml(#[from] roxmltree::Error),
+    /// The XML nests deeper than accepted.
+    #[error("XML nested deeper than {max} elements (at byte {byte})")]
+    TooDeep {
+        /// The deepest nesting accepted.
+        max: usize,
+        /// Byte offset of the first element too deep.
+        byte: usize,
+    },
+    /// The root element is not `<COLLADA>`.
+    #[error("root element is <{root}>, not <COLLADA>")]
+    NotCollada {
+        /// The root element's local name.
+        root: String,
+    },
+    /// `<unit meter>` is not a finite positive number.
+    #[error("<unit meter=\"{value}\"> must be a finite, positive number")]
+    BadUnit {
+        /// The attribute as written.
+        value: String,
+    },
+    /// Nodes nest too deep, or an `<instance_node>` is cyclic.
+    #[error("nodes nested deeper than {max} (or a cyclic <instance_node>)")]
+    NodesTooDeep {
+        /// The deepest nesting accepted.
+        max: usize,
+    },
+    /// A `url` is not a local `#id` reference.
+    #[error("<{element} url=\"{url}\">: only local references (#id) are supported")]
+    NonLocalReference {
+        /// The referring element (`instance_geometry`, `instance_node`, ...).
+        element: &'static str,
+        /// The url as written.
+        url: String,
+    },
+    /// A `url` names an id no element has.
+    #[error("<{element} url=\"{url}\">: no element has id '{id}'")]
+    MissingId {
+        /// The referring element.
+        element: &'static str,
+        /// The url as written.
+        url: String,
+        /// The id looked for.
+        id: String,
+    },
+    /// The scene instantiates too many geometries.
+    #[error("more than {max} geometry instances")]
+    TooManyInstances {
+        /// The most accepted.
+        max: usize,
+    },
+    /// A geometry's composed placement is not finite.
+    #[error("the placement of geometry '{geometry}' is not finite")]
+    PlacementNotFinite {
+        /// The geometry id.
+        geometry: String,
+    },
+    /// A `<rotate>` axis is zero.
+    #[error("<rotate> axis {axis:?} is zero")]
+    ZeroRotateAxis {
+        /// The axis as written.
+        axis: [f64; 3],
+    },
+    /// A `<lookat>` is degenerate (eye at target, or up along the view).
+    #[error("<lookat> is degenerate")]
+    DegenerateLookat,
+    /// `<skew>` is not supported.
+    #[error("<skew> node transforms are not supported")]
+    SkewUnsupported,
+    /// A transform element holds text that is not finite numbers.
+    #[error("<{element}> holds something other than finite numbers")]
+    NotNumbers {
+        /// The element's local name.
+        element: String,
+    },
+    /// A transform element holds the wrong count of numbers.
+    #[error("<{element}> holds {got} numbers, not {expected}")]
+    WrongCount {
+        /// The element's local name.
+        element: String,
+        /// Numbers found.
+        got: usize,
+        /// Numbers needed.
+        expected: usize,
+    },
+}
+
+/// Reads the scene of COLLADA text.
+pub(crate) fn read(text: &str) -> Result<Scene, ColladaProblem> {
     // Some exporters write a DOCTYPE; roxmltree refuses DTDs unless asked.
     let options = ParsingOptions { allow_dtd: true, ..ParsingOptions::default() };
-    let doc = Document::parse_with_options(text, options).map_err(|e| e.to_string())?;
+    let doc = Document::parse_with_options(text, options)?;
     // mesh-loader re-parses the text recursively: refuse markup deep enough to overflow
     // its stack (an abort no error handling can catch). Real COLLADA nests a few dozen deep.
     if let Some(deep) = doc.descendants().find(|n| n.ancestors().nth(MAX_XML_DEPTH).is_some()) {
-        return Err(format!(
-            "XML nested deeper than {MAX_XML_DEPTH} elements (at byte {})",
-            deep.range().start
-        ));
+        return Err(ColladaProblem::TooDeep { max: MAX_XML_DEPTH, byte: deep.range().start });
     }
     let root = doc.root_element();
     if name(root) != "COLLADA" {
-        return Err(format!("root element is <{}>, not <COLLADA>", name(root)));
+        return Err(ColladaProblem::NotCollada { root: name(root).to_string() });
     }
     let unit = match child(root, "asset").and_then(|a| child(a, "unit")) {
         Some(u) => match attr(u, "meter") {
             Some(v) => {
-                let m: f64 = v.trim().parse().map_err(|_| format!("<unit meter=\"{v}\"> is not a number"))?;
+                let bad = || ColladaProblem::BadUnit { value: v.to_string() };
+                let m: f64 = v.trim().parse().map_err(|_| bad())?;
                 if !(m.is_finite() && m > 0.0) {
-                    return Err(format!("<unit meter=\"{v}\"> must be finite and positive"));
+                    return Err(bad());
                 }
                 m
             }
@@ -91,7 +182,7 @@ pub(crate) fn read(text: &str) -> Result<Scene, String> {
         stack.reverse();
         while let Some((node, parent, depth)) = stack.pop() {
             if depth > MAX_DEPTH {
-                return Err(format!("nodes nested deeper than {MAX_DEPTH} (or a cyclic <instance_node>)"));
+                return Err(ColladaProblem::NodesTooDeep { max: MAX_DEPTH });
             }
             let mut placement = parent;
             for c in elements(node) {
@@ -109,13 +200,16 @@ pub(crate) fn read(text: &str) -> Result<Scene, String> {
                     "instance_geometry" => {
                         let url = attr(c, "url").unwrap_or("");
                         let Some(id) = url.strip_prefix('#') else {
-                            return Err(format!("<instance_geometry url=\"{url}\">: only local references (#id) are supported"));
+                            return Err(ColladaProblem::NonLocalReference {
+                                element: "instance_geometry",
+                                url: url.to_string(),
+                            });
                         };
                         if instances.len() >= MAX_INSTANCES {
-                            return Err(format!("more than {MAX_INSTANCES} geometry instances"));
+                            return Err(ColladaProblem::TooManyInstances { max: MAX_INSTANCES });
                         }
                         if !placement.iter().all(|v| v.is_finite()) {
-                            return Err(format!("the placement of geometry '{id}' is not finite"));
+                            return Err(ColladaProblem::PlacementNotFinite { geometry: id.to_string() });
                         }
                         instances.push((id.to_string(), placement));
                     }
@@ -161,17 +255,21 @@ fn attr<'a>(e: Node<'a, '_>, key: &str) -> Option<&'a str> {
 fn lookup<'a, 'input>(
     ids: &HashMap<&str, Node<'a, 'input>>,
     url: &str,
-    what: &str,
-) -> Result<Node<'a, 'input>, String> {
+    element: &'static str,
+) -> Result<Node<'a, 'input>, ColladaProblem> {
     let id = url
         .strip_prefix('#')
-        .ok_or_else(|| format!("<{what} url=\"{url}\">: only local references (#id) are supported"))?;
-    ids.get(id).copied().ok_or_else(|| format!("<{what} url=\"{url}\">: no element has id '{id}'"))
+        .ok_or_else(|| ColladaProblem::NonLocalReference { element, url: url.to_string() })?;
+    ids.get(id).copied().ok_or_else(|| ColladaProblem::MissingId {
+        element,
+        url: url.to_string(),
+        id: id.to_string(),
+    })
 }
 
 /// The matrix of a node's transform element (`None` for other elements), COLLADA's
 /// column-vector convention: a node's transforms post-multiply in document order.
-fn transform(e: Node<'_, '_>) -> Result<Option<Matrix4<f64>>, String> {
+fn transform(e: Node<'_, '_>) -> Result<Option<Matrix4<f64>>, ColladaProblem> {
     let m = match name(e) {
         "translate" => {
             let v = floats(e, 3)?;
@@ -181,7 +279,7 @@ fn transform(e: Node<'_, '_>) -> Result<Option<Matrix4<f64>>, String> {
             let v = floats(e, 4)?;
             let axis = Vector3::new(v[0], v[1], v[2]);
             let Some(axis) = Unit::try_new(axis, 0.0) else {
-                return Err(format!("<rotate> axis {axis:?} is zero"));
+                return Err(ColladaProblem::ZeroRotateAxis { axis: axis.into() });
             };
             Rotation3::from_axis_angle(&axis, v[3].to_radians()).to_homogeneous()
         }
@@ -201,7 +299,7 @@ fn transform(e: Node<'_, '_>) -> Result<Option<Matrix4<f64>>, String> {
             let z = (eye - target).try_normalize(0.0);
             let x = z.and_then(|z| up.cross(&z).try_normalize(0.0));
             let (Some(z), Some(x)) = (z, x) else {
-                return Err("<lookat> is degenerate".into());
+                return Err(ColladaProblem::DegenerateLookat);
             };
             let y = z.cross(&x);
             let mut m = Matrix4::identity();
@@ -211,13 +309,13 @@ fn transform(e: Node<'_, '_>) -> Result<Option<Matrix4<f64>>, String> {
             m.fixed_view_mut::<3, 1>(0, 3).copy_from(&eye);
             m
         }
-        "skew" => return Err("<skew> node transforms are not supported".into()),
+        "skew" => return Err(ColladaProblem::SkewUnsupported),
         _ => return Ok(None),
     };
     Ok(Some(m))
 }
 
-fn floats(e: Node<'_, '_>, n: usize) -> Result<Vec<f64>, String> {
+fn floats(e: Node<'_, '_>, n: usize) -> Result<Vec<f64>, ColladaProblem> {
     // the first text chunk directly inside the element that is not blank (comments and
     // processing instructions split text; CDATA joins it)
     let text =
@@ -227,9 +325,9 @@ fn floats(e: Node<'_, '_>, n: usize) -> Result<Vec<f64>, String> {
         .split_whitespace()
         .map(|s| s.parse::<f64>().ok().filter(|x| x.is_finite()))
         .collect::<Option<Vec<f64>>>()
-        .ok_or_else(|| format!("<{}> holds something other than finite numbers", name(e)))?;
+        .ok_or_else(|| ColladaProblem::NotNumbers { element: name(e).to_string() })?;
     if v.len() != n {
-        return Err(format!("<{}> holds {} numbers, not {n}", name(e), v.len()));
+        return Err(ColladaProblem::WrongCount { element: name(e).to_string(), got: v.len(), expected: n });
     }
     Ok(v)
 }
@@ -267,6 +365,6 @@ mod tests {
         for bad in ["<a>", "<a></b>", "</a>", "<a/><b/>", "<a", "<!-- x", "", "< >", "<a/>"] {
             assert!(read(bad).is_err(), "{bad}");
         }
-        assert_eq!(read("<x:a xmlns:x='u'/>").unwrap_err(), "root element is <a>, not <COLLADA>");
+        assert_eq!(read("<x:a xmlns:x='u'/>").unwrap_err(), ColladaProblem::NotCollada { root: "a".into() });
     }
 }

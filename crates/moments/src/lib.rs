@@ -14,20 +14,28 @@
 //! | [`sources`] | the object kinds, one file each: [`Cuboid`], [`Cylinder`], [`Sphere`], [`Capsule`], [`Union`], [`Solid`] (closed mesh), [`Surface`], [`Curve`], [`Points`]; the [`Source`] trait |
 //! | [`mesh`] | [`TriangleMesh`]: welding, scaling, edge [`Topology`] |
 //! | [`policy`] | [`MeshPolicy`] for meshes that bound no solid; [`MeshObject`] |
-//! | [`load`] | STL / OBJ / COLLADA files: [`load_mesh`], [`parse_mesh`], [`load_mesh_object`] |
+//! | `load` | STL / OBJ / COLLADA files (feature `mesh-files`): `load_mesh`, `parse_mesh`, `load_mesh_object` |
+//! | [`notice`] | [`Notice`]: typed notices (policy choices, fallbacks, shells), each naming its link and mesh |
 //! | [`hull`] | the one parry3d adapter: [`convex_hull`] |
 //! | [`robot`] | [`link_moments`] of a `faultline_kinematics::Chain`, [`Weighting`] |
-//! | [`error`] | [`MomentsError`] |
+//! | [`error`] | [`MomentsError`] and the typed problems it carries |
 //! | `strategies` | proptest strategies (feature `proptest`) |
+//!
+//! Features: `mesh-files` (default) brings mesh-file loading (mesh-loader, roxmltree);
+//! without it a mesh shape is [`MomentsError::MeshFilesDisabled`]. The crate depends on
+//! `faultline-kinematics` without its file loaders.
 #![forbid(unsafe_code)]
 
+#[cfg(feature = "mesh-files")]
 mod collada;
 pub mod density;
 pub mod error;
 pub mod hull;
+#[cfg(feature = "mesh-files")]
 pub mod load;
 pub mod mesh;
 pub mod moments;
+pub mod notice;
 pub mod policy;
 pub mod quadrature;
 pub mod robot;
@@ -38,11 +46,15 @@ pub mod strategies;
 pub mod weighted;
 
 pub use density::{Density, Polynomial};
-pub use error::{MomentsError, Result};
+#[cfg(feature = "mesh-files")]
+pub use error::ColladaProblem;
+pub use error::{HullFailure, HullProblem, MomentsError, NoVolumeReason, Result, ShapeProblem};
 pub use hull::convex_hull;
+#[cfg(feature = "mesh-files")]
 pub use load::{load_mesh, load_mesh_object, parse_mesh, LARGE_MESH};
 pub use mesh::{Topology, TriangleMesh};
 pub use moments::{principal_of, Moments, Principal};
+pub use notice::{MeshDefect, MeshNotice, Notice, ShellChange};
 pub use policy::{MeshObject, MeshPolicy};
 pub use quadrature::Quadrature;
 pub use robot::{body_moments, link_moments, shape_moments, MeshCache, Weighting};

@@ -2,14 +2,15 @@
 //! per-axis scale, every sub-mesh of the file merged and coincident vertices welded. A
 //! COLLADA file's geometry instances are placed by this crate (node transforms parent
 //! first, `<unit meter>` outermost, every instance counted; `<up_axis>` ignored as in ROS),
-//! not by mesh-loader, which misplaces them.
+//! not by mesh-loader, which misplaces them. Feature `mesh-files`.
 
 use std::path::Path;
 
 use nalgebra::{Point3, Vector3};
 
-use crate::error::{MomentsError, Result};
+use crate::error::{MomentsError, NoVolumeReason, Result};
 use crate::mesh::TriangleMesh;
+use crate::notice::{MeshNotice, Notice};
 use crate::policy::{MeshObject, MeshPolicy};
 
 /// Size (bounding-box diagonal, m) above which a mesh is reported as likely in millimetres.
@@ -39,7 +40,7 @@ pub fn parse_mesh(bytes: &[u8], path: &Path, scale: &Vector3<f64>) -> Result<Tri
     check_scale(path, scale)?;
     let p = || path.to_path_buf();
     if bytes.iter().all(|b| b.is_ascii_whitespace()) {
-        return Err(MomentsError::NoVolume { path: p(), reason: "the file is empty".into() });
+        return Err(MomentsError::NoVolume { path: p(), reason: NoVolumeReason::EmptyFile });
     }
     let parts = if is_collada(bytes, path) { collada_parts(bytes, path)? } else { plain_parts(bytes, path)? };
     let mut vertices: Vec<Point3<f64>> = Vec::new();
@@ -59,7 +60,7 @@ pub fn parse_mesh(bytes: &[u8], path: &Path, scale: &Vector3<f64>) -> Result<Tri
         }));
     }
     if triangles.is_empty() {
-        return Err(MomentsError::NoVolume { path: p(), reason: "the file holds no triangles".into() });
+        return Err(MomentsError::NoVolume { path: p(), reason: NoVolumeReason::FileHoldsNoTriangles });
     }
     Ok(TriangleMesh::named(vertices, triangles, path)?.welded())
 }
@@ -76,11 +77,8 @@ fn load_scene(bytes: &[u8], path: &Path) -> Result<mesh_loader::Scene> {
     let owned = bytes.to_vec();
     let name = path.to_path_buf();
     std::panic::catch_unwind(move || mesh_loader::Loader::default().load_from_slice(&owned, &name))
-        .map_err(|_| MomentsError::Parse {
-            path: path.to_path_buf(),
-            message: "the mesh parser panicked".into(),
-        })?
-        .map_err(|e| MomentsError::Parse { path: path.to_path_buf(), message: e.to_string() })
+        .map_err(|_| MomentsError::ParserPanicked { path: path.to_path_buf() })?
+        .map_err(|source| MomentsError::MeshParse { path: path.to_path_buf(), source })
 }
 
 /// STL and OBJ: every sub-mesh as it is.
@@ -114,9 +112,9 @@ fn is_collada(bytes: &[u8], path: &Path) -> bool {
 /// COLLADA: each geometry instance of the visual scene, placed by its node transforms and
 /// `<unit meter>` (see `crate::collada`); mesh-loader reads the geometries only.
 fn collada_parts(bytes: &[u8], path: &Path) -> Result<Vec<Part>> {
-    let bad = |message: String| MomentsError::Parse { path: path.to_path_buf(), message };
-    let text = decode_text(bytes).ok_or_else(|| bad("the file is not UTF-8 or UTF-16 text".into()))?;
-    let scene = crate::collada::read(&text).map_err(bad)?;
+    let text = decode_text(bytes).ok_or_else(|| MomentsError::NotText { path: path.to_path_buf() })?;
+    let scene = crate::collada::read(&text)
+        .map_err(|problem| MomentsError::Collada { path: path.to_path_buf(), problem })?;
     let geometry = load_scene(scene.stripped.as_bytes(), &path.with_extension("dae"))?;
     let by_id: std::collections::HashMap<&str, &mesh_loader::Mesh> =
         geometry.meshes.iter().map(|m| (m.name.as_str(), m)).collect();
@@ -168,16 +166,16 @@ pub fn load_mesh_object(
     path: &Path,
     scale: &Vector3<f64>,
     policy: MeshPolicy,
-    notices: &mut Vec<String>,
+    notices: &mut Vec<Notice>,
 ) -> Result<MeshObject> {
     let mesh = load_mesh(path, scale)?;
     let size = mesh.diagonal();
     if size > LARGE_MESH {
-        notices.push(format!(
-            "{}: the mesh spans {size:.1} m (after scale {:?}): likely in millimetres; a scale of 0.001 may be missing",
-            path.display(),
-            scale.as_slice()
-        ));
+        notices.push(Notice::Mesh {
+            link: None,
+            path: path.to_path_buf(),
+            kind: MeshNotice::LikelyMillimetres { size, scale: (*scale).into() },
+        });
     }
     MeshObject::from_mesh(&mesh, policy, path, notices)
 }

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 use nalgebra::{Isometry3, Point3, Vector3};
 
-use crate::error::{MomentsError, Result};
+use crate::error::{MomentsError, NoVolumeReason, Result};
 
 /// An indexed triangle mesh: vertices (m, in the mesh's frame) and triangles as vertex
 /// indices, counter-clockwise seen from outside for a solid.
@@ -79,7 +79,7 @@ impl TriangleMesh {
         if let Some(v) = vertices.iter().find(|v| !v.iter().all(|c| c.is_finite())) {
             return Err(MomentsError::NoVolume {
                 path: path.to_path_buf(),
-                reason: format!("vertex {:?} is not finite", v.coords.as_slice()),
+                reason: NoVolumeReason::NonFiniteVertex { vertex: v.coords.into() },
             });
         }
         Ok(TriangleMesh { vertices, triangles })

@@ -4,10 +4,11 @@
 use std::path::Path;
 
 use crate::density::Density;
-use crate::error::{MomentsError, Result};
+use crate::error::{MomentsError, NoVolumeReason, Result};
 use crate::hull::convex_hull;
 use crate::mesh::TriangleMesh;
 use crate::moments::Moments;
+use crate::notice::{MeshDefect, MeshNotice, Notice};
 use crate::quadrature::Quadrature;
 use crate::sources::solid::Solid;
 use crate::sources::surface::Surface;
@@ -39,14 +40,14 @@ impl MeshPolicy {
 }
 
 impl std::str::FromStr for MeshPolicy {
-    type Err = String;
-    /// Parses `error`, `hull` or `surface`.
-    fn from_str(s: &str) -> std::result::Result<Self, String> {
+    type Err = MomentsError;
+    /// Parses `error`, `hull` or `surface` (any case); else [`MomentsError::UnknownMeshPolicy`].
+    fn from_str(s: &str) -> Result<Self> {
         match s.to_ascii_lowercase().as_str() {
             "error" => Ok(MeshPolicy::Error),
             "hull" => Ok(MeshPolicy::Hull),
             "surface" => Ok(MeshPolicy::Surface),
-            _ => Err(format!("unknown mesh policy '{s}' (expected error, hull or surface)")),
+            _ => Err(MomentsError::UnknownMeshPolicy { text: s.to_string() }),
         }
     }
 }
@@ -62,7 +63,7 @@ pub enum MeshObject {
 
 impl MeshObject {
     /// Reads `mesh` (named `path` in errors and notices) as a solid if it bounds one, else
-    /// as `policy` says; notices (as text naming the mesh and the choice) are appended to
+    /// as `policy` says; notices (naming the mesh and the choice) are appended to
     /// `notices`. A mesh without volume (empty, flat, not finite) is always an error.
     ///
     /// ```
@@ -72,44 +73,40 @@ impl MeshObject {
     /// let open = TriangleMesh::new(cube.vertices().to_vec(), cube.triangles()[1..].to_vec()).unwrap();
     /// let mut notices = Vec::new();
     /// let obj = MeshObject::from_mesh(&open, MeshPolicy::Hull, "open.stl".as_ref(), &mut notices).unwrap();
-    /// assert!(matches!(obj, MeshObject::Solid(_)) && notices[0].contains("open.stl"));
+    /// assert!(matches!(obj, MeshObject::Solid(_)) && notices[0].to_string().contains("open.stl"));
     /// ```
     pub fn from_mesh(
         mesh: &TriangleMesh,
         policy: MeshPolicy,
         path: &Path,
-        notices: &mut Vec<String>,
+        notices: &mut Vec<Notice>,
     ) -> Result<Self> {
         let welded = mesh.welded();
         if welded.is_empty() {
             return Err(MomentsError::NoVolume {
                 path: path.to_path_buf(),
-                reason: "no (non-degenerate) triangles".into(),
+                reason: NoVolumeReason::NoNonDegenerateTriangles,
             });
         }
         if welded.is_flat() {
-            return Err(MomentsError::NoVolume {
-                path: path.to_path_buf(),
-                reason: "all vertices lie in one plane".into(),
-            });
+            return Err(MomentsError::NoVolume { path: path.to_path_buf(), reason: NoVolumeReason::Flat });
         }
         let dropped = mesh.triangles().len() - welded.triangles().len();
         if dropped > 0 {
-            notices.push(format!(
-                "{}: {dropped} degenerate triangles dropped after merging coincident vertices",
-                path.display()
-            ));
+            notices.push(mesh_notice(path, MeshNotice::DegenerateTrianglesDropped { count: dropped }));
         }
-        let problem = match Solid::from_mesh(&welded, path) {
+        let (problem, defect) = match Solid::from_mesh(&welded, path) {
             Ok((solid, mut n)) => {
                 notices.append(&mut n);
                 return Ok(MeshObject::Solid(solid));
             }
-            Err(
-                e @ (MomentsError::OpenMesh { .. }
-                | MomentsError::NotOriented { .. }
-                | MomentsError::NonManifold { .. }),
-            ) => e,
+            Err(e @ MomentsError::OpenMesh { boundary_edges, .. }) => {
+                (e, MeshDefect::Open { boundary_edges })
+            }
+            Err(e @ MomentsError::NotOriented { misoriented_edges, .. }) => {
+                (e, MeshDefect::NotOriented { misoriented_edges })
+            }
+            Err(e @ MomentsError::NonManifold { edges, .. }) => (e, MeshDefect::NonManifold { edges }),
             Err(e) => return Err(e),
         };
         match policy {
@@ -117,37 +114,19 @@ impl MeshObject {
             MeshPolicy::Hull => {
                 let hull = convex_hull(&used_vertices(&welded), path)?;
                 let (solid, _) = Solid::from_mesh(&hull, path)?;
-                notices.push(format!(
-                    "{}: {}: using the solid of its convex hull (mesh policy hull; volume {:.6e} m³)",
-                    path.display(),
-                    describe(&problem),
-                    solid.volume()
-                ));
+                notices.push(mesh_notice(path, MeshNotice::ConvexHull { defect, volume: solid.volume() }));
                 Ok(MeshObject::Solid(solid))
             }
             MeshPolicy::Surface => {
-                notices.push(format!(
-                    "{}: {}: using its surface, weighting per m² (mesh policy surface)",
-                    path.display(),
-                    describe(&problem)
-                ));
+                notices.push(mesh_notice(path, MeshNotice::Surface { defect }));
                 Ok(MeshObject::Surface(Surface::new(welded)))
             }
         }
     }
 }
 
-fn describe(e: &MomentsError) -> String {
-    match e {
-        MomentsError::OpenMesh { boundary_edges, .. } => {
-            format!("mesh is open ({boundary_edges} boundary edges)")
-        }
-        MomentsError::NotOriented { misoriented_edges, .. } => {
-            format!("mesh is not consistently oriented ({misoriented_edges} edges)")
-        }
-        MomentsError::NonManifold { edges, .. } => format!("mesh is not manifold ({edges} edges)"),
-        other => other.to_string(),
-    }
+fn mesh_notice(path: &Path, kind: MeshNotice) -> Notice {
+    Notice::Mesh { link: None, path: path.to_path_buf(), kind }
 }
 
 fn used_vertices(mesh: &TriangleMesh) -> Vec<nalgebra::Point3<f64>> {

@@ -118,7 +118,8 @@ pub(crate) fn integrate_simplex(
             let rho = density.value(&Point3::from(x + origin));
             if !rho.is_finite() {
                 return Err(MomentsError::NonFinite {
-                    what: format!("density at {:?}", (x + origin).as_slice()),
+                    what: "density",
+                    at: Some((x + origin).into()),
                     value: rho,
                 });
             }

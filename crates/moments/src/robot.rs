@@ -8,9 +8,9 @@ use std::path::PathBuf;
 use faultline_kinematics::{Chain, Geometry, LinkBody, Shape};
 
 use crate::error::{MomentsError, Result};
-use crate::load::load_mesh_object;
 use crate::mesh::TriangleMesh;
 use crate::moments::Moments;
+use crate::notice::Notice;
 use crate::policy::{MeshObject, MeshPolicy};
 use crate::sources::{Capsule, Cuboid, Curve, Cylinder, Points, Source, Sphere, Surface};
 
@@ -36,13 +36,13 @@ impl Weighting {
 }
 
 impl std::str::FromStr for Weighting {
-    type Err = String;
-    /// Parses `geometry` or `inertial`.
-    fn from_str(s: &str) -> std::result::Result<Self, String> {
+    type Err = MomentsError;
+    /// Parses `geometry` or `inertial` (any case); else [`MomentsError::UnknownWeighting`].
+    fn from_str(s: &str) -> Result<Self> {
         match s.to_ascii_lowercase().as_str() {
             "geometry" => Ok(Weighting::Geometry),
             "inertial" => Ok(Weighting::Inertial),
-            _ => Err(format!("unknown weighting '{s}' (expected geometry or inertial)")),
+            _ => Err(MomentsError::UnknownWeighting { text: s.to_string() }),
         }
     }
 }
@@ -50,7 +50,7 @@ impl std::str::FromStr for Weighting {
 /// The moments of every link's object, each in its own link frame: index k is link k, for
 /// k = 0..=n (index 0 the base link, never moved by a joint, included so that the indices
 /// match `chain.bodies`), plus the notices (policy choices, fallbacks, likely-millimetre
-/// meshes), each naming its link. Meshes used twice are read once.
+/// meshes), each naming its link ([`Notice::link`]). Meshes used twice are read once.
 ///
 /// ```
 /// use faultline_kinematics::{Chain, Geometry, LinkBody, Shape};
@@ -66,7 +66,7 @@ pub fn link_moments(
     chain: &Chain,
     weighting: Weighting,
     policy: MeshPolicy,
-) -> Result<(Vec<Moments>, Vec<String>)> {
+) -> Result<(Vec<Moments>, Vec<Notice>)> {
     let mut cache = MeshCache::default();
     let mut notices = Vec::new();
     let mut out = Vec::with_capacity(chain.bodies.len());
@@ -82,7 +82,7 @@ pub fn link_moments(
 /// gave, so that every link using the mesh reports them.
 #[derive(Debug, Default)]
 pub struct MeshCache {
-    meshes: HashMap<MeshKey, (MeshObject, Vec<String>)>,
+    meshes: HashMap<MeshKey, (MeshObject, Vec<Notice>)>,
 }
 
 /// A mesh file, its scale (bit patterns) and the policy it was read under.
@@ -95,12 +95,12 @@ pub fn body_moments(
     weighting: Weighting,
     policy: MeshPolicy,
     cache: &mut MeshCache,
-    notices: &mut Vec<String>,
+    notices: &mut Vec<Notice>,
 ) -> Result<Moments> {
     match weighting {
         Weighting::Inertial => {
             if body.inertials.is_empty() {
-                notices.push(format!("link {}: no inertial: zero moments", body.name));
+                notices.push(Notice::NoInertial { link: body.name.clone() });
             }
             Ok(body
                 .inertials
@@ -117,19 +117,16 @@ pub fn body_moments(
                 (&body.visual, "visual")
             };
             if shapes.is_empty() {
-                notices.push(format!(
-                    "link {}: no objects, collision or visual geometry: zero moments",
-                    body.name
-                ));
+                notices.push(Notice::NoGeometry { link: body.name.clone() });
             } else if what == "visual" {
-                notices.push(format!("link {}: no collision geometry: using its visual geometry", body.name));
+                notices.push(Notice::VisualFallback { link: body.name.clone() });
             }
             let mut local = Vec::new();
             let mut total = Moments::zero();
             for shape in shapes {
                 total += shape_moments(shape, policy, cache, &mut local)?;
             }
-            notices.extend(local.into_iter().map(|n| format!("link {}: {n}", body.name)));
+            notices.extend(local.into_iter().map(|n| n.on_link(&body.name)));
             Ok(total)
         }
     }
@@ -141,11 +138,11 @@ pub fn shape_moments(
     shape: &Shape,
     policy: MeshPolicy,
     cache: &mut MeshCache,
-    notices: &mut Vec<String>,
+    notices: &mut Vec<Notice>,
 ) -> Result<Moments> {
     let rho = shape.density.unwrap_or(1.0);
     if !rho.is_finite() {
-        return Err(MomentsError::NonFinite { what: "shape density".into(), value: rho });
+        return Err(MomentsError::NonFinite { what: "shape density", at: None, value: rho });
     }
     let local = match &shape.geometry {
         Geometry::Mesh { path, scale, .. } => {
@@ -156,7 +153,7 @@ pub fn shape_moments(
                 obj.moments(rho)
             } else {
                 let mut read = Vec::new();
-                let obj = load_mesh_object(path, scale, policy, &mut read)?;
+                let obj = read_mesh(path, scale, policy, &mut read)?;
                 let m = obj.moments(rho);
                 notices.extend(read.iter().cloned());
                 cache.meshes.insert(key, (obj, read));
@@ -177,7 +174,31 @@ pub fn shape_moments(
     let ok = pose.translation.vector.iter().all(|v| v.is_finite())
         && pose.rotation.coords.iter().all(|v| v.is_finite());
     if !ok {
-        return Err(MomentsError::InvalidShape { shape: "shape", message: "pose is not finite".into() });
+        return Err(MomentsError::InvalidShape {
+            shape: "shape",
+            problem: crate::error::ShapeProblem::PoseNotFinite,
+        });
     }
     Ok(local.transformed(pose))
+}
+
+#[cfg(feature = "mesh-files")]
+fn read_mesh(
+    path: &std::path::Path,
+    scale: &nalgebra::Vector3<f64>,
+    policy: MeshPolicy,
+    notices: &mut Vec<Notice>,
+) -> Result<MeshObject> {
+    crate::load::load_mesh_object(path, scale, policy, notices)
+}
+
+/// Without the `mesh-files` feature a mesh shape is [`MomentsError::MeshFilesDisabled`].
+#[cfg(not(feature = "mesh-files"))]
+fn read_mesh(
+    path: &std::path::Path,
+    _scale: &nalgebra::Vector3<f64>,
+    _policy: MeshPolicy,
+    _notices: &mut Vec<Notice>,
+) -> Result<MeshObject> {
+    Err(MomentsError::MeshFilesDisabled { path: path.to_path_buf() })
 }

@@ -63,7 +63,7 @@ impl WeightedMoments {
             });
         }
         if let Some(f) = factors.iter().find(|f| !f.is_finite()) {
-            return Err(MomentsError::NonFinite { what: "weighting factor ρ″".into(), value: *f });
+            return Err(MomentsError::NonFinite { what: "weighting factor ρ″", at: None, value: *f });
         }
         Ok(self.terms.iter().zip(factors).map(|(m, f)| *m * *f).sum())
     }

@@ -16,3 +16,25 @@ fn messages_name_the_file_and_the_link() {
     let e = MomentsError::InvalidScale { path, scale: [1.0, 0.0, 1.0] };
     assert!(e.to_string().contains("scale"));
 }
+
+/// Without the `mesh-files` feature a mesh shape is a typed error naming the file.
+#[cfg(not(feature = "mesh-files"))]
+#[test]
+fn mesh_shapes_need_the_mesh_files_feature() {
+    use faultline_kinematics::{Geometry, Shape};
+    use faultline_moments::{shape_moments, MeshCache, MeshPolicy};
+    let shape = Shape {
+        pose: nalgebra::Isometry3::identity(),
+        geometry: Geometry::Mesh {
+            path: PathBuf::from("meshes/a.stl"),
+            uri: "meshes/a.stl".into(),
+            scale: nalgebra::Vector3::repeat(1.0),
+        },
+        density: None,
+    };
+    let e = shape_moments(&shape, MeshPolicy::Hull, &mut MeshCache::default(), &mut Vec::new()).unwrap_err();
+    assert!(
+        matches!(&e, MomentsError::MeshFilesDisabled { path } if path == &PathBuf::from("meshes/a.stl")),
+        "{e}"
+    );
+}

@@ -30,7 +30,10 @@ fn hull_of_a_sphere_mesh_is_the_mesh() {
 #[test]
 fn degenerate_point_sets_are_errors() {
     let e = convex_hull(&[Point3::origin(), Point3::new(1.0, 0.0, 0.0)], "two".as_ref()).unwrap_err();
-    assert!(matches!(e, MomentsError::Hull { .. }));
+    assert!(matches!(
+        e,
+        MomentsError::Hull { problem: faultline_moments::HullProblem::TooFewPoints { count: 2 }, .. }
+    ));
     let flat: Vec<Point3<f64>> = (0..20).map(|i| Point3::new(halton(i).x, halton(i).y, 0.0)).collect();
     // a flat hull has no volume: either the builder refuses it or the solid does
     match convex_hull(&flat, "flat".as_ref()) {

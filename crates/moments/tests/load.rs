@@ -5,8 +5,8 @@
 use std::path::Path;
 
 use faultline_moments::{
-    load_mesh, load_mesh_object, parse_mesh, Cuboid, MeshObject, MeshPolicy, MomentsError, Source,
-    TriangleMesh,
+    load_mesh, load_mesh_object, parse_mesh, ColladaProblem, Cuboid, MeshNotice, MeshObject, MeshPolicy,
+    MomentsError, NoVolumeReason, Notice, Source, TriangleMesh,
 };
 use nalgebra::{Isometry3, Point3, Vector3};
 use proptest::prelude::*;
@@ -108,7 +108,7 @@ fn solid_of(
     path: &Path,
     scale: Vector3<f64>,
     policy: MeshPolicy,
-) -> Result<(MeshObject, Vec<String>), MomentsError> {
+) -> Result<(MeshObject, Vec<Notice>), MomentsError> {
     let mut notices = Vec::new();
     load_mesh_object(path, &scale, policy, &mut notices).map(|o| (o, notices))
 }
@@ -238,7 +238,10 @@ fn collada_every_instance_counts() {
     // a cyclic <instance_node> is a parse error, not a hang
     let cyclic = r##"<node id="c"><instance_node url="#c"/></node>"##;
     let e = parse_mesh(dae_scene(&cube, 1.0, cyclic, "").as_bytes(), "c.dae".as_ref(), &Vector3::repeat(1.0));
-    assert!(matches!(e, Err(MomentsError::Parse { .. })), "{e:?}");
+    assert!(
+        matches!(e, Err(MomentsError::Collada { problem: ColladaProblem::NodesTooDeep { .. }, .. })),
+        "{e:?}"
+    );
 }
 
 /// `<up_axis>` is ignored, as RViz and MoveIt ignore it: coordinates are read as they are.
@@ -277,7 +280,13 @@ fn several_shells_in_one_file_are_summed() {
     std::fs::write(&path, ascii_stl(&t)).unwrap();
     let (obj, notices) = solid_of(&path, Vector3::repeat(1.0), MeshPolicy::Error).unwrap();
     assert_close(&obj.moments(1.0), &(a.moments(1.0) + b.moments(1.0)), 3e-7);
-    assert!(notices.iter().any(|n| n.contains("2 closed shells") && n.contains("two.stl")), "{notices:?}");
+    assert!(
+        notices
+            .iter()
+            .any(|n| matches!(n, Notice::Mesh { path: p, kind: MeshNotice::ShellsSummed { shells: 2 }, .. }
+            if p.ends_with("two.stl"))),
+        "{notices:?}"
+    );
 }
 
 #[test]
@@ -286,7 +295,14 @@ fn a_huge_mesh_is_reported_as_likely_millimetres() {
     let path = dir.join("mm.stl");
     std::fs::write(&path, binary_stl(&tris(&Cuboid::new(Vector3::repeat(100.0)).unwrap().mesh()))).unwrap();
     let (_, notices) = solid_of(&path, Vector3::repeat(1.0), MeshPolicy::Error).unwrap();
-    assert!(notices.iter().any(|n| n.contains("millimetres") && n.contains("mm.stl")), "{notices:?}");
+    assert!(
+        notices
+            .iter()
+            .any(|n| matches!(n, Notice::Mesh { path: p, kind: MeshNotice::LikelyMillimetres { .. }, .. }
+            if p.ends_with("mm.stl"))),
+        "{notices:?}"
+    );
+    assert!(notices.iter().any(|n| n.to_string().contains("likely in millimetres")), "{notices:?}");
     let (_, notices) = solid_of(&path, Vector3::repeat(0.001), MeshPolicy::Error).unwrap();
     assert!(notices.is_empty());
 }
@@ -321,7 +337,10 @@ fn bad_inputs_are_typed_errors_naming_the_file() {
     for (name, bytes) in [("empty.stl", &b""[..]), ("blank.obj", &b"\n\n  \n"[..])] {
         let p = write(name, bytes);
         let e = solid_of(&p, one, MeshPolicy::Hull).unwrap_err();
-        assert!(matches!(&e, MomentsError::NoVolume { path, .. } if path == &p), "{name}: {e}");
+        assert!(
+            matches!(&e, MomentsError::NoVolume { path, reason: NoVolumeReason::EmptyFile } if path == &p),
+            "{name}: {e}"
+        );
         assert!(e.to_string().contains(name));
     }
 
@@ -329,14 +348,21 @@ fn bad_inputs_are_typed_errors_naming_the_file() {
     for name in ["garbage.stl", "garbage.dae", "garbage.bin"] {
         let p = write(name, &garbage);
         let e = solid_of(&p, one, MeshPolicy::Hull).unwrap_err();
-        assert!(matches!(&e, MomentsError::Parse { path, .. } if path == &p), "{name}: {e}");
+        assert!(
+            matches!(&e, MomentsError::MeshParse { path, .. } | MomentsError::NotText { path }
+                | MomentsError::Collada { path, problem: ColladaProblem::Xml(_) } if path == &p),
+            "{name}: {e}"
+        );
     }
 
     let mut n = t.clone();
     n[3][1].x = f64::NAN;
     let nan = write("nan.stl", &binary_stl(&n));
     let e = solid_of(&nan, one, MeshPolicy::Surface).unwrap_err();
-    assert!(matches!(&e, MomentsError::NoVolume { path, .. } if path == &nan), "{e}");
+    assert!(
+        matches!(&e, MomentsError::NoVolume { path, reason: NoVolumeReason::NonFiniteVertex { .. } } if path == &nan),
+        "{e}"
+    );
 
     let good = write("good.stl", &binary_stl(&t));
     for s in
@@ -354,7 +380,10 @@ fn bad_inputs_are_typed_errors_naming_the_file() {
     let flat_path = write("flat.stl", ascii_stl(&flat).as_bytes());
     for policy in [MeshPolicy::Error, MeshPolicy::Hull, MeshPolicy::Surface] {
         assert!(
-            matches!(solid_of(&flat_path, one, policy), Err(MomentsError::NoVolume { .. })),
+            matches!(
+                solid_of(&flat_path, one, policy),
+                Err(MomentsError::NoVolume { reason: NoVolumeReason::Flat, .. })
+            ),
             "{policy:?}"
         );
     }
@@ -416,6 +445,10 @@ fn deeply_nested_collada_is_an_error_not_a_stack_overflow() {
         "</extra>".repeat(depth)
     );
     let err = parse_mesh(text.as_bytes(), Path::new("deep.dae"), &Vector3::repeat(1.0)).unwrap_err();
+    assert!(
+        matches!(&err, MomentsError::Collada { path, problem: ColladaProblem::TooDeep { .. } } if path == Path::new("deep.dae")),
+        "{err:?}"
+    );
     assert!(err.to_string().contains("deep.dae"), "{err}");
     assert!(err.to_string().contains("nested deeper"), "{err}");
 }

@@ -36,7 +36,10 @@ fn construction_checks_indices_and_values() {
     let e = TriangleMesh::new(vec![Point3::origin()], vec![[0, 1, 2]]).unwrap_err();
     assert!(matches!(e, MomentsError::IndexOutOfRange { index: 1, len: 1, .. }));
     let e = TriangleMesh::new(vec![Point3::new(f64::NAN, 0.0, 0.0)], vec![]).unwrap_err();
-    assert!(matches!(e, MomentsError::NoVolume { .. }));
+    assert!(matches!(
+        e,
+        MomentsError::NoVolume { reason: faultline_moments::NoVolumeReason::NonFiniteVertex { .. }, .. }
+    ));
     assert!(TriangleMesh::default().is_empty());
     assert_eq!(TriangleMesh::default().diagonal(), 0.0);
     assert!(TriangleMesh::default().bounds().is_none());

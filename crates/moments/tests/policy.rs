@@ -1,6 +1,9 @@
 //! Tests of `src/policy.rs`: what open, misoriented and non-manifold meshes become.
 
-use faultline_moments::{Cuboid, MeshObject, MeshPolicy, MomentsError, Source, Surface, TriangleMesh};
+use faultline_moments::{
+    Cuboid, MeshDefect, MeshNotice, MeshObject, MeshPolicy, MomentsError, Notice, Source, Surface,
+    TriangleMesh,
+};
 use nalgebra::Vector3;
 
 #[path = "common/mod.rs"]
@@ -28,14 +31,25 @@ fn policies_on_an_open_mesh() {
     assert!(matches!(hull, MeshObject::Solid(_)));
     assert_close(&hull.moments(1.0), &b.moments(1.0), 1e-12);
     assert!(
-        notices[0].contains("open_box.stl") && notices[0].contains("hull") && notices[0].contains("open"),
+        matches!(&notices[0], Notice::Mesh {
+            link: None, path, kind: MeshNotice::ConvexHull { defect: MeshDefect::Open { .. }, .. }
+        } if path.ends_with("open_box.stl")),
         "{notices:?}"
     );
+    let text = notices[0].to_string();
+    assert!(text.starts_with("open_box.stl: mesh is open (") && text.contains("mesh policy hull"), "{text}");
 
     notices.clear();
     let surf = MeshObject::from_mesh(&open, MeshPolicy::Surface, path, &mut notices).unwrap();
     assert_close(&surf.moments(2.0), &Surface::new(open.welded()).moments(2.0), 1e-14);
-    assert!(notices[0].contains("surface") && notices[0].contains("open_box.stl"));
+    assert!(
+        matches!(
+            &notices[0],
+            Notice::Mesh { kind: MeshNotice::Surface { defect: MeshDefect::Open { .. } }, .. }
+        ),
+        "{notices:?}"
+    );
+    assert!(notices[0].to_string().contains("mesh policy surface"));
     assert_eq!(MeshPolicy::default(), MeshPolicy::Hull);
 }
 
@@ -53,7 +67,14 @@ fn policies_on_a_misoriented_mesh() {
     ));
     let hull = MeshObject::from_mesh(&bad, MeshPolicy::Hull, "f".as_ref(), &mut notices).unwrap();
     assert_close(&hull.moments(1.0), &b.moments(1.0), 1e-12);
-    assert!(notices[0].contains("not consistently oriented"));
+    assert!(
+        matches!(
+            &notices[0],
+            Notice::Mesh { kind: MeshNotice::ConvexHull { defect: MeshDefect::NotOriented { .. }, .. }, .. }
+        ),
+        "{notices:?}"
+    );
+    assert!(notices[0].to_string().contains("not consistently oriented"));
 }
 
 #[test]
@@ -68,10 +89,15 @@ fn closed_meshes_ignore_the_policy_and_degenerate_triangles_are_dropped() {
         let o = MeshObject::from_mesh(&with_degenerate, policy, "d".as_ref(), &mut notices).unwrap();
         assert!(matches!(o, MeshObject::Solid(_)));
         assert_close(&o.moments(1.0), &b.moments(1.0), 1e-14);
-        assert!(notices.iter().any(|n| n.contains("degenerate")));
+        assert!(notices.iter().any(|n| matches!(
+            n,
+            Notice::Mesh { kind: MeshNotice::DegenerateTrianglesDropped { count: 1 }, .. }
+        )));
     }
     assert_eq!("surface".parse::<MeshPolicy>().unwrap(), MeshPolicy::Surface);
-    assert!("nope".parse::<MeshPolicy>().is_err());
+    assert!(
+        matches!("nope".parse::<MeshPolicy>(), Err(MomentsError::UnknownMeshPolicy { text }) if text == "nope")
+    );
 }
 
 mod random_meshes {

@@ -5,8 +5,8 @@ use std::path::PathBuf;
 
 use faultline_kinematics::{Chain, Geometry, Inertial, LinkBody, LoadOptions, Robot, Shape};
 use faultline_moments::{
-    convex_hull, link_moments, load_mesh, load_mesh_object, MeshPolicy, Moments, MomentsError, Solid, Source,
-    Weighting,
+    convex_hull, link_moments, load_mesh, load_mesh_object, MeshNotice, MeshPolicy, Moments, MomentsError,
+    Notice, Solid, Source, Weighting,
 };
 use nalgebra::{Isometry3, Matrix3, Point3, Vector3};
 use serde_json::Value;
@@ -78,7 +78,9 @@ fn panda_collision_meshes_match_trimesh() {
             check("mesh", &obj.moments(1.0), e);
         } else {
             check("hull policy", &obj.moments(1.0), &e["hull"]);
-            assert!(notices.iter().any(|n| n.contains("hull")));
+            assert!(notices
+                .iter()
+                .any(|n| matches!(n, Notice::Mesh { kind: MeshNotice::ConvexHull { .. }, .. })));
         }
         let mesh = load_mesh(&path, &scale).unwrap();
         let hull = Solid::new(&convex_hull(mesh.vertices(), &path).unwrap()).unwrap();
@@ -278,12 +280,15 @@ fn interest_object_precedence_and_densities() {
     let (m, notices) = link_moments(&chain, Weighting::Geometry, MeshPolicy::Hull).unwrap();
     assert_eq!(m.len(), 4);
     assert!((m[0].m - 1.0).abs() < 1e-15 && (m[0].h.z - 1.0).abs() < 1e-15);
-    assert!(notices.iter().any(|n| n.contains("link base") && n.contains("visual")));
+    assert!(notices.iter().any(|n| matches!(n, Notice::VisualFallback { link } if link == "base")));
+    assert!(notices
+        .iter()
+        .any(|n| n.to_string() == "link base: no collision geometry: using its visual geometry"));
     assert_eq!(m[1].m, 6.0);
     let sphere = 4.0 / 3.0 * std::f64::consts::PI * 1e-3;
     assert!((m[2].m - (2.0 + sphere)).abs() < 1e-15);
     assert_eq!(m[3], Moments::zero());
-    assert!(notices.iter().any(|n| n.contains("link empty")));
+    assert!(notices.iter().any(|n| matches!(n, Notice::NoGeometry { link } if link == "empty")));
     let (inertial, _) = link_moments(&chain, Weighting::Inertial, MeshPolicy::Hull).unwrap();
     let expect = Moments::from_inertial(5.0, Vector3::new(1.0, 0.0, 1.0), Matrix3::identity());
     assert_close(&inertial[1], &expect, 1e-15);
@@ -324,7 +329,8 @@ fn errors_name_the_link_and_the_file() {
 fn weighting_names() {
     assert_eq!("inertial".parse::<Weighting>().unwrap(), Weighting::Inertial);
     assert_eq!(Weighting::default().as_str(), "geometry");
-    assert!("x".parse::<Weighting>().is_err());
+    assert!(matches!("x".parse::<Weighting>(), Err(MomentsError::UnknownWeighting { text }) if text == "x"));
+    assert_eq!("Geometry".parse::<Weighting>().unwrap(), Weighting::Geometry);
 }
 
 /// The mesh cache was keyed by file and scale only: a mesh read under one policy was
@@ -386,9 +392,9 @@ fn mesh_cache_keys_on_the_policy_and_repeats_notices() {
     let (_, notices) = link_moments(&chain, Weighting::Geometry, MeshPolicy::Hull).unwrap();
     for link in ["first", "second"] {
         assert!(
-            notices.iter().any(|n| n.starts_with(&format!("link {link}:"))
-                && n.contains("open.stl")
-                && n.contains("hull")),
+            notices.iter().any(|n| n.link() == Some(link)
+                && matches!(n, Notice::Mesh { path, kind: MeshNotice::ConvexHull { .. }, .. } if path.ends_with("open.stl"))
+                && n.to_string().starts_with(&format!("link {link}: "))),
             "{link}: {notices:?}"
         );
     }

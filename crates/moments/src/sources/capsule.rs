@@ -36,7 +36,7 @@ impl Capsule {
         if !(length.is_finite() && length >= 0.0) {
             return Err(MomentsError::InvalidShape {
                 shape: "capsule",
-                message: format!("length must be finite and non-negative, got {length}"),
+                problem: crate::error::ShapeProblem::Negative { parameter: "length", value: length },
             });
         }
         Ok(Capsule { pose: Isometry3::identity(), radius, length })

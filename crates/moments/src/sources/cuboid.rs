@@ -29,8 +29,8 @@ impl Cuboid {
     /// assert!((cube.moments(1.0).inertia[(0, 0)] - 1.0 / 6.0).abs() < 1e-15);
     /// ```
     pub fn new(size: Vector3<f64>) -> Result<Self> {
-        for (v, axis) in size.iter().zip(["x", "y", "z"]) {
-            check_positive("box", &format!("size.{axis}"), *v)?;
+        for (v, parameter) in size.iter().zip(["size.x", "size.y", "size.z"]) {
+            check_positive("box", parameter, *v)?;
         }
         Ok(Cuboid { pose: Isometry3::identity(), size })
     }

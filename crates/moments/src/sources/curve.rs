@@ -28,7 +28,7 @@ impl Curve {
         if let Some(p) = segments.iter().flatten().find(|p| !p.iter().all(|c| c.is_finite())) {
             return Err(MomentsError::InvalidShape {
                 shape: "curve",
-                message: format!("point {:?} is not finite", p.coords.as_slice()),
+                problem: crate::error::ShapeProblem::PointNotFinite { point: p.coords.into() },
             });
         }
         Ok(Curve { segments })

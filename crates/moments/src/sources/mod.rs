@@ -37,13 +37,13 @@ pub trait Source {
     fn moments_with(&self, density: &dyn Density, quadrature: Quadrature) -> Result<Moments>;
 }
 
-pub(crate) fn check_positive(shape: &'static str, what: &str, v: f64) -> Result<()> {
-    if v.is_finite() && v > 0.0 {
+pub(crate) fn check_positive(shape: &'static str, parameter: &'static str, value: f64) -> Result<()> {
+    if value.is_finite() && value > 0.0 {
         Ok(())
     } else {
         Err(crate::MomentsError::InvalidShape {
             shape,
-            message: format!("{what} must be finite and positive, got {v}"),
+            problem: crate::error::ShapeProblem::NotPositive { parameter, value },
         })
     }
 }
@@ -54,6 +54,6 @@ pub(crate) fn check_pose(shape: &'static str, pose: &nalgebra::Isometry3<f64>) -
     if ok {
         Ok(())
     } else {
-        Err(crate::MomentsError::InvalidShape { shape, message: "pose is not finite".into() })
+        Err(crate::MomentsError::InvalidShape { shape, problem: crate::error::ShapeProblem::PoseNotFinite })
     }
 }

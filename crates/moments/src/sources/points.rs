@@ -37,11 +37,11 @@ impl Points {
         if let Some(p) = points.iter().find(|p| !p.iter().all(|c| c.is_finite())) {
             return Err(MomentsError::InvalidShape {
                 shape: "points",
-                message: format!("point {:?} is not finite", p.coords.as_slice()),
+                problem: crate::error::ShapeProblem::PointNotFinite { point: p.coords.into() },
             });
         }
         if let Some(w) = weights.iter().find(|w| !w.is_finite()) {
-            return Err(MomentsError::NonFinite { what: "point weight".into(), value: *w });
+            return Err(MomentsError::NonFinite { what: "point weight", at: None, value: *w });
         }
         Ok(Points { points, weights })
     }
@@ -74,7 +74,8 @@ impl Source for Points {
             let rho = density.value(p);
             if !rho.is_finite() {
                 return Err(MomentsError::NonFinite {
-                    what: format!("density at {:?}", p.coords.as_slice()),
+                    what: "density",
+                    at: Some(p.coords.into()),
                     value: rho,
                 });
             }

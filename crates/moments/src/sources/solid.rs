@@ -8,9 +8,10 @@ use nalgebra::Vector3;
 
 use super::Source;
 use crate::density::Density;
-use crate::error::{MomentsError, Result};
+use crate::error::{MomentsError, NoVolumeReason, Result};
 use crate::mesh::TriangleMesh;
 use crate::moments::Moments;
+use crate::notice::{MeshNotice, Notice, ShellChange};
 use crate::quadrature::{integrate_simplex, Quadrature};
 use crate::simplex::{signed_volume, Accum};
 
@@ -46,16 +47,16 @@ impl Solid {
     /// use faultline_moments::{Cuboid, Solid};
     /// let inverted = Cuboid::new(nalgebra::Vector3::new(1.0, 1.0, 1.0)).unwrap().mesh().flipped();
     /// let (solid, notices) = Solid::from_mesh(&inverted, "cube.stl".as_ref()).unwrap();
-    /// assert!(solid.volume() > 0.0 && notices[0].contains("cube.stl"));
+    /// assert!(solid.volume() > 0.0 && notices[0].to_string().contains("cube.stl"));
     /// ```
-    pub fn from_mesh(mesh: &TriangleMesh, path: &Path) -> Result<(Self, Vec<String>)> {
+    pub fn from_mesh(mesh: &TriangleMesh, path: &Path) -> Result<(Self, Vec<Notice>)> {
         let mesh = mesh.welded();
         let p = || path.to_path_buf();
         if mesh.is_empty() {
-            return Err(MomentsError::NoVolume { path: p(), reason: "no triangles".into() });
+            return Err(MomentsError::NoVolume { path: p(), reason: NoVolumeReason::NoTriangles });
         }
         if mesh.is_flat() {
-            return Err(MomentsError::NoVolume { path: p(), reason: "all vertices lie in one plane".into() });
+            return Err(MomentsError::NoVolume { path: p(), reason: NoVolumeReason::Flat });
         }
         let topo = mesh.topology();
         if topo.boundary_edges > 0 {
@@ -76,20 +77,18 @@ impl Solid {
         let mut triangles = Vec::with_capacity(mesh.triangles().len());
         for (i, shell) in shells.iter().enumerate() {
             let (flip, cavity) = flips[i];
-            let what = match (flip, cavity) {
+            let change = match (flip, cavity) {
                 (false, false) => None,
-                (false, true) => Some("is oriented inward inside another shell: kept as a cavity"),
-                (true, false) => Some("is oriented inward: reversed"),
-                (true, true) => Some("lies inside a reversed shell: reversed into a cavity"),
+                (false, true) => Some(ShellChange::KeptAsCavity),
+                (true, false) => Some(ShellChange::Reversed),
+                (true, true) => Some(ShellChange::ReversedIntoCavity),
             };
-            if let Some(what) = what {
-                notices.push(format!(
-                    "{}: shell {} of {} {what} (volume {:.6e} m³ as written)",
-                    path.display(),
-                    i + 1,
-                    shells.len(),
-                    vols[i]
-                ));
+            if let Some(change) = change {
+                notices.push(Notice::Mesh {
+                    link: None,
+                    path: path.to_path_buf(),
+                    kind: MeshNotice::Shell { shell: i + 1, shells: shells.len(), change, volume: vols[i] },
+                });
             }
             for &t in shell {
                 let tri = mesh.triangles()[t];
@@ -100,12 +99,14 @@ impl Solid {
         let solid = Solid { mesh, apex };
         let v = solid.volume();
         if v.is_nan() || v <= 1e-12 * mesh_diag.powi(3) {
-            return Err(MomentsError::NoVolume {
-                path: p(), reason: format!("enclosed volume is {v:e} m³")
-            });
+            return Err(MomentsError::NoVolume { path: p(), reason: NoVolumeReason::Enclosed { volume: v } });
         }
         if shells.len() > 1 {
-            notices.push(format!("{}: {} closed shells, summed", path.display(), shells.len()));
+            notices.push(Notice::Mesh {
+                link: None,
+                path: path.to_path_buf(),
+                kind: MeshNotice::ShellsSummed { shells: shells.len() },
+            });
         }
         Ok((solid, notices))
     }

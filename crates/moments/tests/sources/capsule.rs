@@ -50,7 +50,21 @@ fn fine_tessellation_converges() {
 
 #[test]
 fn invalid() {
-    assert!(Capsule::new(0.0, 1.0).is_err());
-    assert!(Capsule::new(1.0, -1.0).is_err());
-    assert!(Capsule::new(1.0, f64::INFINITY).is_err());
+    use faultline_moments::{MomentsError, ShapeProblem};
+    assert!(matches!(
+        Capsule::new(0.0, 1.0),
+        Err(MomentsError::InvalidShape {
+            shape: "capsule",
+            problem: ShapeProblem::NotPositive { parameter: "radius", .. }
+        })
+    ));
+    for length in [-1.0, f64::INFINITY] {
+        assert!(matches!(
+            Capsule::new(1.0, length),
+            Err(MomentsError::InvalidShape {
+                shape: "capsule",
+                problem: ShapeProblem::Negative { parameter: "length", .. }
+            })
+        ));
+    }
 }

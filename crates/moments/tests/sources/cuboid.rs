@@ -60,9 +60,18 @@ fn invalid_sizes_are_errors() {
     for s in [Vector3::new(0.0, 1.0, 1.0), Vector3::new(-1.0, 1.0, 1.0), Vector3::new(f64::NAN, 1.0, 1.0)] {
         assert!(matches!(
             Cuboid::new(s),
-            Err(faultline_moments::MomentsError::InvalidShape { shape: "box", .. })
+            Err(faultline_moments::MomentsError::InvalidShape {
+                shape: "box",
+                problem: faultline_moments::ShapeProblem::NotPositive { parameter: "size.x", .. }
+            })
         ));
     }
     let b = Cuboid::new(Vector3::repeat(1.0)).unwrap();
-    assert!(b.with_pose(Isometry3::translation(f64::NAN, 0.0, 0.0)).is_err());
+    assert!(matches!(
+        b.with_pose(Isometry3::translation(f64::NAN, 0.0, 0.0)),
+        Err(faultline_moments::MomentsError::InvalidShape {
+            problem: faultline_moments::ShapeProblem::PoseNotFinite,
+            ..
+        })
+    ));
 }

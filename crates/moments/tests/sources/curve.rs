@@ -39,7 +39,13 @@ fn polyline_matches_qmc_and_varying_density() {
 
 #[test]
 fn bad_points_and_density() {
-    assert!(Curve::segment(Point3::origin(), Point3::new(f64::NAN, 0.0, 0.0)).is_err());
+    assert!(matches!(
+        Curve::segment(Point3::origin(), Point3::new(f64::NAN, 0.0, 0.0)),
+        Err(faultline_moments::MomentsError::InvalidShape {
+            shape: "curve",
+            problem: faultline_moments::ShapeProblem::PointNotFinite { .. }
+        })
+    ));
     assert_eq!(Curve::polyline(&[Point3::origin()]).unwrap().moments(1.0).m, 0.0);
     let c = Curve::segment(Point3::origin(), Point3::new(1.0, 0.0, 0.0)).unwrap();
     let nan = |_: &Point3<f64>| f64::NAN;

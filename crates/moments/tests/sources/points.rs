@@ -21,7 +21,13 @@ fn mismatched_or_bad_weights() {
     assert!(matches!(Points::new(vec![Point3::origin()], vec![]), Err(MomentsError::WrongLength { .. })));
     assert!(matches!(
         Points::new(vec![Point3::origin()], vec![f64::NAN]),
-        Err(MomentsError::NonFinite { .. })
+        Err(MomentsError::NonFinite { what: "point weight", at: None, .. })
     ));
-    assert!(Points::new(vec![Point3::new(f64::INFINITY, 0.0, 0.0)], vec![1.0]).is_err());
+    assert!(matches!(
+        Points::new(vec![Point3::new(f64::INFINITY, 0.0, 0.0)], vec![1.0]),
+        Err(MomentsError::InvalidShape {
+            shape: "points",
+            problem: faultline_moments::ShapeProblem::PointNotFinite { .. }
+        })
+    ));
 }

@@ -1,4 +1,14 @@
-use faultline_moments::{Cuboid, MomentsError, Polynomial, Quadrature, Solid, Source, TriangleMesh};
+use faultline_moments::{
+    Cuboid, MeshNotice, MomentsError, Notice, Polynomial, Quadrature, ShellChange, Solid, Source,
+    TriangleMesh,
+};
+
+fn shell_change(n: &Notice) -> Option<ShellChange> {
+    match n {
+        Notice::Mesh { kind: MeshNotice::Shell { change, .. }, .. } => Some(*change),
+        _ => None,
+    }
+}
 use nalgebra::{Isometry3, Point3, Vector3};
 
 use crate::common::{assert_close, qmc_solid, voxel_mesh, L_CELLS};
@@ -40,17 +50,20 @@ fn two_shells_are_summed_and_a_cavity_subtracted() {
     let b = a.with_pose(Isometry3::translation(3.0, 0.0, 0.0)).unwrap();
     let (s, notices) = Solid::from_mesh(&a.mesh().merged(&b.mesh()), "two.stl".as_ref()).unwrap();
     assert_close(&s.moments(1.0), &(a.moments(1.0) + b.moments(1.0)), 1e-14);
-    assert!(notices.iter().any(|n| n.contains("2 closed shells")));
+    assert!(notices
+        .iter()
+        .any(|n| matches!(n, Notice::Mesh { kind: MeshNotice::ShellsSummed { shells: 2 }, .. })));
+    assert!(notices.iter().any(|n| n.to_string() == "two.stl: 2 closed shells, summed"), "{notices:?}");
     // an inward-facing small cube inside the big one is a cavity
     let inner = Cuboid::new(Vector3::repeat(0.5)).unwrap();
     let (hollow, notices) =
         Solid::from_mesh(&a.mesh().merged(&inner.mesh().flipped()), "hollow.stl".as_ref()).unwrap();
     assert_close(&hollow.moments(1.0), &(a.moments(1.0) - inner.moments(1.0)), 1e-14);
-    assert!(notices.iter().any(|n| n.contains("cavity")));
+    assert!(notices.iter().any(|n| shell_change(n) == Some(ShellChange::KeptAsCavity)), "{notices:?}");
     // an inward-facing separate cube is reversed
     let (s, notices) = Solid::from_mesh(&a.mesh().merged(&b.mesh().flipped()), "rev.stl".as_ref()).unwrap();
     assert_close(&s.moments(1.0), &(a.moments(1.0) + b.moments(1.0)), 1e-14);
-    assert!(notices.iter().any(|n| n.contains("reversed")));
+    assert!(notices.iter().any(|n| shell_change(n) == Some(ShellChange::Reversed)), "{notices:?}");
 }
 
 #[test]
@@ -119,7 +132,7 @@ fn an_inverted_part_beside_a_solid_is_not_a_cavity() {
         Solid::from_mesh(&l.clone().merged(&part.mesh().flipped()), "notch.stl".as_ref()).unwrap();
     let expect = Solid::new(&l).unwrap().moments(1.0) + part.moments(1.0);
     assert_close(&s.moments(1.0), &expect, 1e-12);
-    assert!(notices.iter().any(|n| n.contains("reversed")), "{notices:?}");
+    assert!(notices.iter().any(|n| shell_change(n) == Some(ShellChange::Reversed)), "{notices:?}");
 }
 
 /// A hollow solid whose every triangle is reversed (outer shell inward, cavity outward) is
@@ -131,7 +144,13 @@ fn an_inverted_hollow_solid_keeps_its_cavity() {
     let hollow = outer.mesh().merged(&inner.mesh().flipped());
     let (s, notices) = Solid::from_mesh(&hollow.flipped(), "inverted.stl".as_ref()).unwrap();
     assert_close(&s.moments(1.0), &(outer.moments(1.0) - inner.moments(1.0)), 1e-14);
-    assert!(notices.iter().any(|n| n.contains("cavity")), "{notices:?}");
+    assert!(
+        notices.iter().any(|n| matches!(
+            shell_change(n),
+            Some(ShellChange::KeptAsCavity | ShellChange::ReversedIntoCavity)
+        )),
+        "{notices:?}"
+    );
     // a solid inside the cavity (three nested shells, all reversed) is solid again
     let core = Cuboid::new(Vector3::repeat(0.2)).unwrap();
     let nested = hollow.clone().merged(&core.mesh());
