@@ -110,7 +110,7 @@ fn benches(c: &mut Criterion) {
         .iter()
         .map(|b| b.inertials.iter().map(|(_, i)| Moments::from_inertial(i.mass, i.com, i.inertia_com)).sum())
         .collect();
-    bench_case(c, "k1207i", &robot.chain, &robot.configurations["home"], &moments);
+    bench_case(c, "k1207i", &robot.chain, &robot.settings.configurations["home"], &moments);
     for n in [12, 100, 1000] {
         let (chain, q, moments) = random_chain(n);
         bench_case(c, &format!("n={n}"), &chain, &q, &moments);

@@ -28,7 +28,7 @@ pub struct MeasureArgs {
     /// (`-` for a free joint), `free-swinging` (every joint) or `free-swinging:J`.
     #[arg(long, allow_hyphen_values = true)]
     failure: String,
-    /// Interest objects: `geometry` (objects/collision/visual, ρ = 1) or `inertial` (ρ = mass density).
+    /// Interest objects: `geometry` (objects/collision/visual, ρ = 1; the default) or `inertial` (ρ = mass density).
     #[arg(long)]
     weighting: Option<String>,
     /// Give the single-object measures o_i(Ω_K) of link K's object instead of δ̂_i.
@@ -67,8 +67,7 @@ pub fn run(args: &MeasureArgs) -> CliResult<String> {
     let n = chain.dof();
     let q = robot.parse_q(&args.q)?;
     let phi_kind: PhiKind = args.phi.parse()?;
-    let weighting: Weighting =
-        args.weighting.as_deref().or(robot.weighting.as_deref()).unwrap_or("geometry").parse()?;
+    let weighting: Weighting = args.weighting.as_deref().unwrap_or("geometry").parse()?;
     let (moments, notices) = link_moments(chain, weighting, MeshPolicy::Hull)?;
     let model = parse_failure(&args.failure, &robot)?;
     let frames = Frames::at(chain, &q)?;
@@ -122,12 +121,14 @@ pub fn run(args: &MeasureArgs) -> CliResult<String> {
     )?;
     // Only the notices of the links measured: the base (never moved) and, with --link K,
     // the other links do not enter the numbers.
-    let measured: Vec<String> = match args.link {
-        Some(k) => vec![format!("link {}:", chain.bodies[k].name)],
-        None => chain.bodies[1..].iter().map(|b| format!("link {}:", b.name)).collect(),
+    let measured: Vec<&str> = match args.link {
+        Some(k) => vec![chain.bodies[k].name.as_str()],
+        None => chain.bodies[1..].iter().map(|b| b.name.as_str()).collect(),
     };
-    let relevant = |n: &&String| measured.iter().any(|p| n.starts_with(p.as_str()));
-    for note in chain.notices.iter().chain(notices.iter().filter(relevant)) {
+    for note in &chain.notices {
+        writeln!(s, "note: {note}")?;
+    }
+    for note in notices.iter().filter(|n| n.link().is_some_and(|l| measured.contains(&l))) {
         writeln!(s, "note: {note}")?;
     }
     writeln!(s, "\n{:>5} {:<26} {:>12} {:>14}  gradient ∂/∂q_1..q_{n}", "joint", "status", "q̃_i", "measure")?;

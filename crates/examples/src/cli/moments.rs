@@ -14,8 +14,8 @@ pub struct MomentsArgs {
     #[command(flatten)]
     pub robot: RobotArgs,
     /// Weighting: `geometry` (each link's objects, else collision, else visual geometry;
-    /// ρ = the shape's density or 1) or `inertial` (the URDF masses). Default: the robot
-    /// file's choice if it states one, else `geometry`.
+    /// ρ = the shape's density or 1) or `inertial` (the URDF masses). Default: `geometry`
+    /// (weighting is an analysis choice, not a robot-file setting).
     #[arg(long, value_parser = ["geometry", "inertial"])]
     pub weighting: Option<String>,
     /// What an open or inconsistently oriented mesh becomes: `hull` (its convex hull's
@@ -47,8 +47,7 @@ struct MomentsOut {
 pub fn run(args: &MomentsArgs) -> CliResult<String> {
     let robot = args.robot.load()?;
     let chain = &robot.chain;
-    let weighting: Weighting =
-        args.weighting.as_deref().or(robot.weighting.as_deref()).unwrap_or("geometry").parse()?;
+    let weighting: Weighting = args.weighting.as_deref().unwrap_or("geometry").parse()?;
     let policy: MeshPolicy = args.mesh_policy.parse()?;
     // index k of `moments` is link k (0 = the base, which no joint moves: not printed)
     let (moments, notices) = link_moments(chain, weighting, policy)?;
