@@ -30,7 +30,24 @@ enum Command {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => e.exit(), // --help, --version: print them as clap does
+        Err(e) => {
+            // A usage error, as one line like every other error: clap's message and its
+            // list of possible values, without the usage block and the help hint.
+            let text = e.render().to_string();
+            let kept: Vec<&str> = text
+                .lines()
+                .map(str::trim)
+                .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("For more information"))
+                .filter(|l| !l.is_empty())
+                .collect();
+            let joined = kept.join(" ");
+            eprintln!("error: {}", one_line(joined.strip_prefix("error: ").unwrap_or(&joined)));
+            return ExitCode::from(2);
+        }
+    };
     let result = match &cli.command {
         Command::Frames(a) => cli::frames::run(a),
         Command::Ik(a) => cli::ik::run(a),

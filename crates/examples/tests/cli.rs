@@ -225,3 +225,81 @@ fn bad_input_is_one_line_and_nonzero() {
         assert!(!err.contains("panicked"), "{args:?}: {err}");
     }
 }
+
+/// Tables print what an engineer reads: no `0.000e0`, no `-0.000`, and no round-off such
+/// as `-2.1e-20` beside values of order 1e-3 (docs/cli.md: below 1e-12 of the largest
+/// value shown beside it prints as 0). The JSON keeps the exact values.
+#[test]
+fn tables_print_noise_as_zero() {
+    let args = [
+        "measure",
+        "--robot",
+        PANDA,
+        "--tip",
+        "panda_hand",
+        "--q",
+        "0,-0.785,0,-2.356,0,1.571,0.785",
+        "--phi",
+        "path-length",
+        "--failure",
+        "free-swinging",
+    ];
+    let out = faultline(&args);
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    for bad in ["0.000e0", "-0.000", "e-17", "e-18", "e-19", "e-20"] {
+        assert!(!text.contains(bad), "table contains '{bad}':\n{text}");
+    }
+    // The JSON is exact: the same run has entries that the table rounds to 0 but that
+    // are not exactly 0 (the free-swinging gradient of joint 6 has round-off entries).
+    let mut with_json = args.to_vec();
+    with_json.push("--json");
+    let v = json(&with_json);
+    let tiny = v["joints"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|j| j["gradient"].as_array().unwrap().iter().map(|g| g.as_f64().unwrap()))
+        .filter(|g| *g != 0.0 && g.abs() < 1e-15)
+        .count();
+    assert!(tiny > 0, "expected round-off entries in the exact JSON");
+}
+
+/// `measure` takes `--mesh-policy` like `moments`; choices are validated by clap.
+#[test]
+fn measure_takes_mesh_policy() {
+    for policy in ["hull", "surface", "error"] {
+        let v = json(&[
+            "measure",
+            "--robot",
+            PANDA,
+            "--tip",
+            "panda_hand",
+            "--q",
+            "home",
+            "--failure",
+            "calibration:0.1",
+            "--mesh-policy",
+            policy,
+            "--json",
+        ]);
+        assert_eq!(v["joints"].as_array().unwrap().len(), 7, "{policy}");
+    }
+    let out = faultline(&[
+        "measure",
+        "--robot",
+        PANDA,
+        "--q",
+        "home",
+        "--failure",
+        "calibration:0.1",
+        "--mesh-policy",
+        "melt",
+    ]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("possible values: hull, surface, error") && err.trim_end().lines().count() == 1,
+        "{err}"
+    );
+}

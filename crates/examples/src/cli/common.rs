@@ -3,9 +3,188 @@
 use std::path::PathBuf;
 
 use faultline_kinematics::{LoadOptions, Robot};
+use faultline_measures::PhiKind;
+use faultline_moments::{MeshPolicy, Weighting};
+use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion};
 
 /// The error type of the commands: any library error, shown as one line.
 pub type CliResult<T> = Result<T, Box<dyn std::error::Error>>;
+
+/// Bad command-line input that no library sees: every variant names the flag.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum CliError {
+    /// An item of a comma-separated list is not a number.
+    #[error("--{flag} '{text}': not a number")]
+    NotANumber {
+        /// The flag, without dashes.
+        flag: &'static str,
+        /// The item as written.
+        text: String,
+    },
+    /// A list has the wrong number of items.
+    #[error("--{flag} takes {expected} comma-separated values, got {got}")]
+    WrongCount {
+        /// The flag, without dashes.
+        flag: &'static str,
+        /// Values needed.
+        expected: usize,
+        /// Values given.
+        got: usize,
+    },
+    /// A value is NaN or infinite.
+    #[error("--{flag}: {value} is not finite")]
+    NotFinite {
+        /// The flag, without dashes.
+        flag: &'static str,
+        /// The value.
+        value: f64,
+    },
+    /// `--rotation` is not orthonormal with determinant +1.
+    #[error("--rotation is not a rotation matrix (orthonormal, determinant +1)")]
+    NotARotation,
+    /// A pose target needs an orientation.
+    #[error("give the orientation with --rpy or --rotation, or pass --position-only")]
+    NoOrientation,
+    /// A command that needs a target position was given none.
+    #[error("give the target position with --xyz X,Y,Z (m, base frame)")]
+    NoTarget,
+    /// A link number outside 1..n.
+    #[error("--link {link}: links are 1..={n}")]
+    NoSuchLink {
+        /// The link asked for.
+        link: usize,
+        /// The chain's degrees of freedom.
+        n: usize,
+    },
+}
+
+/// The point-error shape φ, as the command line names it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum PhiArg {
+    /// Euclidean distance, φ = 2(1 − cos q̃) (eq. 3).
+    #[value(alias = "distance")]
+    Euclidean,
+    /// Path length with healthy joints stationary, φ = q̃² (eq. 2).
+    #[value(alias = "path_length", alias = "pathlength")]
+    PathLength,
+}
+
+impl PhiArg {
+    /// The library's φ kind.
+    pub fn kind(self) -> PhiKind {
+        match self {
+            PhiArg::Euclidean => PhiKind::Euclidean,
+            PhiArg::PathLength => PhiKind::PathLength,
+        }
+    }
+}
+
+/// Which ρ makes a link's interest object, as the command line names it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum WeightingArg {
+    /// Each link's objects, else collision, else visual geometry; ρ = the shape's density or 1.
+    #[default]
+    Geometry,
+    /// The robot file's physical inertials (ρ = mass density).
+    Inertial,
+}
+
+impl WeightingArg {
+    /// The library's weighting.
+    pub fn weighting(self) -> Weighting {
+        match self {
+            WeightingArg::Geometry => Weighting::Geometry,
+            WeightingArg::Inertial => Weighting::Inertial,
+        }
+    }
+}
+
+/// What an open or inconsistently oriented mesh becomes, as the command line names it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum MeshPolicyArg {
+    /// Its convex hull's solid (with a notice).
+    #[default]
+    Hull,
+    /// Its surface, ρ per m² (with a notice).
+    Surface,
+    /// A typed error naming the mesh.
+    Error,
+}
+
+impl MeshPolicyArg {
+    /// The library's mesh policy.
+    pub fn policy(self) -> MeshPolicy {
+        match self {
+            MeshPolicyArg::Hull => MeshPolicy::Hull,
+            MeshPolicyArg::Surface => MeshPolicy::Surface,
+            MeshPolicyArg::Error => MeshPolicy::Error,
+        }
+    }
+}
+
+/// A tool pose target in the base frame: position, and orientation as roll-pitch-yaw or
+/// a rotation matrix, or none (`--position-only`).
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct PoseArgs {
+    /// Tool position in the base frame, m: `x,y,z`.
+    #[arg(long, allow_hyphen_values = true)]
+    pub xyz: Option<String>,
+    /// Tool orientation as roll, pitch, yaw about fixed x, y, z (rad): `r,p,y`.
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "rotation")]
+    pub rpy: Option<String>,
+    /// Tool orientation as a rotation matrix, 9 values row by row: `r11,r12,...,r33`.
+    #[arg(long, allow_hyphen_values = true)]
+    pub rotation: Option<String>,
+    /// Reach the position only, leaving the orientation free.
+    #[arg(long, conflicts_with_all = ["rpy", "rotation"])]
+    pub position_only: bool,
+}
+
+impl PoseArgs {
+    /// The target pose (identity rotation with `--position-only`), or `None` when no
+    /// `--xyz` was given; a bad list, a non-rotation or a missing orientation is a
+    /// [`CliError`].
+    pub fn pose(&self) -> CliResult<Option<Isometry3<f64>>> {
+        let Some(xyz) = &self.xyz else {
+            return Ok(None);
+        };
+        let p = numbers("xyz", xyz, 3)?;
+        let rotation = match (&self.rpy, &self.rotation) {
+            (Some(rpy), _) => {
+                let r = numbers("rpy", rpy, 3)?;
+                UnitQuaternion::from_euler_angles(r[0], r[1], r[2])
+            }
+            (None, Some(m)) => {
+                let m = Matrix3::from_row_slice(&numbers("rotation", m, 9)?);
+                if (m.transpose() * m - Matrix3::identity()).norm() > 1e-6 || m.determinant() < 0.0 {
+                    return Err(CliError::NotARotation.into());
+                }
+                UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(m))
+            }
+            (None, None) if self.position_only => UnitQuaternion::identity(),
+            (None, None) => return Err(CliError::NoOrientation.into()),
+        };
+        Ok(Some(Isometry3::from_parts(Translation3::new(p[0], p[1], p[2]), rotation)))
+    }
+}
+
+/// `n` finite comma-separated numbers from `--flag`'s text.
+pub fn numbers(flag: &'static str, text: &str, n: usize) -> CliResult<Vec<f64>> {
+    let v: Vec<f64> = text
+        .split(',')
+        .map(|s| {
+            s.trim().parse::<f64>().map_err(|_| CliError::NotANumber { flag, text: s.trim().to_string() })
+        })
+        .collect::<Result<_, _>>()?;
+    if v.len() != n {
+        return Err(CliError::WrongCount { flag, expected: n, got: v.len() }.into());
+    }
+    if let Some(&value) = v.iter().find(|x| !x.is_finite()) {
+        return Err(CliError::NotFinite { flag, value }.into());
+    }
+    Ok(v)
+}
 
 /// Which robot to load and how to cut its chain.
 #[derive(Debug, Clone, clap::Args)]

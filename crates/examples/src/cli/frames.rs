@@ -6,6 +6,7 @@ use faultline_kinematics::Frames;
 use serde::Serialize;
 
 use super::common::{arr3, rows3, CliResult, RobotArgs};
+use super::format;
 
 /// Arguments of `faultline frames`.
 #[derive(Debug, Clone, clap::Args)]
@@ -20,34 +21,69 @@ pub struct FramesArgs {
     json: bool,
 }
 
-#[derive(Serialize)]
-struct JointOut {
-    joint: usize,
-    name: String,
-    kind: &'static str,
-    axis_point: [f64; 3],
-    axis_direction: [f64; 3],
+/// One joint of `faultline frames --json` (a contract: add fields, never rename).
+#[derive(Debug, Serialize)]
+pub struct JointOut {
+    /// The joint, 1..n.
+    pub joint: usize,
+    /// Its name in the robot file.
+    pub name: String,
+    /// `revolute` or `prismatic`.
+    pub kind: &'static str,
+    /// A point on its axis, m, base frame.
+    pub axis_point: [f64; 3],
+    /// Its unit axis direction, base frame.
+    pub axis_direction: [f64; 3],
 }
 
-#[derive(Serialize)]
-struct LinkOut {
-    link: usize,
-    name: String,
-    position: [f64; 3],
-    rotation: [[f64; 3]; 3],
+/// One link frame of `faultline frames --json`.
+#[derive(Debug, Serialize)]
+pub struct LinkOut {
+    /// The link, 1..n.
+    pub link: usize,
+    /// Its name.
+    pub name: String,
+    /// Frame origin, m, base frame.
+    pub position: [f64; 3],
+    /// Rotation matrix rows, base frame.
+    pub rotation: [[f64; 3]; 3],
 }
 
-#[derive(Serialize)]
-struct FramesOut {
-    robot: String,
-    dof: usize,
-    joints: Vec<JointOut>,
-    links: Vec<LinkOut>,
-    jacobian: Vec<Vec<f64>>,
+/// The JSON of `faultline frames --json` (a contract: add fields, never rename).
+#[derive(Debug, Serialize)]
+pub struct FramesOut {
+    /// The chain's name.
+    pub robot: String,
+    /// n.
+    pub dof: usize,
+    /// Joints 1..n.
+    pub joints: Vec<JointOut>,
+    /// Link frames 1..n.
+    pub links: Vec<LinkOut>,
+    /// The tool Jacobian, 6 rows (vx vy vz wx wy wz) × n, base frame.
+    pub jacobian: Vec<Vec<f64>>,
+    /// The configuration (for the table).
+    #[serde(skip)]
+    pub q: Vec<f64>,
+    /// Loader notices (for the table).
+    #[serde(skip)]
+    pub notes: Vec<String>,
+    /// The tool frame's origin, m, base frame (for the table).
+    #[serde(skip)]
+    pub tool: [f64; 3],
 }
 
 /// Runs `faultline frames` and returns what to print.
 pub fn run(args: &FramesArgs) -> CliResult<String> {
+    let out = compute(args)?;
+    if args.json {
+        return Ok(serde_json::to_string_pretty(&out)? + "\n");
+    }
+    Ok(table(&out)?)
+}
+
+/// Computes `faultline frames`'s report.
+pub fn compute(args: &FramesArgs) -> CliResult<FramesOut> {
     let robot = args.robot.load()?;
     let chain = &robot.chain;
     let q = robot.parse_q(&args.q)?;
@@ -81,13 +117,19 @@ pub fn run(args: &FramesArgs) -> CliResult<String> {
             })
             .collect(),
         jacobian: (0..6).map(|r| jac.row(r).iter().copied().collect()).collect(),
+        notes: chain.notices.iter().map(ToString::to_string).collect(),
+        tool: arr3(&frames.tool_pose.translation.vector),
+        q,
     };
-    if args.json {
-        return Ok(serde_json::to_string_pretty(&out)? + "\n");
-    }
+    Ok(out)
+}
+
+/// The table of a report (each vector's entries below [`format::ZERO_BELOW`] of its
+/// largest print as 0; the Jacobian relative to its largest entry).
+pub fn table(out: &FramesOut) -> Result<String, std::fmt::Error> {
     let mut s = String::new();
-    writeln!(s, "robot {} — {} joints — q = {:?}", out.robot, out.dof, q)?;
-    for note in &chain.notices {
+    writeln!(s, "robot {} — {} joints — q = {:?}", out.robot, out.dof, out.q)?;
+    for note in &out.notes {
         writeln!(s, "note: {note}")?;
     }
     writeln!(s, "\njoint axes (base frame): joint i turns about z_(i-1) through o_(i-1)")?;
@@ -121,16 +163,16 @@ pub fn run(args: &FramesArgs) -> CliResult<String> {
             fmt3(&l.rotation[2])
         )?;
     }
-    let t = frames.tool_pose.translation.vector;
-    writeln!(s, "\ntool frame origin: {}", fmt3(&arr3(&t)))?;
+    writeln!(s, "\ntool frame origin: {}", fmt3(&out.tool))?;
     writeln!(s, "tool Jacobian (rows vx vy vz wx wy wz; columns joints 1..{}):", out.dof)?;
+    let scale = format::scale_of(out.jacobian.iter().flatten());
     for (row, label) in out.jacobian.iter().zip(["vx", "vy", "vz", "wx", "wy", "wz"]) {
-        let cells: Vec<String> = row.iter().map(|v| format!("{v:>9.5}")).collect();
+        let cells: Vec<String> = row.iter().map(|v| format::fixed(*v, scale, 5, 9)).collect();
         writeln!(s, "  {label} {}", cells.join(" "))?;
     }
     Ok(s)
 }
 
 fn fmt3(v: &[f64; 3]) -> String {
-    format!("[{:>8.4} {:>8.4} {:>8.4}]", v[0], v[1], v[2])
+    format::vector3(v, 4, 8)
 }

@@ -1,6 +1,7 @@
 //! One module per `faultline` command; each returns the text to print.
 
 pub mod common;
+pub mod format;
 pub mod frames;
 pub mod ik;
 pub mod measure;

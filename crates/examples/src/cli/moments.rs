@@ -3,10 +3,11 @@
 
 use std::fmt::Write;
 
-use faultline_moments::{link_moments, MeshPolicy, Weighting};
+use faultline_moments::{link_moments, Weighting};
 use serde::Serialize;
 
-use super::common::{arr3, rows3, CliResult, RobotArgs};
+use super::common::{arr3, rows3, CliResult, MeshPolicyArg, RobotArgs, WeightingArg};
+use super::format;
 
 /// Arguments of `faultline moments`.
 #[derive(Debug, Clone, clap::Args)]
@@ -14,43 +15,57 @@ pub struct MomentsArgs {
     #[command(flatten)]
     pub robot: RobotArgs,
     /// Weighting: `geometry` (each link's objects, else collision, else visual geometry;
-    /// ρ = the shape's density or 1) or `inertial` (the URDF masses). Default: `geometry`
-    /// (weighting is an analysis choice, not a robot-file setting).
-    #[arg(long, value_parser = ["geometry", "inertial"])]
-    pub weighting: Option<String>,
+    /// ρ = the shape's density or 1) or `inertial` (the URDF masses). Weighting is an
+    /// analysis choice, not a robot-file setting.
+    #[arg(long, value_enum, default_value_t = WeightingArg::Geometry)]
+    pub weighting: WeightingArg,
     /// What an open or inconsistently oriented mesh becomes: `hull` (its convex hull's
     /// solid), `surface` (its surface, ρ per m²) or `error`.
-    #[arg(long, value_parser = ["hull", "surface", "error"], default_value = "hull")]
-    pub mesh_policy: String,
+    #[arg(long, value_enum, default_value_t = MeshPolicyArg::Hull)]
+    pub mesh_policy: MeshPolicyArg,
     /// Print JSON instead of a table (notices then go to standard error).
     #[arg(long)]
     pub json: bool,
 }
 
-#[derive(Serialize)]
-struct LinkOut {
-    link: usize,
-    name: String,
-    m: f64,
-    h: [f64; 3],
+/// One link of `faultline moments --json` (a contract: add fields, never rename).
+#[derive(Debug, Serialize)]
+pub struct LinkOut {
+    /// The link, 1..n.
+    pub link: usize,
+    /// Its name.
+    pub name: String,
+    /// m = ∫ρ dω.
+    pub m: f64,
+    /// h = ∫ρ r dω, link frame.
+    pub h: [f64; 3],
+    /// I = ∫ρ(‖r‖²E − r rᵀ) dω about the link frame origin, rows.
     #[serde(rename = "I")]
-    inertia: [[f64; 3]; 3],
+    pub inertia: [[f64; 3]; 3],
 }
 
-#[derive(Serialize)]
-struct MomentsOut {
-    robot: String,
-    links: Vec<LinkOut>,
+/// The JSON of `faultline moments --json` (a contract: add fields, never rename).
+#[derive(Debug, Serialize)]
+pub struct MomentsOut {
+    /// The chain's name.
+    pub robot: String,
+    /// Links 1..n.
+    pub links: Vec<LinkOut>,
+    /// The weighting used (for the table).
+    #[serde(skip)]
+    pub weighting: Weighting,
+    /// Loader notices (for the table, or standard error with --json).
+    #[serde(skip)]
+    pub notes: Vec<String>,
 }
 
-/// Runs `faultline moments` and returns what to print.
-pub fn run(args: &MomentsArgs) -> CliResult<String> {
+/// Computes `faultline moments`'s report.
+pub fn compute(args: &MomentsArgs) -> CliResult<MomentsOut> {
     let robot = args.robot.load()?;
     let chain = &robot.chain;
-    let weighting: Weighting = args.weighting.as_deref().unwrap_or("geometry").parse()?;
-    let policy: MeshPolicy = args.mesh_policy.parse()?;
+    let weighting = args.weighting.weighting();
     // index k of `moments` is link k (0 = the base, which no joint moves: not printed)
-    let (moments, notices) = link_moments(chain, weighting, policy)?;
+    let (moments, notices) = link_moments(chain, weighting, args.mesh_policy.policy())?;
     let links: Vec<LinkOut> = chain
         .bodies
         .iter()
@@ -65,14 +80,14 @@ pub fn run(args: &MomentsArgs) -> CliResult<String> {
             inertia: rows3(&m.inertia),
         })
         .collect();
-    let out = MomentsOut { robot: chain.name.clone(), links };
-    if args.json {
-        for n in &notices {
-            eprintln!("note: {n}");
-        }
-        return Ok(serde_json::to_string_pretty(&out)? + "\n");
-    }
-    let unit = match weighting {
+    let notes = notices.iter().map(ToString::to_string).collect();
+    Ok(MomentsOut { robot: chain.name.clone(), links, weighting, notes })
+}
+
+/// The table of a report: each link's h and I entries below [`format::ZERO_BELOW`] of
+/// that link's largest h or I entry print as 0.
+pub fn table(out: &MomentsOut) -> Result<String, std::fmt::Error> {
+    let unit = match out.weighting {
         Weighting::Geometry => {
             "ρ = shape density or 1 (per m, m², m³): m in ρ·m³, h in ρ·m⁴, I in ρ·m⁵ for solids"
         }
@@ -83,7 +98,7 @@ pub fn run(args: &MomentsArgs) -> CliResult<String> {
         s,
         "robot {}: moments of each link's object in its own frame ({} weighting)",
         out.robot,
-        weighting.as_str()
+        out.weighting.as_str()
     )?;
     writeln!(s, "{unit}; I about the link frame origin")?;
     writeln!(
@@ -93,16 +108,39 @@ pub fn run(args: &MomentsArgs) -> CliResult<String> {
     )?;
     for l in &out.links {
         let i = &l.inertia;
+        let hs = format::scale_of(&l.h);
+        let is = format::scale_of(i.iter().flatten());
+        let h: Vec<String> = l.h.iter().map(|v| format::sci(*v, hs, 5, 12)).collect();
+        let inertia: Vec<String> = [i[0][0], i[1][1], i[2][2], i[0][1], i[0][2], i[1][2]]
+            .iter()
+            .map(|v| format::sci(*v, is, 5, 12))
+            .collect();
         writeln!(
             s,
-            "{:>4}  {:<20} {:>12.5e}  {:>12.5e} {:>12.5e} {:>12.5e}  {:>12.5e} {:>12.5e} {:>12.5e} {:>12.5e} {:>12.5e} {:>12.5e}",
-            l.link, l.name, l.m, l.h[0], l.h[1], l.h[2], i[0][0], i[1][1], i[2][2], i[0][1], i[0][2], i[1][2]
+            "{:>4}  {:<20} {}  {}  {}",
+            l.link,
+            l.name,
+            format::sci(l.m, 0.0, 5, 12),
+            h.join(" "),
+            inertia.join(" ")
         )?;
     }
-    for n in &notices {
+    for n in &out.notes {
         writeln!(s, "note: {n}")?;
     }
     Ok(s)
+}
+
+/// Runs `faultline moments` and returns what to print.
+pub fn run(args: &MomentsArgs) -> CliResult<String> {
+    let out = compute(args)?;
+    if args.json {
+        for n in &out.notes {
+            eprintln!("note: {n}");
+        }
+        return Ok(serde_json::to_string_pretty(&out)? + "\n");
+    }
+    Ok(table(&out)?)
 }
 
 #[cfg(test)]
@@ -111,7 +149,7 @@ mod tests {
 
     use super::*;
 
-    fn panda_args(json: bool, weighting: Option<&str>) -> MomentsArgs {
+    fn panda_args(json: bool, weighting: WeightingArg) -> MomentsArgs {
         let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
         MomentsArgs {
             robot: RobotArgs {
@@ -122,15 +160,15 @@ mod tests {
                 tip: Some("panda_hand".into()),
                 package_path: vec![root.join("fixtures/robots/panda")],
             },
-            weighting: weighting.map(String::from),
-            mesh_policy: "hull".into(),
+            weighting,
+            mesh_policy: MeshPolicyArg::Hull,
             json,
         }
     }
 
     #[test]
     fn panda_json_has_links_1_to_n() {
-        let text = run(&panda_args(true, None)).unwrap();
+        let text = run(&panda_args(true, WeightingArg::Geometry)).unwrap();
         let v: serde_json::Value = serde_json::from_str(&text).unwrap();
         let links = v["links"].as_array().unwrap();
         assert_eq!(links.len(), 7);
@@ -144,7 +182,7 @@ mod tests {
 
     #[test]
     fn panda_table_and_inertial() {
-        let text = run(&panda_args(false, Some("inertial"))).unwrap();
+        let text = run(&panda_args(false, WeightingArg::Inertial)).unwrap();
         assert!(text.contains("panda_link7") && text.contains("inertial weighting"));
         assert!(!text.contains("panda_link0 "));
     }
