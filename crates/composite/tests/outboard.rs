@@ -7,27 +7,12 @@ use faultline_moments::Moments;
 use nalgebra::{Matrix3, Vector3};
 use proptest::prelude::*;
 
-/// A random rigid-body inertial: mass, COM within 0.5 m, a valid inertia about the COM.
-fn inertial() -> impl Strategy<Value = (f64, Vector3<f64>, Matrix3<f64>)> {
-    (
-        0.1..5.0f64,
-        proptest::array::uniform3(-0.5..0.5f64),
-        proptest::array::uniform3(0.01..1.0f64),
-        proptest::array::uniform3(-3.0..3.0f64),
-    )
-        .prop_map(|(m, c, s, r)| {
-            let d = Matrix3::from_diagonal(&Vector3::new(s[1] + s[2], s[0] + s[2], s[0] + s[1]));
-            let rot = nalgebra::Rotation3::new(Vector3::from(r));
-            (m, Vector3::from(c), rot.matrix() * d * rot.matrix().transpose())
-        })
-}
-
 proptest! {
     /// The outboard pass equals summing each link's shifted moments directly.
     #[test]
     fn outboard_equals_direct_sums(
         (chain, q) in faultline_kinematics::strategies::chain_and_q(1, 10),
-        inertials in proptest::collection::vec(inertial(), 10),
+        inertials in proptest::collection::vec(faultline_moments::strategies::inertial(), 10),
     ) {
         let n = chain.dof();
         let frames = Frames::at(&chain, &q).unwrap();
@@ -58,7 +43,7 @@ proptest! {
     #[test]
     fn one_link_alone(
         (chain, q) in faultline_kinematics::strategies::chain_and_q(1, 8),
-        (m, c, i) in inertial(),
+        (m, c, i) in faultline_moments::strategies::inertial(),
         pick in 0usize..100,
     ) {
         let n = chain.dof();

@@ -10,23 +10,6 @@ use faultline_moments::Moments;
 use nalgebra::{DMatrix, Matrix3, Matrix6xX, Point3, Vector3};
 use proptest::prelude::*;
 
-/// A random rigid-body inertial: mass, COM within 0.5 m, a valid inertia about the COM
-/// (principal moments satisfying the triangle inequality, random axes).
-fn inertial() -> impl Strategy<Value = (f64, Vector3<f64>, Matrix3<f64>)> {
-    (
-        0.1..5.0f64,
-        proptest::array::uniform3(-0.5..0.5f64),
-        proptest::array::uniform3(0.01..1.0f64),
-        proptest::array::uniform3(-3.0..3.0f64),
-    )
-        .prop_map(|(m, c, s, r)| {
-            // principal moments from a box-like body: I_x = s_y + s_z etc. (always valid)
-            let d = Matrix3::from_diagonal(&Vector3::new(s[1] + s[2], s[0] + s[2], s[0] + s[1]));
-            let rot = nalgebra::Rotation3::new(Vector3::from(r));
-            (m, Vector3::from(c), rot.matrix() * d * rot.matrix().transpose())
-        })
-}
-
 /// M(q) by the textbook sum over links of m J_vᵀJ_v + J_ωᵀ I J_ω at each centre of mass —
 /// an oracle independent of the outboard recursion.
 fn mass_matrix(frames: &Frames, inertials: &[(f64, Vector3<f64>, Matrix3<f64>)]) -> DMatrix<f64> {
@@ -51,7 +34,7 @@ proptest! {
     #[test]
     fn physical_measure_is_mass_matrix_diagonal(
         (chain, q) in faultline_kinematics::strategies::chain_and_q(1, 12),
-        inertials in proptest::collection::vec(inertial(), 12),
+        inertials in proptest::collection::vec(faultline_moments::strategies::inertial(), 12),
     ) {
         let n = chain.dof();
         let inertials = &inertials[..n];

@@ -40,3 +40,16 @@ pub fn cuboid() -> impl Strategy<Value = Cuboid> {
     (0.05..1.0f64, 0.05..1.0f64, 0.05..1.0f64, isometry())
         .prop_map(|(a, b, c, pose)| Cuboid { pose, size: Vector3::new(a, b, c) })
 }
+
+/// A random rigid-body inertial: mass in [0.1, 5] kg, centre of mass within 0.5 m of the
+/// frame origin, and a valid inertia about the centre of mass (kg·m²: principal moments
+/// of a box-like body, which always satisfy the triangle inequality, in random axes).
+pub fn inertial() -> impl Strategy<Value = (f64, Vector3<f64>, nalgebra::Matrix3<f64>)> {
+    (0.1..5.0f64, vector(0.5), (0.01..1.0f64, 0.01..1.0f64, 0.01..1.0f64), vector(3.0)).prop_map(
+        |(m, c, (sx, sy, sz), r)| {
+            let d = nalgebra::Matrix3::from_diagonal(&Vector3::new(sy + sz, sx + sz, sx + sy));
+            let rot = nalgebra::Rotation3::new(r);
+            (m, c, rot.matrix() * d * rot.matrix().transpose())
+        },
+    )
+}
