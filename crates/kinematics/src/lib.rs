@@ -6,7 +6,7 @@
 //! Joints and links are numbered 1..n in docs and output; joint i moves about
 //! z_{i-1} through o_{i-1} (D-H) or about its URDF axis. Units are SI (m, rad).
 //!
-//! Modules depend one way: `chain`, `notice`, `error` at the bottom; `frames`, `ik`, `dh`
+//! Modules depend one way: `joint_kind` and `error` at the bottom, `notice` and `chain` on them; `frames`, `ik`, `dh`
 //! and `package` on them; the parsers `dh_file` (feature `dh-file`) and `urdf` (feature
 //! `urdf`) return a [`RobotDescription`]; `robot` ([`Robot::load`]) sits on top. With
 //! `default-features = false` the crate needs neither urdf-rs, toml nor serde.
@@ -20,6 +20,7 @@ pub mod dh_file;
 pub mod error;
 pub mod frames;
 pub mod ik;
+pub mod joint_kind;
 pub mod notice;
 pub mod package;
 pub mod robot;

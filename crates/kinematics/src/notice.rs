@@ -3,7 +3,7 @@
 
 use std::fmt;
 
-use crate::chain::JointKind;
+use crate::joint_kind::JointKind;
 
 /// One notice from building a chain, with the links and joints it concerns; `Display`
 /// gives the one-line text shown to users.
