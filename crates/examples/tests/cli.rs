@@ -225,3 +225,24 @@ fn bad_input_is_one_line_and_nonzero() {
         assert!(!err.contains("panicked"), "{args:?}: {err}");
     }
 }
+
+/// Weighting is an analysis choice: a robot file that still sets it is refused with a
+/// one-line error pointing at `--weighting`; without `--weighting` the CLI uses `geometry`.
+#[test]
+fn a_weighting_key_in_the_robot_file_points_to_the_flag() {
+    let dir = std::env::temp_dir().join(format!("faultline-cli-weighting-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = std::fs::read_to_string(root().join("fixtures/robots/planar3.toml")).unwrap();
+    let file = dir.join("planar3-weighting.toml");
+    std::fs::write(&file, format!("weighting = \"inertial\"\n{text}")).unwrap();
+    let out = faultline(&["moments", "--robot", file.to_str().unwrap()]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(err.contains("planar3-weighting.toml") && err.contains("--weighting"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+    let v = json(&["moments", "--robot", "fixtures/robots/planar3.toml", "--json"]);
+    let m =
+        json(&["moments", "--robot", "fixtures/robots/planar3.toml", "--weighting", "geometry", "--json"]);
+    assert_eq!(v, m);
+}
