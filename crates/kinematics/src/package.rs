@@ -58,7 +58,10 @@ impl PackageResolver {
     /// assert_eq!(resolver.resolve("../meshes/a.stl").unwrap(), root.join("robots/arm/urdf/../meshes/a.stl"));
     /// assert_eq!(resolver.resolve("file:///opt/a.stl").unwrap(), Path::new("/opt/a.stl"));
     /// // The mesh file need not exist, but the package must:
-    /// assert!(resolver.resolve("package://no_such_package/a.stl").is_err());
+    /// assert!(matches!(
+    ///     resolver.resolve("package://no_such_package/a.stl"),
+    ///     Err(faultline_kinematics::KinematicsError::PackageNotFound { .. })
+    /// ));
     /// std::fs::remove_dir_all(&root).unwrap();
     /// ```
     pub fn new(source: &Path, extra: &[PathBuf]) -> Self {
@@ -265,7 +268,10 @@ mod tests {
     #[test]
     fn unsupported_scheme_is_an_error() {
         let r = PackageResolver::with_search_path(Path::new("/r/u.urdf"), vec![]);
-        assert!(matches!(r.resolve("http://example.com/a.stl"), Err(KinematicsError::UnsupportedUri { .. })));
+        assert!(matches!(
+            r.resolve("http://example.com/a.stl"),
+            Err(KinematicsError::UnsupportedUri { scheme, .. }) if scheme == "http"
+        ));
         assert_eq!(r.resolve("mesh.stl").unwrap(), PathBuf::from("/r/mesh.stl"));
         assert_eq!(r.resolve("/abs/m.stl").unwrap(), PathBuf::from("/abs/m.stl"));
         assert_eq!(r.resolve("file://localhost/abs/m.stl").unwrap(), PathBuf::from("/abs/m.stl"));
