@@ -1,1 +1,30 @@
-//! Redundancy resolution: gradient projection, extended and augmented Jacobian (not built yet).
+//! Redundancy resolution for faultline: use a redundant arm's self-motion to make a
+//! criterion f(q) (a failure cost, joint-limit distance, manipulability, …) small (best
+//! case) or large (worst case) while the hand keeps its task.
+//!
+//! - [`criterion`]: the [`Criterion`] trait (f, ∇f, Hessian) and the joint-limit,
+//!   manipulability and closure criteria.
+//! - [`task`]: tasks — tool pose (6 rows), position (3), base-plane position (2) — with targets.
+//! - [`linalg`]: damped least squares with its damping schedule, null-space projection,
+//!   cofactor null vectors, the singular-value gap.
+//! - [`projection`]: Newton re-projection onto the task inside the joint limits.
+//! - [`gradient_projection`]: Liégeois's q̇ = J⁺ẋ + (I − J⁺J)(∓k∇f) and configuration
+//!   optimisation at a fixed task, with stop reasons.
+//! - [`self_motion`]: self-motion loops (one degree of redundancy), their arcs inside the
+//!   limits and the global extrema of a criterion over them.
+//!
+//! Joints are numbered 1..n in docs and messages; slices are 0-based (joint i at `[i-1]`).
+//! Units SI (m, rad); every vector is in the world (base) frame.
+#![forbid(unsafe_code)]
+
+pub mod criterion;
+pub mod error;
+pub mod linalg;
+pub mod projection;
+pub mod task;
+
+pub use criterion::{checked_gradient, ClosureCriterion, Criterion, JointLimitCriterion, Manipulability};
+pub use error::{RedundancyError, Result};
+pub use linalg::DampingSchedule;
+pub use projection::{project_onto_task, ProjectionOptions, ProjectionScratch};
+pub use task::{Task, TaskKind};
