@@ -12,6 +12,9 @@
 //!   optimisation at a fixed task, with stop reasons.
 //! - [`self_motion`]: self-motion loops (one degree of redundancy), their arcs inside the
 //!   limits and the global extrema of a criterion over them.
+//! - [`extended`]: the extended Jacobian (Baillieul), the augmented Jacobian and the
+//!   algorithmic-redundancy null space of [J; H_f] (Sec. VII).
+//! - [`path`]: tracking a sequence of hand poses with any of the three methods.
 //!
 //! Joints are numbered 1..n in docs and messages; slices are 0-based (joint i at `[i-1]`).
 //! Units SI (m, rad); every vector is in the world (base) frame.
@@ -19,12 +22,29 @@
 
 pub mod criterion;
 pub mod error;
+pub mod extended;
+pub mod gradient_projection;
 pub mod linalg;
+pub mod path;
 pub mod projection;
+pub mod self_motion;
 pub mod task;
 
 pub use criterion::{checked_gradient, ClosureCriterion, Criterion, JointLimitCriterion, Manipulability};
 pub use error::{RedundancyError, Result};
+pub use extended::{
+    algorithmic_null_space, extended_jacobian, optimality_residual, solve_augmented, solve_extended,
+    AlgorithmicRedundancy, NewtonOptions, NewtonOutcome, Partition,
+};
+pub use gradient_projection::{
+    gradient_projection_rate, optimize, optimize_with, Direction, GpOptions, GpWorkspace, Optimum, Stop,
+};
 pub use linalg::DampingSchedule;
+pub use path::{track, TrackMethod, TrackStop, Trajectory};
 pub use projection::{project_onto_task, ProjectionOptions, ProjectionScratch};
+pub use self_motion::{
+    analyze_loop, distance_to_loop, feasible, find_loops, self_motion_extrema, trace_loop, wrap_into_limits,
+    ExtremaOptions, FeasibleArc, LoopAnalysis, LoopPoint, LoopSearchOptions, SelfMotionExtrema,
+    SelfMotionLoop, TraceOptions,
+};
 pub use task::{Task, TaskKind};
