@@ -1,1 +1,166 @@
-fn main() {}
+//! Criterion benchmarks: one gradient-projection step (FK, task Jacobian, criterion
+//! gradient, saturated null-space projection, damped J⁺ẋ) on the 7-DOF Panda with the
+//! cheap joint-limit criterion and on random chains of n = 100 and 1000; and the linear
+//! algebra behind it — the null-space projection of a 6 × n Jacobian by this crate's
+//! 6 × 6 stack eigenproblem (nalgebra static) against a thin SVD (nalgebra dynamic, faer),
+//! and the full SVD of the (n + 6) × n matrix [J; H] of algorithmic redundancy.
+//!
+//! Run: `cargo bench -p faultline-redundancy --bench gradient_projection`.
+//!
+//! Medians measured 2026-12-15 on the project's 2-core machine (shared with two other
+//! builds, so a ±20 % noise band), one run:
+//!
+//! RESULTS-PLACEHOLDER
+
+#![allow(missing_docs)] // criterion's macros generate undocumented items
+
+use std::hint::black_box;
+use std::path::Path;
+use std::time::Duration;
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use faultline_kinematics::{dh_chain, Chain, DhLink, Frames, JointKind, Limits, LoadOptions, Robot};
+use faultline_redundancy::linalg::{project_null, RowSpace};
+use faultline_redundancy::{
+    gradient_projection_rate, GpOptions, GpWorkspace, JointLimitCriterion, Task, TaskKind,
+};
+use nalgebra::{DMatrix, DVector, Matrix6xX, Vector6};
+
+/// A deterministic pseudo-random revolute chain of n joints with limits, and a q inside them.
+fn random_chain(n: usize) -> (Chain, Vec<f64>) {
+    let mut s = 0x2545_f491_4f6c_dd1du64;
+    let mut next = move || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    };
+    let links: Vec<DhLink> = (0..n)
+        .map(|_| DhLink {
+            a: next() / n as f64 * 4.0,
+            d: next() / n as f64 * 4.0,
+            alpha: 3.0 * next(),
+            theta: 3.0 * next(),
+            kind: JointKind::Revolute,
+        })
+        .collect();
+    let mut chain = dh_chain("random", &links).unwrap();
+    for j in &mut chain.joints {
+        j.limits = Some(Limits { lower: -3.0, upper: 3.0 });
+    }
+    let q = (0..n).map(|_| 2.5 * next()).collect();
+    (chain, q)
+}
+
+fn panda() -> (Chain, Vec<f64>) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf");
+    let opts = LoadOptions { base: None, tip: Some("panda_hand".into()), package_paths: vec![] };
+    let robot = Robot::load(&path, &opts).unwrap();
+    (robot.chain, vec![0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785])
+}
+
+fn gp_step(c: &mut Criterion) {
+    let mut group = c.benchmark_group("gp_step");
+    group.sample_size(20).warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(2));
+    let cases = [
+        ("panda", panda(), TaskKind::Pose),
+        ("n=100", random_chain(100), TaskKind::Pose),
+        ("n=1000", random_chain(1000), TaskKind::Pose),
+    ];
+    for (name, (chain, q), kind) in cases {
+        let crit = JointLimitCriterion::new(&chain).unwrap();
+        let task = Task::at(kind, &chain, &q).unwrap();
+        let mut ws = GpWorkspace::new(&chain);
+        let mut rate = vec![0.0; chain.dof()];
+        let xdot = Vector6::new(0.01, 0.0, 0.0, 0.0, 0.0, 0.0);
+        let opts = GpOptions::default();
+        group.bench_function(BenchmarkId::from_parameter(name), |b| {
+            b.iter(|| {
+                gradient_projection_rate(
+                    &chain,
+                    &task,
+                    &crit,
+                    black_box(&q),
+                    &xdot,
+                    1.0,
+                    &opts,
+                    &mut ws,
+                    &mut rate,
+                )
+                .unwrap()
+            })
+        });
+    }
+    group.finish();
+}
+
+/// A 6 × n Jacobian of a random chain at q, and a gradient.
+fn jacobian(n: usize) -> (Matrix6xX<f64>, Vec<f64>) {
+    let (chain, q) = random_chain(n);
+    let f = Frames::at(&chain, &q).unwrap();
+    let g = (0..n).map(|i| (i as f64 * 0.37).sin()).collect();
+    (f.tool_jacobian(), g)
+}
+
+fn projection(c: &mut Criterion) {
+    let mut group = c.benchmark_group("null_projection_6xn");
+    group.sample_size(20).warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(2));
+    for n in [7usize, 100, 1000] {
+        let (jac, g) = jacobian(n);
+        let mask = Vector6::repeat(1.0);
+        let mut out = vec![0.0; n];
+        group.bench_with_input(BenchmarkId::new("nalgebra-static-6x6-eig", n), &n, |b, _| {
+            b.iter(|| {
+                let rs = RowSpace::new(black_box(&jac), &mask);
+                project_null(&jac, &rs, &g, &mut out);
+            })
+        });
+        let jd = DMatrix::from_fn(6, n, |r, k| jac[(r, k)]);
+        let gd = DVector::from_vec(g.clone());
+        group.bench_with_input(BenchmarkId::new("nalgebra-dynamic-svd", n), &n, |b, _| {
+            b.iter(|| {
+                // Thin SVD of Jᵀ (n × 6): P g = g − V Vᵀ g with V = U(Jᵀ).
+                let svd = black_box(&jd).transpose().svd(true, false);
+                let u = svd.u.unwrap();
+                &gd - &u * (u.transpose() * &gd)
+            })
+        });
+        let jf = faer::Mat::<f64>::from_fn(n, 6, |r, k| jac[(k, r)]);
+        let gf = faer::Mat::<f64>::from_fn(n, 1, |r, _| g[r]);
+        group.bench_with_input(BenchmarkId::new("faer-thin-svd", n), &n, |b, _| {
+            b.iter(|| {
+                let svd = black_box(&jf).thin_svd().unwrap();
+                let u = svd.U();
+                &gf - u * (u.transpose() * &gf)
+            })
+        });
+    }
+    group.finish();
+}
+
+fn stacked_svd(c: &mut Criterion) {
+    let mut group = c.benchmark_group("svd_of_j_over_hessian");
+    group.sample_size(10).warm_up_time(Duration::from_millis(300)).measurement_time(Duration::from_secs(2));
+    for n in [12usize, 50, 100, 200, 400] {
+        let (jac, _) = jacobian(n);
+        let a = DMatrix::from_fn(n + 6, n, |r, k| {
+            if r < 6 {
+                jac[(r, k)]
+            } else {
+                ((r * 7 + k * 3) as f64 * 0.1).sin()
+            }
+        });
+        group.bench_with_input(BenchmarkId::new("nalgebra-dynamic-svd", n), &n, |b, _| {
+            b.iter(|| black_box(&a).clone().svd(false, true))
+        });
+        let af = faer::Mat::<f64>::from_fn(n + 6, n, |r, k| a[(r, k)]);
+        group.bench_with_input(BenchmarkId::new("faer-svd", n), &n, |b, _| {
+            b.iter(|| black_box(&af).thin_svd().unwrap())
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, gp_step, projection, stacked_svd);
+criterion_main!(benches);

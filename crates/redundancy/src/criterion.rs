@@ -234,7 +234,7 @@ impl Criterion for Manipulability {
         let rs = self.row_space(frames, &mut jac);
         let w = (0..rs.rows).map(|k| rs.sigma2[k]).product::<f64>().sqrt();
         grad.iter_mut().for_each(|g| *g = 0.0);
-        if !(w > 1e-300) {
+        if w.is_nan() || w <= 1e-300 {
             return w;
         }
         let p = frames.tool_pose.translation.vector;

@@ -40,7 +40,7 @@ pub use gradient_projection::{
     gradient_projection_rate, optimize, optimize_with, Direction, GpOptions, GpWorkspace, Optimum, Stop,
 };
 pub use linalg::DampingSchedule;
-pub use path::{track, TrackMethod, TrackStop, Trajectory};
+pub use path::{track, TrackMethod, TrackOptions, TrackStop, Trajectory};
 pub use projection::{project_onto_task, ProjectionOptions, ProjectionScratch};
 pub use self_motion::{
     analyze_loop, distance_to_loop, feasible, find_loops, self_motion_extrema, trace_loop, wrap_into_limits,

@@ -28,6 +28,27 @@ pub enum TrackMethod {
     Augmented,
 }
 
+/// Settings of [`track`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrackOptions {
+    /// The resolution method.
+    pub method: TrackMethod,
+    /// Gradient-projection settings (GP steps, and the extended method's first optimisation).
+    pub gp: GpOptions,
+    /// Newton settings of the extended and augmented methods.
+    pub newton: NewtonOptions,
+}
+
+impl Default for TrackOptions {
+    fn default() -> Self {
+        TrackOptions {
+            method: TrackMethod::GradientProjection { steps_per_pose: 10 },
+            gp: GpOptions::default(),
+            newton: NewtonOptions::default(),
+        }
+    }
+}
+
 /// Why tracking stopped.
 #[derive(Debug, Clone, PartialEq)]
 pub enum TrackStop {
@@ -61,17 +82,16 @@ pub struct Trajectory {
 }
 
 /// Tracks `poses` (world frame) with a task of `kind`, from `start`, resolving the
-/// redundancy with `method` for `criterion` (minimised by GP when `gp.direction` is Best).
+/// redundancy with `options.method` for `criterion` (minimised by GP when `gp.direction` is Best).
 pub fn track(
     chain: &Chain,
     kind: TaskKind,
     poses: &[Isometry3<f64>],
     criterion: &dyn Criterion,
     start: &[f64],
-    method: TrackMethod,
-    gp: &GpOptions,
-    newton: &NewtonOptions,
+    options: &TrackOptions,
 ) -> Result<Trajectory> {
+    let (method, gp, newton) = (options.method, &options.gp, &options.newton);
     let Some(first) = poses.first() else {
         return Err(RedundancyError::WrongLength { what: "path", expected: 1, got: 0 });
     };

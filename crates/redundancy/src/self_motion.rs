@@ -189,7 +189,7 @@ impl<'a> Tracer<'a> {
         self.task.jacobian_into(&self.frames, &mut self.jac)?;
         cofactor_null_vector(&self.jac, &self.task.kind.mask(), out);
         let norm = out.iter().map(|x| x * x).sum::<f64>().sqrt();
-        if !(norm > 0.0) || !norm.is_finite() {
+        if !norm.is_finite() || norm <= 0.0 {
             return Ok(0.0);
         }
         let mut s = 1.0 / norm;

@@ -8,7 +8,8 @@ mod common;
 use common::planar3;
 use faultline_kinematics::{Frames, Limits};
 use faultline_redundancy::{
-    track, ClosureCriterion, Criterion, GpOptions, NewtonOptions, TaskKind, TrackMethod, TrackStop,
+    track, ClosureCriterion, Criterion, GpOptions, NewtonOptions, TaskKind, TrackMethod, TrackOptions,
+    TrackStop,
 };
 use nalgebra::{DMatrix, DVector, Isometry3};
 
@@ -50,9 +51,7 @@ fn every_method_tracks_the_path_and_keeps_its_invariant() {
             &path(),
             &c,
             &start,
-            method,
-            &GpOptions::default(),
-            &NewtonOptions::default(),
+            &TrackOptions { method, gp: GpOptions::default(), newton: NewtonOptions::default() },
         )
         .unwrap();
         assert_eq!(tr.stop, TrackStop::Completed, "{method:?}: {:?}", tr.stop);
