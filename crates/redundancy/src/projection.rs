@@ -20,6 +20,10 @@ pub struct ProjectionOptions {
     pub damping: DampingSchedule,
     /// Largest joint step (∞-norm, rad or m) per Newton step.
     pub max_step: f64,
+    /// Task error below which the Newton step is undamped (truncated pseudo-inverse), so
+    /// that the last steps converge quadratically even near a singularity, where damped
+    /// least squares alone converges only linearly (m and rad).
+    pub undamped_below: f64,
 }
 
 impl Default for ProjectionOptions {
@@ -29,6 +33,7 @@ impl Default for ProjectionOptions {
             max_iterations: 60,
             damping: DampingSchedule::default(),
             max_step: 0.5,
+            undamped_below: 1e-4,
         }
     }
 }
@@ -93,7 +98,7 @@ pub fn step_within_limits(chain: &Chain, q: &mut [f64], dq: &[f64], alpha: f64, 
 }
 
 /// Projects q onto `task` in place by damped Newton steps (Δq = J⁺_λ e, λ from
-/// `options.damping`), with `frames` refreshed at the result. Joints marked in
+/// `options.damping` while ‖e‖ > `options.undamped_below`, λ = 0 after), with `frames` refreshed at the result. Joints marked in
 /// `scratch.frozen` on entry do not move. Returns the Newton steps taken, or
 /// [`RedundancyError::Unreachable`] when the tolerance is not met.
 pub fn project_onto_task(
@@ -124,7 +129,12 @@ pub fn project_onto_task(
             }
         }
         let rs = RowSpace::new(&scratch.jac, &mask);
-        damped_step(&scratch.jac, &rs, &e, &options.damping, &mut scratch.dq);
+        let schedule = if e.norm() <= options.undamped_below {
+            DampingSchedule { epsilon: 0.0, lambda_max: 0.0 }
+        } else {
+            options.damping
+        };
+        damped_step(&scratch.jac, &rs, &e, &schedule, &mut scratch.dq);
         let big = scratch.dq.iter().fold(0.0f64, |a, d| a.max(d.abs()));
         if big > options.max_step {
             let s = options.max_step / big;

@@ -176,7 +176,7 @@ proptest! {
     }
 }
 
-/// Stop-reason counts over random starts of the K-1207i-like 7-DOF Panda (printed; run
+/// Stop-reason counts over random starts of the 7-DOF Panda (printed; run
 /// with --nocapture to see them). Every run keeps the pose and the limits.
 #[test]
 fn panda_random_starts_stop_reasons() {
@@ -190,7 +190,7 @@ fn panda_random_starts_stop_reasons() {
         });
     let mut rng = Rng(7);
     let mut counts = std::collections::BTreeMap::new();
-    let runs = 20;
+    let runs = 50;
     for _ in 0..runs {
         let q = rng.q_inside(&chain, 0.05);
         let task = Task::at(TaskKind::Pose, &chain, &q).unwrap();
@@ -198,11 +198,17 @@ fn panda_random_starts_stop_reasons() {
         assert!(chain.within_limits(&r.q));
         assert!(r.task_error < 1e-9, "{}", r.task_error);
         assert!(r.value <= r.start_value);
+        if r.stop == Stop::MaxIterations || r.stop == Stop::Stalled {
+            println!(
+                "{:?}: {} iterations, |Pg| {:e}, f {} -> {}, active {:?}",
+                r.stop, r.iterations, r.projected_gradient_norm, r.start_value, r.value, r.active_limits
+            );
+        }
         *counts.entry(r.stop.as_str()).or_insert(0) += 1;
     }
     println!("panda stop reasons over {runs} random starts: {counts:?}");
     let good = counts.get("converged").unwrap_or(&0) + counts.get("joint-limit").unwrap_or(&0);
-    assert!(good >= runs * 3 / 4, "{counts:?}");
+    assert!(good >= runs * 9 / 10, "{counts:?}");
 }
 
 /// KDL's null-space optimiser once never moved a 6 × 7 arm: here the secondary criterion

@@ -12,8 +12,8 @@ mod common;
 use common::robot;
 use faultline_kinematics::{Chain, Frames, Geometry};
 use faultline_redundancy::{
-    distance_to_loop, find_loops, optimize, self_motion_extrema, Criterion, Direction, ExtremaOptions, GpOptions,
-    LoopSearchOptions, Task, TaskKind, TraceOptions,
+    distance_to_loop, find_loops, optimize, self_motion_extrema, Criterion, Direction, ExtremaOptions,
+    GpOptions, LoopSearchOptions, Task, TaskKind, TraceOptions,
 };
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 
@@ -43,12 +43,25 @@ impl ObjectError {
             let Geometry::Box { size } = &s.geometry else { panic!("the L is made of boxes") };
             let v = size.x * size.y * size.z;
             let c = s.pose.translation.vector;
-            let d = Vector3::new(size.y * size.y + size.z * size.z, size.x * size.x + size.z * size.z, size.x * size.x + size.y * size.y);
+            let d = Vector3::new(
+                size.y * size.y + size.z * size.z,
+                size.x * size.x + size.z * size.z,
+                size.x * size.x + size.y * size.y,
+            );
             m += v;
             h += c * v;
-            inertia += (Matrix3::identity() * c.norm_squared() - c * c.transpose()) * v + Matrix3::from_diagonal(&d) * (v / 12.0);
+            inertia += (Matrix3::identity() * c.norm_squared() - c * c.transpose()) * v
+                + Matrix3::from_diagonal(&d) * (v / 12.0);
         }
-        ObjectError { chain: chain.clone(), joint, name: format!("o_{joint}"), phi: 2.0 * (1.0 - error.cos()), m, h, inertia }
+        ObjectError {
+            chain: chain.clone(),
+            joint,
+            name: format!("o_{joint}"),
+            phi: 2.0 * (1.0 - error.cos()),
+            m,
+            h,
+            inertia,
+        }
     }
 
     fn eval(&self, frames: &Frames) -> f64 {
@@ -59,7 +72,9 @@ impl ObjectError {
         let rh = t.rotation * self.h;
         let u = t.rotation.inverse() * z;
         let cz = c.dot(&z);
-        self.phi * ((u.transpose() * self.inertia * u)[0] + 2.0 * c.dot(&rh) - 2.0 * cz * rh.dot(&z) + self.m * (c.norm_squared() - cz * cz))
+        self.phi
+            * ((u.transpose() * self.inertia * u)[0] + 2.0 * c.dot(&rh) - 2.0 * cz * rh.dot(&z)
+                + self.m * (c.norm_squared() - cz * cz))
     }
 }
 
@@ -92,8 +107,22 @@ fn k1207i_loops_at_pose_37() {
     let home = &r.configurations["home"];
     let task = Task::new(TaskKind::Pose, pose37());
     let trace = TraceOptions::default();
-    let a = find_loops(chain, &task, Some(home), &trace, &LoopSearchOptions { seed: 1, starts: 24, ..Default::default() }).unwrap();
-    let b = find_loops(chain, &task, None, &trace, &LoopSearchOptions { seed: 5, starts: 24, ..Default::default() }).unwrap();
+    let a = find_loops(
+        chain,
+        &task,
+        Some(home),
+        &trace,
+        &LoopSearchOptions { seed: 1, starts: 24, ..Default::default() },
+    )
+    .unwrap();
+    let b = find_loops(
+        chain,
+        &task,
+        None,
+        &trace,
+        &LoopSearchOptions { seed: 5, starts: 24, ..Default::default() },
+    )
+    .unwrap();
     assert!(!a.is_empty());
     assert_eq!(a.len(), b.len(), "seed 1 found {} loops, seed 5 {}", a.len(), b.len());
     for la in &a {
@@ -105,8 +134,10 @@ fn k1207i_loops_at_pose_37() {
     for j in [1, 7] {
         let c = ObjectError::new(chain, j, 0.1);
         for lp in &a {
-            let vals: Vec<f64> = lp.points.iter().map(|q| c.value(&Frames::at(chain, q).unwrap(), q)).collect();
-            let (lo, hi) = vals.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| (l.min(v), h.max(v)));
+            let vals: Vec<f64> =
+                lp.points.iter().map(|q| c.value(&Frames::at(chain, q).unwrap(), q)).collect();
+            let (lo, hi) =
+                vals.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| (l.min(v), h.max(v)));
             assert!(hi - lo <= 1e-12 * hi.max(1e-12), "o_{j} varies by {} along a loop", hi - lo);
         }
     }
@@ -120,10 +151,27 @@ fn k1207i_loops_at_pose_37() {
         let fr: Vec<String> = ex.loops.iter().map(|l| format!("{:.4}", l.feasible_fraction)).collect();
         let (w, be) = (ex.worst.clone().unwrap(), ex.best.clone().unwrap());
         // Gradient projection from home finds feasible local extrema: the global ones are at least as extreme.
-        let gw = optimize(chain, &task, &c, home, &GpOptions { direction: Direction::Worst, ..GpOptions::default() }).unwrap();
+        let gw = optimize(
+            chain,
+            &task,
+            &c,
+            home,
+            &GpOptions { direction: Direction::Worst, ..GpOptions::default() },
+        )
+        .unwrap();
         let gb = optimize(chain, &task, &c, home, &GpOptions::default()).unwrap();
-        assert!(w.value >= gw.value * (1.0 - 1e-9), "o_{j}: global worst {} < GP worst {}", w.value, gw.value);
-        assert!(be.value <= gb.value * (1.0 + 1e-9), "o_{j}: global best {} > GP best {}", be.value, gb.value);
+        assert!(
+            w.value >= gw.value * (1.0 - 1e-9),
+            "o_{j}: global worst {} < GP worst {}",
+            w.value,
+            gw.value
+        );
+        assert!(
+            be.value <= gb.value * (1.0 + 1e-9),
+            "o_{j}: global best {} > GP best {}",
+            be.value,
+            gb.value
+        );
         assert!(chain.within_limits(&w.q) && chain.within_limits(&be.q));
         report += &format!(
             "\n o_{j}: feasible fractions {fr:?}, global worst {:.6e} (at limit {}), best {:.6e} (at limit {}), ratio {:.1}; GP from home: worst {:.6e} ({}), best {:.6e} ({})",
