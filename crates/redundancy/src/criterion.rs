@@ -4,7 +4,7 @@
 //! crate above; this module holds the joint-limit criterion, manipulability and closures.
 
 use faultline_kinematics::{Chain, Frames, JointKind};
-use nalgebra::{DMatrix, Matrix6xX, Vector3, Vector6};
+use nalgebra::{DMatrix, Matrix6, Vector3, Vector6};
 
 use crate::error::{check_finite, RedundancyError, Result};
 use crate::linalg::RowSpace;
@@ -207,13 +207,16 @@ impl Manipulability {
         }
     }
 
-    fn row_space(&self, frames: &Frames, jac: &mut Matrix6xX<f64>) -> RowSpace {
+    /// The decomposition of the Gram matrix JJᵀ of the masked tool Jacobian (no allocation).
+    fn row_space(&self, frames: &Frames) -> RowSpace {
         let p = frames.tool_pose.translation.vector;
         let mask = self.task.mask();
+        let mut a = Matrix6::zeros();
         for j in 0..frames.dof() {
-            jac.set_column(j, &Self::jacobian_column(frames, j, &p, &mask));
+            let c = Self::jacobian_column(frames, j, &p, &mask);
+            a.ger(1.0, &c, &c, 1.0);
         }
-        RowSpace::new(jac, &mask)
+        RowSpace::from_gram(a, &mask)
     }
 }
 
@@ -223,15 +226,13 @@ impl Criterion for Manipulability {
     }
 
     fn value(&self, frames: &Frames, _q: &[f64]) -> f64 {
-        let mut jac = Matrix6xX::zeros(frames.dof());
-        let rs = self.row_space(frames, &mut jac);
+        let rs = self.row_space(frames);
         (0..rs.rows).map(|k| rs.sigma2[k]).product::<f64>().sqrt()
     }
 
     fn gradient(&self, frames: &Frames, _q: &[f64], grad: &mut [f64]) -> f64 {
         let n = frames.dof();
-        let mut jac = Matrix6xX::zeros(n);
-        let rs = self.row_space(frames, &mut jac);
+        let rs = self.row_space(frames);
         let w = (0..rs.rows).map(|k| rs.sigma2[k]).product::<f64>().sqrt();
         grad.iter_mut().for_each(|g| *g = 0.0);
         if w.is_nan() || w <= 1e-300 {
@@ -239,14 +240,12 @@ impl Criterion for Manipulability {
         }
         let p = frames.tool_pose.translation.vector;
         let mask = self.task.mask();
-        // B_j = (JJᵀ)⁻¹ J_j, then ∂w/∂q_k = w Σ_j B_j · ∂J_j/∂q_k.
-        let b: Vec<Vector6<f64>> = (0..n).map(|j| rs.solve(&jac.column(j).into_owned(), 0.0, 0.0)).collect();
-        for k in 0..n {
-            let mut s = 0.0;
-            for j in 0..n {
-                s += b[j].dot(&Self::column_derivative(frames, j, k, &p).component_mul(&mask));
+        // ∂w/∂q_k = w Σ_j B_j · ∂J_j/∂q_k with B_j = (JJᵀ)⁻¹ J_j; O(n²), no allocation.
+        for j in 0..n {
+            let b = rs.solve(&Self::jacobian_column(frames, j, &p, &mask), 0.0, 0.0);
+            for k in 0..n {
+                grad[k] += w * b.dot(&Self::column_derivative(frames, j, k, &p).component_mul(&mask));
             }
-            grad[k] = w * s;
         }
         w
     }

@@ -197,6 +197,23 @@ pub struct GpWorkspace {
     pub tmp: Vec<f64>,
     /// Scratch of the Newton projection.
     pub projection: ProjectionScratch,
+    /// The optimiser's own buffers (direction, trial point, previous iterate, frozen set).
+    pub optimizer: OptimizerScratch,
+}
+
+/// The buffers [`optimize_with`] keeps between iterations.
+#[derive(Debug, Clone, Default)]
+pub struct OptimizerScratch {
+    /// Unit descent direction.
+    pub direction: Vec<f64>,
+    /// The line search's trial configuration.
+    pub trial: Vec<f64>,
+    /// The previous iterate (for the Barzilai–Borwein step).
+    pub previous_q: Vec<f64>,
+    /// The previous descent vector −sign·(I − J⁺J)∇f.
+    pub previous_descent: Vec<f64>,
+    /// Joints frozen at the current iterate.
+    pub frozen: Vec<bool>,
 }
 
 impl GpWorkspace {
@@ -213,6 +230,13 @@ impl GpWorkspace {
             frozen: vec![false; n],
             tmp: vec![0.0; n],
             projection: ProjectionScratch::new(n),
+            optimizer: OptimizerScratch {
+                direction: vec![0.0; n],
+                trial: vec![0.0; n],
+                previous_q: vec![0.0; n],
+                previous_descent: vec![0.0; n],
+                frozen: vec![false; n],
+            },
         }
     }
 }
@@ -363,7 +387,6 @@ pub fn optimize_with(
     options: &GpOptions,
     ws: &mut GpWorkspace,
 ) -> Result<Optimum> {
-    let n = chain.dof();
     let sign = options.direction.sign();
     let popt = ProjectionOptions {
         tolerance: options.task_tolerance,
@@ -373,7 +396,7 @@ pub fn optimize_with(
     let mut q = start.to_vec();
     ws.projection.frozen.iter_mut().for_each(|f| *f = false);
     project_onto_task(chain, task, &mut q, &mut ws.frames, &mut ws.projection, &popt)?;
-    let (mut cur, mut sigma_min) = evaluate(chain, task, criterion, &q, sign, ws)?;
+    let (cur, sigma_min) = evaluate(chain, task, criterion, &q, sign, ws)?;
     if ws.grad.iter().all(|&g| g == 0.0) {
         return Err(RedundancyError::ConstantCriterion {
             name: criterion.name().into(),
@@ -381,9 +404,46 @@ pub fn optimize_with(
         });
     }
     let start_value = cur.f;
-    let mut d = vec![0.0; n];
-    let mut trial = vec![0.0; n];
-    let mut prev: Option<(Vec<f64>, Vec<f64>)> = None; // (q, −sign·projected) of the previous iterate
+    let mut scratch = std::mem::take(&mut ws.optimizer);
+    let result = iterate(
+        chain,
+        task,
+        criterion,
+        options,
+        &popt,
+        ws,
+        &mut scratch,
+        q,
+        cur,
+        sigma_min,
+        start_value,
+        start,
+    );
+    ws.optimizer = scratch;
+    result
+}
+
+/// The iterations of [`optimize_with`] from a start already on the task.
+#[allow(clippy::too_many_arguments)]
+fn iterate(
+    chain: &Chain,
+    task: &Task,
+    criterion: &dyn Criterion,
+    options: &GpOptions,
+    popt: &ProjectionOptions,
+    ws: &mut GpWorkspace,
+    scratch: &mut OptimizerScratch,
+    mut q: Vec<f64>,
+    mut cur: Point,
+    mut sigma_min: f64,
+    start_value: f64,
+    start: &[f64],
+) -> Result<Optimum> {
+    let n = chain.dof();
+    let sign = options.direction.sign();
+    let OptimizerScratch { direction: d, trial, previous_q, previous_descent, frozen: frozen_before } =
+        scratch;
+    let mut has_previous = false;
     let mut step = options.initial_step;
     let mut iterations = 0;
     let stop = loop {
@@ -402,11 +462,11 @@ pub fn optimize_with(
             d[i] = -sign * ws.projected[i] / cur.pnorm;
         }
         // Barzilai–Borwein: α = ‖Δq‖² / ⟨Δq, Δ(sign·P∇f)⟩, step = α ‖P∇f‖.
-        if let Some((pq, pd)) = &prev {
+        if has_previous {
             let (mut ss, mut sy) = (0.0, 0.0);
             for i in 0..n {
-                let s = q[i] - pq[i];
-                let y = -(d[i] * cur.pnorm) + pd[i];
+                let s = q[i] - previous_q[i];
+                let y = -(d[i] * cur.pnorm) + previous_descent[i];
                 ss += s * s;
                 sy += s * y;
             }
@@ -416,7 +476,7 @@ pub fn optimize_with(
                 step = (2.0 * step).min(options.max_step);
             }
         }
-        let frozen_before = ws.frozen.clone();
+        frozen_before.copy_from_slice(&ws.frozen);
         let accepted = loop {
             if step < options.min_step {
                 break None;
@@ -426,18 +486,17 @@ pub fn optimize_with(
             }
             let (alpha, stopper) = limit_ratio(chain, &q, &ws.tmp);
             trial.copy_from_slice(&q);
-            step_within_limits(chain, &mut trial, &ws.tmp, alpha, stopper);
-            ws.projection.frozen.copy_from_slice(&frozen_before);
+            step_within_limits(chain, trial, &ws.tmp, alpha, stopper);
+            ws.projection.frozen.copy_from_slice(frozen_before);
             if let Some(i) = stopper {
                 ws.projection.frozen[i] = true;
             }
             let taken = alpha * step;
-            if project_onto_task(chain, task, &mut trial, &mut ws.frames, &mut ws.projection, &popt).is_err()
-            {
+            if project_onto_task(chain, task, trial, &mut ws.frames, &mut ws.projection, popt).is_err() {
                 step *= 0.25;
                 continue;
             }
-            let (pt, smin) = evaluate(chain, task, criterion, &trial, sign, ws)?;
+            let (pt, smin) = evaluate(chain, task, criterion, trial, sign, ws)?;
             let decrease = sign * (pt.f - cur.f);
             let armijo = decrease <= -options.armijo * taken * cur.pnorm;
             let rounding =
@@ -452,12 +511,12 @@ pub fn optimize_with(
         };
         match accepted {
             Some((pt, smin)) => {
-                let mut pd = vec![0.0; n];
                 for i in 0..n {
-                    pd[i] = d[i] * cur.pnorm;
+                    previous_descent[i] = d[i] * cur.pnorm;
                 }
-                prev = Some((q.clone(), pd));
-                q.copy_from_slice(&trial);
+                previous_q.copy_from_slice(&q);
+                has_previous = true;
+                q.copy_from_slice(trial);
                 cur = pt;
                 sigma_min = smin;
             }

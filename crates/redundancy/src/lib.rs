@@ -37,7 +37,8 @@ pub use extended::{
     AlgorithmicRedundancy, NewtonOptions, NewtonOutcome, Partition,
 };
 pub use gradient_projection::{
-    gradient_projection_rate, optimize, optimize_with, Direction, GpOptions, GpWorkspace, Optimum, Stop,
+    gradient_projection_rate, optimize, optimize_with, Direction, GpOptions, GpWorkspace, OptimizerScratch,
+    Optimum, Stop,
 };
 pub use linalg::DampingSchedule;
 pub use path::{track, TrackMethod, TrackOptions, TrackStop, Trajectory};

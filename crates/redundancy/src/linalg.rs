@@ -56,6 +56,11 @@ impl RowSpace {
             let c: Vector6<f64> = c.into_owned();
             a.ger(1.0, &c, &c, 1.0);
         }
+        Self::from_gram(a, mask)
+    }
+
+    /// Decomposes a given Gram matrix A = JJᵀ (6 × 6, rows/columns outside `mask` ignored).
+    pub fn from_gram(mut a: Matrix6<f64>, mask: &Vector6<f64>) -> Self {
         let trace = a.trace();
         let pad = 2.0 * trace + 1.0;
         let mut rows = 0;
