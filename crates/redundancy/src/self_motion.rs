@@ -608,8 +608,11 @@ pub fn distance_to_loop(
 
 /// Every loop of the task value of `task` that multi-start IK finds: `starts` seeded
 /// random starts (inside the limits; ±π where unlimited), each solved by
-/// [`solve_ik_restarts`] (position-only for position and plane tasks), polished onto the
-/// task and traced unless it lies on a loop already found. `first` (if any) is traced first.
+/// [`solve_ik_restarts`] (position-only for position and plane tasks — for a plane task the
+/// IK also meets the target's z, which a planar arm keeps anyway), polished onto the task
+/// and traced unless it lies on a loop already found ([`distance_to_loop`] below
+/// `same_loop_distance`). `first` (if any) is traced first. Starts that fail, and loops
+/// through a singular configuration that cannot be traced, are skipped.
 pub fn find_loops(
     chain: &Chain,
     task: &Task,

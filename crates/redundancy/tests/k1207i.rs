@@ -3,19 +3,18 @@
 //! along every loop (paper fact, Sec. VI-A); the global worst/best of o_2 … o_5 over the
 //! feasible arcs at least as extreme as gradient projection's local results.
 //!
-//! o_i is computed here independently of the measures crate, in closed form from the L's
-//! exact moments: o_i = φ [uᵀIu + 2c·Rh − 2(c·z)(Rh·z) + m(‖c‖² − (c·z)²)] with z the
-//! joint-i axis, c the frame-7 origin minus a point on it, R frame 7's rotation, u = Rᵀz.
+//! o_i is computed independently of the measures crate ([`common::ObjectError`]), its
+//! analytic gradient checked here against central differences.
 
 mod common;
 
-use common::robot;
-use faultline_kinematics::{Chain, Frames, Geometry};
+use common::{fd_gradient, robot, ObjectError};
+use faultline_kinematics::Frames;
 use faultline_redundancy::{
     distance_to_loop, find_loops, optimize, self_motion_extrema, Criterion, Direction, ExtremaOptions,
     GpOptions, LoopSearchOptions, Task, TaskKind, TraceOptions,
 };
-use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion};
 
 fn pose37() -> Isometry3<f64> {
     let r = Matrix3::new(0.0, 0.0, -1.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0);
@@ -25,79 +24,25 @@ fn pose37() -> Isometry3<f64> {
     )
 }
 
-/// o_i of the L on link 7 under a fixed error q̃ (Euclidean distance φ = 2(1 − cos q̃)).
-struct ObjectError {
-    chain: Chain,
-    joint: usize,
-    name: String,
-    phi: f64,
-    m: f64,
-    h: Vector3<f64>,
-    inertia: Matrix3<f64>,
-}
-
-impl ObjectError {
-    fn new(chain: &Chain, joint: usize, error: f64) -> Self {
-        let (mut m, mut h, mut inertia) = (0.0, Vector3::zeros(), Matrix3::zeros());
-        for s in &chain.bodies[7].objects {
-            let Geometry::Box { size } = &s.geometry else { panic!("the L is made of boxes") };
-            let v = size.x * size.y * size.z;
-            let c = s.pose.translation.vector;
-            let d = Vector3::new(
-                size.y * size.y + size.z * size.z,
-                size.x * size.x + size.z * size.z,
-                size.x * size.x + size.y * size.y,
-            );
-            m += v;
-            h += c * v;
-            inertia += (Matrix3::identity() * c.norm_squared() - c * c.transpose()) * v
-                + Matrix3::from_diagonal(&d) * (v / 12.0);
-        }
-        ObjectError {
-            chain: chain.clone(),
-            joint,
-            name: format!("o_{joint}"),
-            phi: 2.0 * (1.0 - error.cos()),
-            m,
-            h,
-            inertia,
+#[test]
+fn object_error_gradient_matches_central_differences() {
+    let r = robot("fixtures/robots/k1207i.toml", None);
+    let mut checked = 0;
+    for j in 1..=7 {
+        let c = ObjectError::new(&r.chain, j, 0.1);
+        for q in [r.configurations["home"].clone(), vec![0.3, -1.0, -2.0, -1.2, 0.7, -0.5, 1.1]] {
+            let f = Frames::at(&r.chain, &q).unwrap();
+            let mut g = vec![0.0; 7];
+            let value = c.gradient(&f, &q, &mut g);
+            let fd = fd_gradient(&r.chain, &c, &q, 1e-6);
+            let scale = g.iter().map(|x| x.abs()).fold(value, f64::max);
+            for i in 0..7 {
+                assert!((g[i] - fd[i]).abs() <= 1e-6 * scale, "o_{j} joint {}: {} vs {}", i + 1, g[i], fd[i]);
+            }
+            checked += 1;
         }
     }
-
-    fn eval(&self, frames: &Frames) -> f64 {
-        let ax = &frames.axes[self.joint - 1];
-        let z = ax.direction.into_inner();
-        let t = &frames.link_poses[7];
-        let c = t.translation.vector - ax.point.coords;
-        let rh = t.rotation * self.h;
-        let u = t.rotation.inverse() * z;
-        let cz = c.dot(&z);
-        self.phi
-            * ((u.transpose() * self.inertia * u)[0] + 2.0 * c.dot(&rh) - 2.0 * cz * rh.dot(&z)
-                + self.m * (c.norm_squared() - cz * cz))
-    }
-}
-
-impl Criterion for ObjectError {
-    fn name(&self) -> &str {
-        &self.name
-    }
-    fn value(&self, frames: &Frames, _q: &[f64]) -> f64 {
-        self.eval(frames)
-    }
-    fn gradient(&self, frames: &Frames, q: &[f64], grad: &mut [f64]) -> f64 {
-        let mut x = q.to_vec();
-        for i in 0..q.len() {
-            let h = 1e-6;
-            x[i] = q[i] + h;
-            let fp = self.eval(&Frames::at(&self.chain, &x).unwrap());
-            x[i] = q[i] - h;
-            let fm = self.eval(&Frames::at(&self.chain, &x).unwrap());
-            x[i] = q[i];
-            grad[i] = (fp - fm) / (2.0 * h);
-        }
-        self.eval(frames)
-    }
+    assert_eq!(checked, 14);
 }
 
 #[test]
