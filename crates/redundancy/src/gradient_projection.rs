@@ -193,6 +193,9 @@ pub struct GpWorkspace {
     pub projected: Vec<f64>,
     /// Joints frozen at a limit.
     pub frozen: Vec<bool>,
+    /// The decomposition of JJᵀ of the full task Jacobian (no joint frozen), from the last
+    /// [`saturated_projection`].
+    pub row_space: RowSpace,
     /// A scratch n-vector.
     pub tmp: Vec<f64>,
     /// Scratch of the Newton projection.
@@ -228,6 +231,7 @@ impl GpWorkspace {
             grad_free: vec![0.0; n],
             projected: vec![0.0; n],
             frozen: vec![false; n],
+            row_space: RowSpace::new(&Matrix6xX::zeros(n), &Vector6::repeat(1.0)),
             tmp: vec![0.0; n],
             projection: ProjectionScratch::new(n),
             optimizer: OptimizerScratch {
@@ -270,6 +274,9 @@ pub fn saturated_projection(
             }
         }
         let rs = RowSpace::new(&ws.jac_free, mask);
+        if !ws.frozen.iter().any(|&f| f) {
+            ws.row_space = rs;
+        }
         project_null(&ws.jac_free, &rs, &ws.grad_free, &mut ws.projected);
         let mut changed = false;
         for i in 0..n {
@@ -308,7 +315,7 @@ pub fn gradient_projection_rate(
     let f = checked_gradient(criterion, &ws.frames, q, &mut ws.grad)?;
     let sign = options.direction.sign();
     saturated_projection(chain, q, &mask, sign, ws);
-    let rs = RowSpace::new(&ws.jac, &mask);
+    let rs = ws.row_space;
     damped_step(&ws.jac, &rs, &xdot.component_mul(&mask), &options.damping, rate);
     for i in 0..q.len() {
         rate[i] -= sign * k * ws.projected[i];
@@ -334,8 +341,8 @@ fn evaluate(
 ) -> Result<(Point, f64)> {
     task.jacobian_into(&ws.frames, &mut ws.jac)?;
     let f = checked_gradient(criterion, &ws.frames, q, &mut ws.grad)?;
-    let sigma_min = RowSpace::new(&ws.jac, &task.kind.mask()).sigma_min();
     let pnorm = saturated_projection(chain, q, &task.kind.mask(), sign, ws);
+    let sigma_min = ws.row_space.sigma_min();
     let gnorm = ws.grad.iter().map(|x| x * x).sum::<f64>().sqrt();
     Ok((Point { f, pnorm, gnorm }, sigma_min))
 }

@@ -219,27 +219,54 @@ pub fn null_dimension_by_gap(sigma: &[f64], n: usize, min_gap: f64) -> usize {
     }
 }
 
+/// From this many columns on, dense SVDs go through faer instead of nalgebra: the
+/// crossover measured by `benches/gradient_projection.rs` (full SVD of [J; H], faer 1.7×
+/// faster at n = 100, 2.9× at n = 400, a tie near n = 50, nalgebra 2.8× faster at n = 12).
+pub const FAER_MIN_COLUMNS: usize = 64;
+
+fn to_faer(a: &DMatrix<f64>) -> faer::Mat<f64> {
+    faer::Mat::from_fn(a.nrows(), a.ncols(), |r, c| a[(r, c)])
+}
+
 /// An orthonormal basis (n × d columns) of the right null space of `a` of the given
-/// dimension d, from a full SVD of `a` (the right singular vectors of the d smallest σ).
+/// dimension d: the right singular vectors of the d smallest singular values (a full SVD;
+/// faer from [`FAER_MIN_COLUMNS`] columns on, nalgebra below).
 pub fn null_basis(a: &DMatrix<f64>, d: usize) -> DMatrix<f64> {
     let n = a.ncols();
-    // Pad to a square matrix so that the SVD returns all n right singular vectors.
+    // Pad to at least n rows so that the SVD returns all n right singular vectors.
     let rows = a.nrows().max(n);
     let mut sq = DMatrix::zeros(rows, n);
     sq.view_mut((0, 0), (a.nrows(), n)).copy_from(a);
+    let mut basis = DMatrix::zeros(n, d);
+    if n >= FAER_MIN_COLUMNS {
+        if let Ok(svd) = to_faer(&sq).thin_svd() {
+            // Singular values descending: the last d columns of V.
+            let v = svd.V();
+            for c in 0..d {
+                for r in 0..n {
+                    basis[(r, c)] = v[(r, n - d + c)];
+                }
+            }
+            return basis;
+        }
+    }
     let svd = sq.svd(false, true);
     let vt = svd.v_t.expect("asked for V");
     let mut idx: Vec<usize> = (0..svd.singular_values.len()).collect();
     idx.sort_by(|&i, &j| svd.singular_values[i].total_cmp(&svd.singular_values[j]));
-    let mut basis = DMatrix::zeros(n, d);
     for (c, &i) in idx.iter().take(d).enumerate() {
         basis.set_column(c, &vt.row(i).transpose());
     }
     basis
 }
 
-/// The singular values of a dynamic matrix (descending).
+/// The singular values of a dynamic matrix (descending; faer from [`FAER_MIN_COLUMNS`] columns on).
 pub fn singular_values(a: &DMatrix<f64>) -> DVector<f64> {
+    if a.ncols() >= FAER_MIN_COLUMNS {
+        if let Ok(s) = to_faer(a).singular_values() {
+            return DVector::from_vec(s);
+        }
+    }
     let mut s = a.clone().singular_values();
     s.as_mut_slice().sort_by(|x, y| y.total_cmp(x));
     s
