@@ -10,7 +10,27 @@
 //! Medians measured 2026-12-15 on the project's 2-core machine (shared with two other
 //! builds, so a ±20 % noise band), one run:
 //!
-//! RESULTS-PLACEHOLDER
+//! | one GP step (`gradient_projection_rate`, joint-limit criterion, pose task) | median |
+//! |---|---|
+//! | Panda (n = 7)                  | 2.74 µs (5.34 µs before the step reused its row-space decomposition) |
+//! | random chain n = 100           | 14.9 µs |
+//! | random chain n = 1000          | 116 µs |
+//!
+//! | null-space projection of a 6 × n J | n = 7 | n = 100 | n = 1000 |
+//! |---|---|---|---|
+//! | nalgebra static, 6 × 6 eigenproblem of JJᵀ (this crate) | 3.37 µs | 5.67 µs | 15.3 µs |
+//! | nalgebra dynamic thin SVD of Jᵀ | 5.17 µs | 16.6 µs | 119 µs |
+//! | faer thin SVD of Jᵀ | 13.4 µs | 31.7 µs | 191 µs |
+//!
+//! | full SVD of [J; H] ((n + 6) × n) | n = 12 | 50 | 100 | 200 | 400 |
+//! |---|---|---|---|---|---|
+//! | nalgebra dynamic | 9.6 µs | 240 µs | 2.41 ms | 23.5 ms | 187 ms |
+//! | faer (thin, U and V) | 26.7 µs | 231 µs | 1.38 ms | 12.7 ms | 65 ms |
+//!
+//! Crossover: for the 6-row task Jacobian the 6 × 6 stack eigenproblem wins at every n
+//! (it never forms an n × n matrix), so gradient projection stays on nalgebra; for the
+//! square SVDs of algorithmic redundancy faer ties nalgebra near n = 50 and wins from there
+//! (1.7× at 100, 2.9× at 400), so `linalg::FAER_MIN_COLUMNS` = 64 switches to faer.
 
 #![allow(missing_docs)] // criterion's macros generate undocumented items
 
