@@ -100,6 +100,12 @@ pub struct GpOptions {
     pub singular_tolerance: f64,
     /// Damping of the Newton re-projection and of J⁺ẋ.
     pub damping: DampingSchedule,
+    /// Reduced-Newton steps after the first-order iterations end without a saturated joint
+    /// (0: none). Each uses the criterion's Hessian (n gradient evaluations by default) and
+    /// pseudo-inverts the reduced Hessian NᵀHN over its well-conditioned eigen-directions
+    /// (|μ| > 1e-8 max|μ|), so it also converges onto degenerate optima such as the
+    /// paper's Sec. VII, where first-order steps crawl.
+    pub newton_polish: usize,
 }
 
 impl Default for GpOptions {
@@ -116,6 +122,7 @@ impl Default for GpOptions {
             armijo: 1e-4,
             singular_tolerance: 1e-6,
             damping: DampingSchedule::default(),
+            newton_polish: 0,
         }
     }
 }
@@ -534,6 +541,16 @@ fn iterate(
             }
         }
     };
+    let mut stop = stop;
+    if options.newton_polish > 0 && !ws.frozen.iter().any(|&f| f) && stop != Stop::Singular {
+        let (f, pnorm) = newton_polish(chain, task, criterion, options, popt, ws, &mut q, cur.f)?;
+        cur.f = f;
+        cur.pnorm = pnorm;
+        let tol = options.gradient_tolerance.max(options.relative_gradient_tolerance * cur.gnorm);
+        if pnorm <= tol {
+            stop = Stop::Converged;
+        }
+    }
     ws.frames.update(chain, &q)?;
     let task_error = task.error_norm(&ws.frames);
     let active_limits = (0..n).filter(|&i| ws.frozen[i]).map(|i| i + 1).collect();
@@ -549,4 +566,81 @@ fn iterate(
         stop,
         active_limits,
     })
+}
+
+/// Reduced-Newton refinement at a fixed task (see [`GpOptions::newton_polish`]): with N an
+/// orthonormal null-space basis of J, g_r = Nᵀ∇f, H_r = NᵀHN = Σ μ_k v_k v_kᵀ, the step is
+/// Δq = −sign · N Σ_{|μ_k| > 1e-8 max|μ|} (v_k·g_r / |μ_k|) v_k, halved until sign·f does not
+/// rise (beyond rounding), then re-projected onto the task. A step that would leave the
+/// limits ends the polish. Returns f and ‖N g_r‖ at the final q.
+#[allow(clippy::too_many_arguments)]
+fn newton_polish(
+    chain: &Chain,
+    task: &Task,
+    criterion: &dyn Criterion,
+    options: &GpOptions,
+    popt: &ProjectionOptions,
+    ws: &mut GpWorkspace,
+    q: &mut Vec<f64>,
+    f_start: f64,
+) -> Result<(f64, f64)> {
+    use crate::extended::task_rows;
+    use crate::linalg::null_basis;
+    use nalgebra::{DMatrix, DVector, SymmetricEigen};
+    let n = chain.dof();
+    let r = n - task.rows();
+    let sign = options.direction.sign();
+    let mut f = f_start;
+    let mut hess = DMatrix::zeros(n, n);
+    for _ in 0..options.newton_polish {
+        ws.frames.update(chain, q)?;
+        let j = task_rows(task, &ws.frames)?;
+        let nb = null_basis(&j, r);
+        checked_gradient(criterion, &ws.frames, q, &mut ws.grad)?;
+        let gr = nb.transpose() * DVector::from_column_slice(&ws.grad);
+        criterion.hessian(chain, q, &mut hess)?;
+        let hr = nb.transpose() * &hess * &nb;
+        let eig = SymmetricEigen::new(hr);
+        let mu_max = eig.eigenvalues.amax();
+        let mut step_r = DVector::zeros(r);
+        for k in 0..r {
+            let mu = eig.eigenvalues[k];
+            if mu.abs() > 1e-8 * mu_max {
+                let v = eig.eigenvectors.column(k);
+                step_r -= v * (sign * v.dot(&gr) / mu.abs());
+            }
+        }
+        let dq = &nb * step_r;
+        let mut scale = 1.0;
+        let mut accepted = false;
+        for _ in 0..12 {
+            let mut trial: Vec<f64> = q.iter().zip(dq.iter()).map(|(a, d)| a + scale * d).collect();
+            if !chain.within_limits(&trial) {
+                scale *= 0.5;
+                continue;
+            }
+            ws.projection.frozen.iter_mut().for_each(|z| *z = false);
+            if project_onto_task(chain, task, &mut trial, &mut ws.frames, &mut ws.projection, popt).is_ok()
+                && chain.within_limits(&trial)
+            {
+                let ft = criterion.value(&ws.frames, &trial);
+                if ft.is_finite() && sign * (ft - f) <= 8.0 * f64::EPSILON * f.abs() {
+                    *q = trial;
+                    f = ft;
+                    accepted = true;
+                    break;
+                }
+            }
+            scale *= 0.5;
+        }
+        if !accepted {
+            break;
+        }
+    }
+    ws.frames.update(chain, q)?;
+    let j = task_rows(task, &ws.frames)?;
+    let nb = null_basis(&j, r);
+    let fv = checked_gradient(criterion, &ws.frames, q, &mut ws.grad)?;
+    let gr = nb.transpose() * DVector::from_column_slice(&ws.grad);
+    Ok((fv, gr.norm()))
 }

@@ -1,6 +1,6 @@
 //! Algorithmic redundancy on the paper's Sec. VII 12-link arm at hand pose (39): after
 //! minimising o_6 (0.1 rad calibration error on the L), o_6 equals φ·λ_min(I − (1/m)HᵀH)
-//! of (38) (to 1e-8 relative: gradient projection is first order and stalls there); the joint-6 axis passes through the L's centroid along the least-inertia
+//! of (38) to 1e-9 relative (gradient projection with the reduced-Newton polish); the joint-6 axis passes through the L's centroid along the least-inertia
 //! eigenvector (the predicted line); the null space of [J; H_6] has dimension 2, and
 //! motion in it keeps the hand pose and o_6 while the axis stays on that line.
 
@@ -69,7 +69,12 @@ fn sec7_o6_global_minimum_leaves_two_degrees_of_freedom() {
             &task,
             &c,
             &sol.q,
-            &GpOptions { max_iterations: 50_000, gradient_tolerance: 1e-15, ..GpOptions::default() },
+            &GpOptions {
+                max_iterations: 2000,
+                gradient_tolerance: 1e-15,
+                newton_polish: 20,
+                ..GpOptions::default()
+            },
         )
         .unwrap();
         assert!(opt.task_error < 1e-9);
@@ -80,15 +85,15 @@ fn sec7_o6_global_minimum_leaves_two_degrees_of_freedom() {
     }
     let best = best.expect("IK reached pose (39)");
     println!("stop {:?}, projected gradient {:e}", best.stop, best.projected_gradient_norm);
-    // First-order gradient projection crawls along this degenerate minimum: it ends by
-    // `Stalled` (rounding) or `Converged` a few 1e-9 above the bound.
-    assert!(matches!(best.stop, Stop::Converged | Stop::Stalled), "{best:?}");
+    // First-order gradient projection crawls along this degenerate minimum (35k iterations
+    // to 4e-9 relative); the reduced-Newton polish converges.
+    assert_eq!(best.stop, Stop::Converged, "{best:?}");
     let rel = (best.value - global) / global;
     println!(
         "12-link at (39): o_6 = {:.15e}, phi*lambda_min = {global:.15e}, relative {rel:e}, {} iterations",
         best.value, best.iterations
     );
-    assert!(rel.abs() < 1e-8, "relative gap {rel}");
+    assert!(rel.abs() < 1e-9, "relative gap {rel}");
     let (d, ang) = line_errors(chain, &best.q);
     assert!(d < 1e-5 && ang < 1e-9, "axis 6 off the predicted line: distance {d}, 1-|cos| {ang}");
     // The null space of [J; H_6] at the optimum.
