@@ -250,3 +250,77 @@ fn panda_secondary_criterion_moves_the_arm() {
         start[0], r.q[0], r.start_value, r.value, r.stop, r.iterations
     );
 }
+
+/// Stop-reason counts over seeded random 7-joint D-H chains (limits around a random start,
+/// position task, joint-limit criterion; best and worst): printed with --nocapture. Every
+/// run keeps its task and its limits, none returns NaN, and most end at an optimum.
+#[test]
+fn random_chain_stop_reasons() {
+    use faultline_kinematics::{dh_chain, DhLink, JointKind};
+    let mut rng = Rng(2026);
+    let mut counts = std::collections::BTreeMap::new();
+    let mut checked = 0;
+    for k in 0..100 {
+        let links: Vec<DhLink> = (0..7)
+            .map(|_| DhLink {
+                a: 2.0 * rng.uniform() - 1.0,
+                d: 2.0 * rng.uniform() - 1.0,
+                alpha: 6.2 * rng.uniform() - 3.1,
+                theta: 6.2 * rng.uniform() - 3.1,
+                kind: if rng.uniform() < 0.2 { JointKind::Prismatic } else { JointKind::Revolute },
+            })
+            .collect();
+        let mut chain = dh_chain("random", &links).unwrap();
+        let q: Vec<f64> = (0..7).map(|_| 4.0 * rng.uniform() - 2.0).collect();
+        for (j, &v) in chain.joints.iter_mut().zip(&q) {
+            j.limits = Some(Limits { lower: v - 0.3 - rng.uniform(), upper: v + 0.3 + rng.uniform() });
+        }
+        let c = JointLimitCriterion::new(&chain).unwrap();
+        let task = Task::at(TaskKind::Position, &chain, &q).unwrap();
+        let direction = if k % 2 == 0 { Direction::Best } else { Direction::Worst };
+        let r = match optimize(&chain, &task, &c, &q, &GpOptions { direction, ..GpOptions::default() }) {
+            Ok(r) => r,
+            Err(RedundancyError::ConstantCriterion { .. }) => continue,
+            Err(e) => panic!("chain {k}: {e}"),
+        };
+        assert!(r.q.iter().all(|v| v.is_finite()) && r.value.is_finite());
+        assert!(chain.within_limits(&r.q));
+        assert!(r.task_error < 1e-9, "chain {k}: task error {}", r.task_error);
+        assert!(direction.sign() * (r.value - r.start_value) <= 1e-14);
+        *counts.entry(r.stop.as_str()).or_insert(0) += 1;
+        checked += 1;
+    }
+    println!("random 7-joint chains, position task, joint-limit criterion: {counts:?} of {checked}");
+    assert!(checked >= 90, "only {checked} chains checked");
+    let good = counts.get("converged").unwrap_or(&0) + counts.get("joint-limit").unwrap_or(&0);
+    assert!(good * 10 >= checked * 8, "{counts:?}");
+}
+
+/// The Liégeois rate q̇ = J⁺ẋ + (I − J⁺J)(−k∇f) against nalgebra's SVD pseudo-inverse on
+/// the Panda away from singularities and limits: J q̇ = ẋ and the null part is −k P∇f.
+#[test]
+fn liegeois_rate_matches_an_svd_pseudo_inverse() {
+    use faultline_redundancy::{gradient_projection_rate, GpWorkspace};
+    use nalgebra::{DVector, Vector6};
+    let chain = panda();
+    let q = [0.1, -0.6, 0.2, -2.0, 0.3, 1.6, 0.5];
+    let task = Task::at(TaskKind::Pose, &chain, &q).unwrap();
+    let c = JointLimitCriterion::new(&chain).unwrap();
+    let xdot = Vector6::new(0.05, -0.02, 0.01, 0.1, 0.0, -0.05);
+    let k = 0.7;
+    let mut ws = GpWorkspace::new(&chain);
+    let mut rate = vec![0.0; 7];
+    gradient_projection_rate(&chain, &task, &c, &q, &xdot, k, &GpOptions::default(), &mut ws, &mut rate)
+        .unwrap();
+    let f = Frames::at(&chain, &q).unwrap();
+    let j = DMatrix::from_fn(6, 7, |a, b| f.tool_jacobian()[(a, b)]);
+    let pinv = j.clone().svd(true, true).pseudo_inverse(1e-12).unwrap();
+    let mut g = vec![0.0; 7];
+    c.gradient(&f, &q, &mut g);
+    let g = DVector::from_vec(g);
+    let xd = DVector::from_column_slice(xdot.as_slice());
+    let expect = &pinv * &xd - (&g - &pinv * (&j * &g)) * k;
+    for i in 0..7 {
+        assert!((rate[i] - expect[i]).abs() < 1e-10, "joint {}: {} vs {}", i + 1, rate[i], expect[i]);
+    }
+}
