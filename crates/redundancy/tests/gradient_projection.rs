@@ -324,3 +324,26 @@ fn liegeois_rate_matches_an_svd_pseudo_inverse() {
         assert!((rate[i] - expect[i]).abs() < 1e-10, "joint {}: {} vs {}", i + 1, rate[i], expect[i]);
     }
 }
+
+/// The other stop reasons: `Singular` at full reach (σ_min = 0), `MaxIterations` on a budget of one.
+#[test]
+fn singular_and_max_iterations_stops() {
+    let chain = planar3();
+    let c = wave();
+    let reach = Task::new(TaskKind::Plane, Isometry3::translation(3.0, 0.0, 0.0));
+    let r = optimize(&chain, &reach, &c, &[0.0, 0.0, 0.0], &GpOptions::default()).unwrap();
+    assert_eq!(r.stop, Stop::Singular);
+    assert!(r.q.iter().all(|v| v.is_finite()));
+    let start = planar_q(-0.9, 1.0, END).unwrap();
+    let r = optimize(
+        &chain,
+        &task_at_end(),
+        &c,
+        &start,
+        &GpOptions { max_iterations: 1, ..GpOptions::default() },
+    )
+    .unwrap();
+    assert_eq!(r.stop, Stop::MaxIterations);
+    assert_eq!(r.iterations, 1);
+    assert!(r.value < r.start_value);
+}
