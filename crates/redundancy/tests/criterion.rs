@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{cases, fd_gradient};
+use common::{cases, fd_gradient, fd_gradient_richardson};
 use faultline_kinematics::strategies::chain_and_q;
 use faultline_kinematics::{dh_chain, DhLink, Frames, Limits};
 use faultline_redundancy::{
@@ -15,7 +15,7 @@ use proptest::prelude::*;
 proptest! {
     #![proptest_config(ProptestConfig { cases: cases(48), max_global_rejects: 100_000, ..ProptestConfig::default() })]
 
-    /// √det(JJᵀ)'s analytic gradient equals central differences (h = 1e-6) to 1e-6
+    /// √det(JJᵀ)'s analytic gradient equals Richardson-extrapolated central differences to 1e-6
     /// relative to ‖∇w‖ + w, for every task kind, on random mixed revolute/prismatic chains.
     #[test]
     fn manipulability_gradient_matches_central_differences((chain, q) in chain_and_q(2, 9), kind in 0..3usize) {
@@ -26,7 +26,9 @@ proptest! {
         let w = c.gradient(&frames, &q, &mut g);
         prop_assume!(w > 1e-3);
         prop_assert!((w - c.value(&frames, &q)).abs() <= 1e-12 * w.max(1.0));
-        let fd = fd_gradient(&chain, &c, &q, 1e-6);
+        // Near a singularity w's higher derivatives grow like powers of 1/σ: Richardson's
+        // O(h⁴) differences keep the oracle accurate there.
+        let fd = fd_gradient_richardson(&chain, &c, &q, 1e-4);
         let scale = g.iter().map(|x| x * x).sum::<f64>().sqrt() + w;
         for i in 0..q.len() {
             prop_assert!((g[i] - fd[i]).abs() <= 1e-6 * scale, "joint {}: analytic {} fd {} (w {})", i + 1, g[i], fd[i], w);

@@ -185,3 +185,10 @@ impl Criterion for ObjectError {
         self.eval(frames)
     }
 }
+
+/// Richardson-extrapolated central differences (4 D(h/2) − D(h)) / 3: error O(h⁴).
+pub fn fd_gradient_richardson(chain: &Chain, c: &dyn Criterion, q: &[f64], h: f64) -> Vec<f64> {
+    let a = fd_gradient(chain, c, q, h);
+    let b = fd_gradient(chain, c, q, h / 2.0);
+    a.iter().zip(&b).map(|(x, y)| (4.0 * y - x) / 3.0).collect()
+}
