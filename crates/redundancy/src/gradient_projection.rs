@@ -317,6 +317,8 @@ pub fn gradient_projection_rate(
     rate: &mut [f64],
 ) -> Result<f64> {
     let mask = task.kind.mask();
+    check_finite("task rate xdot", xdot.as_slice(), 6)?;
+    check_finite("gain k", &[k], 1)?;
     ws.frames.update(chain, q)?;
     task.jacobian_into(&ws.frames, &mut ws.jac)?;
     let f = checked_gradient(criterion, &ws.frames, q, &mut ws.grad)?;

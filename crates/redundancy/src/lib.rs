@@ -16,6 +16,18 @@
 //!   algorithmic-redundancy null space of [J; H_f] (Sec. VII).
 //! - [`path`]: tracking a sequence of hand poses with any of the three methods.
 //!
+//! ```
+//! use faultline_kinematics::{dh_chain, DhLink};
+//! use faultline_redundancy::{optimize, Direction, GpOptions, Manipulability, Task, TaskKind};
+//! // The paper's Sec. V arm, its end point held, manipulability maximised by self-motion.
+//! let chain = dh_chain("planar3", &[DhLink::revolute(1.0, 0.0, 0.0); 3]).unwrap();
+//! let start = [-0.9, -1.0, 1.7];
+//! let task = Task::at(TaskKind::Plane, &chain, &start).unwrap();
+//! let opts = GpOptions { direction: Direction::Worst, ..GpOptions::default() };
+//! let r = optimize(&chain, &task, &Manipulability::new(TaskKind::Plane), &start, &opts).unwrap();
+//! assert!(r.value >= r.start_value && r.task_error < 1e-10);
+//! ```
+//!
 //! Joints are numbered 1..n in docs and messages; slices are 0-based (joint i at `[i-1]`).
 //! Units SI (m, rad); every vector is in the world (base) frame.
 #![forbid(unsafe_code)]

@@ -110,6 +110,7 @@ pub fn project_onto_task(
     options: &ProjectionOptions,
 ) -> Result<usize> {
     let mask = task.kind.mask();
+    task.check()?;
     frames.update(chain, q)?;
     let mut e = task.error(frames);
     let mut it = 0;

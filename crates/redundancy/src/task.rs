@@ -69,6 +69,14 @@ impl Task {
         Ok(Task { kind, target: f.tool_pose })
     }
 
+    /// Checks the target is finite ([`RedundancyError::NonFinite`] otherwise).
+    pub fn check(&self) -> Result<()> {
+        let t = self.target.translation.vector;
+        let r = self.target.rotation.coords;
+        let all: [f64; 7] = [t.x, t.y, t.z, r.x, r.y, r.z, r.w];
+        check_finite("task target (translation, quaternion)", &all, 7)
+    }
+
     /// The task rows m.
     pub fn rows(&self) -> usize {
         self.kind.rows()
@@ -76,6 +84,7 @@ impl Task {
 
     /// Degrees of redundancy n − m, or [`RedundancyError::NoRedundancy`] when none.
     pub fn redundancy(&self, chain: &Chain) -> Result<usize> {
+        self.check()?;
         let (n, m) = (chain.dof(), self.rows());
         if n > m {
             Ok(n - m)

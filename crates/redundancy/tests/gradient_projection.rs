@@ -142,6 +142,11 @@ fn typed_errors_for_bad_input() {
         optimize(&limited, &task, &c, &[0.1, 2.0, 0.3], &GpOptions::default()),
         Err(RedundancyError::OutsideLimits { joint: 2, .. })
     ));
+    let bad_target = Task::new(TaskKind::Plane, Isometry3::translation(f64::NAN, 0.0, 0.0));
+    assert!(matches!(
+        optimize(&chain, &bad_target, &c, &[0.1, 0.2, 0.3], &GpOptions::default()),
+        Err(RedundancyError::NonFinite { .. })
+    ));
     let nan = ClosureCriterion::new("nan", |_q: &[f64]| f64::NAN);
     assert!(matches!(
         optimize(&chain, &task, &nan, &planar_q(-0.9, 1.0, END).unwrap(), &GpOptions::default()),
