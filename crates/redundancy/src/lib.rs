@@ -1,1 +1,63 @@
-//! Redundancy resolution: gradient projection, extended and augmented Jacobian (not built yet).
+//! Redundancy resolution for faultline: use a redundant arm's self-motion to make a
+//! criterion f(q) (a failure cost, joint-limit distance, manipulability, …) small (best
+//! case) or large (worst case) while the hand keeps its task.
+//!
+//! - [`criterion`]: the [`Criterion`] trait (f, ∇f, Hessian) and the joint-limit,
+//!   manipulability and closure criteria.
+//! - [`task`]: tasks — tool pose (6 rows), position (3), base-plane position (2) — with targets.
+//! - [`linalg`]: damped least squares with its damping schedule, null-space projection,
+//!   cofactor null vectors, the singular-value gap.
+//! - [`projection`]: Newton re-projection onto the task inside the joint limits.
+//! - [`gradient_projection`]: Liégeois's q̇ = J⁺ẋ + (I − J⁺J)(∓k∇f) and configuration
+//!   optimisation at a fixed task, with stop reasons.
+//! - [`self_motion`]: self-motion loops (one degree of redundancy), their arcs inside the
+//!   limits and the global extrema of a criterion over them.
+//! - [`extended`]: the extended Jacobian (Baillieul), the augmented Jacobian and the
+//!   algorithmic-redundancy null space of [J; H_f] (Sec. VII).
+//! - [`path`]: tracking a sequence of hand poses with any of the three methods.
+//!
+//! ```
+//! use faultline_kinematics::{dh_chain, DhLink};
+//! use faultline_redundancy::{optimize, Direction, GpOptions, Manipulability, Task, TaskKind};
+//! // The paper's Sec. V arm, its end point held, manipulability maximised by self-motion.
+//! let chain = dh_chain("planar3", &[DhLink::revolute(1.0, 0.0, 0.0); 3]).unwrap();
+//! let start = [-0.9, -1.0, 1.7];
+//! let task = Task::at(TaskKind::Plane, &chain, &start).unwrap();
+//! let opts = GpOptions { direction: Direction::Worst, ..GpOptions::default() };
+//! let r = optimize(&chain, &task, &Manipulability::new(TaskKind::Plane), &start, &opts).unwrap();
+//! assert!(r.value >= r.start_value && r.task_error < 1e-10);
+//! ```
+//!
+//! Joints are numbered 1..n in docs and messages; slices are 0-based (joint i at `[i-1]`).
+//! Units SI (m, rad); every vector is in the world (base) frame.
+#![forbid(unsafe_code)]
+
+pub mod criterion;
+pub mod error;
+pub mod extended;
+pub mod gradient_projection;
+pub mod linalg;
+pub mod path;
+pub mod projection;
+pub mod self_motion;
+pub mod task;
+
+pub use criterion::{checked_gradient, ClosureCriterion, Criterion, JointLimitCriterion, Manipulability};
+pub use error::{RedundancyError, Result};
+pub use extended::{
+    algorithmic_null_space, extended_jacobian, optimality_residual, solve_augmented, solve_extended,
+    AlgorithmicRedundancy, NewtonOptions, NewtonOutcome, Partition,
+};
+pub use gradient_projection::{
+    gradient_projection_rate, optimize, optimize_with, Direction, GpOptions, GpWorkspace, OptimizerScratch,
+    Optimum, Stop,
+};
+pub use linalg::DampingSchedule;
+pub use path::{track, TrackMethod, TrackOptions, TrackStop, Trajectory};
+pub use projection::{project_onto_task, ProjectionOptions, ProjectionScratch};
+pub use self_motion::{
+    analyze_loop, distance_to_loop, feasible, find_loops, self_motion_extrema, trace_loop, wrap_into_limits,
+    ExtremaOptions, FeasibleArc, LoopAnalysis, LoopPoint, LoopSearchOptions, SelfMotionExtrema,
+    SelfMotionLoop, TraceOptions,
+};
+pub use task::{Task, TaskKind};
