@@ -14,6 +14,7 @@ use faultline_composite::{Input, InputError, Quantity};
 use faultline_failures::{
     FailureModel, FailuresError, FreeSwinging, Neutral, Status, Stop, Workspace, DEFAULT_TOLERANCE,
 };
+use faultline_kinematics::strategies::run_counted;
 use faultline_kinematics::{dh_chain, DhLink, Frames, JointKind, Limits};
 use faultline_measures::{multi_object_gradients, EuclideanDistance, Measures, PathLength, Phi};
 use faultline_moments::{link_moments, MeshPolicy, Weighting};
@@ -413,7 +414,7 @@ fn bad_input_is_a_typed_error() {
 /// The K-1207i at the paper's hand pose (37), one IK solution from `home`: q̃_i for every
 /// joint (printed with `--nocapture`; values for the report), each finite, joint 1 neutral
 /// (its axis is the base z, parallel to the file's gravity), gradients matching finite
-/// differences where settled.
+/// differences for the four settled joints with a clean stencil.
 #[test]
 fn k1207i_at_the_paper_pose() {
     use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion};
@@ -427,6 +428,7 @@ fn k1207i_at_the_paper_pose() {
     let sol = faultline_kinematics::solve_ik(&robot.chain, &target, &start, &Default::default()).unwrap();
     let (e, ws) = evaluate(&robot.chain, &sol.q, &robot.gravity);
     println!("K-1207i pose (37): q = {:?}", sol.q);
+    let mut checked = 0;
     for i in 0..7 {
         println!(
             "joint {}: q̃ = {:+.6} rad  status {}  gravity load {:.3} N·m",
@@ -441,10 +443,14 @@ fn k1207i_at_the_paper_pose() {
                 for j in 0..7 {
                     assert!(close(e.gradient_row(i)[j], fd[j], 1e-7, 1.0), "∂q̃_{}/∂q_{}", i + 1, j + 1);
                 }
+                checked += 1;
             }
         }
     }
     assert_eq!(ws.status[0], Status::Neutral(Neutral::AxisAlongGravity));
+    // Joint 1 is neutral; four of the other six are settled with a clean stencil and
+    // have their gradient rows checked (the pose is fixed, so the count is exact).
+    assert_eq!(checked, 4, "gradient rows checked against finite differences");
 }
 
 /// End to end: with free-swinging q̃(q), δ̂_i(q) = φ(q̃_i(q))·ẑ·I*ẑ (or q̃²U) and the
@@ -459,11 +465,15 @@ fn delta_hat_end_to_end_on_fixtures() {
         (&planar, vec![-2.0, 0.5, 0.5]),
         (&k, k.configurations["home"].clone()),
     ];
+    let mut checked = 0;
     for (robot, q) in cases {
         for phi in [&EuclideanDistance as &dyn Phi, &PathLength] {
-            check_delta_hat(&robot.chain, &q, &robot.gravity, phi, 1.0);
+            checked += check_delta_hat(&robot.chain, &q, &robot.gravity, phi, 1.0);
         }
     }
+    // 2 φ × (3 + 3 + 7) rows, none with a status change within the stencil (fixed poses,
+    // so the count is exact).
+    assert_eq!(checked, 26, "rows checked against finite differences");
 }
 
 /// δ̂_i(q) with the model's q̃(q), the interest moments = the physical ones; `None` when a
@@ -494,8 +504,9 @@ fn check_delta_hat(
     g: &Vector3<f64>,
     phi: &dyn Phi,
     floor: f64,
-) {
+) -> usize {
     let (m, status) = delta_hat(chain, q, g, phi, None).unwrap();
+    let mut checked = 0;
     for i in 0..chain.dof() {
         let fd = fd4(q, 1e-4, |x| delta_hat(chain, x, g, phi, Some(&status)).map(|(m, _)| m.value[i]));
         let Some(fd) = fd else { continue };
@@ -512,7 +523,9 @@ fn check_delta_hat(
                 status[i]
             );
         }
+        checked += 1;
     }
+    checked
 }
 
 /// Whether joint i (0-based) of a scene is well away from the neutral and upside-down
@@ -521,15 +534,31 @@ fn well_conditioned(e: &JointErrors, ws: &Workspace, g: &Vector3<f64>, i: usize)
     ws.gravity_load[i] > 0.05 * spread(ws, i) * g.norm() && e.value[i].abs() < PI - 0.05
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig { max_global_rejects: 1_000_000, ..ProptestConfig::with_cases(cases(32)) })]
+/// The proptest configuration of this file: `PROPTEST_CASES` (default 32) cases.
+fn config() -> ProptestConfig {
+    ProptestConfig {
+        source_file: Some(file!()),
+        max_global_rejects: 1_000_000,
+        ..ProptestConfig::with_cases(cases(32))
+    }
+}
 
-    /// The physical oracle: each revolute joint, simulated alone as a heavily damped
-    /// pendulum of the outboard point masses (RK4, hard stops), comes to rest at q_i + q̃_i;
-    /// whether it rests against a stop agrees with the model's status.
-    #[test]
-    fn rest_angle_matches_damped_pendulum((chain, q, g) in scene(1, 6)) {
+/// At least `per_case` checks per generated case on average.
+fn at_least(config: &ProptestConfig, per_case: f64) -> usize {
+    (config.cases as f64 * per_case).ceil() as usize
+}
+
+/// The physical oracle: each revolute joint well away from neutral and upside down,
+/// simulated alone as a heavily damped pendulum of the outboard point masses (RK4, hard
+/// stops), comes to rest at q_i + q̃_i; whether it rests against a stop agrees with the
+/// model's status. At least one joint per case on average is simulated.
+#[test]
+fn rest_angle_matches_damped_pendulum() {
+    let config = config();
+    let min = at_least(&config, 1.0);
+    run_counted("rest_angle_matches_damped_pendulum", config, scene(1, 6), min, |(chain, q, g)| {
         let (e, ws) = evaluate(&chain, &q, &g);
+        let mut checked = 0;
         for i in 0..chain.dof() {
             if chain.joints[i].kind != JointKind::Revolute || !well_conditioned(&e, &ws, &g, i) {
                 continue;
@@ -537,14 +566,99 @@ proptest! {
             let sim = simulate_revolute(&chain, &q, &g, i).expect("not neutral");
             prop_assert!(
                 (sim.rest - e.value[i]).abs() < 1e-6,
-                "joint {}: simulated {} vs model {} ({:?})", i + 1, sim.rest, e.value[i], ws.status[i]
+                "joint {}: simulated {} vs model {} ({:?})",
+                i + 1,
+                sim.rest,
+                e.value[i],
+                ws.status[i]
             );
             prop_assert_eq!(sim.at_stop, ws.status[i].hit_stop());
+            checked += 1;
         }
-    }
+        Ok(checked)
+    });
+}
+
+/// ∇q̃_i equals fourth-order central finite differences to 1e-7 relative, for settled
+/// joints away from neutral and upside down (stops and statuses that change within the
+/// stencil are skipped; their gradient is −δ_ij, checked above). At least one row per
+/// case on average is compared.
+#[test]
+fn gradient_matches_finite_differences() {
+    let config = config();
+    let min = at_least(&config, 1.0);
+    run_counted("gradient_matches_finite_differences", config, scene(1, 7), min, |(chain, q, g)| {
+        let (e, ws) = evaluate(&chain, &q, &g);
+        let mut checked = 0;
+        for i in 0..chain.dof() {
+            if ws.status[i] != Status::Settled || !well_conditioned(&e, &ws, &g, i) {
+                continue;
+            }
+            let Some(fd) = fd_row(&chain, &q, &g, i, 1e-4) else { continue };
+            for j in 0..chain.dof() {
+                let a = e.gradient_row(i)[j];
+                prop_assert!(close(a, fd[j], 1e-7, 1.0), "∂q̃_{}/∂q_{}: {} vs {}", i + 1, j + 1, a, fd[j]);
+            }
+            checked += 1;
+        }
+        Ok(checked)
+    });
+}
+
+/// The rest value is where gravity's torque on the outboard set vanishes and the
+/// potential is lowest: rotating the outboard centroid by q̃ puts c_⊥ along g_⊥
+/// (checked for every settled revolute joint, by moving the configuration itself; at
+/// least one joint per case on average).
+#[test]
+fn settled_centroid_points_down() {
+    let config = config();
+    let min = at_least(&config, 1.0);
+    run_counted("settled_centroid_points_down", config, scene(1, 6), min, |(chain, q, g)| {
+        let (e, ws) = evaluate(&chain, &q, &g);
+        let mut checked = 0;
+        for i in 0..chain.dof() {
+            if ws.status[i] != Status::Settled || chain.joints[i].kind != JointKind::Revolute {
+                continue;
+            }
+            let mut qa = q.clone();
+            qa[i] += e.value[i];
+            let (_, after) = evaluate(&chain, &qa, &g);
+            let z = Frames::at(&chain, &qa).unwrap().axes[i].direction.into_inner();
+            let h = after.outboard[i].first_moment;
+            let hp = h - z * h.dot(&z);
+            let gp = g - z * g.dot(&z);
+            let cos = hp.dot(&gp) / (hp.norm() * gp.norm());
+            prop_assert!(cos > 1.0 - 1e-9, "joint {}: cos {}", i + 1, cos);
+            checked += 1;
+        }
+        Ok(checked)
+    });
+}
+
+/// δ̂_i and ∇δ̂_i end to end (measures crate, Euclidean φ) against finite differences of
+/// δ̂_i(q) with q̃(q) recomputed, on random scenes whose settled joints are all well
+/// conditioned (others are rejected and regenerated); rows whose statuses change within
+/// the stencil are skipped, and at least one row per case on average is compared.
+#[test]
+fn delta_hat_gradient_end_to_end() {
+    let config = config();
+    let min = at_least(&config, 1.0);
+    run_counted("delta_hat_gradient_end_to_end", config, scene(1, 5), min, |(chain, q, g)| {
+        let (e, ws) = evaluate(&chain, &q, &g);
+        let ok =
+            (0..chain.dof()).all(|i| !ws.status[i].eq(&Status::Settled) || well_conditioned(&e, &ws, &g, i));
+        prop_assume!(ok);
+        Ok(check_delta_hat(&chain, &q, &g, &EuclideanDistance, 1.0))
+    });
+}
+
+proptest! {
+    #![proptest_config(config())]
 
     /// Stops forced on the way: with the limit put halfway to the free rest angle, the
     /// model stops there (q̃ = limit − q_i, ∂q̃_i/∂q_j = −δ_ij) and so does the pendulum.
+    /// (Cases off the precondition are rejected and regenerated, so every one of the
+    /// cases checks a joint.)
     #[test]
     fn stop_halfway_matches_damped_pendulum((chain, q, g) in scene(1, 5), pick in 0..6usize) {
         let mut chain = chain;
@@ -569,56 +683,6 @@ proptest! {
         let sim = simulate_revolute(&chain, &q, &g, i).expect("not neutral");
         prop_assert!(sim.at_stop);
         prop_assert!((sim.rest - e.value[i]).abs() < 1e-12);
-    }
-
-    /// ∇q̃_i equals fourth-order central finite differences to 1e-7 relative, for settled
-    /// joints away from neutral and upside down (stops and statuses that change within the
-    /// stencil are skipped; their gradient is −δ_ij, checked above).
-    #[test]
-    fn gradient_matches_finite_differences((chain, q, g) in scene(1, 7)) {
-        let (e, ws) = evaluate(&chain, &q, &g);
-        for i in 0..chain.dof() {
-            if ws.status[i] != Status::Settled || !well_conditioned(&e, &ws, &g, i) {
-                continue;
-            }
-            let Some(fd) = fd_row(&chain, &q, &g, i, 1e-4) else { continue };
-            for j in 0..chain.dof() {
-                let a = e.gradient_row(i)[j];
-                prop_assert!(close(a, fd[j], 1e-7, 1.0), "∂q̃_{}/∂q_{}: {} vs {}", i + 1, j + 1, a, fd[j]);
-            }
-        }
-    }
-
-    /// The rest value is where gravity's torque on the outboard set vanishes and the
-    /// potential is lowest: rotating the outboard centroid by q̃ puts c_⊥ along g_⊥
-    /// (checked for every settled revolute joint, by moving the configuration itself).
-    #[test]
-    fn settled_centroid_points_down((chain, q, g) in scene(1, 6)) {
-        let (e, ws) = evaluate(&chain, &q, &g);
-        for i in 0..chain.dof() {
-            if ws.status[i] != Status::Settled || chain.joints[i].kind != JointKind::Revolute {
-                continue;
-            }
-            let mut qa = q.clone();
-            qa[i] += e.value[i];
-            let (_, after) = evaluate(&chain, &qa, &g);
-            let z = Frames::at(&chain, &qa).unwrap().axes[i].direction.into_inner();
-            let h = after.outboard[i].first_moment;
-            let hp = h - z * h.dot(&z);
-            let gp = g - z * g.dot(&z);
-            let cos = hp.dot(&gp) / (hp.norm() * gp.norm());
-            prop_assert!(cos > 1.0 - 1e-9, "joint {}: cos {}", i + 1, cos);
-        }
-    }
-
-    /// δ̂_i and ∇δ̂_i end to end (measures crate, Euclidean φ) against finite differences of
-    /// δ̂_i(q) with q̃(q) recomputed, on random scenes.
-    #[test]
-    fn delta_hat_gradient_end_to_end((chain, q, g) in scene(1, 5)) {
-        let (e, ws) = evaluate(&chain, &q, &g);
-        let ok = (0..chain.dof()).all(|i| !ws.status[i].eq(&Status::Settled) || well_conditioned(&e, &ws, &g, i));
-        prop_assume!(ok);
-        check_delta_hat(&chain, &q, &g, &EuclideanDistance, 1.0);
     }
 
     /// Neutral statuses give exactly q̃ = 0 and ∇q̃ = 0, and every output is finite.

@@ -25,3 +25,35 @@ pub fn chain_and_q(min: usize, max: usize) -> impl Strategy<Value = (Chain, Vec<
         (Just(chain), proptest::collection::vec(-3.1..3.1f64, n))
     })
 }
+
+/// Runs `test` on `config.cases` values of `strategy` as `proptest!` does (rejections,
+/// shrinking, the regressions file of `config.source_file`), where each case returns how
+/// many checks it made, then panics unless at least `min` checks were made over the run:
+/// a property that skips inputs cannot pass having checked nothing. Prints and returns the
+/// count.
+pub fn run_counted<S>(
+    name: &str,
+    config: ProptestConfig,
+    strategy: S,
+    min: usize,
+    test: impl Fn(S::Value) -> Result<usize, TestCaseError>,
+) -> usize
+where
+    S: Strategy,
+    S::Value: std::fmt::Debug,
+{
+    let count = std::sync::atomic::AtomicUsize::new(0);
+    let mut runner = proptest::test_runner::TestRunner::new(config);
+    let result = runner.run(&strategy, |value| {
+        let checked = test(value)?;
+        count.fetch_add(checked, std::sync::atomic::Ordering::Relaxed);
+        Ok(())
+    });
+    if let Err(e) = result {
+        panic!("{name}: {e}");
+    }
+    let checked = count.into_inner();
+    eprintln!("{name}: {checked} checks (minimum {min})");
+    assert!(checked >= min, "{name}: only {checked} checks made, fewer than the minimum {min}");
+    checked
+}

@@ -129,24 +129,18 @@ fn restarts_reach_pose_37_from_a_bad_start() {
         solve_ik(&robot.chain, &pose37(), &zeros, &IkOptions::default()),
         Err(KinematicsError::Unreachable { .. })
     ));
-    let a = faultline_kinematics::solve_ik_restarts(
-        &robot.chain,
-        &pose37(),
-        &zeros,
-        &IkOptions::default(),
-        100,
-        7,
-    )
-    .unwrap();
-    let b = faultline_kinematics::solve_ik_restarts(
-        &robot.chain,
-        &pose37(),
-        &zeros,
-        &IkOptions::default(),
-        100,
-        7,
-    )
-    .unwrap();
+    let restarts = || {
+        faultline_kinematics::solve_ik_restarts(
+            &robot.chain,
+            &pose37(),
+            &zeros,
+            &IkOptions::default(),
+            100,
+            7,
+        )
+        .unwrap()
+    };
+    let (a, b) = (restarts(), restarts());
     assert_eq!(a, b);
     assert!(robot.chain.within_limits(&a.q));
     let f = Frames::at(&robot.chain, &a.q).unwrap();
