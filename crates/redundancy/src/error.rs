@@ -104,6 +104,13 @@ pub enum RedundancyError {
         /// Why.
         reason: &'static str,
     },
+    /// A failure model refused the configuration (e.g. a free-swinging prismatic joint
+    /// with no stop on the side gravity drives it to).
+    #[error("failure cost: {0}")]
+    Failures(#[from] faultline_failures::FailuresError),
+    /// A measure refused its inputs.
+    #[error("failure cost: {0}")]
+    Measures(#[from] faultline_measures::MeasuresError),
     /// An error from the kinematics layer.
     #[error(transparent)]
     Kinematics(#[from] KinematicsError),

@@ -4,6 +4,8 @@
 //!
 //! - [`criterion`]: the [`Criterion`] trait (f, ∇f, Hessian) and the joint-limit,
 //!   manipulability and closure criteria.
+//! - [`failure_cost`]: the paper's costs as criteria — Σ w_i δ̂_i, one δ̂_I, o_i(Ω_K) — under
+//!   any failure model and φ, with analytic gradients ([`FailureCost`]).
 //! - [`task`]: tasks — tool pose (6 rows), position (3), base-plane position (2) — with targets.
 //! - [`linalg`]: damped least squares with its damping schedule, null-space projection,
 //!   cofactor null vectors, the singular-value gap.
@@ -35,6 +37,7 @@
 pub mod criterion;
 pub mod error;
 pub mod extended;
+pub mod failure_cost;
 pub mod gradient_projection;
 pub mod linalg;
 pub mod path;
@@ -44,6 +47,7 @@ pub mod task;
 
 pub use criterion::{checked_gradient, ClosureCriterion, Criterion, JointLimitCriterion, Manipulability};
 pub use error::{RedundancyError, Result};
+pub use failure_cost::{CostMeasure, FailureCost};
 pub use extended::{
     algorithmic_null_space, extended_jacobian, optimality_residual, solve_augmented, solve_extended,
     AlgorithmicRedundancy, NewtonOptions, NewtonOutcome, Partition,

@@ -60,6 +60,7 @@ fn sec7_o6_global_minimum_leaves_two_degrees_of_freedom() {
     let global = c.global_minimum();
     // Gradient projection from several IK solutions: the best reaches (38)'s bound.
     let mut best: Option<faultline_redundancy::Optimum> = None;
+    let mut reached = 0;
     for seed in 0..6u64 {
         let Ok(sol) = solve_ik_restarts(chain, &target, &r.configurations["home"], &ik, 20, seed) else {
             continue;
@@ -77,12 +78,15 @@ fn sec7_o6_global_minimum_leaves_two_degrees_of_freedom() {
             },
         )
         .unwrap();
+        reached += 1;
         assert!(opt.task_error < 1e-9);
         assert!(opt.value >= global * (1.0 - 1e-9), "{} below the bound {global}", opt.value);
         if best.as_ref().is_none_or(|b| opt.value < b.value) {
             best = Some(opt);
         }
     }
+    // Every seed's restarts reach pose (39): six starts optimized and bounded below.
+    assert_eq!(reached, 6, "seeds whose IK reached pose (39)");
     let best = best.expect("IK reached pose (39)");
     println!("stop {:?}, projected gradient {:e}", best.stop, best.projected_gradient_norm);
     // First-order gradient projection crawls along this degenerate minimum (35k iterations

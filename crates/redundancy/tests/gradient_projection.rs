@@ -6,7 +6,7 @@
 mod common;
 
 use common::{cases, panda, planar3, Rng};
-use faultline_kinematics::strategies::chain_and_q;
+use faultline_kinematics::strategies::{chain_and_q, run_counted};
 use faultline_kinematics::{Frames, Limits};
 use faultline_redundancy::{
     optimize, ClosureCriterion, Criterion, Direction, GpOptions, JointLimitCriterion, RedundancyError, Stop,
@@ -75,7 +75,7 @@ fn planar_best_and_worst_are_critical_points_of_the_closed_form_self_motion() {
             // Oracle: df/dq1 along the closed-form self-motion vanishes at the result
             // (the elbow sign is the sign of q3; away from the straight elbow).
             let e = r.q[2].signum();
-            prop_assume_ok(r.q[2].abs() > 1e-3);
+            assert_off_straight_elbow(r.q[2].abs() > 1e-3);
             let h = 1e-5;
             let d = (f_of_q1(&c, r.q[0] + h, e).unwrap() - f_of_q1(&c, r.q[0] - h, e).unwrap()) / (2.0 * h);
             assert!(d.abs() < 1e-7, "df/dq1 = {d} at {:?}", r.q);
@@ -85,7 +85,7 @@ fn planar_best_and_worst_are_critical_points_of_the_closed_form_self_motion() {
     assert!(checked >= 8, "only {checked} cases checked");
 }
 
-fn prop_assume_ok(b: bool) {
+fn assert_off_straight_elbow(b: bool) {
     assert!(b, "an optimum landed at the straight elbow, where q1 is no coordinate");
 }
 
@@ -154,13 +154,16 @@ fn typed_errors_for_bad_input() {
     ));
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig { cases: cases(24), ..ProptestConfig::default() })]
-
-    /// Random chains with limits, position task, joint-limit criterion plus a tilt: no NaN,
-    /// every result inside the limits, on the task, and monotone in the right direction.
-    #[test]
-    fn random_chains_keep_task_and_limits((mut chain, q) in chain_and_q(4, 8), worst in any::<bool>()) {
+/// Random chains with limits, position task, joint-limit criterion: no NaN, every result
+/// inside the limits, on the task, and monotone in the right direction. A start where the
+/// criterion is constant is a typed error and checks nothing else; at least 3/4 of the
+/// cases must reach the optimizer's result.
+#[test]
+fn random_chains_keep_task_and_limits() {
+    let config = ProptestConfig { source_file: Some(file!()), ..ProptestConfig::with_cases(cases(24)) };
+    let min = (config.cases as usize * 3).div_ceil(4);
+    let strategy = (chain_and_q(4, 8), any::<bool>());
+    run_counted("random_chains_keep_task_and_limits", config, strategy, min, |((mut chain, q), worst)| {
         for (j, &v) in chain.joints.iter_mut().zip(&q) {
             j.limits = Some(Limits { lower: v - 1.0, upper: v + 0.7 });
         }
@@ -174,11 +177,12 @@ proptest! {
                 prop_assert!(chain.within_limits(&r.q));
                 prop_assert!(r.task_error < 1e-9, "task error {}", r.task_error);
                 prop_assert!(direction.sign() * (r.value - r.start_value) <= 1e-14);
+                Ok(1)
             }
-            Err(RedundancyError::ConstantCriterion { .. }) => {}
-            Err(e) => prop_assert!(false, "unexpected error {e}"),
+            Err(RedundancyError::ConstantCriterion { .. }) => Ok(0),
+            Err(e) => Err(TestCaseError::fail(format!("unexpected error {e}"))),
         }
-    }
+    });
 }
 
 /// Stop-reason counts over random starts of the 7-DOF Panda (printed; run
