@@ -12,6 +12,10 @@ use faultline_redundancy::{
     feasible, find_loops, self_motion_extrema, trace_loop, ClosureCriterion, Criterion, ExtremaOptions,
     LoopSearchOptions, Manipulability, RedundancyError, Task, TaskKind, TraceOptions,
 };
+use faultline_failures::FreeSwinging;
+use faultline_measures::PhiKind;
+use faultline_moments::{link_moments, MeshPolicy, Weighting};
+use faultline_redundancy::{CostMeasure, FailureCost};
 use nalgebra::Isometry3;
 
 const END: (f64, f64) = (0.61, -1.92);
@@ -181,7 +185,19 @@ fn paper_planar_loop_closes_on_the_end_point_and_its_extrema_match_brute_force()
         checked += 1;
     }
     assert!(checked > 50);
-    for c in [&wave() as &dyn Criterion, &Manipulability::new(TaskKind::Plane)] {
+    // The paper's own cost (Sec. V): f = Σ δ̂_i, free-swinging failure anticipated in
+    // every joint (1 kg at each link centre, gravity −y), φ of (3), the link segments
+    // with ρ = 1 m⁻¹ as the interest objects.
+    let robot = common::robot("fixtures/robots/planar3.toml", None);
+    let segments = link_moments(&chain, Weighting::Geometry, MeshPolicy::Hull).unwrap().0;
+    let paper = FailureCost::sum(
+        Box::new(FreeSwinging::from_robot(&robot).unwrap()),
+        PhiKind::Euclidean,
+        segments,
+        CostMeasure::AllLinks,
+    )
+    .unwrap();
+    for c in [&wave() as &dyn Criterion, &Manipulability::new(TaskKind::Plane), &paper] {
         let b = brute(&chain, c, END, 20_000);
         assert!(close(lp.length, b.length, 1e-4), "length {} vs brute force {}", lp.length, b.length);
         let ex = self_motion_extrema(&chain, vec![lp.clone()], c, &ExtremaOptions::default()).unwrap();
