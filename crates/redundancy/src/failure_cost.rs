@@ -14,7 +14,7 @@ use std::cell::RefCell;
 use faultline_composite::JointErrors;
 use faultline_failures::{FailureModel, Workspace as FailureWorkspace};
 use faultline_kinematics::Frames;
-use faultline_measures::{measure, Measures, Objects, PhiKind, Workspace as MeasureWorkspace};
+use faultline_measures::{measure, weighted_cost, Measures, Objects, PhiKind, Workspace as MeasureWorkspace};
 use faultline_moments::Moments;
 
 use crate::criterion::Criterion;
@@ -222,17 +222,12 @@ impl Criterion for FailureCost {
             return f64::NAN;
         }
         let s = self.scratch.borrow();
-        grad.fill(0.0);
-        let mut f = 0.0;
-        for (i, &w) in self.weights.iter().enumerate() {
-            if w == 0.0 {
-                continue;
-            }
-            f += w * s.out.value[i];
-            for (g, d) in grad.iter_mut().zip(s.out.gradient_row(i)) {
-                *g += w * d;
+        match weighted_cost(&self.weights, &s.out, grad) {
+            Ok(f) => f,
+            Err(_) => {
+                grad.fill(f64::NAN);
+                f64::NAN
             }
         }
-        f
     }
 }
