@@ -27,6 +27,8 @@ enum Command {
     Moments(cli::moments::MomentsArgs),
     /// Where a free-swinging joint comes to rest under gravity at q.
     Settle(cli::settle::SettleArgs),
+    /// The best (or worst) configuration for a failure cost that self-motion reaches, task held.
+    Optimize(cli::optimize::OptimizeArgs),
 }
 
 fn main() -> ExitCode {
@@ -54,6 +56,7 @@ fn main() -> ExitCode {
         Command::Measure(a) => cli::measure::run(a),
         Command::Moments(a) => cli::moments::run(a),
         Command::Settle(a) => cli::settle::run(a),
+        Command::Optimize(a) => cli::optimize::run(a),
     };
     match result {
         Ok(text) => {

@@ -49,6 +49,17 @@ pub enum CliError {
     /// A command that needs a target position was given none.
     #[error("give the target position with --xyz X,Y,Z (m, base frame)")]
     NoTarget,
+    /// A joint number outside 1..n.
+    #[error("--joint {joint}: joints are 1..={n}")]
+    NoSuchJoint {
+        /// The joint asked for.
+        joint: usize,
+        /// The chain's degrees of freedom.
+        n: usize,
+    },
+    /// `--position-only` with `--task pose`.
+    #[error("--task pose holds the orientation too: give --rpy or --rotation, or use --task position")]
+    PoseTaskNeedsOrientation,
     /// A link number outside 1..n.
     #[error("--link {link}: links are 1..={n}")]
     NoSuchLink {

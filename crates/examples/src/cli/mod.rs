@@ -1,9 +1,11 @@
 //! One module per `faultline` command; each returns the text to print.
 
 pub mod common;
+pub mod cost;
 pub mod format;
 pub mod frames;
 pub mod ik;
 pub mod measure;
 pub mod moments;
+pub mod optimize;
 pub mod settle;

@@ -1,0 +1,263 @@
+//! The redundancy commands end to end (`optimize`, `self-motion`, `track`): JSON shapes
+//! (contracts), the orderings worst ≥ start ≥ best, the task held, q inside the limits,
+//! and one-line errors with a non-zero exit on bad input.
+// The fixtures' joint limits are written as their files give them (3.141, 6.28), not π.
+#![allow(clippy::approx_constant)]
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn faultline(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_faultline")).args(args).current_dir(root()).output().unwrap()
+}
+
+fn json(args: &[&str]) -> Value {
+    let out = faultline(args);
+    assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+fn keys(v: &Value) -> Vec<&str> {
+    let mut k: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
+    k.sort();
+    k
+}
+
+fn has_keys(v: &Value, want: &[&str]) {
+    let k = keys(v);
+    for w in want {
+        assert!(k.contains(w), "missing key {w} in {k:?}");
+    }
+}
+
+fn floats(v: &Value) -> Vec<f64> {
+    v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
+}
+
+/// One line on stderr, non-zero exit, nothing on stdout.
+fn fails_one_line(args: &[&str]) -> String {
+    let out = faultline(args);
+    assert!(!out.status.success(), "{args:?} succeeded");
+    let err = String::from_utf8_lossy(&out.stderr).to_string();
+    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+    assert!(err.starts_with("error: "), "{err}");
+    assert!(out.stdout.is_empty());
+    err
+}
+
+const PANDA: &str = "fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf";
+const PANDA_Q: &str = "0,-0.785,0,-2.356,0,1.571,0.785";
+
+fn panda(cmd: &str) -> Vec<&str> {
+    vec![
+        cmd,
+        "--robot",
+        PANDA,
+        "--tip",
+        "panda_hand",
+        "--q",
+        PANDA_Q,
+        "--failure",
+        "free-swinging",
+        "--phi",
+        "path-length",
+    ]
+}
+
+fn k1207i(cmd: &str) -> Vec<&str> {
+    vec![
+        cmd,
+        "--robot",
+        "fixtures/robots/k1207i.toml",
+        "--q",
+        "home",
+        "--failure",
+        "calibration:0.1",
+        "--phi",
+        "euclidean",
+        "--link",
+        "7",
+        "--joint",
+        "5",
+    ]
+}
+
+fn planar(cmd: &str) -> Vec<&str> {
+    vec![
+        cmd,
+        "--robot",
+        "fixtures/robots/planar3.toml",
+        "--q",
+        "home",
+        "--task",
+        "plane",
+        "--xyz=0.61,-1.92,0",
+        "--failure",
+        "free-swinging",
+        "--phi",
+        "euclidean",
+    ]
+}
+
+/// Joint limits of the fixtures (rad), as their files give them (planar3: none).
+fn limits(robot: &str) -> Vec<(f64, f64)> {
+    match robot {
+        "panda" => vec![
+            (-2.8973, 2.8973),
+            (-1.7628, 1.7628),
+            (-2.8973, 2.8973),
+            (-3.0718, -0.0698),
+            (-2.8973, 2.8973),
+            (-0.0175, 3.7525),
+            (-2.8973, 2.8973),
+        ],
+        "k1207i" => vec![
+            (-3.141, 3.141),
+            (-3.051, -0.0543),
+            (-6.28, 0.0),
+            (-3.051, 0.0),
+            (-6.28, 6.28),
+            (-2.967, 0.61),
+            (-6.28, 6.28),
+        ],
+        _ => vec![],
+    }
+}
+
+fn inside(robot: &str, q: &[f64]) {
+    for (i, (&v, (lo, hi))) in q.iter().zip(limits(robot)).enumerate() {
+        assert!(v >= lo - 1e-12 && v <= hi + 1e-12, "{robot} joint {}: {v} outside [{lo}, {hi}]", i + 1);
+    }
+}
+
+const OPTIMIZE_KEYS: [&str; 12] = [
+    "direction",
+    "iterations",
+    "method",
+    "projected_gradient_norm",
+    "q",
+    "robot",
+    "start_cost",
+    "start_q",
+    "stop",
+    "task",
+    "task_error",
+    "cost",
+];
+
+fn optimize(base: Vec<&str>, extra: &[&str]) -> Value {
+    let mut a = base;
+    a.extend_from_slice(extra);
+    a.push("--json");
+    let v = json(&a);
+    has_keys(&v, &OPTIMIZE_KEYS);
+    v
+}
+
+#[test]
+fn optimize_orders_worst_start_best_and_holds_the_task() {
+    for (name, base) in [("panda", panda as fn(&str) -> Vec<&str>), ("k1207i", k1207i), ("planar3", planar)] {
+        for method in ["gradient-projection", "extended-jacobian"] {
+            let best = optimize(base("optimize"), &["--best", "--method", method]);
+            let worst = optimize(base("optimize"), &["--worst", "--method", method]);
+            assert_eq!(best["robot"], name);
+            assert_eq!(best["direction"], "best");
+            assert_eq!(worst["direction"], "worst");
+            assert_eq!(best["method"], method);
+            let start = best["start_cost"].as_f64().unwrap();
+            assert_eq!(start, worst["start_cost"].as_f64().unwrap());
+            let (b, w) = (best["cost"].as_f64().unwrap(), worst["cost"].as_f64().unwrap());
+            assert!(w >= start && start >= b && w > b, "{name} {method}: worst {w} start {start} best {b}");
+            for v in [&best, &worst] {
+                assert!(v["task_error"].as_f64().unwrap() < 1e-9, "{name}: {v}");
+                let stop = v["stop"].as_str().unwrap();
+                assert!(
+                    ["converged", "joint-limit", "singular", "max-iterations", "stalled"].contains(&stop),
+                    "{stop}"
+                );
+                let q = floats(&v["q"]);
+                assert_eq!(q.len(), if name == "planar3" { 3 } else { 7 });
+                inside(name, &q);
+                assert_eq!(v["task"], if name == "planar3" { "plane" } else { "pose" });
+            }
+            // The best case converges on every robot (an interior minimum).
+            assert_eq!(best["stop"], "converged", "{name} {method}: {best}");
+            assert!(best["projected_gradient_norm"].as_f64().unwrap() < 1e-6);
+        }
+    }
+}
+
+#[test]
+fn optimize_k1207i_worst_reaches_the_joint_2_limit() {
+    let v = optimize(k1207i("optimize"), &["--worst"]);
+    assert_eq!(v["stop"], "joint-limit");
+    assert_eq!(v["active_limits"], serde_json::json!([2]));
+    // The K-1207i's joint 2 lower limit in its robot file is −3.051 rad.
+    let q = floats(&v["q"]);
+    assert!((q[1] + 3.051).abs() < 1e-9, "{q:?}");
+}
+
+#[test]
+fn optimize_bad_input_is_one_line() {
+    let e = fails_one_line(&[
+        "optimize",
+        "--robot",
+        "fixtures/robots/planar3.toml",
+        "--q",
+        "home",
+        "--failure",
+        "calibration:0.1",
+        "--best",
+    ]);
+    assert!(e.contains("no redundancy"), "{e}");
+    let mut a = planar("optimize");
+    a[7] = "--xyz=5,0,0";
+    a.push("--best");
+    let e = fails_one_line(&a);
+    assert!(e.contains("unreachable"), "{e}");
+    let e = fails_one_line(&[
+        "optimize",
+        "--robot",
+        "fixtures/robots/planar3.toml",
+        "--q",
+        "home",
+        "--task",
+        "plane",
+        "--failure",
+        "calibration:0.1",
+        "--link",
+        "1",
+        "--joint",
+        "3",
+        "--best",
+    ]);
+    assert!(e.contains("constant criterion"), "{e}");
+    let mut a = k1207i("optimize");
+    a[12] = "9";
+    a.push("--best");
+    assert!(fails_one_line(&a).contains("--joint 9"));
+    // Neither --best nor --worst: a usage error (status 2), one line.
+    let out = faultline(&k1207i("optimize"));
+    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(String::from_utf8_lossy(&out.stderr).trim_end().lines().count(), 1);
+    let mut a = k1207i("optimize");
+    a.extend(["--best", "--xyz=0,0,1", "--position-only"]);
+    assert!(fails_one_line(&a).contains("--task pose"));
+}
+
+#[test]
+fn optimize_table_reads() {
+    let mut a = planar("optimize");
+    a.push("--best");
+    let out = faultline(&a);
+    assert!(out.status.success());
+    let t = String::from_utf8_lossy(&out.stdout);
+    assert!(t.contains("robot planar3") && t.contains("stop converged"), "{t}");
+    assert!(!t.contains("NaN") && !t.contains("-0.000"), "{t}");
+}
