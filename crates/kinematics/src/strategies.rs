@@ -57,3 +57,25 @@ where
     assert!(checked >= min, "{name}: only {checked} checks made, fewer than the minimum {min}");
     checked
 }
+
+/// `text` with one to three byte edits, each flipping, inserting or deleting one byte at a
+/// random place, read back as UTF-8 (lossily): fuzz input that mostly gets past a parser's
+/// first syntax check, unlike random bytes.
+pub fn mutated(text: String) -> impl Strategy<Value = String> {
+    let edits = proptest::collection::vec((0..3u8, any::<usize>(), 1..=255u8), 1..=3);
+    edits.prop_map(move |edits| {
+        let mut bytes = text.clone().into_bytes();
+        for (kind, at, byte) in edits {
+            let at = at % (bytes.len() + 1);
+            match kind {
+                0 if at < bytes.len() => bytes[at] ^= byte,
+                1 => bytes.insert(at, byte),
+                _ if at < bytes.len() => {
+                    bytes.remove(at);
+                }
+                _ => bytes.push(byte),
+            }
+        }
+        String::from_utf8_lossy(&bytes).into_owned()
+    })
+}

@@ -3,6 +3,9 @@
 
 use std::path::{Path, PathBuf};
 
+use faultline_kinematics::strategies::{mutated, run_counted};
+use proptest::prelude::*;
+
 use faultline_kinematics::{
     parse_dh_robot, Item, KinematicsError, LoadOptions, ParameterProblem, Robot, RobotFileProblem,
 };
@@ -209,16 +212,33 @@ fn frames_reject_bad_q() {
     ));
 }
 
-proptest::proptest! {
-    /// Random text never panics the robot-file parser.
-    #[test]
-    fn random_text_never_panics(s in ".{0,200}") {
-        let _ = parse_dh_robot(&s, Path::new("fuzz.toml"));
-    }
-    /// Truncations of a good file never panic.
-    #[test]
-    fn truncated_file_never_panics(cut in 0usize..200) {
+/// 256 cases (parsing a short file is cheap), so that the counted successes are many.
+fn fuzz_config() -> ProptestConfig {
+    ProptestConfig { source_file: Some(file!()), ..ProptestConfig::with_cases(256) }
+}
+
+/// Random text, and the K-1207i fixture with one to three bytes flipped, inserted or
+/// deleted, never panic the robot-file parser; the mutated files (half the cases) often
+/// still parse (an edit in a comment, a digit), and at least a sixteenth of all cases must.
+#[test]
+fn random_or_mutated_text_never_panics() {
+    let config = fuzz_config();
+    let min = (config.cases as usize).div_ceil(16);
+    let k1207i = std::fs::read_to_string(fixture("k1207i.toml")).unwrap();
+    let strategy = prop_oneof![".{0,200}", mutated(k1207i)];
+    run_counted("random_or_mutated_text_never_panics", config, strategy, min, |s| {
+        Ok(usize::from(parse_dh_robot(&s, Path::new("fuzz.toml")).is_ok()))
+    });
+}
+
+/// Truncations of a good file never panic; the cuts past its last table parse (at
+/// least a tenth of the cases: the file is shorter than the 200-character range).
+#[test]
+fn truncated_file_never_panics() {
+    let config = fuzz_config();
+    let min = (config.cases as usize).div_ceil(10);
+    run_counted("truncated_file_never_panics", config, 0usize..200, min, |cut| {
         let text: String = GOOD.chars().take(cut).collect();
-        let _ = parse_dh_robot(&text, Path::new("cut.toml"));
-    }
+        Ok(usize::from(parse_dh_robot(&text, Path::new("cut.toml")).is_ok()))
+    });
 }

@@ -2,6 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
+use faultline_kinematics::strategies::{mutated, run_counted};
 use faultline_kinematics::urdf::{load_urdf, parse_urdf};
 use faultline_kinematics::{
     Element, Item, KinematicsError, LinkRole, LoadOptions, Notice, ParameterProblem as P, RobotDescription,
@@ -423,37 +424,71 @@ fn deep_nesting_is_rejected_without_recursion() {
     ));
 }
 
-fn panda_text() -> String {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf");
-    std::fs::read_to_string(p).unwrap()
+fn panda_path() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf")
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig::with_cases(256))]
+fn panda_text() -> String {
+    std::fs::read_to_string(panda_path()).unwrap()
+}
 
-    #[test]
-    fn random_bytes_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..400)) {
-        let text = String::from_utf8_lossy(&bytes);
-        let _ = parse(&text, &opts(None, None));
+/// Whether `text`, read as the Panda's file (so its `package://` meshes resolve), parses
+/// to the chain ending at the hand.
+fn parses_as_panda(text: &str) -> bool {
+    parse_urdf(text, &panda_path(), &opts(None, Some("panda_hand"))).is_ok()
+}
+
+fn fuzz_config() -> ProptestConfig {
+    ProptestConfig { source_file: Some(file!()), ..ProptestConfig::with_cases(256) }
+}
+
+/// Random bytes (bare, and inside a `<robot>` element) and the Panda URDF with one to three
+/// bytes flipped, inserted or deleted never panic the parser; the mutated files (half the
+/// cases) parse to the hand about a quarter of the time, and at least a sixteenth of all
+/// cases must.
+#[test]
+fn random_or_mutated_bytes_never_panic() {
+    let config = fuzz_config();
+    let min = (config.cases as usize).div_ceil(16);
+    let strategy = prop_oneof![
+        prop::collection::vec(any::<u8>(), 0..400).prop_map(|b| String::from_utf8_lossy(&b).into_owned()),
+        mutated(panda_text()),
+    ];
+    run_counted("random_or_mutated_bytes_never_panic", config, strategy, min, |text| {
         let _ = parse(&format!("<robot name=\"r\">{text}</robot>"), &opts(None, None));
-    }
+        let _ = parse(&text, &opts(None, None));
+        Ok(usize::from(parses_as_panda(&text)))
+    });
+}
 
-    #[test]
-    fn truncated_or_mutated_urdf_never_panics(cut in 0usize..20_000, at in 0usize..20_000, byte in any::<u8>()) {
-        let text = panda_text();
+/// Truncations of the Panda URDF and single-byte overwrites never panic, with the full
+/// chain or a sub-chain; about three in eight overwritten files still parse to the hand
+/// (a byte in a comment, a name, a digit), and at least a quarter of them must.
+#[test]
+fn truncated_or_mutated_urdf_never_panics() {
+    let config = fuzz_config();
+    let min = (config.cases as usize).div_ceil(4);
+    let text = panda_text();
+    let strategy = (0usize..20_000, 0usize..20_000, any::<u8>());
+    run_counted("truncated_or_mutated_urdf_never_panics", config, strategy, min, |(cut, at, byte)| {
         let mut end = cut.min(text.len());
         while !text.is_char_boundary(end) {
             end -= 1;
         }
         let _ = parse(&text[..end], &opts(None, Some("panda_hand")));
-        let mut bytes = text.into_bytes();
+        let mut bytes = text.clone().into_bytes();
         let i = at % bytes.len();
         bytes[i] = byte;
         let mutated = String::from_utf8_lossy(&bytes);
         let _ = parse(&mutated, &opts(None, None));
         let _ = parse(&mutated, &opts(Some("panda_link3"), Some("panda_link7")));
-    }
+        Ok(usize::from(parses_as_panda(&mutated)))
+    });
+}
+
+proptest! {
+    #![proptest_config(fuzz_config())]
 
     #[test]
     fn random_trees_never_panic(parents in prop::collection::vec((0usize..8, 0usize..7), 0..10), base in 0usize..9, tip in 0usize..9) {
