@@ -3,7 +3,6 @@
 use faultline_moments::{convex_hull, Cuboid, MomentsError, Solid, Source, Sphere};
 use nalgebra::{Point3, Vector3};
 
-#[path = "common/mod.rs"]
 mod common;
 use common::{assert_close, halton};
 

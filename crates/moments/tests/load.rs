@@ -11,7 +11,6 @@ use faultline_moments::{
 use nalgebra::{Isometry3, Point3, Vector3};
 use proptest::prelude::*;
 
-#[path = "common/mod.rs"]
 mod common;
 use common::{assert_close, temp_dir};
 

@@ -6,7 +6,6 @@ use faultline_moments::{principal_of, Cuboid, Moments, Points, Source};
 use nalgebra::{Isometry3, Matrix3, Point3, Vector3};
 use proptest::prelude::*;
 
-#[path = "common/mod.rs"]
 mod common;
 use common::assert_close;
 

@@ -6,7 +6,6 @@ use faultline_moments::{
 };
 use nalgebra::Vector3;
 
-#[path = "common/mod.rs"]
 mod common;
 use common::assert_close;
 

@@ -11,7 +11,6 @@ use faultline_moments::{
 use nalgebra::{Isometry3, Matrix3, Point3, Vector3};
 use serde_json::Value;
 
-#[path = "common/mod.rs"]
 mod common;
 use common::{assert_close, rel, rel_m, repo};
 

@@ -1,14 +1,16 @@
-//! Tests of `src/sources/`: each source against closed forms and quasi-Monte-Carlo.
+//! Tests of `src/sources/`: each source against closed forms and quasi-Monte-Carlo, one
+//! file per source under `tests/sources/`, mirroring `src/sources/`.
 
-#[path = "../common/mod.rs"]
 mod common;
 
-mod capsule;
-mod cuboid;
-mod curve;
-mod cylinder;
-mod points;
-mod primitive;
-mod solid;
-mod sphere;
-mod surface;
+mod sources {
+    mod capsule;
+    mod cuboid;
+    mod curve;
+    mod cylinder;
+    mod points;
+    mod primitive;
+    mod solid;
+    mod sphere;
+    mod surface;
+}

@@ -9,7 +9,6 @@ use faultline_moments::{
 use nalgebra::{Point3, Vector3};
 use proptest::prelude::*;
 
-#[path = "common/mod.rs"]
 mod common;
 use common::{assert_close, voxel_mesh, L_CELLS};
 
