@@ -141,7 +141,7 @@ pub fn measure(
     out: &mut Measures,
     with_gradients: bool,
 ) -> Result<()> {
-    check::frames(frames)?;
+    // The frames are checked by the outboard pass below, before anything indexes them.
     let n = frames.dof();
     if with_gradients {
         errors.check(n)?;

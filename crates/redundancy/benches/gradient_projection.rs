@@ -41,8 +41,12 @@ use std::time::Duration;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use faultline_kinematics::{dh_chain, Chain, DhLink, Frames, JointKind, Limits, LoadOptions, Robot};
 use faultline_redundancy::linalg::{project_null, RowSpace};
+use faultline_failures::FreeSwinging;
+use faultline_measures::PhiKind;
+use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use faultline_redundancy::{
-    gradient_projection_rate, GpOptions, GpWorkspace, JointLimitCriterion, Task, TaskKind,
+    gradient_projection_rate, CostMeasure, FailureCost, GpOptions, GpWorkspace, JointLimitCriterion, Task,
+    TaskKind,
 };
 use nalgebra::{DMatrix, DVector, Matrix6xX, Vector6};
 
@@ -72,24 +76,41 @@ fn random_chain(n: usize) -> (Chain, Vec<f64>) {
     (chain, q)
 }
 
-fn panda() -> (Chain, Vec<f64>) {
+fn panda_robot() -> Robot {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../../fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf");
     let opts = LoadOptions { base: None, tip: Some("panda_hand".into()), package_paths: vec![] };
-    let robot = Robot::load(&path, &opts).unwrap();
-    (robot.chain, vec![0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785])
+    Robot::load(&path, &opts).unwrap()
+}
+
+fn panda() -> (Chain, Vec<f64>) {
+    (panda_robot().chain, vec![0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785])
+}
+
+/// The all-joint free-swinging cost Σ δ̂_i on the Panda (collision meshes, ρ = 1 m⁻³,
+/// path length): the criterion a 1 kHz loop would run.
+fn panda_free_swinging_cost() -> FailureCost {
+    let robot = panda_robot();
+    let moments = link_moments(&robot.chain, Weighting::Geometry, MeshPolicy::Hull).unwrap().0;
+    let model = Box::new(FreeSwinging::from_robot(&robot).unwrap());
+    FailureCost::sum(model, PhiKind::PathLength, moments, CostMeasure::AllLinks).unwrap()
 }
 
 fn gp_step(c: &mut Criterion) {
     let mut group = c.benchmark_group("gp_step");
     group.sample_size(20).warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(2));
     let cases = [
-        ("panda", panda(), TaskKind::Pose),
-        ("n=100", random_chain(100), TaskKind::Pose),
-        ("n=1000", random_chain(1000), TaskKind::Pose),
+        ("panda", panda(), TaskKind::Pose, false),
+        ("panda free-swinging Σδ̂", panda(), TaskKind::Pose, true),
+        ("n=100", random_chain(100), TaskKind::Pose, false),
+        ("n=1000", random_chain(1000), TaskKind::Pose, false),
     ];
-    for (name, (chain, q), kind) in cases {
-        let crit = JointLimitCriterion::new(&chain).unwrap();
+    for (name, (chain, q), kind, failure_cost) in cases {
+        let crit: Box<dyn faultline_redundancy::Criterion> = if failure_cost {
+            Box::new(panda_free_swinging_cost())
+        } else {
+            Box::new(JointLimitCriterion::new(&chain).unwrap())
+        };
         let task = Task::at(kind, &chain, &q).unwrap();
         let mut ws = GpWorkspace::new(&chain);
         let mut rate = vec![0.0; chain.dof()];
@@ -100,7 +121,7 @@ fn gp_step(c: &mut Criterion) {
                 gradient_projection_rate(
                     &chain,
                     &task,
-                    &crit,
+                    crit.as_ref(),
                     black_box(&q),
                     &xdot,
                     1.0,
