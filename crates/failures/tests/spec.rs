@@ -5,6 +5,7 @@ mod common;
 use common::fixture;
 use faultline_composite::{Input, InputError, Quantity};
 use faultline_failures::{parse_failure, FailureSpec, FailuresError, SpecProblem, Status};
+use faultline_kinematics::strategies::{mutated, run_counted};
 use faultline_kinematics::Frames;
 use proptest::prelude::*;
 
@@ -105,19 +106,41 @@ fn builds_against_the_robot() {
     }
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig::with_cases(common::cases(64)))]
+/// Whether a parse got past the model name: it succeeded or failed on an argument.
+fn past_the_model_name(result: &Result<FailureSpec, FailuresError>) -> bool {
+    !matches!(
+        result,
+        Err(FailuresError::BadSpec { problem: SpecProblem::Empty | SpecProblem::UnknownModel { .. }, .. })
+    )
+}
 
-    /// No string panics the parser: it parses or gives a typed error.
-    #[test]
-    fn arbitrary_strings_never_panic(s in "\\PC{0,40}", tail in "[-0-9.,=:a-z ]{0,20}") {
+/// No string panics the parser: it parses or gives a typed error (only `BadSpec` after a
+/// known head). Inputs are arbitrary strings, a known head with a random tail, and valid
+/// specs with one to three bytes flipped, inserted or deleted. The mutated specs that get
+/// past the model name into the argument parser (they parse, or fail on an argument) are
+/// counted over the run (about a third of the cases), and at least an eighth must, so the
+/// value parsers are reached.
+#[test]
+fn arbitrary_strings_never_panic() {
+    let config =
+        ProptestConfig { source_file: Some(file!()), ..ProptestConfig::with_cases(common::cases(64)) };
+    let min = (config.cases as usize).div_ceil(8);
+    let valid = prop_oneof![
+        mutated("calibration:0.1, 0.2, 0".to_string()),
+        mutated("locked:1=-0.5, 3=1e-1".to_string()),
+        mutated("locked:-,0.3,-".to_string()),
+        mutated("free-swinging:2".to_string()),
+    ];
+    let strategy = ("\\PC{0,40}", "[-0-9.,=:a-z ]{0,20}", valid);
+    run_counted("arbitrary_strings_never_panic", config, strategy, min, |(s, tail, valid)| {
         let _ = FailureSpec::parse(&s);
         for head in ["calibration:", "locked:", "free-swinging:"] {
-            match FailureSpec::parse(&format!("{head}{tail}")) {
-                Ok(_) => {}
-                Err(FailuresError::BadSpec { .. }) => {}
-                Err(e) => prop_assert!(false, "unexpected error kind {e}"),
-            }
+            let result = FailureSpec::parse(&format!("{head}{tail}"));
+            prop_assert!(
+                matches!(result, Ok(_) | Err(FailuresError::BadSpec { .. })),
+                "unexpected {result:?}"
+            );
         }
-    }
+        Ok(usize::from(past_the_model_name(&FailureSpec::parse(&valid))))
+    });
 }

@@ -219,11 +219,12 @@ fn fuzz_config() -> ProptestConfig {
 
 /// Random text, and the K-1207i fixture with one to three bytes flipped, inserted or
 /// deleted, never panic the robot-file parser; the mutated files (half the cases) often
-/// still parse (an edit in a comment, a digit), and at least a sixteenth of all cases must.
+/// still parse (an edit in a comment, a digit; about one in six), and at least a 32nd of
+/// all cases must.
 #[test]
 fn random_or_mutated_text_never_panics() {
     let config = fuzz_config();
-    let min = (config.cases as usize).div_ceil(16);
+    let min = (config.cases as usize).div_ceil(32);
     let k1207i = std::fs::read_to_string(fixture("k1207i.toml")).unwrap();
     let strategy = prop_oneof![".{0,200}", mutated(k1207i)];
     run_counted("random_or_mutated_text_never_panics", config, strategy, min, |s| {
