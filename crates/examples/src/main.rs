@@ -29,6 +29,8 @@ enum Command {
     Settle(cli::settle::SettleArgs),
     /// The best (or worst) configuration for a failure cost that self-motion reaches, task held.
     Optimize(cli::optimize::OptimizeArgs),
+    /// The self-motion loop(s) of a task value, inside the limits, and a failure cost's extrema on them.
+    SelfMotion(cli::self_motion::SelfMotionArgs),
 }
 
 fn main() -> ExitCode {
@@ -57,6 +59,7 @@ fn main() -> ExitCode {
         Command::Moments(a) => cli::moments::run(a),
         Command::Settle(a) => cli::settle::run(a),
         Command::Optimize(a) => cli::optimize::run(a),
+        Command::SelfMotion(a) => cli::self_motion::run(a),
     };
     match result {
         Ok(text) => {

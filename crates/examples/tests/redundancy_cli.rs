@@ -261,3 +261,101 @@ fn optimize_table_reads() {
     assert!(t.contains("robot planar3") && t.contains("stop converged"), "{t}");
     assert!(!t.contains("NaN") && !t.contains("-0.000"), "{t}");
 }
+
+const LOOP_KEYS: [&str; 4] = ["closed", "feasible_fraction", "length", "points"];
+const POINT_KEYS: [&str; 4] = ["at_limit", "cost", "loop", "q"];
+
+fn self_motion(base: Vec<&str>, extra: &[&str]) -> Value {
+    let mut a = base;
+    a.extend_from_slice(extra);
+    a.push("--json");
+    let v = json(&a);
+    has_keys(&v, &["best", "local_maxima", "local_minima", "loops", "robot", "task", "worst"]);
+    v
+}
+
+#[test]
+fn self_motion_extrema_bracket_every_local_extremum() {
+    for (name, base) in [("panda", panda as fn(&str) -> Vec<&str>), ("k1207i", k1207i), ("planar3", planar)] {
+        for extra in [&[][..], &["--all-loops"][..]] {
+            let v = self_motion(base("self-motion"), extra);
+            assert_eq!(v["robot"], name);
+            let loops = v["loops"].as_array().unwrap();
+            assert!(!loops.is_empty());
+            if extra.is_empty() {
+                assert_eq!(loops.len(), 1);
+            }
+            for l in loops {
+                has_keys(l, &LOOP_KEYS);
+                assert_eq!(l["closed"], true, "{name}: {l}");
+                let f = l["feasible_fraction"].as_f64().unwrap();
+                assert!((0.0..=1.0).contains(&f));
+                assert!(l["points"].as_u64().unwrap() > 10);
+                assert!(l["length"].as_f64().unwrap() > 0.0);
+            }
+            let (w, b) = (&v["worst"], &v["best"]);
+            has_keys(w, &POINT_KEYS);
+            has_keys(b, &POINT_KEYS);
+            let (wc, bc) = (w["cost"].as_f64().unwrap(), b["cost"].as_f64().unwrap());
+            assert!(wc > bc, "{name}: worst {wc} best {bc}");
+            let start = v["start_cost"].as_f64().unwrap();
+            // START's loop is feasible at START, so the global extrema bracket its cost.
+            assert!(wc >= start * (1.0 - 1e-12) && start >= bc * (1.0 - 1e-12), "{name}: {wc} {start} {bc}");
+            let extrema: Vec<&Value> = v["local_minima"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .chain(v["local_maxima"].as_array().unwrap())
+                .collect();
+            assert!(!extrema.is_empty());
+            for p in extrema.iter().chain([&w, &b]) {
+                has_keys(p, &POINT_KEYS);
+                let c = p["cost"].as_f64().unwrap();
+                assert!(c <= wc && c >= bc, "{name}: {c} outside [{bc}, {wc}]");
+                assert!((p["loop"].as_u64().unwrap() as usize) < loops.len());
+                inside(name, &floats(&p["q"]));
+            }
+        }
+    }
+}
+
+/// Along the self-motion the global best is no worse than what gradient projection
+/// reaches from START, and the worst no better (up to the refinement's precision).
+#[test]
+fn self_motion_agrees_with_optimize_on_the_planar_arm() {
+    let v = self_motion(planar("self-motion"), &[]);
+    let best = optimize(planar("optimize"), &["--best"]);
+    let worst = optimize(planar("optimize"), &["--worst"]);
+    let tol = 1e-9;
+    assert!(v["best"]["cost"].as_f64().unwrap() <= best["cost"].as_f64().unwrap() + tol);
+    assert!(v["worst"]["cost"].as_f64().unwrap() >= worst["cost"].as_f64().unwrap() - tol);
+    // The planar arm has no joint limits: the whole loop is feasible.
+    assert_eq!(v["loops"][0]["feasible_fraction"].as_f64().unwrap(), 1.0);
+}
+
+#[test]
+fn self_motion_bad_input_is_one_line() {
+    // planar3 with a position task: 3 joints, 3 rows.
+    let e = fails_one_line(&[
+        "self-motion",
+        "--robot",
+        "fixtures/robots/planar3.toml",
+        "--q",
+        "home",
+        "--task",
+        "position",
+        "--failure",
+        "calibration:0.1",
+    ]);
+    assert!(e.contains("no redundancy"), "{e}");
+    // The Panda with a position task has 4 degrees of redundancy, not one.
+    let mut a = panda("self-motion");
+    a.extend(["--task", "position"]);
+    assert!(fails_one_line(&a).contains("exactly one degree of redundancy"));
+    let mut a = planar("self-motion");
+    a[7] = "--xyz=5,0,0";
+    assert!(fails_one_line(&a).contains("unreachable"));
+    let mut a = k1207i("self-motion");
+    a[10] = "8";
+    assert!(fails_one_line(&a).contains("--link 8"));
+}

@@ -8,4 +8,5 @@ pub mod ik;
 pub mod measure;
 pub mod moments;
 pub mod optimize;
+pub mod self_motion;
 pub mod settle;
