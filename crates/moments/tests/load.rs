@@ -420,6 +420,59 @@ proptest! {
     }
 }
 
+/// Each format's box file (ASCII and binary STL, OBJ, COLLADA) with one to three bytes
+/// flipped, inserted or deleted (a seeded generator, 100 files per format) never panics
+/// the loader or the mesh objects built from it; a file that loads goes on through every
+/// mesh policy. The mutations that still load are counted (14, 30, 23 and 8 of 100 with
+/// this seed; mesh-loader's own COLLADA panics are caught as errors) and at least half
+/// that many must, so the code past the first syntax check is reached.
+#[test]
+fn mutated_box_files_never_panic() {
+    let b = test_box();
+    let mesh = b.mesh();
+    let t = tris(&mesh);
+    let files = [
+        ("a.stl", ascii_stl(&t).into_bytes(), 7),
+        ("b.stl", binary_stl(&t), 15),
+        ("c.obj", obj(&mesh).into_bytes(), 11),
+        ("d.dae", dae(&mesh, 1.0).into_bytes(), 4),
+    ];
+    // A 64-bit linear congruential generator (Knuth's MMIX constants), seeded per format.
+    let mut state = 0x2545_f491_4f6c_dd1d_u64;
+    let mut next = |bound: usize| {
+        state = state.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+        ((state >> 33) as usize) % bound.max(1)
+    };
+    for (name, good, min) in files {
+        let mut loaded = 0;
+        for _ in 0..100 {
+            let mut data = good.clone();
+            for _ in 0..1 + next(3) {
+                let at = next(data.len() + 1);
+                let byte = 1 + next(255) as u8;
+                match next(3) {
+                    0 if at < data.len() => data[at] ^= byte,
+                    1 => data.insert(at, byte),
+                    _ if at < data.len() => {
+                        data.remove(at);
+                    }
+                    _ => data.push(byte),
+                }
+            }
+            let path = Path::new(name);
+            if let Ok(mesh) = parse_mesh(&data, path, &Vector3::repeat(1.0)) {
+                loaded += 1;
+                for policy in [MeshPolicy::Error, MeshPolicy::Hull, MeshPolicy::Surface] {
+                    let _ =
+                        MeshObject::from_mesh(&mesh, policy, path, &mut Vec::new()).map(|o| o.moments(1.0));
+                }
+            }
+        }
+        println!("{name}: {loaded} of 100 mutated files load");
+        assert!(loaded >= min, "{name}: only {loaded} of 100 mutated files load (minimum {min})");
+    }
+}
+
 #[test]
 fn panda_visual_collada_loads() {
     let path = common::repo()
