@@ -10,18 +10,47 @@ use faultline_measures::{
 };
 use proptest::prelude::*;
 
+/// One case's inputs: the object on link k = 1 + pick mod n (its cloud's moments), the
+/// frames at q, constant errors |bounds|, and a fresh workspace and output.
+struct Setup {
+    n: usize,
+    k: usize,
+    frames: Frames,
+    m: faultline_moments::Moments,
+    errors: faultline_composite::JointErrors,
+    ws: Workspace,
+    out: Measures,
+}
+
+impl Setup {
+    fn new(
+        chain: &faultline_kinematics::Chain,
+        q: &[f64],
+        clouds: &[common::Cloud],
+        bounds: &[f64],
+        pick: usize,
+    ) -> Self {
+        let n = q.len();
+        let k = 1 + pick % n;
+        let errors = common::constant_errors(&bounds.iter().map(|b| b.abs()).collect::<Vec<_>>()).unwrap();
+        Setup {
+            n,
+            k,
+            frames: Frames::at(chain, q).unwrap(),
+            m: cloud_moments(&clouds[k - 1]),
+            errors,
+            ws: Workspace::new(n),
+            out: Measures::new(n),
+        }
+    }
+}
+
 proptest! {
     /// (14): ∫ρ‖r*‖² = m‖p × z‖² + 2 z × (p × z)·h + z·I z (p from o_{i-1} to o_k, h and I
     /// in world axes about o_k), times φ — against (6), direct summation over the points.
     #[test]
     fn equation_14_equals_equation_6((chain, q, clouds, bounds) in scene(1, 10), pick in 0usize..100) {
-        let n = q.len();
-        let k = 1 + pick % n;
-        let frames = Frames::at(&chain, &q).unwrap();
-        let m = cloud_moments(&clouds[k - 1]);
-        let errors = common::constant_errors(&bounds.iter().map(|b| b.abs()).collect::<Vec<_>>()).unwrap();
-        let mut ws = Workspace::new(n);
-        let mut out = Measures::new(n);
+        let Setup { n, k, frames, m, errors, mut ws, mut out } = Setup::new(&chain, &q, &clouds, &bounds, pick);
         for (phi, euclid) in [(&EuclideanDistance as &dyn Phi, true), (&PathLength as &dyn Phi, false)] {
             object_measures(&frames, k, &m, phi, &errors, &mut ws, &mut out).unwrap();
             let pose = frames.link_poses[k];
@@ -70,13 +99,7 @@ proptest! {
     /// (16), (18): ∂o_i/∂q_j vanishes unless i < j ≤ k (calibration errors, no φ′ term).
     #[test]
     fn gradient_zero_pattern((chain, q, clouds, bounds) in scene(2, 10), pick in 0usize..100) {
-        let n = q.len();
-        let k = 1 + pick % n;
-        let frames = Frames::at(&chain, &q).unwrap();
-        let m = cloud_moments(&clouds[k - 1]);
-        let errors = common::constant_errors(&bounds.iter().map(|b| b.abs()).collect::<Vec<_>>()).unwrap();
-        let mut ws = Workspace::new(n);
-        let mut out = Measures::new(n);
+        let Setup { n, k, frames, m, errors, mut ws, mut out } = Setup::new(&chain, &q, &clouds, &bounds, pick);
         object_gradients(&frames, k, &m, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
         for i in 1..=n {
             for j in 1..=n {
