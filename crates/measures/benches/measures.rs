@@ -21,7 +21,8 @@ use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use faultline_composite::JointErrors;
 use faultline_kinematics::{dh_chain, load_dh_file, Chain, DhLink, Frames, JointKind};
 use faultline_measures::{
-    multi_object_gradients, multi_object_measures, EuclideanDistance, Measures, Workspace,
+    multi_object_gradients, multi_object_measures, EuclideanDistance, Measures, Phi,
+    Result as MeasuresResult, Workspace,
 };
 use faultline_moments::Moments;
 use nalgebra::{Matrix3, Vector3};
@@ -66,34 +67,18 @@ fn bench_case(c: &mut Criterion, label: &str, chain: &Chain, q: &[f64], moments:
     let mut ws = Workspace::new(n);
     let mut out = Measures::new(n);
     let mut group = c.benchmark_group("measures");
-    group.bench_with_input(BenchmarkId::new("values", label), &n, |b, _| {
-        b.iter(|| {
-            multi_object_measures(
-                black_box(&frames),
-                moments,
-                &EuclideanDistance,
-                &errors,
-                &mut ws,
-                &mut out,
-            )
-            .unwrap();
-            black_box(out.value[0])
-        })
-    });
-    group.bench_with_input(BenchmarkId::new("gradients", label), &n, |b, _| {
-        b.iter(|| {
-            multi_object_gradients(
-                black_box(&frames),
-                moments,
-                &EuclideanDistance,
-                &errors,
-                &mut ws,
-                &mut out,
-            )
-            .unwrap();
-            black_box(out.gradient[0])
-        })
-    });
+    type Pass =
+        fn(&Frames, &[Moments], &dyn Phi, &JointErrors, &mut Workspace, &mut Measures) -> MeasuresResult<()>;
+    let passes: [(&str, Pass); 2] =
+        [("values", multi_object_measures), ("gradients", multi_object_gradients)];
+    for (name, pass) in passes {
+        group.bench_with_input(BenchmarkId::new(name, label), &n, |b, _| {
+            b.iter(|| {
+                pass(black_box(&frames), moments, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
+                black_box((out.value[0], out.gradient[0]))
+            })
+        });
+    }
     let mut frames2 = Frames::new(chain);
     group.bench_with_input(BenchmarkId::new("frames", label), &n, |b, _| {
         b.iter(|| {
