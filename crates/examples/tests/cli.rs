@@ -183,40 +183,18 @@ fn bad_input_is_one_line_and_nonzero() {
         &["frames", "--robot", "fixtures/robots/k1207i.toml", "--q", "nan,0,0,0,0,0,0"],
         &["frames", "--robot", "fixtures/robots/k1207i.toml", "--q", "sleeping"],
         &["frames", "--robot", PANDA, "--tip", "no_such_link", "--q", "zeros"],
-        &["measure", "--robot", "fixtures/robots/k1207i.toml", "--q", "home", "--failure", "calibration:-1"],
-        &[
-            "measure",
-            "--robot",
-            "fixtures/robots/k1207i.toml",
-            "--q",
-            "home",
-            "--failure",
-            "calibration:0.1,0.2",
-        ],
-        &[
-            "measure",
-            "--robot",
-            "fixtures/robots/k1207i.toml",
-            "--q",
-            "home",
-            "--failure",
-            "calibration:0.1",
-            "--phi",
-            "cubic",
-        ],
-        &[
-            "measure",
-            "--robot",
-            "fixtures/robots/k1207i.toml",
-            "--q",
-            "home",
-            "--failure",
-            "calibration:0.1",
-            "--link",
-            "9",
-        ],
     ];
-    for args in cases {
+    // `measure` on the K-1207i at home, each with one bad failure, φ or link argument.
+    const MEASURE: [&str; 5] = ["measure", "--robot", "fixtures/robots/k1207i.toml", "--q", "home"];
+    let measure_tails: &[&[&str]] = &[
+        &["--failure", "calibration:-1"],
+        &["--failure", "calibration:0.1,0.2"],
+        &["--failure", "calibration:0.1", "--phi", "cubic"],
+        &["--failure", "calibration:0.1", "--link", "9"],
+    ];
+    let measure_cases: Vec<Vec<&str>> =
+        measure_tails.iter().map(|tail| [&MEASURE[..], tail].concat()).collect();
+    for args in cases.iter().copied().chain(measure_cases.iter().map(Vec::as_slice)) {
         let out = faultline(args);
         assert!(!out.status.success(), "{args:?} should fail");
         let err = String::from_utf8_lossy(&out.stderr);
