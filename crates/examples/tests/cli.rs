@@ -14,6 +14,9 @@ fn faultline(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_faultline")).args(args).current_dir(root()).output().unwrap()
 }
 
+/// `measure` on the K-1207i at its home configuration; the tests append the rest.
+const MEASURE: [&str; 5] = ["measure", "--robot", "fixtures/robots/k1207i.toml", "--q", "home"];
+
 fn json(args: &[&str]) -> Value {
     let out = faultline(args);
     assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
@@ -58,20 +61,10 @@ fn frames_reads_urdf_with_tip() {
 
 #[test]
 fn measure_json_shape_and_total() {
-    let v = json(&[
-        "measure",
-        "--robot",
-        "fixtures/robots/k1207i.toml",
-        "--q",
-        "home",
-        "--phi",
-        "euclidean",
-        "--failure",
-        "calibration:0.1",
-        "--link",
-        "7",
-        "--json",
-    ]);
+    let v = json(
+        &[&MEASURE[..], &["--phi", "euclidean", "--failure", "calibration:0.1", "--link", "7", "--json"]]
+            .concat(),
+    );
     assert_eq!(keys(&v), ["failure", "joints", "link", "phi", "robot", "total", "weighting"]);
     assert_eq!(v["phi"], "euclidean");
     assert_eq!(v["failure"], "calibration:0.1");
@@ -86,20 +79,8 @@ fn measure_json_shape_and_total() {
     let sum: f64 = joints.iter().map(|j| j["measure"].as_f64().unwrap()).sum();
     assert!((sum - v["total"].as_f64().unwrap()).abs() <= 1e-15 * sum.abs());
     assert!(joints.iter().all(|j| j["measure"].as_f64().unwrap() > 0.0));
-    let all = json(&[
-        "measure",
-        "--robot",
-        "fixtures/robots/k1207i.toml",
-        "--q",
-        "home",
-        "--phi",
-        "path-length",
-        "--failure",
-        "calibration:1",
-        "--weighting",
-        "inertial",
-        "--json",
-    ]);
+    let tail = ["--phi", "path-length", "--failure", "calibration:1", "--weighting", "inertial", "--json"];
+    let all = json(&[&MEASURE[..], &tail].concat());
     assert_eq!(all["link"], Value::Null);
     assert_eq!(all["weighting"], "inertial");
 }
@@ -185,7 +166,6 @@ fn bad_input_is_one_line_and_nonzero() {
         &["frames", "--robot", PANDA, "--tip", "no_such_link", "--q", "zeros"],
     ];
     // `measure` on the K-1207i at home, each with one bad failure, φ or link argument.
-    const MEASURE: [&str; 5] = ["measure", "--robot", "fixtures/robots/k1207i.toml", "--q", "home"];
     let measure_tails: &[&[&str]] = &[
         &["--failure", "calibration:-1"],
         &["--failure", "calibration:0.1,0.2"],
