@@ -359,3 +359,107 @@ fn self_motion_bad_input_is_one_line() {
     a[10] = "8";
     assert!(fails_one_line(&a).contains("--link 8"));
 }
+
+/// A path CSV in the temp folder (unique per test name).
+fn path_file(name: &str, text: &str) -> String {
+    let p = std::env::temp_dir().join(format!("faultline-track-{}-{name}.csv", std::process::id()));
+    std::fs::write(&p, text).unwrap();
+    p.display().to_string()
+}
+
+/// The planar arm's end point moving 0.1 m in x and 0.05 m in y over 11 poses.
+fn planar_path() -> String {
+    let mut s = String::from("t,x,y,z\n");
+    for k in 0..11 {
+        let t = k as f64 / 10.0;
+        s += &format!("{t},{},{},0\n", 0.61 + 0.1 * t, -1.92 + 0.05 * t);
+    }
+    s
+}
+
+/// The K-1207i's hand pose (37) moving 5 cm along x and 2 cm along z, orientation fixed
+/// (R = R_y(−π/2), the paper's rotation 0,0,−1,0,1,0,1,0,0).
+fn k1207i_path() -> String {
+    let mut s = String::from("t,x,y,z,roll,pitch,yaw\n");
+    for k in 0..11 {
+        let t = k as f64 / 10.0;
+        s += &format!("{t},{},-0.6,{},0,{},0\n", -0.25 + 0.05 * t, 0.02 * t, -std::f64::consts::FRAC_PI_2);
+    }
+    s
+}
+
+fn track_args<'a>(base: &[&'a str], path: &'a str, extra: &[&'a str]) -> Vec<&'a str> {
+    // base without the task target flags: track takes its targets from the path.
+    let mut a: Vec<&str> = base.iter().copied().filter(|s| !s.starts_with("--xyz")).collect();
+    a.extend(["--path", path]);
+    a.extend_from_slice(extra);
+    a
+}
+
+#[test]
+fn track_follows_the_path_one_row_per_pose() {
+    let planar_csv = path_file("planar", &planar_path());
+    let k_csv = path_file("k1207i", &k1207i_path());
+    for (name, base, csv, n) in
+        [("planar3", planar("track"), &planar_csv, 3usize), ("k1207i", k1207i("track"), &k_csv, 7)]
+    {
+        for method in ["gradient-projection", "extended-jacobian", "augmented-jacobian"] {
+            let a = track_args(&base, csv, &["--method", method]);
+            let out = faultline(&a);
+            assert!(out.status.success(), "{name} {method}: {}", String::from_utf8_lossy(&out.stderr));
+            let text = String::from_utf8_lossy(&out.stdout).to_string();
+            let lines: Vec<&str> = text.lines().collect();
+            let mut header = vec!["t".to_string()];
+            header.extend((1..=n).map(|i| format!("q{i}")));
+            header.extend(["cost".to_string(), "task_error".to_string()]);
+            assert_eq!(lines[0], header.join(","));
+            assert_eq!(lines.len(), 1 + 11, "{name} {method}: one row per pose\n{text}");
+            for l in &lines[1..] {
+                let v: Vec<f64> = l.split(',').map(|c| c.parse().unwrap()).collect();
+                assert_eq!(v.len(), n + 3);
+                assert!(v[n + 2] < 1e-9, "{name} {method}: task error {}", v[n + 2]);
+                inside(name, &v[1..=n]);
+            }
+            let mut a = a.clone();
+            a.push("--json");
+            let v = json(&a);
+            has_keys(&v, &["method", "robot", "samples", "stop", "task"]);
+            assert_eq!(v["stop"], "completed");
+            assert_eq!(v["method"], method);
+            let samples = v["samples"].as_array().unwrap();
+            assert_eq!(samples.len(), 11);
+            for s in samples {
+                has_keys(s, &["cost", "q", "t", "task_error"]);
+                assert!(s["task_error"].as_f64().unwrap() < 1e-9);
+            }
+            if method == "augmented-jacobian" {
+                // The cost is held at its value at the (projected) start.
+                let c0 = samples[0]["cost"].as_f64().unwrap();
+                for s in samples {
+                    assert!((s["cost"].as_f64().unwrap() - c0).abs() <= 1e-8 * c0.abs());
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn track_bad_path_is_one_line_naming_the_line() {
+    let base = planar("track");
+    for (name, text, want) in [
+        ("header", "t,x,y\n0,0.61,-1.92\n", "line 1"),
+        ("columns", "t,x,y,z\n0,0.61,-1.92,0\n0.1,0.62,-1.92\n", "line 3"),
+        ("number", "t,x,y,z\n0,0.61,-1.92,0\n0.1,0.62,abc,0\n", "line 3"),
+        ("empty", "t,x,y,z\n", "no pose"),
+    ] {
+        let p = path_file(name, text);
+        let e = fails_one_line(&track_args(&base, &p, &[]));
+        assert!(e.contains(want) && e.contains("--path"), "{name}: {e}");
+    }
+    // A pose task needs the orientation columns.
+    let p = path_file("pose-header", &planar_path());
+    let e = fails_one_line(&track_args(&k1207i("track"), &p, &[]));
+    assert!(e.contains("roll,pitch,yaw"), "{e}");
+    let e = fails_one_line(&track_args(&base, "no/such/file.csv", &[]));
+    assert!(e.contains("cannot read"), "{e}");
+}

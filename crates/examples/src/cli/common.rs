@@ -60,6 +60,24 @@ pub enum CliError {
     /// `--position-only` with `--task pose`.
     #[error("--task pose holds the orientation too: give --rpy or --rotation, or use --task position")]
     PoseTaskNeedsOrientation,
+    /// A `--path` file that cannot be read.
+    #[error("--path {path}: cannot read: {source}")]
+    PathUnreadable {
+        /// The file as given.
+        path: String,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// A malformed line of a `--path` CSV.
+    #[error("--path {path}: line {line}: {problem}")]
+    BadPath {
+        /// The file as given.
+        path: String,
+        /// The line, 1-based (the header is line 1).
+        line: usize,
+        /// What is wrong with it.
+        problem: String,
+    },
     /// A link number outside 1..n.
     #[error("--link {link}: links are 1..={n}")]
     NoSuchLink {

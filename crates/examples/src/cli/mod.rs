@@ -10,3 +10,4 @@ pub mod moments;
 pub mod optimize;
 pub mod self_motion;
 pub mod settle;
+pub mod track;

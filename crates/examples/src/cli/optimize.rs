@@ -122,7 +122,8 @@ pub fn projected_gradient(
     Ok((&g - pinv * (&j * &g)).norm())
 }
 
-fn outcome_name(o: &NewtonOutcome) -> &'static str {
+/// The lower-case name of a Newton outcome, as the JSON gives it.
+pub fn outcome_name(o: &NewtonOutcome) -> &'static str {
     match o {
         NewtonOutcome::Solved { .. } => "solved",
         NewtonOutcome::AlgorithmicSingularity { .. } => "algorithmic-singularity",
