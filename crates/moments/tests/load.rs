@@ -481,8 +481,19 @@ fn panda_visual_collada_loads() {
     assert!(mesh.triangles().len() > 100);
     let (obj, notices) = solid_of(&path, Vector3::repeat(1.0), MeshPolicy::Hull).unwrap();
     let m = obj.moments(1.0);
-    // the visual link 1 is about as big as its collision mesh (≈ 3.0e-3 m³)
-    assert!(m.m > 1e-3 && m.m < 1e-2, "{} {notices:?}", m.m);
+    // trimesh 4.5.3 on the same file (fixtures/reference/trimesh_visual_reference.py):
+    // the volume (to 1e-9) and centroid (to 1e-8 m, float32 vertex round-off in the sums)
+    // of the placed, concatenated COLLADA scene.
+    let text =
+        std::fs::read_to_string(common::repo().join("fixtures/reference/panda_visual_trimesh.json")).unwrap();
+    let reference: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let volume = reference["volume"].as_f64().unwrap();
+    assert_eq!(mesh.triangles().len() as u64, reference["faces"].as_u64().unwrap());
+    assert!((m.m - volume).abs() <= 1e-9 * volume, "{} vs trimesh {volume} {notices:?}", m.m);
+    let c = m.h / m.m;
+    for (k, want) in reference["center_mass"].as_array().unwrap().iter().enumerate() {
+        assert!((c[k] - want.as_f64().unwrap()).abs() < 1e-8, "centroid {k}: {} vs {want}", c[k]);
+    }
     println!("visual link1.dae: {} triangles, m = {:.6e}, {notices:?}", mesh.triangles().len(), m.m);
 }
 
