@@ -104,6 +104,9 @@ pub struct OptimizeOut {
     /// `kinematic-singularity`, `joint-limit`, `not-converged`, or `skipped` when gradient
     /// projection ended at a joint limit or a singularity); null for gradient-projection.
     pub extended_outcome: Option<&'static str>,
+    /// Whether the target was given (`--xyz`), so that START was projected onto it (for the table).
+    #[serde(skip)]
+    pub explicit_target: bool,
 }
 
 /// ‖(I − J⁺J)∇f‖ over all joints, by the SVD pseudo-inverse of the task rows.
@@ -194,6 +197,7 @@ pub fn compute(args: &OptimizeArgs) -> CliResult<OptimizeOut> {
         target_position: [t.x, t.y, t.z],
         active_limits: opt.active_limits,
         extended_outcome,
+        explicit_target: args.task.target.xyz.is_some(),
     })
 }
 
@@ -233,6 +237,9 @@ pub fn table(r: &OptimizeOut) -> Result<String, std::fmt::Error> {
     if !r.active_limits.is_empty() {
         let j: Vec<String> = r.active_limits.iter().map(|j| j.to_string()).collect();
         writeln!(s, "joints at a limit: {}", j.join(", "))?;
+    }
+    if r.explicit_target {
+        writeln!(s, "start cost: at START projected onto the target (q above: START as given)")?;
     }
     if let Some(o) = r.extended_outcome {
         writeln!(s, "extended Jacobian: {o}")?;
