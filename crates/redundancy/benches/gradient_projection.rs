@@ -39,11 +39,11 @@ use std::path::Path;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use faultline_kinematics::{dh_chain, Chain, DhLink, Frames, JointKind, Limits, LoadOptions, Robot};
-use faultline_redundancy::linalg::{project_null, RowSpace};
 use faultline_failures::FreeSwinging;
+use faultline_kinematics::{dh_chain, Chain, DhLink, Frames, JointKind, Limits, LoadOptions, Robot};
 use faultline_measures::PhiKind;
 use faultline_moments::{link_moments, MeshPolicy, Weighting};
+use faultline_redundancy::linalg::{project_null, RowSpace};
 use faultline_redundancy::{
     gradient_projection_rate, CostMeasure, FailureCost, GpOptions, GpWorkspace, JointLimitCriterion, Task,
     TaskKind,

@@ -101,10 +101,18 @@ impl FailureCost {
     ) -> Result<Self> {
         let n = model.dof();
         if weights.len() != n {
-            return Err(RedundancyError::WrongLength { what: "cost weights", expected: n, got: weights.len() });
+            return Err(RedundancyError::WrongLength {
+                what: "cost weights",
+                expected: n,
+                got: weights.len(),
+            });
         }
         if moments.len() != n + 1 {
-            return Err(RedundancyError::WrongLength { what: "link moments", expected: n + 1, got: moments.len() });
+            return Err(RedundancyError::WrongLength {
+                what: "link moments",
+                expected: n + 1,
+                got: moments.len(),
+            });
         }
         if let Some(i) = weights.iter().position(|w| !w.is_finite()) {
             return Err(RedundancyError::NonFinite { what: "cost weights", index: i + 1, value: weights[i] });
@@ -139,7 +147,12 @@ impl FailureCost {
     }
 
     /// Σ_i δ̂_i (or Σ_i o_i(Ω_K)) with every weight 1: Sec. V's f.
-    pub fn sum(model: Box<dyn FailureModel>, phi: PhiKind, moments: Vec<Moments>, measure: CostMeasure) -> Result<Self> {
+    pub fn sum(
+        model: Box<dyn FailureModel>,
+        phi: PhiKind,
+        moments: Vec<Moments>,
+        measure: CostMeasure,
+    ) -> Result<Self> {
         let n = model.dof();
         FailureCost::new(model, phi, moments, measure, vec![1.0; n])
     }

@@ -47,11 +47,11 @@ pub mod task;
 
 pub use criterion::{checked_gradient, ClosureCriterion, Criterion, JointLimitCriterion, Manipulability};
 pub use error::{RedundancyError, Result};
-pub use failure_cost::{CostMeasure, FailureCost};
 pub use extended::{
     algorithmic_null_space, extended_jacobian, optimality_residual, solve_augmented, solve_extended,
     AlgorithmicRedundancy, NewtonOptions, NewtonOutcome, Partition,
 };
+pub use failure_cost::{CostMeasure, FailureCost};
 pub use gradient_projection::{
     gradient_projection_rate, optimize, optimize_with, Direction, GpOptions, GpWorkspace, OptimizerScratch,
     Optimum, Stop,

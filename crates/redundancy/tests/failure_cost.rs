@@ -26,9 +26,14 @@ fn object_cost_equals_the_independent_object_error() {
     let frames = Frames::at(chain, &q).unwrap();
     for i in 0..7 {
         let model = Box::new(Calibration::uniform(7, 0.1).unwrap());
-        let cost =
-            FailureCost::single(model, PhiKind::Euclidean, geometry(chain), CostMeasure::Object { link: 7 }, i)
-                .unwrap();
+        let cost = FailureCost::single(
+            model,
+            PhiKind::Euclidean,
+            geometry(chain),
+            CostMeasure::Object { link: 7 },
+            i,
+        )
+        .unwrap();
         let oracle = ObjectError::new(chain, i + 1, 0.1);
         let (mut g, mut go) = (vec![0.0; 7], vec![0.0; 7]);
         let f = cost.gradient(&frames, &q, &mut g);
@@ -36,7 +41,14 @@ fn object_cost_equals_the_independent_object_error() {
         assert!((f - fo).abs() <= 1e-10 * fo.abs(), "o_{}: {f} vs {fo}", i + 1);
         let scale = go.iter().fold(fo.abs(), |a, v| a.max(v.abs()));
         for j in 0..7 {
-            assert!((g[j] - go[j]).abs() <= 1e-10 * scale, "∂o_{}/∂q_{}: {} vs {}", i + 1, j + 1, g[j], go[j]);
+            assert!(
+                (g[j] - go[j]).abs() <= 1e-10 * scale,
+                "∂o_{}/∂q_{}: {} vs {}",
+                i + 1,
+                j + 1,
+                g[j],
+                go[j]
+            );
         }
     }
 }

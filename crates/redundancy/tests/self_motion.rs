@@ -7,14 +7,14 @@ mod common;
 use std::f64::consts::{PI, TAU};
 
 use common::planar3;
+use faultline_failures::FreeSwinging;
 use faultline_kinematics::{Chain, Frames, Limits};
+use faultline_measures::PhiKind;
+use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use faultline_redundancy::{
     feasible, find_loops, self_motion_extrema, trace_loop, ClosureCriterion, Criterion, ExtremaOptions,
     LoopSearchOptions, Manipulability, RedundancyError, Task, TaskKind, TraceOptions,
 };
-use faultline_failures::FreeSwinging;
-use faultline_measures::PhiKind;
-use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use faultline_redundancy::{CostMeasure, FailureCost};
 use nalgebra::Isometry3;
 
