@@ -159,6 +159,7 @@ pub type Result<T> = std::result::Result<T, InputError>;
 /// assert!(length(Input::Weights, 3, 3).is_ok());
 /// assert!(length(Input::Weights, 3, 2).is_err());
 /// ```
+#[inline]
 pub fn length(input: Input, expected: usize, got: usize) -> Result<()> {
     if expected != got {
         return Err(InputError::WrongLength { input, expected, got });
@@ -169,6 +170,7 @@ pub fn length(input: Input, expected: usize, got: usize) -> Result<()> {
 /// Every value finite, or [`InputError::NonFinite`] naming the first bad one's joint
 /// (`values[i-1]` is joint i's; with `row_len = Some(n)` the values are an n × n
 /// row-major matrix and the joint is the row).
+#[inline]
 pub fn finite(quantity: Quantity, values: &[f64], row_len: Option<usize>) -> Result<()> {
     match values.iter().position(|v| !v.is_finite()) {
         None => Ok(()),
@@ -196,6 +198,7 @@ pub fn magnitudes(quantity: Quantity, values: &[f64]) -> Result<()> {
 }
 
 /// `index < n`, or [`InputError::JointIndexOutOfRange`].
+#[inline]
 pub fn joint_index(index: usize, n: usize) -> Result<()> {
     if index >= n {
         return Err(InputError::JointIndexOutOfRange { index, n });
@@ -204,6 +207,7 @@ pub fn joint_index(index: usize, n: usize) -> Result<()> {
 }
 
 /// `link <= n` (0 the base), or [`InputError::LinkOutOfRange`].
+#[inline]
 pub fn link(link: usize, n: usize) -> Result<()> {
     if link > n {
         return Err(InputError::LinkOutOfRange { link, n });
@@ -212,6 +216,7 @@ pub fn link(link: usize, n: usize) -> Result<()> {
 }
 
 /// One [`Moments`] per frame 0..=n (n + 1 entries), all finite.
+#[inline]
 pub fn link_moments(moments: &[Moments], n: usize) -> Result<()> {
     length(Input::LinkMoments, n + 1, moments.len())?;
     match moments.iter().position(|m| !m.is_finite()) {
@@ -221,12 +226,20 @@ pub fn link_moments(moments: &[Moments], n: usize) -> Result<()> {
 }
 
 /// A [`Frames`] value is consistent with itself (n axes, kinds and q values, n + 1 link
-/// poses) and its q is finite; this is the check at the door of every routine that reads
-/// frames, so a hand-edited `Frames` cannot index out of bounds.
+/// poses): the check at the door of every routine that reads frames, so a hand-edited
+/// `Frames` cannot index out of bounds. O(1); q's values are checked by
+/// [`frames_and_q`] for the routines that read q.
+#[inline]
 pub fn frames(frames: &Frames) -> Result<()> {
     let n = frames.dof();
     length(Input::FramesQ, n, frames.q.len())?;
     length(Input::FramesKinds, n, frames.kinds.len())?;
-    length(Input::FramesPoses, n + 1, frames.link_poses.len())?;
+    length(Input::FramesPoses, n + 1, frames.link_poses.len())
+}
+
+/// [`frames`], and q finite (for routines that read q itself, such as failure models;
+/// `Frames::update` refuses a non-finite q already, this catches a hand-edited one).
+pub fn frames_and_q(frames: &Frames) -> Result<()> {
+    self::frames(frames)?;
     finite(Quantity::JointValue, &frames.q, None)
 }

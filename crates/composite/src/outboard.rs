@@ -45,6 +45,7 @@ impl Outboard {
     /// let seen = point.shifted(&Vector3::new(1.0, 0.0, 0.0));
     /// assert_eq!(seen.about_axis(&Vector3::z()), 2.0); // m·d² about a parallel axis 1 m away
     /// ```
+    #[inline]
     pub fn shifted(&self, offset: &Vector3<f64>) -> Outboard {
         let d = offset;
         let h = &self.first_moment;
@@ -56,6 +57,7 @@ impl Outboard {
     }
 
     /// Adds another set seen from the same point.
+    #[inline]
     pub fn add(&mut self, other: &Outboard) {
         self.mass += other.mass;
         self.first_moment += other.first_moment;
@@ -64,11 +66,13 @@ impl Outboard {
 
     /// The second moment about the line through the reference point along unit `z`:
     /// z·I z = ∫ρ ‖(x − p) × z‖² dω (ρ-units × m²).
+    #[inline]
     pub fn about_axis(&self, z: &Vector3<f64>) -> f64 {
         z.dot(&(self.inertia * z))
     }
 
     /// Link k's moments (given in link frame k) in world axes, seen from frame k's origin.
+    #[inline]
     pub fn of_link(frames: &Frames, k: usize, m: &Moments) -> Outboard {
         let r = frames.link_poses[k].rotation.to_rotation_matrix();
         let r = r.matrix();

@@ -85,11 +85,19 @@ fn bad_shapes_are_typed_errors() {
         outboard_moments(&frames, &[m; 3], &mut out[..1]),
         Err(InputError::WrongLength { input: Input::Outboard, expected: 2, got: 1 })
     );
+    // q itself is not read by the pass (only the poses and axes it produced), so a
+    // hand-edited NaN in q is refused by the routines that read q (frames_and_q), while
+    // frames out of shape are refused by every routine.
     let mut broken = frames.clone();
     broken.q[0] = f64::NAN;
-    assert!(matches!(outboard_moments(&frames, &[m; 3], &mut out), Ok(())));
+    assert!(outboard_moments(&broken, &[m; 3], &mut out).is_ok());
     assert!(matches!(
-        outboard_moments(&broken, &[m; 3], &mut out),
+        faultline_composite::check::frames_and_q(&broken),
         Err(InputError::NonFinite { joint: 1, .. })
     ));
+    broken.link_poses.pop();
+    assert_eq!(
+        outboard_moments(&broken, &[m; 3], &mut out),
+        Err(InputError::WrongLength { input: Input::FramesPoses, expected: 3, got: 2 })
+    );
 }

@@ -203,7 +203,7 @@ pub(crate) fn check_inputs(n: usize, frames: &Frames, ws: &Workspace, out: &Join
 
 /// Checks the frames (consistent, finite q, n joints) and the workspace against n joints.
 pub(crate) fn check_frames(n: usize, frames: &Frames, ws: &Workspace) -> Result<()> {
-    check::frames(frames)?;
+    check::frames_and_q(frames)?;
     check::length(Input::FramesQ, n, frames.dof())?;
     ws.check(n)
 }

@@ -155,6 +155,7 @@ impl Moments {
     }
 
     /// Whether m, h and I are all finite.
+    #[inline]
     pub fn is_finite(&self) -> bool {
         self.m.is_finite()
             && self.h.iter().all(|v| v.is_finite())
