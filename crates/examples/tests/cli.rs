@@ -1,33 +1,13 @@
 //! The command line end to end: JSON shapes (contracts other tools read), exit codes and
 //! one-line errors on bad input.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod common;
 
+use common::{faultline, json, keys, root};
 use serde_json::Value;
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn faultline(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_faultline")).args(args).current_dir(root()).output().unwrap()
-}
 
 /// `measure` on the K-1207i at its home configuration; the tests append the rest.
 const MEASURE: [&str; 5] = ["measure", "--robot", "fixtures/robots/k1207i.toml", "--q", "home"];
-
-fn json(args: &[&str]) -> Value {
-    let out = faultline(args);
-    assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
-    serde_json::from_slice(&out.stdout).unwrap()
-}
-
-fn keys(v: &Value) -> Vec<&str> {
-    let mut k: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
-    k.sort();
-    k
-}
 
 const PANDA: &str = "fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf";
 

@@ -4,30 +4,11 @@
 // The fixtures' joint limits are written as their files give them (3.141, 6.28), not π.
 #![allow(clippy::approx_constant)]
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
-
 use serde_json::Value;
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
+mod common;
 
-fn faultline(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_faultline")).args(args).current_dir(root()).output().unwrap()
-}
-
-fn json(args: &[&str]) -> Value {
-    let out = faultline(args);
-    assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
-    serde_json::from_slice(&out.stdout).unwrap()
-}
-
-fn keys(v: &Value) -> Vec<&str> {
-    let mut k: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
-    k.sort();
-    k
-}
+use common::{faultline, json, keys};
 
 fn has_keys(v: &Value, want: &[&str]) {
     let k = keys(v);
