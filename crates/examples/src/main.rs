@@ -31,6 +31,8 @@ enum Command {
     Optimize(cli::optimize::OptimizeArgs),
     /// The self-motion loop(s) of a task value, inside the limits, and a failure cost's extrema on them.
     SelfMotion(cli::self_motion::SelfMotionArgs),
+    /// The paper's four examples reproduced: figures (SVG), a table, and the numbers as JSON.
+    Paper(cli::paper::PaperArgs),
     /// Follow a hand path from a CSV while the self-motion minimises or holds a failure cost.
     Track(cli::track::TrackArgs),
 }
@@ -63,6 +65,7 @@ fn main() -> ExitCode {
         Command::Optimize(a) => cli::optimize::run(a),
         Command::SelfMotion(a) => cli::self_motion::run(a),
         Command::Track(a) => cli::track::run(a),
+        Command::Paper(a) => cli::paper::run(a),
     };
     match result {
         Ok(text) => {

@@ -78,6 +78,22 @@ pub enum CliError {
         /// What is wrong with it.
         problem: String,
     },
+    /// A figure that could not be drawn or written.
+    #[error("{path}: cannot write the figure: {problem}")]
+    Figure {
+        /// The SVG file.
+        path: String,
+        /// What went wrong (the plotting library's message).
+        problem: String,
+    },
+    /// An output directory that cannot be created.
+    #[error("--out {path}: cannot create the directory: {source}")]
+    OutDir {
+        /// The directory as given.
+        path: String,
+        /// The I/O error.
+        source: std::io::Error,
+    },
     /// A link number outside 1..n.
     #[error("--link {link}: links are 1..={n}")]
     NoSuchLink {

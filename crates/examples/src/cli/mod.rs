@@ -8,6 +8,7 @@ pub mod ik;
 pub mod measure;
 pub mod moments;
 pub mod optimize;
+pub mod paper;
 pub mod self_motion;
 pub mod settle;
 pub mod track;

@@ -1,0 +1,268 @@
+//! `faultline paper`: the paper's four examples (Secs. V, VI-A, VI-B, VII) reproduced —
+//! gradient projection from the paper's kind of start, and the global worst and best over
+//! every self-motion loop inside the limits, which the paper could not give — with their
+//! figures as SVG, a table, and the numbers as JSON (a contract: add fields, never rename).
+//!
+//! The robot files are the repository's fixtures, compiled in, so the command runs from
+//! any directory.
+
+pub mod calibration;
+pub mod figure;
+pub mod free_swinging;
+pub mod link12;
+pub mod planar;
+
+use std::fmt::Write;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use faultline_kinematics::{parse_dh_robot, Frames, Robot};
+use faultline_redundancy::{optimize, Criterion, Direction, GpOptions, LoopPoint, Optimum, Task};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion};
+use serde::Serialize;
+
+use super::common::{CliError, CliResult};
+
+/// One of the paper's examples.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Example {
+    /// Sec. V: the three-link planar arm, free-swinging failures, f = Σ δ̂_i (Fig. 5).
+    Planar,
+    /// Sec. VI-A: the K-1207i, 0.1 rad calibration error, the L on the hand (Figs. 6, 7).
+    K1207iCalibration,
+    /// Sec. VI-B: the K-1207i, free-swinging joint 1, every link's solid (Fig. 8).
+    K1207iFreeSwinging,
+    /// Sec. VII: the 12-link arm, o_6 minimised, algorithmic redundancy (Fig. 9).
+    Link12,
+}
+
+/// Arguments of `faultline paper`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct PaperArgs {
+    /// Directory for the SVG figures (created if missing).
+    #[arg(long, default_value = "target/paper")]
+    out: PathBuf,
+    /// Run one example only.
+    #[arg(long, value_enum)]
+    only: Option<Example>,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    json: bool,
+}
+
+/// A configuration and its cost (a contract: add fields, never rename).
+#[derive(Debug, Clone, Serialize)]
+pub struct QCost {
+    /// The configuration (rad).
+    pub q: Vec<f64>,
+    /// The cost there (m²: ρ carries the object unit, 1 m⁻¹ on segments, 1 m⁻³ on solids).
+    pub cost: f64,
+}
+
+impl From<&LoopPoint> for QCost {
+    fn from(p: &LoopPoint) -> Self {
+        QCost { q: p.q.clone(), cost: p.value }
+    }
+}
+
+/// A gradient-projection result (a contract: add fields, never rename).
+#[derive(Debug, Clone, Serialize)]
+pub struct GpOut {
+    /// Where it started (rad), on the task.
+    pub start_q: Vec<f64>,
+    /// Where it stopped (rad).
+    pub q: Vec<f64>,
+    /// The cost there.
+    pub cost: f64,
+    /// The cost at the start.
+    pub start_cost: f64,
+    /// Iterations taken.
+    pub iterations: usize,
+    /// Why it stopped (`converged`, `joint-limit`, …).
+    pub stop: &'static str,
+}
+
+impl From<&Optimum> for GpOut {
+    fn from(o: &Optimum) -> Self {
+        GpOut {
+            start_q: o.start_q.clone(),
+            q: o.q.clone(),
+            cost: o.value,
+            start_cost: o.start_value,
+            iterations: o.iterations,
+            stop: o.stop.as_str(),
+        }
+    }
+}
+
+/// Gradient projection's worst and best from one start (a contract).
+#[derive(Debug, Clone, Serialize)]
+pub struct GpPair {
+    /// Ascent (the paper's "negative of the gradient" for the worst case).
+    pub worst: GpOut,
+    /// Descent.
+    pub best: GpOut,
+}
+
+/// The JSON of `faultline paper --json` (a contract: add fields, never rename).
+#[derive(Debug, Serialize)]
+pub struct PaperOut {
+    /// Sec. V.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub planar: Option<planar::PlanarOut>,
+    /// Sec. VI-A.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub k1207i_calibration: Option<calibration::CalibrationOut>,
+    /// Sec. VI-B.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub k1207i_free_swinging: Option<free_swinging::FreeSwingingOut>,
+    /// Sec. VII.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub link12: Option<link12::Link12Out>,
+    /// The SVG files written.
+    pub figures: Vec<String>,
+    /// Wall-clock time of the whole run, s.
+    pub seconds: f64,
+}
+
+/// A robot of the repository's fixtures, compiled in.
+pub fn fixture(name: &str) -> CliResult<Robot> {
+    let text = match name {
+        "planar3" => include_str!("../../../../../fixtures/robots/planar3.toml"),
+        "k1207i" => include_str!("../../../../../fixtures/robots/k1207i.toml"),
+        "k1207i-solids" => include_str!("../../../../../fixtures/robots/k1207i-solids.toml"),
+        "link12" => include_str!("../../../../../fixtures/robots/link12.toml"),
+        _ => unreachable!("no fixture {name}"),
+    };
+    let path = PathBuf::from(format!("fixtures/robots/{name}.toml"));
+    Ok(Robot::from_description(parse_dh_robot(text, &path)?, &path))
+}
+
+/// A hand pose given by its rotation rows and position (m, base frame), as (37) and (39) print it.
+pub fn pose(rows: [[f64; 3]; 3], p: [f64; 3]) -> Isometry3<f64> {
+    let r = Matrix3::from_fn(|i, j| rows[i][j]);
+    Isometry3::from_parts(
+        Translation3::new(p[0], p[1], p[2]),
+        UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(r)),
+    )
+}
+
+/// The paper's hand pose (37) for the K-1207i.
+pub fn pose37() -> Isometry3<f64> {
+    pose([[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]], [-0.25, -0.60, 0.0])
+}
+
+/// Gradient projection's worst and best from `start` on `task`.
+pub fn gp_pair(
+    chain: &faultline_kinematics::Chain,
+    task: &Task,
+    cost: &dyn Criterion,
+    start: &[f64],
+    options: &GpOptions,
+) -> CliResult<(Optimum, Optimum)> {
+    let worst = optimize(chain, task, cost, start, &GpOptions { direction: Direction::Worst, ..*options })?;
+    let best = optimize(chain, task, cost, start, &GpOptions { direction: Direction::Best, ..*options })?;
+    Ok((worst, best))
+}
+
+/// The cost at `q`, a typed error if it cannot be evaluated.
+pub fn cost_at(robot: &Robot, cost: &faultline_redundancy::FailureCost, q: &[f64]) -> CliResult<f64> {
+    Ok(cost.checked_value(&Frames::at(&robot.chain, q)?)?)
+}
+
+/// Where the figures go, created if missing.
+fn out_dir(dir: &Path) -> CliResult<()> {
+    std::fs::create_dir_all(dir)
+        .map_err(|source| CliError::OutDir { path: dir.display().to_string(), source })?;
+    Ok(())
+}
+
+/// Runs the examples asked for, writes their figures into `args.out`, and returns the report.
+pub fn compute(args: &PaperArgs, progress: bool) -> CliResult<PaperOut> {
+    let started = Instant::now();
+    out_dir(&args.out)?;
+    let wanted = |e: Example| args.only.is_none_or(|o| o == e);
+    let steps = [Example::Planar, Example::K1207iCalibration, Example::K1207iFreeSwinging, Example::Link12]
+        .into_iter()
+        .filter(|&e| wanted(e))
+        .count();
+    let bar = if progress {
+        ProgressBar::with_draw_target(Some(steps as u64), ProgressDrawTarget::stderr())
+    } else {
+        ProgressBar::hidden()
+    };
+    if let Ok(style) = ProgressStyle::with_template("{bar:24} {pos}/{len} {elapsed} {msg}") {
+        bar.set_style(style);
+    }
+    let mut figures = Vec::new();
+    let mut out = PaperOut {
+        planar: None,
+        k1207i_calibration: None,
+        k1207i_free_swinging: None,
+        link12: None,
+        figures: vec![],
+        seconds: 0.0,
+    };
+    if wanted(Example::Planar) {
+        bar.set_message("Sec. V: the planar arm");
+        out.planar = Some(planar::run(&args.out, &mut figures)?);
+        bar.inc(1);
+    }
+    if wanted(Example::K1207iCalibration) {
+        bar.set_message("Sec. VI-A: K-1207i, calibration error");
+        out.k1207i_calibration = Some(calibration::run(&args.out, &mut figures)?);
+        bar.inc(1);
+    }
+    if wanted(Example::K1207iFreeSwinging) {
+        bar.set_message("Sec. VI-B: K-1207i, free-swinging joint 1");
+        out.k1207i_free_swinging = Some(free_swinging::run(&args.out, &mut figures)?);
+        bar.inc(1);
+    }
+    if wanted(Example::Link12) {
+        bar.set_message("Sec. VII: the 12-link arm");
+        out.link12 = Some(link12::run(&args.out, &mut figures)?);
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    out.figures = figures.iter().map(|p: &PathBuf| p.display().to_string()).collect();
+    out.seconds = started.elapsed().as_secs_f64();
+    Ok(out)
+}
+
+/// The table of a report.
+pub fn table(r: &PaperOut) -> Result<String, std::fmt::Error> {
+    let mut s = String::new();
+    if let Some(p) = &r.planar {
+        planar::table(&mut s, p)?;
+    }
+    if let Some(c) = &r.k1207i_calibration {
+        calibration::table(&mut s, c)?;
+    }
+    if let Some(f) = &r.k1207i_free_swinging {
+        free_swinging::table(&mut s, f)?;
+    }
+    if let Some(l) = &r.link12 {
+        link12::table(&mut s, l)?;
+    }
+    writeln!(s, "\nfigures ({:.1} s):", r.seconds)?;
+    for f in &r.figures {
+        writeln!(s, "  {f}")?;
+    }
+    Ok(s)
+}
+
+/// Runs `faultline paper` and returns what to print.
+pub fn run(args: &PaperArgs) -> CliResult<String> {
+    let report = compute(args, std::io::stderr().is_terminal())?;
+    if args.json {
+        return Ok(serde_json::to_string_pretty(&report)? + "\n");
+    }
+    Ok(table(&report)?)
+}
+
+/// A configuration as a short row for tables.
+pub fn qrow(q: &[f64]) -> String {
+    super::optimize::qrow(q)
+}
