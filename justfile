@@ -1,8 +1,8 @@
 # Everyday commands. `cargo install just` if you want them; each recipe is plain cargo.
 
-# The main job: the deepest analysis the workspace can do so far.
+# The main job: the paper's four examples reproduced (table; SVG figures in target/paper).
 run:
-    cargo run --release -- measure --robot fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf --tip panda_hand --q 0,-0.785,0,-2.356,0,1.571,0.785 --phi path-length --failure free-swinging
+    cargo run --release -- paper
 
 # The whole test suite (what CI runs after fmt and clippy).
 test:
@@ -17,6 +17,6 @@ lint:
 bench:
     cargo bench --workspace
 
-# The paper's reproduction (not built yet: runs the paper's Sec. VI-A measure at pose (37)).
+# Refresh the committed copy of the paper's figures in docs/figures.
 paper:
-    cargo run --release -- measure --robot fixtures/robots/k1207i.toml --q home --phi euclidean --failure calibration:0.1 --link 7
+    cargo run --release -- paper --out docs/figures

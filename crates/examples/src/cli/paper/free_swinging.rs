@@ -40,7 +40,7 @@ pub struct MountingOut {
     pub worst: f64,
     /// Global best δ̂_1 (m²).
     pub best: f64,
-    /// worst / best (null when best is 0).
+    /// worst / best (null when best is 0 to 1e-12 of worst: joint 1 can be left neutral).
     pub ratio: Option<f64>,
 }
 
@@ -109,7 +109,7 @@ pub fn run(dir: &Path, figures: &mut Vec<PathBuf>) -> CliResult<FreeSwingingOut>
             azimuth_deg: Some(10.0 * k as f64),
             worst: mw.value,
             best: mb.value,
-            ratio: (mb.value > 0.0).then(|| mw.value / mb.value),
+            ratio: (mb.value > 1e-12 * mw.value).then(|| mw.value / mb.value),
         });
     }
     let down = Vector3::new(0.0, 0.0, -g);
@@ -119,7 +119,7 @@ pub fn run(dir: &Path, figures: &mut Vec<PathBuf>) -> CliResult<FreeSwingingOut>
         azimuth_deg: None,
         worst: mw.value,
         best: mb.value,
-        ratio: (mb.value > 0.0).then(|| mw.value / mb.value),
+        ratio: (mb.value > 1e-12 * mw.value).then(|| mw.value / mb.value),
     });
     let out = FreeSwingingOut {
         gravity: [gravity.x, gravity.y, gravity.z],
