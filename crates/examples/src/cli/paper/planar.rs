@@ -272,7 +272,7 @@ fn draw_curve(path: &Path, curve: &[Vec<(f64, f64, bool)>], out: &PlanarOut) -> 
             .legend(|(x, y)| Circle::new((x + 9, y), 4, GUIDE.filled()));
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
+            .position(SeriesLabelPosition::LowerLeft)
             .background_style(WHITE.mix(0.85))
             .border_style(GUIDE)
             .label_font(("sans-serif", 11))
