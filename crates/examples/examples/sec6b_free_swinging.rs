@@ -75,7 +75,7 @@ fn main() -> Result<(), Box<dyn Error>> {
     println!("worst = {:e}", worst.value);
     println!("best = {:e}", best.value);
     println!("ratio = {:e}", worst.value / best.value);
-    // δ̂ in m⁵ is a 1 m³ cube's mean squared displacement: √δ̂ m is that cube's equivalent
+    // δ̂ (m², ρ = 1 m⁻³) is a 1 m³ cube's mean squared displacement: √δ̂ m is that cube's equivalent
     // translation (the paper: 0.384 ↔ 62 cm, 0.038 ↔ 19 cm).
     println!("worst_cube_translation = {:e}", worst.value.sqrt());
     println!("best_cube_translation = {:e}", best.value.sqrt());

@@ -39,7 +39,7 @@ impl Workspace {
 /// n × n `gradient[(i-1)*n + (j-1)]` = ∂δ̂_i/∂q_j (per rad or per m of q_j).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Measures {
-    /// One value per joint, in ρ-units × m² (e.g. m⁵ for ρ = 1 m⁻³ on solids).
+    /// One value per joint, in ρ-units × m² (m² for ρ = 1 m⁻³ on solids: ∫ρ dV is then a number).
     pub value: Vec<f64>,
     /// The gradients, row i-1 for joint i.
     pub gradient: Vec<f64>,
