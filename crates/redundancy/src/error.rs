@@ -111,6 +111,10 @@ pub enum RedundancyError {
     /// A measure refused its inputs.
     #[error("failure cost: {0}")]
     Measures(#[from] faultline_measures::MeasuresError),
+    /// An index or value check of the shared input layer failed (e.g. a joint index
+    /// outside 0..n for a single-joint cost).
+    #[error("failure cost: {0}")]
+    Input(#[from] faultline_composite::InputError),
     /// An error from the kinematics layer.
     #[error(transparent)]
     Kinematics(#[from] KinematicsError),

@@ -166,9 +166,7 @@ impl FailureCost {
         index: usize,
     ) -> Result<Self> {
         let n = model.dof();
-        if index >= n {
-            return Err(RedundancyError::WrongLength { what: "joint index", expected: n, got: index });
-        }
+        faultline_composite::check::joint_index(index, n)?;
         let mut weights = vec![0.0; n];
         weights[index] = 1.0;
         FailureCost::new(model, phi, moments, measure, weights)

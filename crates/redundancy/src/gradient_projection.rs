@@ -175,9 +175,11 @@ pub struct Optimum {
     pub task_error: f64,
     /// Final ‖(I − J⁺J)∇f‖ over the free joints (f per rad).
     pub projected_gradient_norm: f64,
-    /// Iterations taken.
+    /// First-order iterations taken (at most `max_iterations`).
     pub iterations: usize,
-    /// Why it stopped.
+    /// Reduced-Newton polish steps accepted after them (0 without [`GpOptions::newton_polish`]).
+    pub polish_steps: usize,
+    /// Why it stopped (after the polish, if any: `Converged` when the polish met the tolerance).
     pub stop: Stop,
     /// Joints (1..n) saturated at a limit at the end.
     pub active_limits: Vec<usize>,
@@ -544,8 +546,10 @@ fn iterate(
         }
     };
     let mut stop = stop;
+    let mut polish_steps = 0;
     if options.newton_polish > 0 && !ws.frozen.iter().any(|&f| f) && stop != Stop::Singular {
-        let (f, pnorm) = newton_polish(chain, task, criterion, options, popt, ws, &mut q, cur.f)?;
+        let (f, pnorm, steps) = newton_polish(chain, task, criterion, options, popt, ws, &mut q, cur.f)?;
+        polish_steps = steps;
         cur.f = f;
         cur.pnorm = pnorm;
         let tol = options.gradient_tolerance.max(options.relative_gradient_tolerance * cur.gnorm);
@@ -565,6 +569,7 @@ fn iterate(
         task_error,
         projected_gradient_norm: cur.pnorm,
         iterations,
+        polish_steps,
         stop,
         active_limits,
     })
@@ -574,7 +579,7 @@ fn iterate(
 /// orthonormal null-space basis of J, g_r = Nᵀ∇f, H_r = NᵀHN = Σ μ_k v_k v_kᵀ, the step is
 /// Δq = −sign · N Σ_{|μ_k| > 1e-8 max|μ|} (v_k·g_r / |μ_k|) v_k, halved until sign·f does not
 /// rise (beyond rounding), then re-projected onto the task. A step that would leave the
-/// limits ends the polish. Returns f and ‖N g_r‖ at the final q.
+/// limits ends the polish. Returns f and ‖N g_r‖ at the final q, and the steps accepted.
 #[allow(clippy::too_many_arguments)]
 fn newton_polish(
     chain: &Chain,
@@ -585,7 +590,7 @@ fn newton_polish(
     ws: &mut GpWorkspace,
     q: &mut Vec<f64>,
     f_start: f64,
-) -> Result<(f64, f64)> {
+) -> Result<(f64, f64, usize)> {
     use crate::extended::task_rows;
     use crate::linalg::null_basis;
     use nalgebra::{DMatrix, DVector, SymmetricEigen};
@@ -594,6 +599,7 @@ fn newton_polish(
     let sign = options.direction.sign();
     let mut f = f_start;
     let mut hess = DMatrix::zeros(n, n);
+    let mut steps = 0;
     for _ in 0..options.newton_polish {
         ws.frames.update(chain, q)?;
         let j = task_rows(task, &ws.frames)?;
@@ -630,6 +636,7 @@ fn newton_polish(
                     *q = trial;
                     f = ft;
                     accepted = true;
+                    steps += 1;
                     break;
                 }
             }
@@ -644,5 +651,5 @@ fn newton_polish(
     let nb = null_basis(&j, r);
     let fv = checked_gradient(criterion, &ws.frames, q, &mut ws.grad)?;
     let gr = nb.transpose() * DVector::from_column_slice(&ws.grad);
-    Ok((fv, gr.norm()))
+    Ok((fv, gr.norm(), steps))
 }

@@ -157,3 +157,20 @@ fn bad_costs_are_typed_errors() {
     assert!(cost.last_error().is_some());
     assert!(matches!(cost.checked_value(&frames), Err(RedundancyError::Failures(_))));
 }
+
+/// Regression: a single-joint cost for a joint index past the chain was reported as a
+/// `WrongLength { what: "joint index" }`; it is the input layer's index error.
+#[test]
+fn single_cost_with_joint_index_past_the_chain_is_an_index_error() {
+    let r = robot("fixtures/robots/planar3.toml", None);
+    let moments = geometry(&r.chain);
+    let model = Box::new(Calibration::uniform(3, 0.1).unwrap());
+    let e = FailureCost::single(model, PhiKind::Euclidean, moments, CostMeasure::AllLinks, 3).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            RedundancyError::Input(faultline_composite::InputError::JointIndexOutOfRange { index: 3, n: 3 })
+        ),
+        "{e:?}"
+    );
+}

@@ -65,6 +65,8 @@ pub struct Link12Out {
     pub axis_errors: Vec<[f64; 2]>,
     /// Gradient-projection iterations and stop reason of the best minimisation.
     pub iterations: usize,
+    /// Reduced-Newton polish steps after the first-order iterations.
+    pub polish_steps: usize,
     /// See `iterations`.
     pub stop: &'static str,
     /// The IK start it came from (rad).
@@ -242,6 +244,7 @@ pub fn run(dir: &Path, figures: &mut Vec<PathBuf>) -> CliResult<Link12Out> {
         positions_along_line: positions,
         axis_errors: errors,
         iterations: best.iterations,
+        polish_steps: best.polish_steps,
         stop: best.stop.as_str(),
         start_q: best.start_q.clone(),
     };
@@ -314,8 +317,8 @@ pub fn table(s: &mut String, r: &Link12Out) -> std::fmt::Result {
     )?;
     writeln!(
         s,
-        "  o_6 min {:.12e} m² ({}, {} iterations); φ·λ_min (38) {:.12e}; relative gap {:.1e}",
-        r.o6_min, r.stop, r.iterations, r.closed_form, r.relative_gap
+        "  o_6 min {:.12e} m² ({} after {} first-order iterations and {} Newton steps); φ·λ_min (38) {:.12e}; relative gap {:.1e}",
+        r.o6_min, r.stop, r.iterations, r.polish_steps, r.closed_form, r.relative_gap
     )?;
     let sv: Vec<String> = r.singular_values.iter().map(|v| format!("{v:.2e}")).collect();
     writeln!(s, "  null space of [J; H_6]: dimension {} (singular values {})", r.nullity, sv.join(", "))?;

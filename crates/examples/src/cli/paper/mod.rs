@@ -78,8 +78,10 @@ pub struct GpOut {
     pub cost: f64,
     /// The cost at the start.
     pub start_cost: f64,
-    /// Iterations taken.
+    /// First-order iterations taken.
     pub iterations: usize,
+    /// Reduced-Newton polish steps after them.
+    pub polish_steps: usize,
     /// Why it stopped (`converged`, `joint-limit`, …).
     pub stop: &'static str,
 }
@@ -92,6 +94,7 @@ impl From<&Optimum> for GpOut {
             cost: o.value,
             start_cost: o.start_value,
             iterations: o.iterations,
+            polish_steps: o.polish_steps,
             stop: o.stop.as_str(),
         }
     }
