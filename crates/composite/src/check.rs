@@ -125,6 +125,19 @@ pub enum InputError {
         /// The value.
         value: f64,
     },
+    /// A joint value (a calibration bound, a locked value) beyond [`MAX_JOINT_VALUE`]:
+    /// φ and the measures of it would overflow.
+    #[error("{quantity} of joint {joint} is {value:e}, beyond the limit {limit:e} (rad or m)")]
+    TooLarge {
+        /// Which quantity.
+        quantity: Quantity,
+        /// The joint, numbered 1..n.
+        joint: usize,
+        /// The value.
+        value: f64,
+        /// The limit, [`MAX_JOINT_VALUE`].
+        limit: f64,
+    },
     /// A joint index (a slice position, 0..n) is out of range.
     #[error("joint index {index} is out of range: the chain has joints 1..={n} at indices 0..{n}")]
     JointIndexOutOfRange {
@@ -190,10 +203,31 @@ pub fn finite(quantity: Quantity, values: &[f64], row_len: Option<usize>) -> Res
 /// assert!(magnitudes(Quantity::CalibrationBound, &[0.1, -0.2]).is_err());
 /// ```
 pub fn magnitudes(quantity: Quantity, values: &[f64]) -> Result<()> {
-    finite(quantity, values, None)?;
+    bounded(quantity, values)?;
     match values.iter().position(|v| *v < 0.0) {
         None => Ok(()),
         Some(i) => Err(InputError::Negative { quantity, joint: i + 1, value: values[i] }),
+    }
+}
+
+/// The largest joint value (rad or m) a failure model accepts: a calibration bound or a
+/// locked value beyond it would make φ = q̃² overflow the measures.
+pub const MAX_JOINT_VALUE: f64 = 1e6;
+
+/// Every value finite and at most [`MAX_JOINT_VALUE`] in magnitude.
+///
+/// ```
+/// use faultline_composite::check::{bounded, Quantity};
+/// assert!(bounded(Quantity::LockedValue, &[0.5, -3.0]).is_ok());
+/// assert!(bounded(Quantity::LockedValue, &[1e308]).is_err());
+/// ```
+pub fn bounded(quantity: Quantity, values: &[f64]) -> Result<()> {
+    finite(quantity, values, None)?;
+    match values.iter().position(|v| v.abs() > MAX_JOINT_VALUE) {
+        None => Ok(()),
+        Some(i) => {
+            Err(InputError::TooLarge { quantity, joint: i + 1, value: values[i], limit: MAX_JOINT_VALUE })
+        }
     }
 }
 

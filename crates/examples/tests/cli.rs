@@ -5,6 +5,7 @@ mod common;
 
 use common::{faultline, json, keys, root};
 use serde_json::Value;
+use std::path::PathBuf;
 
 /// `measure` on the K-1207i at its home configuration; the tests append the rest.
 const MEASURE: [&str; 5] = ["measure", "--robot", "fixtures/robots/k1207i.toml", "--q", "home"];
@@ -261,4 +262,53 @@ fn a_weighting_key_in_the_robot_file_points_to_the_flag() {
     let m =
         json(&["moments", "--robot", "fixtures/robots/planar3.toml", "--weighting", "geometry", "--json"]);
     assert_eq!(v, m);
+}
+
+/// Regression: a COLLADA mesh whose `<p>` indices run past its vertices (or whose `<input>`
+/// names a missing source) panicked inside the mesh parser; the panic text, with the build
+/// machine's paths, reached the user. Now one line, no panic text, no source paths.
+#[test]
+fn malformed_collada_prints_one_line_without_panic_text() {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("bad-collada");
+    std::fs::create_dir_all(&dir).unwrap();
+    let dae = r##"<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="m" meter="1"/></asset>
+  <library_geometries><geometry id="m" name="m"><mesh>
+    <source id="m-pos"><float_array id="m-pos-array" count="9">0 0 0 1 0 0 0 1 0</float_array>
+      <technique_common><accessor source="#m-pos-array" count="3" stride="3">
+        <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+      </accessor></technique_common></source>
+    <vertices id="m-vtx"><input semantic="POSITION" source="#SOURCE"/></vertices>
+    <triangles count="1"><input semantic="VERTEX" source="#m-vtx" offset="0"/><p>INDICES</p></triangles>
+  </mesh></geometry></library_geometries>
+  <library_visual_scenes><visual_scene id="s"><node id="n"><instance_geometry url="#m"/></node></visual_scene></library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>
+"##;
+    for (name, source, indices) in [("index", "m-pos", "0 1 99"), ("source", "no-such-source", "0 1 2")] {
+        std::fs::write(
+            dir.join(format!("{name}.dae")),
+            dae.replace("SOURCE", source).replace("INDICES", indices),
+        )
+        .unwrap();
+        let robot = dir.join(format!("{name}.toml"));
+        std::fs::write(
+            &robot,
+            format!(
+                "name = \"m\"\n[[link]]\na = 1.0\nd = 0.0\nalpha = 0.0\n[[link.objects]]\ntype = \"mesh\"\nfile = \"{name}.dae\"\n"
+            ),
+        )
+        .unwrap();
+        let out = faultline(&["moments", "--robot", robot.to_str().unwrap()]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{name}: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{name}: {err}");
+        assert!(
+            !err.contains("panicked") && !err.contains(".cargo") && !err.contains(".rs:"),
+            "{name}: {err}"
+        );
+        assert!(err.contains(&format!("{name}.dae")), "{name}: {err}");
+        assert!(out.stdout.is_empty());
+    }
 }

@@ -19,24 +19,35 @@ fn example_dir() -> PathBuf {
 
 /// Runs example `name` with `--quick` and returns its `name = value` lines.
 ///
-/// The example's binary is built by `cargo test` next to the test binaries
-/// (`target/<profile>/examples/`), but not when the tests are selected with `--test
-/// paper_examples`, and a binary left there by an earlier build may be stale. So the test
-/// asks cargo itself (the one running this test, `$CARGO`) to build and run the example
-/// with the profile this test was built with: a no-op build when it is up to date.
+/// `cargo test` (unfiltered, as CI runs it) builds every example next to the test binaries
+/// (`target/<profile>/examples/`) with the workspace's features, so that binary is run
+/// when it exists and is newer than its source. Otherwise (`cargo test --test
+/// paper_examples` does not build examples) the test asks cargo itself (`$CARGO`) to build
+/// and run it; that build resolves features for this package alone and may rebuild part of
+/// the dependency tree. (A library change since the last unfiltered `cargo test` is not
+/// seen by a filtered run: run `cargo test` once.)
 fn run(name: &str) -> BTreeMap<String, String> {
-    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     // target/<dir>/faultline: <dir> is "debug" for the dev and test profiles, "release"
     // for release (and `cargo test --release`), else the custom profile's name.
     let exe = PathBuf::from(env!("CARGO_BIN_EXE_faultline"));
-    let dir = exe.parent().and_then(Path::file_name).and_then(|s| s.to_str()).unwrap_or("debug");
-    let profile = if dir == "debug" { "test" } else { dir };
-    let out = Command::new(cargo)
-        .args(["run", "--quiet", "-p", "faultline-examples", "--profile", profile, "--example", name])
-        .args(["--", "--quick"])
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("cargo runs");
+    let built = exe.parent().map(|d| d.join("examples").join(name));
+    let source = example_dir().join(format!("{name}.rs"));
+    let modified = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    let fresh = built.as_deref().and_then(modified).zip(modified(&source)).is_some_and(|(b, s)| b >= s);
+    let out = match built.filter(|_| fresh) {
+        Some(binary) => Command::new(binary).arg("--quick").current_dir(env!("CARGO_MANIFEST_DIR")).output(),
+        None => {
+            let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+            let dir = exe.parent().and_then(Path::file_name).and_then(|s| s.to_str()).unwrap_or("debug");
+            let profile = if dir == "debug" { "test" } else { dir };
+            Command::new(cargo)
+                .args(["run", "--quiet", "-p", "faultline-examples", "--profile", profile, "--example", name])
+                .args(["--", "--quick"])
+                .current_dir(env!("CARGO_MANIFEST_DIR"))
+                .output()
+        }
+    }
+    .expect("the example runs");
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(out.status.success(), "{name} failed: {}\n{stdout}", String::from_utf8_lossy(&out.stderr));
     stdout

@@ -248,6 +248,51 @@ impl FreeSwinging {
         Ok(())
     }
 
+    /// One joint alone, in O(n) time and memory: q̃_i of the joint at `index` (0..n, joint
+    /// index+1; rad or m) returned, ∇q̃_i into `row` (n entries), its status and gravity
+    /// load in `ws` — what [`FailureModel::evaluate`] gives for that joint without its
+    /// n × n gradient (a `settle` of one joint on a long chain).
+    ///
+    /// ```
+    /// use faultline_failures::{FailureModel, FreeSwinging, Workspace};
+    /// use faultline_kinematics::{dh_chain, DhLink, Frames};
+    /// use faultline_moments::Moments;
+    /// use nalgebra::{Matrix3, Vector3};
+    /// let chain = dh_chain("pendulum", &[DhLink::revolute(1.0, 0.0, 0.0)]).unwrap();
+    /// let bob = Moments::from_inertial(1.0, Vector3::new(-0.5, 0.0, 0.0), Matrix3::zeros());
+    /// let model = FreeSwinging::new(&chain, vec![Moments::default(), bob], Vector3::new(0.0, -9.81, 0.0)).unwrap();
+    /// let frames = Frames::at(&chain, &[0.0]).unwrap();
+    /// let (mut ws, mut row) = (Workspace::new(1), vec![0.0]);
+    /// let value = model.settle_one(&frames, &mut ws, 0, &mut row).unwrap();
+    /// let (all, _) = model.joint_errors(&frames).unwrap();
+    /// assert_eq!((value, row[0]), (all.value[0], all.gradient[0]));
+    /// ```
+    pub fn settle_one(
+        &self,
+        frames: &Frames,
+        ws: &mut Workspace,
+        index: usize,
+        row: &mut [f64],
+    ) -> Result<f64> {
+        let n = self.dof();
+        check::joint_index(index, n)?;
+        check::length(Input::JointErrorGradient, n, row.len())?;
+        self.prepare(frames, ws)?;
+        row.fill(0.0);
+        let swing = self.swing(frames, ws, index)?;
+        ws.status[index] = swing.status;
+        ws.gravity_load[index] = swing.load;
+        if let Some(slope) = swing.stop_slope {
+            row[index] = slope;
+        } else if swing.status == Status::Settled {
+            self.settled_row(frames, ws, index, swing.sk, row);
+        }
+        if let Some(&v) = row.iter().find(|v| !v.is_finite()) {
+            return Err(FailuresError::NonFiniteResult { joint: index + 1, gradient: true, value: v });
+        }
+        Ok(swing.value)
+    }
+
     /// Checks the inputs' shapes and fills the outboard pass.
     fn prepare(&self, frames: &Frames, ws: &mut Workspace) -> Result<()> {
         check_frames(self.dof(), frames, ws)?;

@@ -25,11 +25,16 @@ impl Locked {
     pub fn new(locked: Vec<Option<f64>>) -> Result<Self> {
         for (i, v) in locked.iter().enumerate() {
             if let Some(v) = *v {
+                let (quantity, joint, value) = (Quantity::LockedValue, i + 1, v);
                 if !v.is_finite() {
-                    return Err(InputError::NonFinite {
-                        quantity: Quantity::LockedValue,
-                        joint: i + 1,
-                        value: v,
+                    return Err(InputError::NonFinite { quantity, joint, value }.into());
+                }
+                if v.abs() > check::MAX_JOINT_VALUE {
+                    return Err(InputError::TooLarge {
+                        quantity,
+                        joint,
+                        value,
+                        limit: check::MAX_JOINT_VALUE,
                     }
                     .into());
                 }

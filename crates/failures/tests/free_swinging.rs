@@ -700,3 +700,25 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// Regression: `settle` of one joint built the full n × n gradient (778 MB at n = 10⁴);
+    /// `settle_one` gives joint i's value, gradient row, status and load in O(n), equal to
+    /// what the all-joint evaluation gives for that joint.
+    #[test]
+    fn settle_one_equals_the_all_joint_row((chain, q, g) in scene(1, 7), pick in 0..7usize) {
+        let n = chain.dof();
+        let i = pick % n;
+        let (all, ws_all) = evaluate(&chain, &q, &g);
+        let model = FreeSwinging::from_chain(&chain, g).unwrap();
+        let frames = Frames::at(&chain, &q).unwrap();
+        let (mut ws, mut row) = (Workspace::new(n), vec![f64::NAN; n]);
+        let value = model.settle_one(&frames, &mut ws, i, &mut row).unwrap();
+        prop_assert_eq!(value, all.value[i]);
+        prop_assert_eq!(&row[..], all.gradient_row(i));
+        prop_assert_eq!(ws.status[i], ws_all.status[i]);
+        prop_assert_eq!(ws.gravity_load[i], ws_all.gravity_load[i]);
+    }
+}

@@ -144,3 +144,26 @@ fn arbitrary_strings_never_panic() {
         Ok(usize::from(past_the_model_name(&FailureSpec::parse(&valid))))
     });
 }
+
+/// Regression: `calibration:1e308` and `locked:1=1e308` built models whose φ overflowed,
+/// and the CLI printed inf/NaN; both are typed errors naming the joint and the limit.
+#[test]
+fn values_near_overflow_are_typed_errors() {
+    let robot = fixture("planar3.toml");
+    for (spec, joint, quantity) in [
+        ("calibration:1e308", 1, Quantity::CalibrationBound),
+        ("calibration:0.1,2e6,0.1", 2, Quantity::CalibrationBound),
+        ("locked:3=1e308", 3, Quantity::LockedValue),
+        ("locked:-,-,-1e7", 3, Quantity::LockedValue),
+    ] {
+        let err = parse_failure(spec, &robot).unwrap_err();
+        assert!(
+            matches!(err, FailuresError::Input(InputError::TooLarge { quantity: q, joint: j, .. }) if q == quantity && j == joint),
+            "{spec}: {err}"
+        );
+    }
+    // The largest accepted value still gives finite errors.
+    let frames = Frames::at(&robot.chain, &[0.0, 0.0, 0.0]).unwrap();
+    let (e, _) = parse_failure("locked:1=1e6", &robot).unwrap().joint_errors(&frames).unwrap();
+    assert!(e.value.iter().all(|v| v.is_finite()));
+}

@@ -186,9 +186,37 @@ impl Chain {
                 ParameterProblem::BodyCount { bodies: self.bodies.len(), joints: self.joints.len() },
             ));
         }
+        if self.joints.len() > MAX_JOINTS {
+            return Err(bad(
+                Item::Link,
+                &self.name,
+                ParameterProblem::TooManyJoints { joints: self.joints.len(), limit: MAX_JOINTS },
+            ));
+        }
+        let mut seen = std::collections::HashSet::new();
+        for j in &self.joints {
+            if !seen.insert(j.name.as_str()) {
+                return Err(bad(Item::Joint, &j.name, ParameterProblem::DuplicateName));
+            }
+        }
+        let mut seen = std::collections::HashSet::new();
+        for b in &self.bodies {
+            if !seen.insert(b.name.as_str()) {
+                return Err(bad(Item::Link, &b.name, ParameterProblem::DuplicateName));
+            }
+        }
         for j in &self.joints {
             if !iso_finite(&j.before) || !iso_finite(&j.after) {
                 return Err(bad(Item::Joint, &j.name, ParameterProblem::PlacementNotFinite));
+            }
+            for t in [&j.before, &j.after] {
+                if let Some(&v) = t.translation.vector.iter().find(|v| v.abs() > MAX_LENGTH) {
+                    return Err(bad(
+                        Item::Joint,
+                        &j.name,
+                        ParameterProblem::TooLarge { value: v, limit: MAX_LENGTH },
+                    ));
+                }
             }
             let a = j.axis.into_inner();
             if !a.iter().all(|v| v.is_finite()) || (a.norm() - 1.0).abs() > 1e-9 {
@@ -216,6 +244,41 @@ impl Chain {
                     && i.inertia_com.iter().all(|v| v.is_finite());
                 if !ok {
                     return Err(bad(Item::Link, &b.name, ParameterProblem::InertialInvalid));
+                }
+                if i.mass > MAX_MASS || i.com.amax() > MAX_LENGTH {
+                    let value = if i.mass > MAX_MASS { i.mass } else { i.com.amax() };
+                    let limit = if i.mass > MAX_MASS { MAX_MASS } else { MAX_LENGTH };
+                    return Err(bad(Item::Link, &b.name, ParameterProblem::TooLarge { value, limit }));
+                }
+                if let Some(principal) = unphysical_inertia(&i.inertia_com) {
+                    return Err(bad(Item::Link, &b.name, ParameterProblem::InertiaNotPhysical { principal }));
+                }
+            }
+            for (k, s) in b.objects.iter().enumerate() {
+                if let Some(field) = non_finite_field(&s.geometry) {
+                    return Err(bad(
+                        Item::Link,
+                        &b.name,
+                        ParameterProblem::ObjectNotFinite { object: k + 1, field },
+                    ));
+                }
+            }
+            for s in b.objects.iter().chain(&b.collision).chain(&b.visual) {
+                if let Some(d) = s.density {
+                    if !d.is_finite() || d < 0.0 {
+                        return Err(bad(
+                            Item::Link,
+                            &b.name,
+                            ParameterProblem::DensityInvalid { density: d },
+                        ));
+                    }
+                }
+                if let Some(&v) = s.pose.translation.vector.iter().find(|v| v.abs() > MAX_LENGTH) {
+                    return Err(bad(
+                        Item::Link,
+                        &b.name,
+                        ParameterProblem::TooLarge { value: v, limit: MAX_LENGTH },
+                    ));
                 }
             }
         }
@@ -276,6 +339,61 @@ pub fn joint_motion(kind: JointKind, axis: &UnitVector3<f64>, q: f64) -> Isometr
             Isometry3::from_parts(Translation3::from(axis.into_inner() * q), UnitQuaternion::identity())
         }
     }
+}
+
+/// The field of a geometry that holds a NaN or infinite number, if any.
+fn non_finite_field(g: &Geometry) -> Option<&'static str> {
+    let pts = |p: &[Point3<f64>]| p.iter().all(|p| p.iter().all(|v| v.is_finite()));
+    let bad = match g {
+        Geometry::Mesh { scale, .. } => (!scale.iter().all(|v| v.is_finite())).then_some("scale"),
+        Geometry::Box { size } => (!size.iter().all(|v| v.is_finite())).then_some("size"),
+        Geometry::Cylinder { radius, length } | Geometry::Capsule { radius, length } => {
+            if !radius.is_finite() {
+                Some("radius")
+            } else {
+                (!length.is_finite()).then_some("length")
+            }
+        }
+        Geometry::Sphere { radius } => (!radius.is_finite()).then_some("radius"),
+        Geometry::Polyline { points } => (!pts(points)).then_some("points (from/to)"),
+        Geometry::Triangles { vertices, .. } => (!pts(vertices)).then_some("vertices"),
+        Geometry::Points { points, weights } => {
+            if !pts(points) {
+                Some("points")
+            } else {
+                (!weights.iter().all(|v| v.is_finite())).then_some("weights")
+            }
+        }
+    };
+    bad
+}
+
+/// The largest length a chain accepts (m): joint placements, centres of mass and shape
+/// poses beyond it are a typed error, so that squares and sums of them stay finite.
+pub const MAX_LENGTH: f64 = 1e6;
+
+/// The most joints a chain accepts.
+pub const MAX_JOINTS: usize = 100_000;
+
+/// The largest link mass a chain accepts (kg).
+pub const MAX_MASS: f64 = 1e9;
+
+/// The principal moments of an inertia tensor about the centre of mass if it is not a
+/// physical one: not symmetric (to 1e-9 of its size), a principal moment below zero, or one
+/// larger than the sum of the other two (the triangle inequality every rigid body meets),
+/// each beyond 1e-9 of the largest.
+fn unphysical_inertia(i: &nalgebra::Matrix3<f64>) -> Option<[f64; 3]> {
+    let scale = i.amax();
+    if scale == 0.0 {
+        return None;
+    }
+    let tol = 1e-9 * scale;
+    let sym = (i - i.transpose()).amax() <= tol;
+    let e = nalgebra::SymmetricEigen::new((i + i.transpose()) / 2.0).eigenvalues;
+    let p = [e[0], e[1], e[2]];
+    let triangle = (0..3).all(|k| p[k] <= p[(k + 1) % 3] + p[(k + 2) % 3] + tol);
+    let non_negative = p.iter().all(|&v| v >= -tol);
+    (!(sym && triangle && non_negative) || scale > MAX_MASS * MAX_LENGTH * MAX_LENGTH).then_some(p)
 }
 
 fn iso_finite(t: &Isometry3<f64>) -> bool {

@@ -201,7 +201,7 @@ const INERTIAL_KEYS: &[&str] = &["mass", "com", "inertia"];
 
 /// Reads a D-H robot file (TOML); mesh paths are resolved relative to its folder.
 pub fn load_dh_file(path: &Path) -> Result<RobotDescription> {
-    let text = std::fs::read_to_string(path)
+    let text = crate::read::read_text_limited(path)
         .map_err(|source| KinematicsError::Io { path: path.to_path_buf(), source })?;
     parse_dh_robot(&text, path)
 }

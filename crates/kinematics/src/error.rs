@@ -111,7 +111,7 @@ pub enum KinematicsError {
     },
     /// The default base or tip link is ambiguous; the candidates are listed.
     #[error(
-        "{}: cannot choose the {which} link: candidates are {candidates}; name one with --{which} LINK", .path.display()
+        "{}: cannot choose the {which} link: candidates are {}; name one with --{which} LINK", .path.display(), one_line(.candidates)
     )]
     Ambiguous {
         /// The file.
@@ -124,6 +124,17 @@ pub enum KinematicsError {
     /// The tip link is not below the base link.
     #[error("{}: link '{tip}' is not below link '{base}'", .path.display())]
     NotAChain {
+        /// The file.
+        path: PathBuf,
+        /// The base link.
+        base: String,
+        /// The tip link.
+        tip: String,
+    },
+    /// The chain from the base to the tip has no movable joint (only fixed joints, or the
+    /// base is the tip): there is nothing a joint failure could move.
+    #[error("{}: the chain from link '{base}' to link '{tip}' has no movable joint (give --base/--tip of a chain with revolute, continuous or prismatic joints)", .path.display())]
+    NoMovableJoints {
         /// The file.
         path: PathBuf,
         /// The base link.
@@ -376,6 +387,45 @@ pub enum ParameterProblem {
         /// The scale as written.
         scale: [f64; 3],
     },
+    /// An interest object (`[[link.objects]]`) of the link has a NaN or infinite number.
+    #[error("object {object}: {field} is not finite")]
+    ObjectNotFinite {
+        /// The object, numbered 1.. in the order of the file.
+        object: usize,
+        /// The field holding the bad number.
+        field: &'static str,
+    },
+    /// More joints than a chain accepts.
+    #[error("{joints} joints is more than the limit of {limit}")]
+    TooManyJoints {
+        /// Joints given.
+        joints: usize,
+        /// The limit, [`crate::chain::MAX_JOINTS`].
+        limit: usize,
+    },
+    /// Two joints, or two links, of the chain have the same name.
+    #[error("the name is used twice")]
+    DuplicateName,
+    /// A length (m) or mass (kg) beyond what the chain accepts.
+    #[error("{value:e} is beyond the limit {limit:e} (lengths in m, masses in kg)")]
+    TooLarge {
+        /// The value as given.
+        value: f64,
+        /// The limit ([`crate::chain::MAX_LENGTH`] or [`crate::chain::MAX_MASS`]).
+        limit: f64,
+    },
+    /// An inertia tensor about the centre of mass that no rigid body has.
+    #[error("inertia has principal moments {principal:?} kg·m²: they must be symmetric, non-negative and each at most the sum of the other two")]
+    InertiaNotPhysical {
+        /// Its principal moments (of the symmetric part), kg·m².
+        principal: [f64; 3],
+    },
+    /// A shape's density is negative or not finite.
+    #[error("density {density} must be finite and not negative")]
+    DensityInvalid {
+        /// The density as given.
+        density: f64,
+    },
     /// A placement composed while merging links overflowed.
     #[error("a merged placement is not finite")]
     MergedPlacementNotFinite,
@@ -457,6 +507,27 @@ pub enum UrdfProblem {
         /// The deepest nesting accepted.
         max: usize,
     },
+    /// The file is empty (or whitespace only).
+    #[error("the file is empty")]
+    Empty,
+    /// The file does not start with an XML element (TOML, binary data, …).
+    #[error("not XML: the first non-blank character is '{first}', not '<'")]
+    NotXml {
+        /// The first non-blank character.
+        first: char,
+    },
+    /// The root element is not `<robot>`.
+    #[error("the root element is <{root}>, not <robot>")]
+    RootNotRobot {
+        /// The root element's name.
+        root: String,
+    },
+    /// The XML ends with elements still open (a truncated file).
+    #[error("the XML ends with {open} element(s) not closed (truncated file?)")]
+    Truncated {
+        /// Elements left open.
+        open: usize,
+    },
     /// The robot has no `<link>`.
     #[error("the robot has no <link>")]
     NoLinks,
@@ -470,6 +541,26 @@ pub enum UrdfProblem {
     #[error("two joints are named '{joint}'")]
     DuplicateJoint {
         /// The name.
+        joint: String,
+    },
+    /// A `<mimic>` names its own joint.
+    #[error("joint '{joint}' mimics itself")]
+    MimicSelf {
+        /// The joint.
+        joint: String,
+    },
+    /// A `<mimic>` names a joint that does not exist.
+    #[error("joint '{joint}' mimics joint '{mimicked}', which does not exist")]
+    MimicMissing {
+        /// The joint.
+        joint: String,
+        /// The joint named.
+        mimicked: String,
+    },
+    /// Following `<mimic>` from a joint comes back to a joint already passed.
+    #[error("the <mimic> chain from joint '{joint}' is a cycle")]
+    MimicCycle {
+        /// The joint whose mimic chain loops.
         joint: String,
     },
     /// A joint names a link that does not exist.
@@ -555,10 +646,17 @@ fn location(line: Option<usize>, column: Option<usize>) -> String {
     }
 }
 
-/// The text on one line (runs of whitespace, newlines included, become one space).
-#[cfg(any(feature = "dh-file", feature = "urdf"))]
+/// The most characters of a dependency's message or of a user's text echoed in an error.
+pub const MAX_ECHO: usize = 240;
+
+/// `s` on one line (runs of whitespace made one space), cut to [`MAX_ECHO`] characters with
+/// `…` when longer.
 pub(crate) fn one_line(s: &str) -> String {
-    s.split_whitespace().collect::<Vec<_>>().join(" ")
+    let joined = s.split_whitespace().collect::<Vec<_>>().join(" ");
+    if joined.chars().count() <= MAX_ECHO {
+        return joined;
+    }
+    joined.chars().take(MAX_ECHO).chain(std::iter::once('…')).collect()
 }
 
 /// Shorthand for results of this crate.

@@ -23,6 +23,7 @@ pub mod ik;
 pub mod joint_kind;
 pub mod notice;
 pub mod package;
+pub mod read;
 pub mod robot;
 #[cfg(feature = "proptest")]
 pub mod strategies;

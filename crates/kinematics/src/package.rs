@@ -7,8 +7,11 @@
 //!    the folder itself if it is named NAME or its `package.xml` says `<name>NAME</name>`,
 //!    then its subfolder `NAME`, then any folder up to three levels below it whose
 //!    `package.xml` names NAME;
-//! 2. walking up from the robot file's folder to the file-system root: each folder that
-//!    is named NAME or whose `package.xml` names NAME, or that holds a subfolder NAME.
+//! 2. walking up from the robot file's folder, at most [`MAX_WALK_UP`] folders, never to
+//!    the file-system root or the home folder, and no further than the first folder that
+//!    holds `.git` (a repository's root): each folder that is named NAME or whose
+//!    `package.xml` names NAME, or that holds a subfolder NAME. So a package called `etc`
+//!    never resolves to `/etc`.
 //!
 //! Only the package has to exist: the file inside it is not checked here (a missing mesh
 //! is reported when a mesh is actually loaded).
@@ -18,6 +21,25 @@ use std::path::{Component, Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
 use crate::error::{KinematicsError, Result};
+
+/// How many folders, the robot file's own first, the upward walk looks at.
+pub const MAX_WALK_UP: usize = 8;
+
+/// The folders of the upward walk from `start`, nearest first (see the module docs).
+fn walk_up(start: &Path) -> Vec<PathBuf> {
+    let home = std::env::var_os("HOME").map(PathBuf::from);
+    let mut out = Vec::new();
+    for folder in start.ancestors().take(MAX_WALK_UP) {
+        if folder.parent().is_none() || home.as_deref() == Some(folder) {
+            break;
+        }
+        out.push(folder.to_path_buf());
+        if folder.join(".git").exists() {
+            break;
+        }
+    }
+    out
+}
 
 /// How deep below a search-path folder `package.xml` files are looked for.
 const CRAWL_DEPTH: usize = 3;
@@ -81,7 +103,7 @@ impl PackageResolver {
         let start = if base_dir.as_os_str().is_empty() { PathBuf::from(".") } else { base_dir.clone() };
         let start = std::path::absolute(&start).unwrap_or(start);
         let start: PathBuf = start.components().collect();
-        let ancestors = start.ancestors().map(Path::to_path_buf).collect();
+        let ancestors = walk_up(&start);
         PackageResolver { source: source.to_path_buf(), base_dir, search, ancestors, cache: Arc::default() }
     }
 

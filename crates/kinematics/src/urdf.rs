@@ -45,7 +45,7 @@ use crate::package::PackageResolver;
 /// Reads a URDF and extracts the serial chain from the base link to the tip link (see the
 /// module docs for the rules).
 pub fn load_urdf(path: &Path, options: &LoadOptions) -> Result<RobotDescription> {
-    let text = std::fs::read_to_string(path)
+    let text = crate::read::read_text_limited(path)
         .map_err(|source| KinematicsError::Io { path: path.to_path_buf(), source })?;
     parse_urdf(&text, path, options)
 }
@@ -89,8 +89,21 @@ struct Urdf<'p> {
 impl<'p> Urdf<'p> {
     fn parse(text: &str, path: &'p Path) -> Result<Self> {
         let bad = |problem: UrdfProblem| KinematicsError::Urdf { path: path.to_path_buf(), problem };
-        if xml_depth(text) > MAX_DEPTH {
+        let body = text.trim_start_matches('\u{feff}').trim_start();
+        match body.chars().next() {
+            None => return Err(bad(UrdfProblem::Empty)),
+            Some(c) if c != '<' => return Err(bad(UrdfProblem::NotXml { first: c })),
+            _ => {}
+        }
+        let shape = xml_shape(text);
+        if shape.max_depth > MAX_DEPTH {
             return Err(bad(UrdfProblem::TooDeep { max: MAX_DEPTH }));
+        }
+        if let Some(root) = shape.root.filter(|r| r != "robot") {
+            return Err(bad(UrdfProblem::RootNotRobot { root: crate::error::one_line(&root) }));
+        }
+        if shape.open_at_end > 0 {
+            return Err(bad(UrdfProblem::Truncated { open: shape.open_at_end }));
         }
         let robot = urdf_rs::read_from_string(text)
             .map_err(|source| KinematicsError::UrdfXml { path: path.to_path_buf(), source })?;
@@ -107,6 +120,45 @@ impl<'p> Urdf<'p> {
         for j in &robot.joints {
             if joint_names.insert(j.name.as_str(), ()).is_some() {
                 return Err(bad(UrdfProblem::DuplicateJoint { joint: j.name.clone() }));
+            }
+        }
+        // Mimic joints: each names another existing joint, and following them never loops
+        // (each joint visited once: 0 unseen, 1 on the current path, 2 known to end).
+        let index: HashMap<&str, usize> =
+            robot.joints.iter().enumerate().map(|(i, j)| (j.name.as_str(), i)).collect();
+        let mut target = vec![None; robot.joints.len()];
+        for (ji, j) in robot.joints.iter().enumerate() {
+            let Some(m) = &j.mimic else { continue };
+            if m.joint == j.name {
+                return Err(bad(UrdfProblem::MimicSelf { joint: j.name.clone() }));
+            }
+            match index.get(m.joint.as_str()) {
+                Some(&t) => target[ji] = Some(t),
+                None => {
+                    return Err(bad(UrdfProblem::MimicMissing {
+                        joint: j.name.clone(),
+                        mimicked: m.joint.clone(),
+                    }))
+                }
+            }
+        }
+        let mut state = vec![0u8; robot.joints.len()];
+        for start in 0..robot.joints.len() {
+            let mut path = Vec::new();
+            let mut cur = Some(start);
+            while let Some(k) = cur {
+                match state[k] {
+                    2 => break,
+                    1 => return Err(bad(UrdfProblem::MimicCycle { joint: robot.joints[k].name.clone() })),
+                    _ => {
+                        state[k] = 1;
+                        path.push(k);
+                        cur = target[k];
+                    }
+                }
+            }
+            for k in path {
+                state[k] = 2;
             }
         }
         let n_links = robot.links.len();
@@ -512,6 +564,13 @@ impl<'p> Urdf<'p> {
             notices.push(Notice::IgnoredLinks { base: self.name(base).to_string(), links });
         }
 
+        if joints.is_empty() {
+            return Err(KinematicsError::NoMovableJoints {
+                path: self.path.to_path_buf(),
+                base: self.name(base).to_string(),
+                tip: self.name(tip).to_string(),
+            });
+        }
         let chain = Chain {
             name: self.robot.name.clone(),
             base: Isometry3::identity(),
@@ -599,9 +658,18 @@ fn shape(pose: Isometry3<f64>, g: &urdf_rs::Geometry, resolver: &PackageResolver
 
 /// An upper bound on the element nesting depth of XML text (counts `<x` opens, `</x` and
 /// `/>` closes; skips comments, `<?..?>` and `<!..>`), cheap and never failing.
-fn xml_depth(text: &str) -> usize {
+/// What a quick scan of the XML's tags sees: the deepest nesting, the elements left open
+/// at the end, and the root element's name.
+struct XmlShape {
+    max_depth: usize,
+    open_at_end: usize,
+    root: Option<String>,
+}
+
+fn xml_shape(text: &str) -> XmlShape {
     let b = text.as_bytes();
     let (mut depth, mut max, mut i) = (0usize, 0usize, 0usize);
+    let mut root = None;
     while i < b.len() {
         if b[i] != b'<' {
             i += 1;
@@ -617,14 +685,22 @@ fn xml_depth(text: &str) -> usize {
             i += 2;
         } else {
             let end = find(rest, b">").unwrap_or(rest.len());
-            if end == 0 || rest[end - 1] != b'/' {
+            if root.is_none() && depth == 0 {
+                let name: String = String::from_utf8_lossy(&rest[1..end.min(rest.len())])
+                    .chars()
+                    .take_while(|c| !c.is_whitespace() && *c != '/' && *c != '>')
+                    .take(64)
+                    .collect();
+                root = Some(name);
+            }
+            if end == 0 || end == rest.len() || rest[end - 1] != b'/' {
                 depth += 1;
                 max = max.max(depth);
             }
             i += end.max(1);
         }
     }
-    max
+    XmlShape { max_depth: max, open_at_end: depth, root }
 }
 
 fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {
@@ -636,11 +712,16 @@ mod tests {
     use super::*;
 
     #[test]
-    fn xml_depth_counts_nesting() {
-        assert_eq!(xml_depth("<robot><link name='a'/><link><visual></visual></link></robot>"), 3);
-        assert_eq!(xml_depth("<?xml version='1.0'?><!-- <a><b><c> --><robot/>"), 0);
-        assert_eq!(xml_depth("<a><b>"), 2);
-        assert_eq!(xml_depth(""), 0);
-        assert_eq!(xml_depth("<"), 1);
+    fn xml_shape_counts_nesting_open_elements_and_the_root() {
+        let s = xml_shape("<robot><link name='a'/><link><visual></visual></link></robot>");
+        assert_eq!((s.max_depth, s.open_at_end, s.root.as_deref()), (3, 0, Some("robot")));
+        let s = xml_shape("<?xml version='1.0'?><!-- <a><b><c> --><robot/>");
+        assert_eq!((s.max_depth, s.open_at_end, s.root.as_deref()), (0, 0, Some("robot")));
+        let s = xml_shape("<a><b>");
+        assert_eq!((s.max_depth, s.open_at_end, s.root.as_deref()), (2, 2, Some("a")));
+        let s = xml_shape("");
+        assert_eq!((s.max_depth, s.open_at_end, s.root), (0, 0, None));
+        assert_eq!(xml_shape("<").open_at_end, 1);
+        assert_eq!(xml_shape("<robot name='x'><link name='a'").open_at_end, 2);
     }
 }

@@ -81,7 +81,8 @@ fn search_folders_match_names_manifests_and_nested_manifests() {
             assert_eq!(folders[0], dir.join("self_pkg_folder").to_str().unwrap());
             assert_eq!(folders[1], dir.join("ws").to_str().unwrap());
             assert_eq!(folders[2], dir.join("elsewhere").to_str().unwrap());
-            assert_eq!(*folders.last().unwrap(), "/");
+            // The upward walk stops below the file-system root (issue 11).
+            assert!(!folders.contains(&"/"), "{folders:?}");
         }
         other => panic!("expected PackageNotFound, got {other:?}"),
     }
@@ -181,4 +182,21 @@ fn env_child() {
         ]
     );
     println!("env_child checked");
+}
+
+/// Regression: the upward walk went to the file-system root, so `package://etc/passwd`
+/// resolved to `/etc/passwd`. The walk stops below the root (and at a repository's root).
+#[test]
+fn a_package_named_like_a_root_folder_does_not_resolve_to_it() {
+    let dir = scratch("walk-root");
+    let r = PackageResolver::with_search_path(&dir.join("robot.urdf"), vec![]);
+    let e = r.resolve("package://etc/passwd").unwrap_err();
+    assert!(matches!(e, KinematicsError::PackageNotFound { .. }), "{e}");
+    assert!(r.searched().iter().all(|p| p.parent().is_some()), "{:?}", r.searched());
+    // A repository root ends the walk: nothing above it is searched.
+    std::fs::create_dir_all(dir.join("repo/.git")).unwrap();
+    std::fs::create_dir_all(dir.join("repo/robots/arm")).unwrap();
+    let r = PackageResolver::with_search_path(&dir.join("repo/robots/arm/arm.urdf"), vec![]);
+    let last = r.searched().last().cloned().unwrap();
+    assert!(last.ends_with("repo"), "{last:?}");
 }

@@ -243,3 +243,88 @@ fn truncated_file_never_panics() {
         Ok(usize::from(parse_dh_robot(&text, Path::new("cut.toml")).is_ok()))
     });
 }
+
+/// One D-H link with the given extra TOML after its parameters.
+fn one_link(extra: &str) -> String {
+    format!("name = \"x\"\n[[link]]\nname = \"l1\"\na = 1.0\nd = 0.0\nalpha = 0.0\n{extra}")
+}
+
+/// Regression: a negative or non-positive-definite inertia tensor loaded and gave negative
+/// inertias; it is a typed error naming the link, with the principal moments.
+#[test]
+fn negative_or_unphysical_inertia_is_an_error() {
+    for inertia in [
+        "[[-0.1, 0, 0], [0, 0.1, 0], [0, 0, 0.1]]", // negative principal moment
+        "[[1.0, 0, 0], [0, 0.1, 0], [0, 0, 0.1]]",  // 1.0 > 0.1 + 0.1: no rigid body
+    ] {
+        let e = err(&one_link(&format!("[link.inertial]\nmass = 1.0\ninertia = {inertia}\n")));
+        assert!(
+            matches!(&e, KinematicsError::InvalidParameter {
+                name, problem: ParameterProblem::InertiaNotPhysical { .. }, ..
+            } if name == "l1"),
+            "{inertia}: {e}"
+        );
+    }
+    // A thin rod (two equal moments, one zero) is physical.
+    parse_dh_robot(
+        &one_link("[link.inertial]\nmass = 1.0\ninertia = [[0.1, 0, 0], [0, 0.1, 0], [0, 0, 0.0]]\n"),
+        Path::new("ok.toml"),
+    )
+    .unwrap();
+}
+
+/// Regression: a negative object density loaded and gave negative masses.
+#[test]
+fn negative_density_is_an_error() {
+    let e = err(&one_link("[[link.objects]]\ntype = \"sphere\"\nradius = 0.1\ndensity = -1.0\n"));
+    assert!(
+        matches!(
+            &e,
+            KinematicsError::InvalidParameter { problem: ParameterProblem::DensityInvalid { .. }, .. }
+        ),
+        "{e}"
+    );
+}
+
+/// Regression: two D-H links (or joints) with the same name loaded silently.
+#[test]
+fn duplicate_link_or_joint_names_are_an_error() {
+    let text = "name = \"x\"\n[[link]]\nname = \"l\"\na = 1.0\nd = 0.0\nalpha = 0.0\n[[link]]\nname = \"l\"\na = 1.0\nd = 0.0\nalpha = 0.0\n";
+    let e = err(text);
+    assert!(
+        matches!(&e, KinematicsError::InvalidParameter { name, item: Item::Link, problem: ParameterProblem::DuplicateName, .. } if name == "l"),
+        "{e}"
+    );
+    let text = "name = \"x\"\n[[link]]\njoint = \"j\"\na = 1.0\nd = 0.0\nalpha = 0.0\n[[link]]\njoint = \"j\"\na = 1.0\nd = 0.0\nalpha = 0.0\n";
+    let e = err(text);
+    assert!(
+        matches!(&e, KinematicsError::InvalidParameter { name, item: Item::Joint, problem: ParameterProblem::DuplicateName, .. } if name == "j"),
+        "{e}"
+    );
+}
+
+/// Regression: a D-H length of 1e308 loaded and printed inf/NaN downstream.
+#[test]
+fn lengths_near_overflow_are_an_error() {
+    let e = err("name = \"x\"\n[[link]]\na = 1e308\nd = 0.0\nalpha = 0.0\n");
+    assert!(
+        matches!(&e, KinematicsError::InvalidParameter { problem: ParameterProblem::TooLarge { .. }, .. }),
+        "{e}"
+    );
+}
+
+/// Regression: NaN in an object's point named neither the file nor the field.
+#[test]
+fn non_finite_object_numbers_name_the_file_link_object_and_field() {
+    let e = err(&one_link(
+        "[[link.objects]]\ntype = \"box\"\nsize = [0.1, 0.1, 0.1]\n[[link.objects]]\ntype = \"segment\"\nfrom = [0.0, nan, 0.0]\nto = [1.0, 0.0, 0.0]\n",
+    ));
+    assert!(
+        matches!(&e, KinematicsError::InvalidParameter {
+            name, problem: ParameterProblem::ObjectNotFinite { object: 2, .. }, ..
+        } if name == "l1"),
+        "{e}"
+    );
+    let text = e.to_string();
+    assert!(text.contains("bad.toml") && text.contains("object 2") && text.contains("from/to"), "{text}");
+}

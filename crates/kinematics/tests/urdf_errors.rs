@@ -64,7 +64,15 @@ fn malformed_xml_is_a_urdf_error() {
     ] {
         match parse(text, &opts(None, None)) {
             Err(KinematicsError::UrdfXml { path, .. })
-            | Err(KinematicsError::Urdf { path, problem: UrdfProblem::NoLinks }) => {
+            | Err(KinematicsError::Urdf {
+                path,
+                problem:
+                    UrdfProblem::NoLinks
+                    | UrdfProblem::Empty
+                    | UrdfProblem::NotXml { .. }
+                    | UrdfProblem::Truncated { .. }
+                    | UrdfProblem::RootNotRobot { .. },
+            }) => {
                 assert_eq!(path, PathBuf::from("/nonexistent/test.urdf"))
             }
             other => panic!("{text:?}: expected UrdfXml, got {other:?}"),
@@ -339,18 +347,18 @@ fn nan_or_infinite_numbers_are_invalid() {
     // Finite numbers whose composition overflows.
     let overflow = r#"<robot name="t"><link name="a"/><link name="b"/><link name="c"><visual>
       <geometry><sphere radius="1"/></geometry></visual></link>
-      <joint name="f1" type="fixed"><parent link="a"/><child link="b"/><origin xyz="1e308 0 0"/></joint>
+      <joint name="f1" type="continuous"><parent link="a"/><child link="b"/><origin xyz="1e308 0 0"/><axis xyz="0 0 1"/></joint>
       <joint name="f2" type="fixed"><parent link="b"/><child link="c"/><origin xyz="1e308 0 0"/></joint></robot>"#;
     assert!(matches!(
         parse(overflow, &opts(None, None)),
         Err(KinematicsError::InvalidParameter {
-            problem: P::MergedPlacementNotFinite | P::ToolOrBaseNotFinite,
+            problem: P::MergedPlacementNotFinite | P::ToolOrBaseNotFinite | P::TooLarge { .. },
             ..
         })
     ));
     assert!(matches!(
         parse(overflow, &opts(None, Some("b"))),
-        Err(KinematicsError::InvalidParameter { item: Item::Link, name, .. }) if name == "a"
+        Err(KinematicsError::InvalidParameter { item: Item::Joint, name, problem: P::TooLarge { .. }, .. }) if name == "f1"
     ));
     let bad_radius = r#"<robot name="t"><link name="a"><visual>
       <geometry><cylinder radius="-1" length="1"/></geometry></visual></link></robot>"#;
@@ -378,7 +386,10 @@ fn zero_axis_is_invalid() {
     let h = std::f64::consts::FRAC_1_SQRT_2;
     assert!((r.chain.joints[0].axis.into_inner() - nalgebra::Vector3::new(0.0, h, h)).norm() < 1e-15);
     // A fixed joint's axis is irrelevant; a non-unit axis is normalized.
-    assert!(parse(&one_joint("fixed", r#"<axis xyz="0 0 0"/>"#), &opts(None, None)).is_ok());
+    let fixed_zero_axis = arm(
+        r#"<link name="d"/><joint name="f" type="fixed"><parent link="c"/><child link="d"/><axis xyz="0 0 0"/></joint>"#,
+    );
+    assert!(parse(&fixed_zero_axis, &opts(None, Some("d"))).is_ok());
     let r =
         parse(&one_joint("revolute", &format!(r#"<axis xyz="0 3 4"/>{LIM}"#)), &opts(None, None)).unwrap();
     assert!((r.chain.joints[0].axis.into_inner() - nalgebra::Vector3::new(0.0, 0.6, 0.8)).norm() < 1e-15);
@@ -403,7 +414,8 @@ fn unknown_package_is_package_not_found() {
     }
     // A missing mesh file in a relative path is not an error here.
     let rel = r#"<robot name="t"><link name="a"><visual><geometry>
-      <mesh filename="meshes/missing.stl"/></geometry></visual></link></robot>"#;
+      <mesh filename="meshes/missing.stl"/></geometry></visual></link><link name="b"/>
+      <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint></robot>"#;
     assert!(parse(rel, &opts(None, None)).is_ok());
 }
 
@@ -508,4 +520,83 @@ proptest! {
         let name = |k: usize| (k < 8).then(|| format!("l{k}"));
         let _ = parse(&s, &LoadOptions { base: name(base), tip: name(tip), package_paths: vec![] });
     }
+}
+
+/// Regression: a chain with no movable joint (only fixed joints, or base = tip) printed an
+/// empty table; it is a typed error naming base and tip.
+#[test]
+fn chain_without_movable_joints_is_an_error() {
+    let fixed = r#"<robot name="t"><link name="a"/><link name="b"/>
+  <joint name="j" type="fixed"><parent link="a"/><child link="b"/></joint></robot>"#;
+    let e = parse(fixed, &opts(None, Some("b"))).unwrap_err();
+    assert!(
+        matches!(&e, KinematicsError::NoMovableJoints { base, tip, .. } if base == "a" && tip == "b"),
+        "{e}"
+    );
+    let e = parse(&arm(""), &opts(Some("b"), Some("b"))).unwrap_err();
+    assert!(matches!(&e, KinematicsError::NoMovableJoints { .. }), "{e}");
+}
+
+/// Regression: `<mimic>` naming a missing joint, itself, or a cycle was accepted.
+#[test]
+fn mimic_missing_self_or_cycle_is_an_error() {
+    let extra = |m: &str| {
+        arm(&format!(
+            r#"<link name="d"/><link name="e"/>
+  <joint name="m1" type="revolute"><parent link="a"/><child link="d"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/><mimic joint="{m}"/></joint>
+  <joint name="m2" type="revolute"><parent link="a"/><child link="e"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/><mimic joint="m1"/></joint>"#
+        ))
+    };
+    let e = parse(&extra("nope"), &opts(None, Some("c"))).unwrap_err();
+    assert!(matches!(&e, KinematicsError::Urdf { problem: UrdfProblem::MimicMissing { .. }, .. }), "{e}");
+    let e = parse(&extra("m1"), &opts(None, Some("c"))).unwrap_err();
+    assert!(matches!(&e, KinematicsError::Urdf { problem: UrdfProblem::MimicSelf { .. }, .. }), "{e}");
+    let e = parse(&extra("m2"), &opts(None, Some("c"))).unwrap_err();
+    assert!(matches!(&e, KinematicsError::Urdf { problem: UrdfProblem::MimicCycle { .. }, .. }), "{e}");
+    // A mimic of a real joint is fine (held off the chain).
+    parse(&extra("j1"), &opts(None, Some("c"))).unwrap();
+}
+
+/// Regression: truncated XML, non-XML and TOML in a .urdf all said "No elements found";
+/// each now says what it is.
+#[test]
+fn empty_truncated_non_xml_and_wrong_root_say_what_they_are() {
+    let problem = |text: &str| match parse(text, &opts(None, None)).unwrap_err() {
+        KinematicsError::Urdf { problem, .. } => problem,
+        other => panic!("{text:?}: {other}"),
+    };
+    assert_eq!(problem("  \n"), UrdfProblem::Empty);
+    assert_eq!(problem("name = \"toml\"\n[[link]]\n"), UrdfProblem::NotXml { first: 'n' });
+    assert_eq!(problem("<html><body/></html>"), UrdfProblem::RootNotRobot { root: "html".into() });
+    let full = arm("");
+    let cut = &full[..full.len() / 2];
+    assert!(matches!(problem(cut), UrdfProblem::Truncated { open } if open >= 1), "{cut}");
+}
+
+/// Regression: a URDF reader message could run to tens of kilobytes on one line; what an
+/// error echoes is capped.
+#[test]
+fn long_reader_messages_are_capped() {
+    let name = "x".repeat(20_000);
+    let text =
+        format!(r#"<robot name="t"><link name="a"/><joint name="{name}" type="bogus"></joint></robot>"#);
+    let e = parse(&text, &opts(None, None)).unwrap_err();
+    assert!(e.to_string().chars().count() < 600, "{} characters", e.to_string().len());
+}
+
+/// Regression: 10⁴ tip candidates were all listed in one message (hundreds of kB).
+#[test]
+fn many_tip_candidates_are_capped_in_the_message() {
+    let mut text = String::from(r#"<robot name="t"><link name="a"/>"#);
+    for k in 0..2000 {
+        text += &format!(
+            r#"<link name="leaf{k}"/><joint name="j{k}" type="revolute"><parent link="a"/><child link="leaf{k}"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>"#
+        );
+    }
+    text += "</robot>";
+    let e = parse(&text, &opts(None, None)).unwrap_err();
+    assert!(matches!(e, KinematicsError::Ambiguous { .. }), "{e}");
+    assert!(e.to_string().chars().count() < 600, "{} characters", e.to_string().chars().count());
 }

@@ -60,10 +60,47 @@ pub enum MomentsError {
         source: std::io::Error,
     },
     /// The mesh parser panicked on the file (caught).
-    #[error("{}: cannot parse mesh file: the mesh parser panicked", .path.display())]
+    #[error("{}: cannot parse mesh file: malformed content (the mesh parser failed on it, e.g. an index past the vertex count or a reference to a missing source)", .path.display())]
     ParserPanicked {
         /// The mesh file.
         path: PathBuf,
+    },
+    /// A mesh file with more triangles than [`crate::load::MAX_TRIANGLES`].
+    #[error("{}: {triangles} triangles is more than the limit of {limit}", .path.display())]
+    TooManyTriangles {
+        /// The mesh file.
+        path: PathBuf,
+        /// Triangles in the file.
+        triangles: usize,
+        /// The limit.
+        limit: usize,
+    },
+    /// A mesh file whose extension is none of STL, OBJ, DAE, and whose content is not COLLADA.
+    #[error("{}: unsupported mesh format '{extension}' (faultline reads .stl, .obj and .dae)", .path.display())]
+    UnsupportedFormat {
+        /// The mesh file.
+        path: PathBuf,
+        /// Its extension as written (empty when it has none).
+        extension: String,
+    },
+    /// A mesh path that names a directory (e.g. an empty `filename` in a URDF).
+    #[error("{}: the mesh path names a directory, not a file (is the filename empty?)", .path.display())]
+    IsDirectory {
+        /// The path.
+        path: PathBuf,
+    },
+    /// A binary STL whose length disagrees with the triangle count in its header (a
+    /// truncated or padded file), and that is not ASCII STL either.
+    #[error("{}: binary STL is {got} bytes but its header counts {triangles} triangles ({expected} bytes): the file is truncated or corrupt", .path.display())]
+    StlLength {
+        /// The mesh file.
+        path: PathBuf,
+        /// Triangles the header counts (0 when the file is shorter than the 84-byte header).
+        triangles: u64,
+        /// Bytes that count needs (84 + 50 per triangle).
+        expected: u64,
+        /// Bytes in the file.
+        got: u64,
     },
     /// A COLLADA file is not UTF-8 or UTF-16 text.
     #[error("{}: cannot parse mesh file: the file is not UTF-8 or UTF-16 text", .path.display())]

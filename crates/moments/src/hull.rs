@@ -16,7 +16,7 @@ pub fn convex_hull(points: &[Point3<f64>], path: &Path) -> Result<TriangleMesh> 
         return Err(err(HullProblem::TooFewPoints { count: points.len() }));
     }
     let pts = points.to_vec();
-    let out = std::panic::catch_unwind(move || parry3d_f64::transformation::try_convex_hull(&pts))
+    let out = crate::guard::quietly(move || parry3d_f64::transformation::try_convex_hull(&pts))
         .map_err(|_| err(HullProblem::Panicked))?
         .map_err(|e| err(HullProblem::Failed { kind: failure(&e) }))?;
     let (vertices, idx) = out;

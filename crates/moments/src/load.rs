@@ -13,6 +13,9 @@ use crate::mesh::TriangleMesh;
 use crate::notice::{MeshNotice, Notice};
 use crate::policy::{MeshObject, MeshPolicy};
 
+/// The most triangles a mesh file may hold (all its parts together).
+pub const MAX_TRIANGLES: usize = 20_000_000;
+
 /// Size (bounding-box diagonal, m) above which a mesh is reported as likely in millimetres.
 pub const LARGE_MESH: f64 = 10.0;
 
@@ -21,8 +24,11 @@ pub const LARGE_MESH: f64 = 10.0;
 /// vertices. The result is in the file's frame, in m (after scaling).
 pub fn load_mesh(path: &Path, scale: &Vector3<f64>) -> Result<TriangleMesh> {
     check_scale(path, scale)?;
-    let bytes =
-        std::fs::read(path).map_err(|source| MomentsError::Io { path: path.to_path_buf(), source })?;
+    if path.is_dir() {
+        return Err(MomentsError::IsDirectory { path: path.to_path_buf() });
+    }
+    let bytes = faultline_kinematics::read::read_limited(path)
+        .map_err(|source| MomentsError::Io { path: path.to_path_buf(), source })?;
     parse_mesh(&bytes, path, scale)
 }
 
@@ -43,6 +49,10 @@ pub fn parse_mesh(bytes: &[u8], path: &Path, scale: &Vector3<f64>) -> Result<Tri
         return Err(MomentsError::NoVolume { path: p(), reason: NoVolumeReason::EmptyFile });
     }
     let parts = if is_collada(bytes, path) { collada_parts(bytes, path)? } else { plain_parts(bytes, path)? };
+    let count: usize = parts.iter().map(|p| p.faces.len()).sum();
+    if count > MAX_TRIANGLES {
+        return Err(MomentsError::TooManyTriangles { path: p(), triangles: count, limit: MAX_TRIANGLES });
+    }
     let mut vertices: Vec<Point3<f64>> = Vec::new();
     let mut triangles: Vec<[usize; 3]> = Vec::new();
     let mirror_scale = scale.x * scale.y * scale.z < 0.0;
@@ -76,13 +86,40 @@ struct Part {
 fn load_scene(bytes: &[u8], path: &Path) -> Result<mesh_loader::Scene> {
     let owned = bytes.to_vec();
     let name = path.to_path_buf();
-    std::panic::catch_unwind(move || mesh_loader::Loader::default().load_from_slice(&owned, &name))
+    crate::guard::quietly(move || mesh_loader::Loader::default().load_from_slice(&owned, &name))
         .map_err(|_| MomentsError::ParserPanicked { path: path.to_path_buf() })?
         .map_err(|source| MomentsError::MeshParse { path: path.to_path_buf(), source })
 }
 
+/// A binary STL's length must match its header's triangle count (84 + 50 per triangle);
+/// a file that does not, and does not start with `solid` (ASCII STL), is an error — the
+/// parser would read a truncated file silently.
+fn check_stl_length(bytes: &[u8], path: &Path) -> Result<()> {
+    let triangles = if bytes.len() >= 84 {
+        u64::from(u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]))
+    } else {
+        0
+    };
+    let expected = 84 + 50 * triangles;
+    if bytes.len() as u64 == expected || bytes.trim_ascii_start().starts_with(b"solid") {
+        return Ok(());
+    }
+    Err(MomentsError::StlLength { path: path.to_path_buf(), triangles, expected, got: bytes.len() as u64 })
+}
+
 /// STL and OBJ: every sub-mesh as it is.
 fn plain_parts(bytes: &[u8], path: &Path) -> Result<Vec<Part>> {
+    let extension = path.extension().and_then(|e| e.to_str()).unwrap_or_default().to_ascii_lowercase();
+    match extension.as_str() {
+        "stl" => check_stl_length(bytes, path)?,
+        "obj" => {}
+        _ => {
+            return Err(MomentsError::UnsupportedFormat {
+                path: path.to_path_buf(),
+                extension: path.extension().map(|e| e.to_string_lossy().into_owned()).unwrap_or_default(),
+            })
+        }
+    }
     let scene = load_scene(bytes, path)?;
     Ok(scene
         .meshes

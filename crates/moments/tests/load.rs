@@ -349,6 +349,7 @@ fn bad_inputs_are_typed_errors_naming_the_file() {
         let e = solid_of(&p, one, MeshPolicy::Hull).unwrap_err();
         assert!(
             matches!(&e, MomentsError::MeshParse { path, .. } | MomentsError::NotText { path }
+                | MomentsError::StlLength { path, .. } | MomentsError::UnsupportedFormat { path, .. }
                 | MomentsError::Collada { path, problem: ColladaProblem::Xml(_) } if path == &p),
             "{name}: {e}"
         );
@@ -514,4 +515,55 @@ fn deeply_nested_collada_is_an_error_not_a_stack_overflow() {
     );
     assert!(err.to_string().contains("deep.dae"), "{err}");
     assert!(err.to_string().contains("nested deeper"), "{err}");
+}
+
+/// Regression: a binary STL whose header counts more triangles than the file holds loaded
+/// silently (truncated files passed, and 1 of 10⁹ claimed triangles read as "flat").
+#[test]
+fn truncated_binary_stl_is_an_error() {
+    let full = binary_stl(&tris(&test_box().mesh()));
+    let cut = &full[..full.len() - 50];
+    let e = parse_mesh(cut, "cut.stl".as_ref(), &Vector3::repeat(1.0)).unwrap_err();
+    assert!(
+        matches!(e, MomentsError::StlLength { triangles: 12, got, .. } if got == cut.len() as u64),
+        "{e}"
+    );
+    let mut huge = full[..84 + 50].to_vec();
+    huge[80..84].copy_from_slice(&1_000_000_000u32.to_le_bytes());
+    let e = parse_mesh(&huge, "huge.stl".as_ref(), &Vector3::repeat(1.0)).unwrap_err();
+    assert!(matches!(e, MomentsError::StlLength { triangles: 1_000_000_000, .. }), "{e}");
+    assert!(parse_mesh(&full, "full.stl".as_ref(), &Vector3::repeat(1.0)).is_ok());
+}
+
+/// Regression: an unknown extension reached the parser, whose message carried a literal
+/// `{path:?}`; a directory as mesh path said "Is a directory".
+#[test]
+fn unsupported_extension_and_directory_are_clear_errors() {
+    let text = ascii_stl(&tris(&test_box().mesh()));
+    let e = parse_mesh(text.as_bytes(), "box.ply".as_ref(), &Vector3::repeat(1.0)).unwrap_err();
+    assert!(matches!(&e, MomentsError::UnsupportedFormat { extension, .. } if extension == "ply"), "{e}");
+    assert!(!e.to_string().contains("{path"), "{e}");
+    let dir = temp_dir("mesh-dir");
+    let e = load_mesh(&dir, &Vector3::repeat(1.0)).unwrap_err();
+    assert!(matches!(e, MomentsError::IsDirectory { .. }), "{e}");
+}
+
+/// Regression: COLLADA `<p>` indices past the vertex count panicked inside mesh-loader and
+/// the panic text (with the build machine's paths) reached the user. The error is typed;
+/// (that nothing is printed is checked through the CLI in crates/examples/tests/cli.rs).
+#[test]
+fn collada_index_past_the_vertices_is_a_typed_error() {
+    let good = dae(&test_box().mesh(), 1.0);
+    let start = good.find("<p>").unwrap() + 3;
+    let bad = format!("{}999 {}", &good[..start], &good[start..]);
+    let e = parse_mesh(bad.as_bytes(), "bad.dae".as_ref(), &Vector3::repeat(1.0)).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            MomentsError::ParserPanicked { .. }
+                | MomentsError::MeshParse { .. }
+                | MomentsError::Collada { .. }
+        ),
+        "{e}"
+    );
 }

@@ -2,7 +2,7 @@
 
 use std::fmt::Write;
 
-use faultline_failures::{failed_configuration, joint_index, FailureModel, FreeSwinging, Status, Stop};
+use faultline_failures::{joint_index, FreeSwinging, Status, Stop, Workspace};
 use faultline_kinematics::{Frames, JointKind};
 use serde::Serialize;
 
@@ -76,16 +76,21 @@ pub fn compute(args: &SettleArgs) -> CliResult<SettleOut> {
     let index = joint_index(i, chain.dof())?;
     let model = FreeSwinging::from_robot(&robot)?.only(index)?;
     let frames = Frames::at(chain, &q)?;
-    let (errors, ws) = model.joint_errors(&frames)?;
+    // One joint's row only: O(n) memory on any chain length.
+    let mut ws = Workspace::new(chain.dof());
+    let mut gradient = vec![0.0; chain.dof()];
+    let joint_error = model.settle_one(&frames, &mut ws, index, &mut gradient)?;
     let status = ws.status_of(index)?;
+    let mut settled_q = q.clone();
+    settled_q[index] += joint_error;
     let out = SettleOut {
         robot: chain.name.clone(),
         joint: i,
-        joint_error: errors.value[index],
-        gradient: errors.gradient_row(index).to_vec(),
+        joint_error,
+        gradient,
         hit_stop: status.hit_stop(),
         neutral: status.is_neutral(),
-        settled_q: failed_configuration(&q, index, &errors)?,
+        settled_q,
         detail: SettleDetail {
             name: chain.joints[index].name.clone(),
             kind: chain.joints[index].kind,

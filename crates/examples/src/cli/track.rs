@@ -124,7 +124,7 @@ pub struct TrackOut {
 pub fn read_path(path: &Path, kind: TaskKind) -> CliResult<(Vec<f64>, Vec<Isometry3<f64>>)> {
     let shown = path.display().to_string();
     let bad = |line: usize, problem: String| CliError::BadPath { path: shown.clone(), line, problem };
-    let text = std::fs::read_to_string(path)
+    let text = faultline_kinematics::read::read_text_limited(path)
         .map_err(|source| CliError::PathUnreadable { path: shown.clone(), source })?;
     let header: &[&str] = match kind {
         TaskKind::Pose => &["t", "x", "y", "z", "roll", "pitch", "yaw"],

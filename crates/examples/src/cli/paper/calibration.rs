@@ -20,7 +20,7 @@ use nalgebra::{Isometry3, Translation3, Vector3};
 use plotters::prelude::*;
 use serde::Serialize;
 
-use super::figure::{cube_around, draw_scene, write_svg, Look, Scene, View, AFTER, GUIDE, OBJECT};
+use super::figure::{draw_scene, shared_cube, write_svg, Look, Scene, View, AFTER, GUIDE, OBJECT};
 use super::{fixture, gp_pair, pose37, qrow, QCost};
 use crate::cli::common::CliResult;
 
@@ -307,11 +307,7 @@ fn draw_fig6(path: &Path, chain: &Chain, solids: &Chain, out: &CalibrationOut) -
         scene.pedestal(0.1016, 0.3);
         scenes.push((format!("{name}: o_5 = {:.3e} m²", p.cost), scene));
     }
-    let bounds = scenes
-        .iter()
-        .filter_map(|(_, s)| s.bounds())
-        .reduce(|a, b| (a.0.inf(&b.0), a.1.sup(&b.1)))
-        .map(|(lo, hi)| cube_around(lo, hi, 0.02));
+    let bounds = shared_cube(scenes.iter().map(|(_, s)| s), 0.02);
     let caption = vec![
         "Fig. 6 (Sec. VI-A). K-1207i at hand pose (37), worst and best configurations for a 0.1 rad error in joint 5 (global, over every self-motion loop).".to_string(),
         format!(
@@ -338,11 +334,7 @@ fn draw_fig7(path: &Path, chain: &Chain, out: &CalibrationOut) -> CliResult<()> 
             l_before_after(chain, &p.q, j.joint, &mut scene)?;
             pair.push((format!("joint {} {name}: o_{} = {:.3e} m²", j.joint, j.joint, p.cost), scene));
         }
-        let b = pair
-            .iter()
-            .filter_map(|(_, s)| s.bounds())
-            .reduce(|a, b| (a.0.inf(&b.0), a.1.sup(&b.1)))
-            .map(|(lo, hi)| cube_around(lo, hi, 0.01));
+        let b = shared_cube(pair.iter().map(|(_, s)| s), 0.01);
         rows.push((j.ratio, pair, b));
     }
     let ratios: Vec<String> = out.joints.iter().map(|j| format!("{:.0}", j.ratio)).collect();

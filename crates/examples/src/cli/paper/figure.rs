@@ -231,6 +231,18 @@ pub fn cube_around(lo: Point3<f64>, hi: Point3<f64>, margin: f64) -> (Point3<f64
     (c - Vector3::repeat(half), c + Vector3::repeat(half))
 }
 
+/// One cube around every scene's bounds (with `margin`, m), so side-by-side panels share a scale.
+pub fn shared_cube<'a>(
+    scenes: impl IntoIterator<Item = &'a Scene>,
+    margin: f64,
+) -> Option<(Point3<f64>, Point3<f64>)> {
+    scenes
+        .into_iter()
+        .filter_map(Scene::bounds)
+        .reduce(|a, b| (a.0.inf(&b.0), a.1.sup(&b.1)))
+        .map(|(lo, hi)| cube_around(lo, hi, margin))
+}
+
 fn shade(color: RGBColor, points: &[Point3<f64>]) -> RGBColor {
     let n = if points.len() >= 3 {
         (points[1] - points[0]).cross(&(points[2] - points[0]))

@@ -22,7 +22,7 @@ use plotters::prelude::*;
 use serde::Serialize;
 
 use super::calibration::arm;
-use super::figure::{draw_scene, write_svg, Look, Scene, View, AFTER, BEFORE, GUIDE};
+use super::figure::{draw_scene, shared_cube, write_svg, Look, Scene, View, AFTER, BEFORE, GUIDE};
 use super::{fixture, gp_pair, pose37, qrow, GpPair, QCost};
 use crate::cli::common::CliResult;
 
@@ -177,11 +177,7 @@ fn draw_fig8(path: &Path, chain: &Chain, model: &FreeSwinging, out: &FreeSwingin
             scene,
         ));
     }
-    let bounds = scenes
-        .iter()
-        .filter_map(|(_, s)| s.bounds())
-        .reduce(|a, b| (a.0.inf(&b.0), a.1.sup(&b.1)))
-        .map(|(lo, hi)| super::figure::cube_around(lo, hi, 0.02));
+    let bounds = shared_cube(scenes.iter().map(|(_, s)| s), 0.02);
     let caption = vec![
         "Fig. 8 (Sec. VI-B). K-1207i at hand pose (37), worst and best configurations for a free-swinging failure of joint 1 (global, every self-motion loop).".to_string(),
         format!(

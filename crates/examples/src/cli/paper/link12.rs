@@ -20,7 +20,7 @@ use nalgebra::{Matrix3, Point3, Vector3};
 use plotters::prelude::*;
 use serde::Serialize;
 
-use super::figure::{cube_around, draw_scene, write_svg, Look, Scene, View, AFTER, BEFORE, GUIDE, OBJECT};
+use super::figure::{draw_scene, shared_cube, write_svg, Look, Scene, View, AFTER, BEFORE, GUIDE, OBJECT};
 use super::{fixture, pose, qrow};
 use crate::cli::common::CliResult;
 
@@ -283,11 +283,7 @@ fn draw_fig9(path: &Path, chain: &Chain, out: &Link12Out) -> CliResult<()> {
             scene,
         ));
     }
-    let bounds = scenes
-        .iter()
-        .filter_map(|(_, s)| s.bounds())
-        .reduce(|a, b| (a.0.inf(&b.0), a.1.sup(&b.1)))
-        .map(|(lo, hi)| cube_around(lo, hi, 0.02));
+    let bounds = shared_cube(scenes.iter().map(|(_, s)| s), 0.02);
     let caption = vec![
         "Fig. 9 (Sec. VII). The 12-link arm at hand pose (39) in three configurations that globally minimise o_6 (0.1 rad error on joint 6, the L on link 12).".to_string(),
         format!(
