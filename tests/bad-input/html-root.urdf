@@ -1,0 +1,1 @@
+<html><body><p>not a robot</p></body></html>

@@ -1,0 +1,3 @@
+name = "not xml"
+[[link]]
+a = 1.0
