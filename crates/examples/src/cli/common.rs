@@ -78,6 +78,15 @@ pub enum CliError {
         /// What is wrong with it.
         problem: String,
     },
+    /// A result about to be printed is NaN or infinite (an input at the edge of what the
+    /// model represents): nothing is printed rather than a wrong number.
+    #[error("the result {field} is {value}, not a finite number: nothing printed (is an input at the edge of its range?)")]
+    NonFiniteOutput {
+        /// The field's path in the JSON report (`joints[2].gradient[5]`).
+        field: String,
+        /// The value.
+        value: f64,
+    },
     /// A figure that could not be drawn or written.
     #[error("{path}: cannot write the figure: {problem}")]
     Figure {

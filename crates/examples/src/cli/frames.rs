@@ -76,6 +76,7 @@ pub struct FramesOut {
 /// Runs `faultline frames` and returns what to print.
 pub fn run(args: &FramesArgs) -> CliResult<String> {
     let out = compute(args)?;
+    super::finite::check(&out)?;
     if args.json {
         return Ok(serde_json::to_string_pretty(&out)? + "\n");
     }

@@ -85,6 +85,7 @@ pub fn table(out: &IkOut, start: &str) -> Result<String, std::fmt::Error> {
 /// Runs `faultline ik` and returns what to print.
 pub fn run(args: &IkArgs) -> CliResult<String> {
     let out = compute(args)?;
+    super::finite::check(&out)?;
     if args.json {
         return Ok(serde_json::to_string_pretty(&out)? + "\n");
     }

@@ -187,6 +187,7 @@ pub fn table(report: &MeasureOut) -> Result<String, std::fmt::Error> {
 /// Runs `faultline measure` and returns what to print.
 pub fn run(args: &MeasureArgs) -> CliResult<String> {
     let report = compute(args)?;
+    super::finite::check(&report)?;
     if args.json {
         return Ok(serde_json::to_string_pretty(&report)? + "\n");
     }

@@ -2,6 +2,7 @@
 
 pub mod common;
 pub mod cost;
+pub mod finite;
 pub mod format;
 pub mod frames;
 pub mod ik;

@@ -134,6 +134,7 @@ pub fn table(out: &MomentsOut) -> Result<String, std::fmt::Error> {
 /// Runs `faultline moments` and returns what to print.
 pub fn run(args: &MomentsArgs) -> CliResult<String> {
     let out = compute(args)?;
+    super::finite::check(&out)?;
     if args.json {
         for n in &out.notes {
             eprintln!("note: {n}");

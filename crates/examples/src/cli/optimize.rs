@@ -250,6 +250,7 @@ pub fn table(r: &OptimizeOut) -> Result<String, std::fmt::Error> {
 /// Runs `faultline optimize` and returns what to print.
 pub fn run(args: &OptimizeArgs) -> CliResult<String> {
     let report = compute(args)?;
+    super::finite::check(&report)?;
     if args.json {
         return Ok(serde_json::to_string_pretty(&report)? + "\n");
     }

@@ -264,6 +264,7 @@ pub fn table(r: &SelfMotionOut) -> Result<String, std::fmt::Error> {
 /// Runs `faultline self-motion` and returns what to print.
 pub fn run(args: &SelfMotionArgs) -> CliResult<String> {
     let report = compute(args, !args.json && std::io::stderr().is_terminal())?;
+    super::finite::check(&report)?;
     if args.json {
         return Ok(serde_json::to_string_pretty(&report)? + "\n");
     }

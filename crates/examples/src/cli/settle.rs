@@ -61,6 +61,7 @@ pub struct SettleDetail {
 /// Runs `faultline settle` and returns what to print.
 pub fn run(args: &SettleArgs) -> CliResult<String> {
     let out = compute(args)?;
+    super::finite::check(&out)?;
     if args.json {
         return Ok(serde_json::to_string_pretty(&out)? + "\n");
     }

@@ -235,6 +235,7 @@ pub fn csv(r: &TrackOut, n: usize) -> Result<String, std::fmt::Error> {
 /// reported on stderr after the CSV rows reached).
 pub fn run(args: &TrackArgs) -> CliResult<String> {
     let report = compute(args)?;
+    super::finite::check(&report)?;
     if args.json {
         return Ok(serde_json::to_string_pretty(&report)? + "\n");
     }

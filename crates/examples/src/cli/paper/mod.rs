@@ -259,6 +259,7 @@ pub fn table(r: &PaperOut) -> Result<String, std::fmt::Error> {
 /// Runs `faultline paper` and returns what to print.
 pub fn run(args: &PaperArgs) -> CliResult<String> {
     let report = compute(args, std::io::stderr().is_terminal())?;
+    super::finite::check(&report)?;
     if args.json {
         return Ok(serde_json::to_string_pretty(&report)? + "\n");
     }
