@@ -310,6 +310,14 @@ impl Chain {
             if !v.is_finite() {
                 return Err(KinematicsError::NonFinite { joint: i + 1, name: j.name.clone(), value: v });
             }
+            if v.abs() > MAX_LENGTH {
+                return Err(KinematicsError::ValueTooLarge {
+                    joint: i + 1,
+                    name: j.name.clone(),
+                    value: v,
+                    limit: MAX_LENGTH,
+                });
+            }
         }
         Ok(())
     }

@@ -204,6 +204,19 @@ pub enum KinematicsError {
         /// The value.
         value: f64,
     },
+    /// A configuration value beyond [`crate::chain::MAX_LENGTH`] (rad or m): its sine and
+    /// cosine would have lost every digit.
+    #[error("joint {joint} ('{name}'): value {value:e} is beyond the limit {limit:e} (rad or m)")]
+    ValueTooLarge {
+        /// The joint, numbered 1..n.
+        joint: usize,
+        /// The joint's name.
+        name: String,
+        /// The value.
+        value: f64,
+        /// The limit.
+        limit: f64,
+    },
     /// A named configuration is unknown.
     #[error("no configuration named '{name}' (known: {known})")]
     UnknownConfiguration {
