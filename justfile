@@ -20,3 +20,7 @@ bench:
 # Refresh the committed copy of the paper's figures in docs/figures.
 paper:
     cargo run --release -- paper --out docs/figures
+
+# Property tests at depth (10 000 cases each, release build; allow an hour or more).
+test-deep:
+    PROPTEST_CASES=10000 cargo test --workspace --release
