@@ -13,7 +13,8 @@ use serde_json::Value;
 #[test]
 fn every_bad_input_is_one_line_exit_1_and_names_what_is_wrong() {
     let dir = root().join("tests/bad-input");
-    let manifest: Value = serde_json::from_str(&std::fs::read_to_string(dir.join("cases.json")).unwrap()).unwrap();
+    let manifest: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("cases.json")).unwrap()).unwrap();
     let cases = manifest["cases"].as_array().unwrap();
     assert!(cases.len() >= 30, "{} cases", cases.len());
     let shown = dir.display().to_string();
@@ -21,8 +22,12 @@ fn every_bad_input_is_one_line_exit_1_and_names_what_is_wrong() {
     let mut failures = Vec::new();
     for case in cases {
         let name = case["name"].as_str().unwrap();
-        let args: Vec<String> =
-            case["args"].as_array().unwrap().iter().map(|a| a.as_str().unwrap().replace("{dir}", &shown)).collect();
+        let args: Vec<String> = case["args"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|a| a.as_str().unwrap().replace("{dir}", &shown))
+            .collect();
         for a in &args {
             if let Some(file) = a.strip_prefix(&format!("{shown}/")) {
                 used.insert(file.to_string());
@@ -58,7 +63,11 @@ fn every_bad_input_is_one_line_exit_1_and_names_what_is_wrong() {
     // Mesh files are used through the robot files that name them.
     for entry in std::fs::read_dir(&dir).unwrap() {
         let file = entry.unwrap().file_name().to_string_lossy().to_string();
-        let named_by_a_robot = ["open.stl", "truncated.stl", "huge-count.stl", "box.ply"].contains(&file.as_str());
-        assert!(file == "cases.json" || used.contains(&file) || named_by_a_robot, "{file} is used by no case");
+        let named_by_a_robot =
+            ["open.stl", "truncated.stl", "huge-count.stl", "box.ply"].contains(&file.as_str());
+        assert!(
+            file == "cases.json" || used.contains(&file) || named_by_a_robot,
+            "{file} is used by no case"
+        );
     }
 }
