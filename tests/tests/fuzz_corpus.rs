@@ -1,0 +1,86 @@
+//! Replays the fuzz corpora and regressions (`fuzz/corpus/<target>/`, `fuzz/regressions/<target>/`,
+//! `fuzz/seeds/<target>/`) through the fuzz targets' own bodies (`fuzz/src/targets.rs`,
+//! included here), so that `cargo test --workspace` checks every saved input without
+//! libFuzzer or nightly: no input may panic (errors are fine). See fuzz/README.md.
+
+use std::path::{Path, PathBuf};
+
+#[allow(dead_code)]
+#[path = "../../fuzz/src/targets.rs"]
+mod targets;
+
+/// The fuzz crate's folder.
+fn fuzz_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../fuzz")
+}
+
+/// Every file under `dir/<target>/` (none if the folder does not exist), sorted.
+fn inputs(dir: &str, target: &str) -> Vec<PathBuf> {
+    let Ok(entries) = std::fs::read_dir(fuzz_dir().join(dir).join(target)) else { return Vec::new() };
+    let mut files: Vec<PathBuf> =
+        entries.map(|e| e.expect("readable corpus folder").path()).filter(|p| p.is_file()).collect();
+    files.sort();
+    files
+}
+
+/// Runs `target`'s body on every saved input of it; a panic fails the test naming the file.
+fn replay(name: &str) {
+    let (_, body) = targets::TARGETS.iter().find(|(n, _)| *n == name).expect("a fuzz target of this name");
+    let mut count = 0;
+    for dir in ["regressions", "seeds", "corpus"] {
+        for file in inputs(dir, name) {
+            let data = std::fs::read(&file).expect("readable corpus file");
+            if std::panic::catch_unwind(|| body(&data)).is_err() {
+                panic!("fuzz target {name} panics on {}", file.display());
+            }
+            count += 1;
+        }
+    }
+    assert!(count > 0, "no saved inputs for fuzz target {name} under {}", fuzz_dir().display());
+}
+
+#[test]
+fn every_target_has_a_test_here() {
+    let names: Vec<&str> = targets::TARGETS.iter().map(|(n, _)| *n).collect();
+    assert_eq!(names, ["dh_toml", "urdf", "stl", "obj", "dae", "failure_spec", "configuration", "measure"]);
+}
+
+#[test]
+fn dh_toml_corpus_does_not_panic() {
+    replay("dh_toml");
+}
+
+#[test]
+fn urdf_corpus_does_not_panic() {
+    replay("urdf");
+}
+
+#[test]
+fn stl_corpus_does_not_panic() {
+    replay("stl");
+}
+
+#[test]
+fn obj_corpus_does_not_panic() {
+    replay("obj");
+}
+
+#[test]
+fn dae_corpus_does_not_panic() {
+    replay("dae");
+}
+
+#[test]
+fn failure_spec_corpus_does_not_panic() {
+    replay("failure_spec");
+}
+
+#[test]
+fn configuration_corpus_does_not_panic() {
+    replay("configuration");
+}
+
+#[test]
+fn measure_corpus_does_not_panic() {
+    replay("measure");
+}
