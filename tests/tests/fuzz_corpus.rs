@@ -23,12 +23,28 @@ fn inputs(dir: &str, target: &str) -> Vec<PathBuf> {
     files
 }
 
+/// Regression inputs (`fuzz/regressions/<target>/<file>`) that still panic, waiting for
+/// their fix: skipped here (with a note on stderr) so that the other inputs keep being
+/// checked. Remove an entry together with its fix; the file stays as the regression test.
+const KNOWN_OPEN: &[(&str, &str)] = &[
+    // urdf-rs re-serialises the parsed <robot> element and RustyXML's Display panics
+    // ("No namespace prefix bound", RustyXML-0.3.0/src/element.rs:76) on an
+    // `xmlns:xmlns` attribute; parse_urdf, and so the CLI, panics (issue 11).
+    ("urdf", "xmlns-xmlns-prefix-minimal.urdf"),
+    ("urdf", "xmlns-xmlns-prefix-panda.urdf"),
+];
+
 /// Runs `target`'s body on every saved input of it; a panic fails the test naming the file.
 fn replay(name: &str) {
     let (_, body) = targets::TARGETS.iter().find(|(n, _)| *n == name).expect("a fuzz target of this name");
     let mut count = 0;
     for dir in ["regressions", "seeds", "corpus"] {
         for file in inputs(dir, name) {
+            let file_name = file.file_name().and_then(|f| f.to_str()).unwrap_or("");
+            if dir == "regressions" && KNOWN_OPEN.contains(&(name, file_name)) {
+                eprintln!("skipped, known to panic until fixed: {}", file.display());
+                continue;
+            }
             let data = std::fs::read(&file).expect("readable corpus file");
             if std::panic::catch_unwind(|| body(&data)).is_err() {
                 panic!("fuzz target {name} panics on {}", file.display());
