@@ -27,11 +27,7 @@ fn inputs(dir: &str, target: &str) -> Vec<PathBuf> {
 /// their fix: skipped here (with a note on stderr) so that the other inputs keep being
 /// checked. Remove an entry together with its fix; the file stays as the regression test.
 const KNOWN_OPEN: &[(&str, &str)] = &[
-    // urdf-rs re-serialises the parsed <robot> element and RustyXML's Display panics
-    // ("No namespace prefix bound", RustyXML-0.3.0/src/element.rs:76) on an
-    // `xmlns:xmlns` attribute; parse_urdf, and so the CLI, panics (issue 11).
-    ("urdf", "xmlns-xmlns-prefix-minimal.urdf"),
-    ("urdf", "xmlns-xmlns-prefix-panda.urdf"),
+    // (empty: the xmlns:xmlns panic in urdf-rs/RustyXML is caught since issue 11)
 ];
 
 /// Runs `target`'s body on every saved input of it; a panic fails the test naming the file.

@@ -63,6 +63,14 @@ pub enum KinematicsError {
         /// The URDF reader's error.
         source: urdf_rs::UrdfError,
     },
+    /// The URDF reader failed on malformed XML it could not report (it panicked; caught),
+    /// e.g. an `xmlns:xmlns` attribute.
+    #[cfg(feature = "urdf")]
+    #[error("{}: malformed URDF: the XML reader failed on it (e.g. a namespace prefix bound to nothing)", .path.display())]
+    UrdfReaderPanicked {
+        /// The file.
+        path: PathBuf,
+    },
     /// A URDF file is XML but its link tree is malformed.
     #[error("{}: malformed URDF: {problem}", .path.display())]
     Urdf {

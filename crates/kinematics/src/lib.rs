@@ -19,6 +19,7 @@ pub mod dh;
 pub mod dh_file;
 pub mod error;
 pub mod frames;
+pub mod guard;
 pub mod ik;
 pub mod joint_kind;
 pub mod notice;

@@ -105,7 +105,11 @@ impl<'p> Urdf<'p> {
         if shape.open_at_end > 0 {
             return Err(bad(UrdfProblem::Truncated { open: shape.open_at_end }));
         }
-        let robot = urdf_rs::read_from_string(text)
+        // urdf-rs's XML reader panics on some inputs (a namespace prefix bound to nothing,
+        // `xmlns:xmlns`): caught quietly, a typed error.
+        let owned = text.to_string();
+        let robot = crate::guard::quietly(move || urdf_rs::read_from_string(&owned))
+            .map_err(|_| KinematicsError::UrdfReaderPanicked { path: path.to_path_buf() })?
             .map_err(|source| KinematicsError::UrdfXml { path: path.to_path_buf(), source })?;
         if robot.links.is_empty() {
             return Err(bad(UrdfProblem::NoLinks));

@@ -600,3 +600,19 @@ fn many_tip_candidates_are_capped_in_the_message() {
     assert!(matches!(e, KinematicsError::Ambiguous { .. }), "{e}");
     assert!(e.to_string().chars().count() < 600, "{} characters", e.to_string().chars().count());
 }
+
+/// Regression (found by the `urdf` fuzz target): `xmlns:xmlns` made urdf-rs's XML reader
+/// panic ("No namespace prefix bound"); the CLI printed the panic. It is a typed error.
+#[test]
+fn xmlns_xmlns_prefix_is_an_error_not_a_panic() {
+    for text in [
+        r#"<robot xmlns:xmlns="t"/>"#,
+        &arm("").replace("<robot name=\"t\">", "<robot name=\"t\" xmlns:xmlns=\"t\">"),
+    ] {
+        let e = parse(text, &opts(None, None)).unwrap_err();
+        assert!(
+            matches!(e, KinematicsError::UrdfReaderPanicked { .. } | KinematicsError::UrdfXml { .. }),
+            "{e}"
+        );
+    }
+}

@@ -16,9 +16,10 @@ pub fn convex_hull(points: &[Point3<f64>], path: &Path) -> Result<TriangleMesh> 
         return Err(err(HullProblem::TooFewPoints { count: points.len() }));
     }
     let pts = points.to_vec();
-    let out = crate::guard::quietly(move || parry3d_f64::transformation::try_convex_hull(&pts))
-        .map_err(|_| err(HullProblem::Panicked))?
-        .map_err(|e| err(HullProblem::Failed { kind: failure(&e) }))?;
+    let out =
+        faultline_kinematics::guard::quietly(move || parry3d_f64::transformation::try_convex_hull(&pts))
+            .map_err(|_| err(HullProblem::Panicked))?
+            .map_err(|e| err(HullProblem::Failed { kind: failure(&e) }))?;
     let (vertices, idx) = out;
     let triangles = idx.iter().map(|t| [t[0] as usize, t[1] as usize, t[2] as usize]).collect();
     TriangleMesh::named(vertices, triangles, path)

@@ -30,7 +30,6 @@
 mod collada;
 pub mod density;
 pub mod error;
-mod guard;
 pub mod hull;
 #[cfg(feature = "mesh-files")]
 pub mod load;

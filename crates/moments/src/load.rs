@@ -86,9 +86,11 @@ struct Part {
 fn load_scene(bytes: &[u8], path: &Path) -> Result<mesh_loader::Scene> {
     let owned = bytes.to_vec();
     let name = path.to_path_buf();
-    crate::guard::quietly(move || mesh_loader::Loader::default().load_from_slice(&owned, &name))
-        .map_err(|_| MomentsError::ParserPanicked { path: path.to_path_buf() })?
-        .map_err(|source| MomentsError::MeshParse { path: path.to_path_buf(), source })
+    faultline_kinematics::guard::quietly(move || {
+        mesh_loader::Loader::default().load_from_slice(&owned, &name)
+    })
+    .map_err(|_| MomentsError::ParserPanicked { path: path.to_path_buf() })?
+    .map_err(|source| MomentsError::MeshParse { path: path.to_path_buf(), source })
 }
 
 /// A binary STL's length must match its header's triangle count (84 + 50 per triangle);

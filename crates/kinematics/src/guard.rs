@@ -1,8 +1,9 @@
-//! Running a dependency's parser that may panic on malformed input: the panic is caught
-//! and becomes this crate's typed error, and its message (with the build machine's source
-//! paths) does not reach the user. Once, the first time it is needed, the crate wraps the
-//! process's panic hook: the wrapper stays silent while this thread is inside [`quietly`]
-//! and passes every other panic to the hook that was installed before.
+//! Running a dependency's parser that may panic on malformed input (urdf-rs and its XML
+//! reader here, mesh-loader and parry in the moments crate): the panic is caught and
+//! becomes the caller's typed error, and its message (with the build machine's source
+//! paths) does not reach the user. Once, the first time it is needed, the process's panic
+//! hook is wrapped: the wrapper stays silent while this thread is inside [`quietly`] and
+//! passes every other panic to the hook that was installed before.
 
 use std::cell::Cell;
 use std::panic::{catch_unwind, UnwindSafe};
@@ -15,7 +16,13 @@ thread_local! {
 static HOOK: Once = Once::new();
 
 /// Runs `f`, catching a panic (returned as `Err`) without printing it.
-pub(crate) fn quietly<T>(f: impl FnOnce() -> T + UnwindSafe) -> std::thread::Result<T> {
+///
+/// ```
+/// use faultline_kinematics::guard::quietly;
+/// assert!(quietly(|| -> u8 { panic!("inside a parser") }).is_err());
+/// assert_eq!(quietly(|| 7).ok(), Some(7));
+/// ```
+pub fn quietly<T>(f: impl FnOnce() -> T + UnwindSafe) -> std::thread::Result<T> {
     HOOK.call_once(|| {
         let previous = std::panic::take_hook();
         std::panic::set_hook(Box::new(move |info| {

@@ -1,0 +1,1 @@
+<robot xmlns:xmlns="t"/>
