@@ -173,14 +173,16 @@ fn joint_result(
     task: &Task,
     start: &[f64],
     joint: usize,
-) -> CliResult<JointOut> {
+) -> CliResult<(JointOut, Vec<[f64; 2]>)> {
     let cost = object_cost(chain, joint)?;
     let ex = self_motion_extrema(chain, loops.to_vec(), &cost, &ExtremaOptions::default())?;
     let (Some(w), Some(b)) = (ex.worst, ex.best) else {
         unreachable!("the pose-(37) configuration is inside the limits, so its loop has a feasible arc")
     };
     let (gw, gb) = gp_pair(chain, task, &cost, start, &GpOptions::default())?;
-    Ok(JointOut {
+    // Each loop's length and the fraction of it inside the limits (the same for every joint).
+    let loops_out = ex.loops.iter().map(|l| [l.trace.length, l.feasible_fraction]).collect();
+    let out = JointOut {
         joint,
         ratio: w.value / b.value,
         worst_at_limit: w.at_limit,
@@ -188,7 +190,8 @@ fn joint_result(
         worst: QCost::from(&w),
         best: QCost::from(&b),
         gradient_projection: GpRatio { ratio: gw.value / gb.value, worst: (&gw).into(), best: (&gb).into() },
-    })
+    };
+    Ok((out, loops_out))
 }
 
 /// Runs Sec. VI-A and writes Figs. 6 and 7 into `dir`.
@@ -201,12 +204,16 @@ pub fn run(dir: &Path, figures: &mut Vec<PathBuf>) -> CliResult<CalibrationOut> 
     let loops = find_loops(chain, &task, Some(&start), &trace, &LoopSearchOptions::default())?;
     let mut layouts = Vec::new();
     let mut headline = Vec::new();
+    let mut feasible: Vec<[f64; 2]> = Vec::new();
     for (k, layout) in LAYOUTS.iter().enumerate() {
         let c = with_layout(chain, layout);
         let mut ratios = Vec::new();
         let mut gp_ratios = Vec::new();
         for joint in 2..=5 {
-            let r = joint_result(&c, &loops, &task, &start, joint)?;
+            let (r, loop_stats) = joint_result(&c, &loops, &task, &start, joint)?;
+            if feasible.is_empty() {
+                feasible = loop_stats;
+            }
             ratios.push(r.ratio);
             gp_ratios.push(r.gradient_projection.ratio);
             if k == 0 {
@@ -236,11 +243,6 @@ pub fn run(dir: &Path, figures: &mut Vec<PathBuf>) -> CliResult<CalibrationOut> 
         variation[slot] = (hi - lo) / hi;
         values[slot] = hi;
     }
-    let feasible: Vec<[f64; 2]> = {
-        let cost = object_cost(chain, 5)?;
-        let ex = self_motion_extrema(chain, loops.clone(), &cost, &ExtremaOptions::default())?;
-        ex.loops.iter().map(|l| [l.trace.length, l.feasible_fraction]).collect()
-    };
     let out = CalibrationOut {
         joint_error: JOINT_ERROR,
         layout: LAYOUTS[0].description.to_string(),

@@ -277,8 +277,8 @@ pub fn table(s: &mut String, r: &FreeSwingingOut) -> std::fmt::Result {
         "  ratio {:.2} (paper 10.1); solids volume {:.4} m³, equivalent translation {:.3} m / {:.3} m (paper 0.62 / 0.19 for a 1 m cube)",
         r.ratio, r.volume, r.equivalent_translation[0], r.equivalent_translation[1]
     )?;
-    write!(s, "  mountings (azimuth of g about z_0 from −x_0: worst/best):")?;
-    for m in &r.mountings {
+    write!(s, "  mountings, every 30° (azimuth of g about z_0 from −x_0: worst/best; every 10° in --json):")?;
+    for m in r.mountings.iter().filter(|m| m.azimuth_deg.is_none_or(|a| a % 30.0 == 0.0 && a < 360.0)) {
         match m.azimuth_deg {
             Some(a) => write!(s, " {a:.0}° {:.4}/{:.4};", m.worst, m.best)?,
             None => write!(s, " −z_0 {:.1e}/{:.1e}", m.worst, m.best)?,

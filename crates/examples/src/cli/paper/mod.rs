@@ -266,7 +266,4 @@ pub fn run(args: &PaperArgs) -> CliResult<String> {
     Ok(table(&report)?)
 }
 
-/// A configuration as a short row for tables.
-pub fn qrow(q: &[f64]) -> String {
-    super::optimize::qrow(q)
-}
+pub use super::optimize::qrow;
