@@ -290,6 +290,41 @@ impl Chain {
         self.joints.len()
     }
 
+    /// A length bounding every frame's distance from the world origin, m: the base's, every
+    /// joint's and the tool's fixed translations summed, plus each prismatic joint's largest
+    /// |limit| (nothing for a prismatic joint without limits). Positions of this chain are
+    /// resolved by f64 no finer than ε times it ([`Chain::position_resolution`]).
+    ///
+    /// ```
+    /// use faultline_kinematics::{dh_chain, DhLink};
+    /// let chain = dh_chain("planar", &[DhLink::revolute(1000.0, 0.0, 0.0); 3]).unwrap();
+    /// assert_eq!(chain.length_scale(), 3000.0);
+    /// ```
+    pub fn length_scale(&self) -> f64 {
+        self.base.translation.vector.norm()
+            + self.tool.translation.vector.norm()
+            + self
+                .joints
+                .iter()
+                .map(|j| {
+                    let travel = match (j.kind, j.limits) {
+                        (JointKind::Revolute, _) => 0.0,
+                        (JointKind::Prismatic, Some(l)) => l.lower.abs().max(l.upper.abs()),
+                        (JointKind::Prismatic, None) => 0.0,
+                    };
+                    j.before.translation.vector.norm() + j.after.translation.vector.norm() + travel
+                })
+                .sum::<f64>()
+    }
+
+    /// The smallest position error this chain's forward kinematics can resolve, m:
+    /// 64 ε × [`Chain::length_scale`] (1.4·10⁻¹⁴ m for a 1 m arm, 1.4·10⁻¹¹ m for 1 km).
+    /// Iterative solvers never ask for a task error below it (an absolute tolerance of
+    /// 10⁻¹² m cannot be met by a 100 km arm, whose coordinates are spaced 10⁻¹¹ m apart).
+    pub fn position_resolution(&self) -> f64 {
+        64.0 * f64::EPSILON * self.length_scale()
+    }
+
     /// Names of links 1..=n (index 0 of the result is link 1).
     pub fn link_names(&self) -> impl Iterator<Item = &str> {
         self.bodies.iter().skip(1).map(|b| b.name.as_str())

@@ -9,7 +9,8 @@ use crate::frames::Frames;
 /// Settings of [`solve_ik`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct IkOptions {
-    /// Largest accepted position error, m.
+    /// Largest accepted position error, m (raised to [`crate::Chain::position_resolution`]
+    /// for arms so large that f64 cannot resolve it).
     pub position_tolerance: f64,
     /// Largest accepted orientation error (rotation angle), rad.
     pub orientation_tolerance: f64,
@@ -116,8 +117,10 @@ pub fn solve_ik(
     let mut cost = residual(&err);
     let mut lambda = options.damping;
     let mut iterations = 0;
+    // never below what f64 resolves at this arm's size (Chain::position_resolution)
+    let position_tolerance = options.position_tolerance.max(chain.position_resolution());
     let done = |e: &Vector6<f64>| {
-        e.fixed_rows::<3>(0).norm() <= options.position_tolerance
+        e.fixed_rows::<3>(0).norm() <= position_tolerance
             && (options.position_only || e.fixed_rows::<3>(3).norm() <= options.orientation_tolerance)
     };
     while !done(&err) && iterations < options.max_iterations {

@@ -82,7 +82,9 @@ pub struct GpOptions {
     pub direction: Direction,
     /// Iteration budget.
     pub max_iterations: usize,
-    /// Absolute tolerance on the projected gradient ‖(I − J⁺J)∇f‖ (f per rad).
+    /// Absolute tolerance on the projected gradient ‖(I − J⁺J)∇f‖ (f per rad), times
+    /// min(1, |f(start)|): a cost far below 1 (a millimetre arm's δ̂ ≈ 10⁻¹⁰) is not
+    /// "converged" at its start.
     pub gradient_tolerance: f64,
     /// Relative tolerance on the projected gradient, times ‖∇f‖; converged below the larger.
     pub relative_gradient_tolerance: f64,
@@ -96,7 +98,9 @@ pub struct GpOptions {
     pub min_step: f64,
     /// Armijo constant c: a step must reduce sign·f by c · step · ‖projected gradient‖.
     pub armijo: f64,
-    /// `Singular` when σ_min of the task Jacobian falls below this (m/rad or 1).
+    /// `Singular` when σ_min of the task Jacobian falls below this (m/rad or 1), times the
+    /// chain's [`faultline_kinematics::Chain::length_scale`] in m for arms smaller than 1 m
+    /// (so a millimetre arm is not called singular for being small).
     pub singular_tolerance: f64,
     /// Damping of the Newton re-projection and of J⁺ẋ.
     pub damping: DampingSchedule,
@@ -464,11 +468,15 @@ fn iterate(
     let mut has_previous = false;
     let mut step = options.initial_step;
     let mut iterations = 0;
+    // a cost far below 1 (a millimetre arm's δ̂ is ~10⁻¹⁰) scales the absolute tolerance down with it
+    let absolute_tolerance = options.gradient_tolerance * start_value.abs().min(1.0);
+    // σ of the position rows scales with the arm's size: below 1 m, so does the threshold
+    let singular_tolerance = options.singular_tolerance * chain.length_scale().min(1.0);
     let stop = loop {
-        if sigma_min < options.singular_tolerance {
+        if sigma_min < singular_tolerance {
             break Stop::Singular;
         }
-        let tol = options.gradient_tolerance.max(options.relative_gradient_tolerance * cur.gnorm);
+        let tol = absolute_tolerance.max(options.relative_gradient_tolerance * cur.gnorm);
         if cur.pnorm <= tol {
             break if ws.frozen.iter().any(|&f| f) { Stop::JointLimit } else { Stop::Converged };
         }
@@ -552,7 +560,7 @@ fn iterate(
         polish_steps = steps;
         cur.f = f;
         cur.pnorm = pnorm;
-        let tol = options.gradient_tolerance.max(options.relative_gradient_tolerance * cur.gnorm);
+        let tol = absolute_tolerance.max(options.relative_gradient_tolerance * cur.gnorm);
         if pnorm <= tol {
             stop = Stop::Converged;
         }

@@ -12,7 +12,8 @@ use crate::task::Task;
 /// Settings of [`project_onto_task`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ProjectionOptions {
-    /// Task error tolerance ‖e‖ (m and rad).
+    /// Task error tolerance ‖e‖ (m and rad; raised to the chain's
+    /// [`faultline_kinematics::Chain::position_resolution`] for very large arms).
     pub tolerance: f64,
     /// Newton step budget.
     pub max_iterations: usize,
@@ -114,13 +115,11 @@ pub fn project_onto_task(
     frames.update(chain, q)?;
     let mut e = task.error(frames);
     let mut it = 0;
-    while e.norm() > options.tolerance {
+    // never below what f64 resolves at this arm's size
+    let tolerance = options.tolerance.max(chain.position_resolution());
+    while e.norm() > tolerance {
         if it >= options.max_iterations {
-            return Err(RedundancyError::Unreachable {
-                residual: e.norm(),
-                iterations: it,
-                tolerance: options.tolerance,
-            });
+            return Err(RedundancyError::Unreachable { residual: e.norm(), iterations: it, tolerance });
         }
         it += 1;
         task.jacobian_into(frames, &mut scratch.jac)?;
@@ -149,11 +148,7 @@ pub fn project_onto_task(
         frames.update(chain, q)?;
         e = task.error(frames);
         if !e.norm().is_finite() {
-            return Err(RedundancyError::Unreachable {
-                residual: e.norm(),
-                iterations: it,
-                tolerance: options.tolerance,
-            });
+            return Err(RedundancyError::Unreachable { residual: e.norm(), iterations: it, tolerance });
         }
     }
     Ok(it)

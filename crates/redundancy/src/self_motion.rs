@@ -29,7 +29,8 @@ pub struct TraceOptions {
     pub min_step: f64,
     /// Step budget before giving up on closing (the loop is returned open).
     pub max_steps: usize,
-    /// Task error the corrector reaches (m and rad).
+    /// Task error the corrector reaches (m and rad; raised to the chain's
+    /// [`faultline_kinematics::Chain::position_resolution`] for very large arms).
     pub tolerance: f64,
     /// Newton steps allowed per corrector.
     pub max_corrector_iterations: usize,
@@ -163,7 +164,7 @@ impl<'a> Tracer<'a> {
         let mut prev = f64::INFINITY;
         for it in 0..=self.opts.max_corrector_iterations {
             let en = e.norm();
-            if en <= self.opts.tolerance {
+            if en <= self.opts.tolerance.max(self.chain.position_resolution()) {
                 return Ok(Ok(it));
             }
             if !en.is_finite() || (it > 1 && en > 0.5 * prev) || it == self.opts.max_corrector_iterations {
