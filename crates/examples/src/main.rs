@@ -35,6 +35,8 @@ enum Command {
     Paper(cli::paper::PaperArgs),
     /// Follow a hand path from a CSV while the self-motion minimises or holds a failure cost.
     Track(cli::track::TrackArgs),
+    /// Time faultline's own hot paths in-process (FK, δ̂, ∇δ̂, a control tick, a GP step): medians, min, max.
+    Bench(cli::bench::BenchArgs),
 }
 
 fn main() -> ExitCode {
@@ -66,6 +68,7 @@ fn main() -> ExitCode {
         Command::SelfMotion(a) => cli::self_motion::run(a),
         Command::Track(a) => cli::track::run(a),
         Command::Paper(a) => cli::paper::run(a),
+        Command::Bench(a) => cli::bench::run(a),
     };
     match result {
         Ok(text) => {
@@ -80,5 +83,44 @@ fn main() -> ExitCode {
 }
 
 fn one_line(s: &str) -> String {
-    s.split_whitespace().collect::<Vec<_>>().join(" ")
+    let joined = s.split_whitespace().collect::<Vec<_>>().join(" ");
+    cap(&joined, MAX_ERROR_CHARS)
+}
+
+/// The longest error line printed, in characters (docs/cli.md): a 100 KB name or value is
+/// shown by its start and end.
+const MAX_ERROR_CHARS: usize = 1000;
+
+/// `s` itself when it has at most `max` characters, else its first ~¾ and last ~¼ around
+/// `… [N characters left out] …`, at most `max` characters in all.
+fn cap(s: &str, max: usize) -> String {
+    let count = s.chars().count();
+    if count <= max {
+        return s.to_string();
+    }
+    let marker_room = 40;
+    let head = (max - marker_room) * 3 / 4;
+    let tail = max - marker_room - head;
+    let left_out = count - head - tail;
+    let start: String = s.chars().take(head).collect();
+    let end: String = s.chars().skip(count - tail).collect();
+    format!("{start} … [{left_out} characters left out] … {end}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{cap, MAX_ERROR_CHARS};
+
+    #[test]
+    fn long_error_lines_keep_start_and_end_within_the_cap() {
+        let s: String = "ab".repeat(50_000) + "the end";
+        let c = cap(&s, MAX_ERROR_CHARS);
+        assert!(c.chars().count() <= MAX_ERROR_CHARS, "{}", c.chars().count());
+        assert!(c.starts_with("abab") && c.ends_with("the end"));
+        let (start, rest) = c.split_once(" … [").unwrap();
+        let (left, end) = rest.split_once(" characters left out] … ").unwrap();
+        let left: usize = left.parse().unwrap();
+        assert_eq!(start.chars().count() + left + end.chars().count(), s.chars().count());
+        assert_eq!(cap("short", MAX_ERROR_CHARS), "short");
+    }
 }

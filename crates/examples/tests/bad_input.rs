@@ -26,7 +26,7 @@ fn every_bad_input_is_one_line_exit_1_and_names_what_is_wrong() {
             .as_array()
             .unwrap()
             .iter()
-            .map(|a| a.as_str().unwrap().replace("{dir}", &shown))
+            .map(|a| a.as_str().unwrap().replace("{dir}", &shown).replace("{long}", &"x".repeat(6000)))
             .collect();
         for a in &args {
             if let Some(file) = a.strip_prefix(&format!("{shown}/")) {
@@ -45,6 +45,9 @@ fn every_bad_input_is_one_line_exit_1_and_names_what_is_wrong() {
         }
         if err.trim_end().lines().count() != 1 || !err.starts_with("error: ") {
             problems.push("not one `error:` line".into());
+        }
+        if err.trim_end().chars().count() > "error: ".len() + 1000 {
+            problems.push(format!("{} characters (the cap is 1000)", err.trim_end().chars().count()));
         }
         if err.contains("panicked") || err.contains(".cargo/registry") {
             problems.push("panic text".into());
