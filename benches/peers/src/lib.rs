@@ -1,0 +1,178 @@
+//! faultline against its peers on the Panda URDF: the robot loaded by faultline and by the
+//! k crate, the configurations every library is timed on, the one timing method all three
+//! use (Pinocchio's copy is `pinocchio/bench.cpp`), and faultline's all-joint δ̂ that the
+//! Pinocchio `crba` diagonal is checked against. See `benches/peers/README.md`.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use faultline_composite::JointErrors;
+use faultline_kinematics::{Chain, Frames, LoadOptions, Robot};
+use faultline_measures::{multi_object_measures, Measures, Phi, Workspace};
+use faultline_moments::{link_moments, MeshPolicy, Moments, Weighting};
+
+/// The chain's base link.
+pub const BASE: &str = "panda_link0";
+/// The chain's tip link.
+pub const TIP: &str = "panda_hand";
+
+/// The repository root (two folders above this crate).
+pub fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// The vendored Panda URDF.
+pub fn panda_urdf() -> PathBuf {
+    repo().join("fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf")
+}
+
+/// faultline's model of the Panda: the 7-joint chain `panda_link0` → `panda_hand` (fingers
+/// held at 0 and merged into link 7, as Pinocchio's `buildReducedModel`) and each link's
+/// moments from the URDF `<inertial>` tags (ρ = the mass density).
+pub struct Faultline {
+    /// The chain.
+    pub chain: Chain,
+    /// Link moments 0..=n, in each link frame.
+    pub moments: Vec<Moments>,
+}
+
+impl Faultline {
+    /// Loads the Panda from its URDF.
+    pub fn load(urdf: &Path) -> Result<Self, Box<dyn std::error::Error>> {
+        let options = LoadOptions { base: Some(BASE.into()), tip: Some(TIP.into()), package_paths: vec![] };
+        let chain = Robot::load(urdf, &options)?.chain;
+        let (moments, _notices) = link_moments(&chain, Weighting::Inertial, MeshPolicy::Hull)?;
+        Ok(Faultline { chain, moments })
+    }
+
+    /// δ̂_i for every joint at q, with calibration error q̃_i = `error` on every joint and
+    /// the point-error shape `phi`.
+    pub fn delta_hat(
+        &self,
+        q: &[f64],
+        phi: &dyn Phi,
+        error: f64,
+    ) -> Result<Vec<f64>, Box<dyn std::error::Error>> {
+        let n = self.chain.dof();
+        let frames = Frames::at(&self.chain, q)?;
+        let errors = JointErrors::new(vec![error; n], vec![0.0; n * n])?;
+        let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+        multi_object_measures(&frames, &self.moments, phi, &errors, &mut ws, &mut out)?;
+        Ok(out.value)
+    }
+}
+
+/// k's model of the Panda: `k::Chain::from_urdf_file`, then the serial chain from
+/// `panda_link0` to `panda_hand` (k skips the fixed joints; the fingers are not on it).
+pub fn k_arm(urdf: &Path) -> Result<k::SerialChain<f64>, Box<dyn std::error::Error>> {
+    let tree = k::Chain::<f64>::from_urdf_file(urdf)?;
+    let end = tree.find_link(TIP).ok_or("k: no link panda_hand")?;
+    let root = tree.find_link(BASE).ok_or("k: no link panda_link0")?;
+    let arm = k::SerialChain::from_end_to_root(end, root);
+    if arm.dof() != 7 {
+        return Err(format!("k: {} joints from {BASE} to {TIP}, expected 7", arm.dof()).into());
+    }
+    Ok(arm)
+}
+
+/// `count` deterministic configurations inside the chain's joint limits (xorshift64,
+/// uniform in [lower, upper] per joint), the first one the Panda's home pose.
+pub fn configurations(chain: &Chain, count: usize) -> Vec<Vec<f64>> {
+    let mut s = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = move || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let home = vec![0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785];
+    let mut out = vec![home];
+    while out.len() < count {
+        out.push(
+            chain
+                .joints
+                .iter()
+                .map(|j| {
+                    let l = j.limits.expect("the Panda's joints all have limits");
+                    l.lower + (l.upper - l.lower) * next()
+                })
+                .collect(),
+        );
+    }
+    out.truncate(count);
+    out
+}
+
+/// How long to warm up and sample.
+#[derive(Debug, Clone, Copy)]
+pub struct Timing {
+    /// Target duration of one sample, ns (the iteration count is calibrated to it).
+    pub sample_ns: f64,
+    /// Number of samples.
+    pub samples: usize,
+    /// Warm-up before calibrating, ns.
+    pub warmup_ns: f64,
+}
+
+/// Per-call time of one case over the samples.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stats {
+    /// Median over the samples of (sample time / iterations), ns.
+    pub median_ns: f64,
+    /// Fastest sample, ns per call.
+    pub min_ns: f64,
+    /// Slowest sample, ns per call.
+    pub max_ns: f64,
+    /// Calls per sample.
+    pub iters: u64,
+    /// Samples.
+    pub samples: usize,
+}
+
+impl Stats {
+    /// As JSON.
+    pub fn json(&self) -> serde_json::Value {
+        serde_json::json!({
+            "median_ns": self.median_ns, "min_ns": self.min_ns, "max_ns": self.max_ns,
+            "iters": self.iters, "samples": self.samples,
+        })
+    }
+}
+
+/// Times `call(k)` (the case on configuration k, cycling through 0..nq), exactly as
+/// `pinocchio/bench.cpp` does: warm-up; double the iteration count until a run takes a
+/// tenth of the sample target, scale it by the fastest of three runs of that length; then
+/// `samples` runs, each giving ns per call; median, min and max.
+pub fn time_case(mut call: impl FnMut(usize), nq: usize, timing: &Timing) -> Stats {
+    let mut k = 0;
+    let mut run = |iters: u64| {
+        let t0 = Instant::now();
+        for _ in 0..iters {
+            call(k);
+            k += 1;
+            if k == nq {
+                k = 0;
+            }
+        }
+        t0.elapsed().as_nanos() as f64
+    };
+    let w0 = Instant::now();
+    while (w0.elapsed().as_nanos() as f64) < timing.warmup_ns {
+        run(64);
+    }
+    let mut iters = 1u64;
+    while run(iters) < timing.sample_ns / 10.0 {
+        iters *= 2;
+    }
+    let t = run(iters).min(run(iters)).min(run(iters));
+    iters = ((iters as f64 * timing.sample_ns / t) as u64).max(1);
+    let mut per_call: Vec<f64> = (0..timing.samples.max(1)).map(|_| run(iters) / iters as f64).collect();
+    per_call.sort_by(f64::total_cmp);
+    Stats {
+        median_ns: per_call[per_call.len() / 2],
+        min_ns: per_call[0],
+        max_ns: per_call[per_call.len() - 1],
+        iters,
+        samples: per_call.len(),
+    }
+}

@@ -1,0 +1,412 @@
+//! `cargo run --release -p faultline-peers [-- OPTIONS]`: times faultline and the k crate
+//! in-process on the Panda URDF, runs the compiled Pinocchio benchmark
+//! (`benches/peers/.build/pinocchio-bench`, made by `benches/peers/run.sh`) if it is there,
+//! checks that the three compute the same numbers, and prints the table of ratios and a
+//! JSON report. Options: `--samples N` (101), `--sample-ms T` (2), `--warmup-ms T` (100),
+//! `--configs N` (64), `--pinocchio PATH`, `--json PATH` (also write the JSON there).
+
+use std::hint::black_box;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use faultline_composite::JointErrors;
+use faultline_kinematics::Frames;
+use faultline_measures::{multi_object_measures, EuclideanDistance, Measures, PathLength, Workspace};
+use faultline_peers::{configurations, k_arm, panda_urdf, repo, time_case, Faultline, Stats, Timing};
+use nalgebra::{Matrix6xX, Point3};
+use serde_json::{json, Value};
+
+type Res<T> = Result<T, Box<dyn std::error::Error>>;
+
+/// One line of the table: the case, faultline's timing, k's and Pinocchio's medians (ns)
+/// and the Pinocchio function timed.
+type Row<'a> = (&'a str, &'a Stats, Option<f64>, Option<f64>, &'a str);
+
+struct Args {
+    timing: Timing,
+    configs: usize,
+    pinocchio: PathBuf,
+    json: Option<PathBuf>,
+}
+
+fn parse_args() -> Res<Args> {
+    let mut a = Args {
+        timing: Timing { sample_ns: 2e6, samples: 101, warmup_ns: 1e8 },
+        configs: 64,
+        pinocchio: repo().join("benches/peers/.build/pinocchio-bench"),
+        json: None,
+    };
+    let mut it = std::env::args().skip(1);
+    while let Some(flag) = it.next() {
+        let mut value = || it.next().ok_or_else(|| format!("{flag} needs a value"));
+        match flag.as_str() {
+            "--samples" => a.timing.samples = value()?.parse()?,
+            "--sample-ms" => a.timing.sample_ns = value()?.parse::<f64>()? * 1e6,
+            "--warmup-ms" => a.timing.warmup_ns = value()?.parse::<f64>()? * 1e6,
+            "--configs" => a.configs = value()?.parse::<usize>()?.max(1),
+            "--pinocchio" => a.pinocchio = value()?.into(),
+            "--json" => a.json = Some(value()?.into()),
+            "-h" | "--help" => {
+                println!("options: --samples N --sample-ms T --warmup-ms T --configs N --pinocchio PATH --json PATH");
+                std::process::exit(0);
+            }
+            _ => return Err(format!("unknown option {flag} (--help)").into()),
+        }
+    }
+    Ok(a)
+}
+
+/// The CPU model and core count, as lscpu reports them.
+fn machine() -> String {
+    let model = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split(':').nth(1))
+                .map(|m| m.trim().to_string())
+        })
+        .unwrap_or_else(|| "unknown CPU".into());
+    let cores = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(0);
+    let rustc = Command::new("rustc")
+        .arg("--version")
+        .output()
+        .ok()
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+        .unwrap_or_default();
+    format!("{model}, {cores} cores available, {}; {rustc}", std::env::consts::ARCH)
+}
+
+/// The version of package `name` in the workspace's Cargo.lock.
+fn locked_version(name: &str) -> String {
+    let lock = std::fs::read_to_string(repo().join("Cargo.lock")).unwrap_or_default();
+    let mut lines = lock.lines();
+    while let Some(l) = lines.next() {
+        if l.trim() == format!("name = \"{name}\"") {
+            if let Some(v) = lines.next().and_then(|v| v.trim().strip_prefix("version = ")) {
+                return v.trim_matches('"').to_string();
+            }
+        }
+    }
+    "?".into()
+}
+
+fn max_abs_diff(a: impl IntoIterator<Item = f64>, b: impl IntoIterator<Item = f64>) -> f64 {
+    a.into_iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+}
+
+fn max_rel_diff(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| (x - y).abs() / y.abs().max(f64::MIN_POSITIVE)).fold(0.0, f64::max)
+}
+
+fn numbers(v: &Value) -> Vec<f64> {
+    v.as_array().map(|a| a.iter().filter_map(Value::as_f64).collect()).unwrap_or_default()
+}
+
+fn main() -> Res<()> {
+    let args = parse_args()?;
+    let urdf = panda_urdf();
+    let fl = Faultline::load(&urdf)?;
+    let arm = k_arm(&urdf)?;
+    let n = fl.chain.dof();
+    let qs = configurations(&fl.chain, args.configs);
+    let nq = qs.len();
+
+    // Every library's numbers at every configuration: hand position, 6×7 hand Jacobian
+    // (linear rows first, base axes) and faultline's δ̂ (q̃ = 1, path length).
+    let mut frames = Frames::new(&fl.chain);
+    let mut jac = Matrix6xX::zeros(n);
+    let mut fl_values = Vec::new();
+    let (mut k_dp, mut k_dj) = (0.0f64, 0.0f64);
+    for q in &qs {
+        frames.update(&fl.chain, q)?;
+        let p = Point3::from(frames.tool_pose.translation.vector);
+        frames.jacobian_into(n, &p, &mut jac)?;
+        arm.set_joint_positions(q)?;
+        let kp = arm.end_transform().translation.vector;
+        let kj = k::jacobian(&arm);
+        k_dp = k_dp.max(max_abs_diff(p.coords.iter().copied(), kp.iter().copied()));
+        k_dj = k_dj.max(max_abs_diff(
+            (0..6).flat_map(|r| (0..n).map(move |c| (r, c))).map(|(r, c)| jac[(r, c)]),
+            (0..6).flat_map(|r| (0..n).map(move |c| (r, c))).map(|(r, c)| kj[(r, c)]),
+        ));
+        fl_values.push((p, jac.clone(), fl.delta_hat(q, &PathLength, 1.0)?));
+    }
+
+    // faultline.
+    let t = &args.timing;
+    let errors = JointErrors::new(vec![1.0; n], vec![0.0; n * n])?;
+    let mut ws = Workspace::new(n);
+    let mut out = Measures::new(n);
+    let fl_fk = time_case(
+        |k| {
+            frames.update(&fl.chain, black_box(&qs[k])).unwrap();
+            black_box(frames.tool_pose.translation.x);
+        },
+        nq,
+        t,
+    );
+    let fl_fk_jac = time_case(
+        |k| {
+            frames.update(&fl.chain, black_box(&qs[k])).unwrap();
+            let p = Point3::from(frames.tool_pose.translation.vector);
+            frames.jacobian_into(n, &p, &mut jac).unwrap();
+            black_box(jac[(0, 0)]);
+        },
+        nq,
+        t,
+    );
+    let fl_fk_delta = time_case(
+        |k| {
+            frames.update(&fl.chain, black_box(&qs[k])).unwrap();
+            multi_object_measures(&frames, &fl.moments, &PathLength, &errors, &mut ws, &mut out).unwrap();
+            black_box(out.value[0]);
+        },
+        nq,
+        t,
+    );
+    let all_frames: Vec<Frames> = qs.iter().map(|q| Frames::at(&fl.chain, q)).collect::<Result<_, _>>()?;
+    let fl_delta = time_case(
+        |k| {
+            multi_object_measures(
+                black_box(&all_frames[k]),
+                &fl.moments,
+                &PathLength,
+                &errors,
+                &mut ws,
+                &mut out,
+            )
+            .unwrap();
+            black_box(out.value[0]);
+        },
+        nq,
+        t,
+    );
+    let fl_delta_euclid = time_case(
+        |k| {
+            multi_object_measures(
+                black_box(&all_frames[k]),
+                &fl.moments,
+                &EuclideanDistance,
+                &errors,
+                &mut ws,
+                &mut out,
+            )
+            .unwrap();
+            black_box(out.value[0]);
+        },
+        nq,
+        t,
+    );
+
+    // k.
+    let k_fk = time_case(
+        |k| {
+            arm.set_joint_positions(black_box(&qs[k])).unwrap();
+            let poses = arm.update_transforms();
+            black_box(poses.last().map(|p| p.translation.x));
+        },
+        nq,
+        t,
+    );
+    let k_fk_jac = time_case(
+        |k| {
+            arm.set_joint_positions(black_box(&qs[k])).unwrap();
+            let j = k::jacobian(&arm);
+            black_box(j[(0, 0)]);
+        },
+        nq,
+        t,
+    );
+
+    // Pinocchio (C++), when run.sh has built it.
+    let pin = run_pinocchio(&args, &urdf, &qs)?;
+    let pin_case = |name: &str| -> Option<f64> { pin.as_ref()?.0["cases"][name]["median_ns"].as_f64() };
+
+    // Checks: Pinocchio's numbers against faultline's.
+    let mut checks = json!({
+        "k_vs_faultline_hand_position_max_abs": k_dp,
+        "k_vs_faultline_hand_jacobian_max_abs": k_dj,
+    });
+    if let Some((p, _)) = &pin {
+        let vals = p["values"].as_array().cloned().unwrap_or_default();
+        let (mut dp, mut dj, mut dd) = (0.0f64, 0.0f64, 0.0f64);
+        for ((pf, jf, df), v) in fl_values.iter().zip(&vals) {
+            dp = dp.max(max_abs_diff(pf.coords.iter().copied(), numbers(&v["hand_position"])));
+            let jp = numbers(&v["jacobian"]);
+            dj = dj.max(max_abs_diff((0..6 * n).map(|i| jf[(i / n, i % n)]), jp));
+            dd = dd.max(max_rel_diff(df, &numbers(&v["crba_diagonal"])));
+        }
+        checks["pinocchio_configurations_compared"] = json!(vals.len().min(nq));
+        checks["pinocchio_vs_faultline_hand_position_max_abs"] = json!(dp);
+        checks["pinocchio_vs_faultline_hand_jacobian_max_abs"] = json!(dj);
+        checks["pinocchio_crba_diagonal_vs_faultline_delta_hat_max_rel"] = json!(dd);
+    }
+    let reference = reference_check(&fl)?;
+    if let Some(r) = &reference {
+        checks["reference_file"] = r.clone();
+    }
+
+    // The table.
+    let ratio = |peer: Option<f64>, ours: f64| peer.map(|p| p / ours);
+    let rows: Vec<Row> = vec![
+        (
+            "FK (hand pose)",
+            &fl_fk,
+            Some(k_fk.median_ns),
+            pin_case("fk"),
+            "forwardKinematics + updateFramePlacement",
+        ),
+        (
+            "FK + hand Jacobian (6×7)",
+            &fl_fk_jac,
+            Some(k_fk_jac.median_ns),
+            pin_case("fk_jacobian"),
+            "computeFrameJacobian",
+        ),
+        ("FK + hand Jacobian", &fl_fk_jac, None, pin_case("joint_jacobians"), "computeJointJacobians"),
+        ("FK + all-joint δ̂", &fl_fk_delta, None, pin_case("crba"), "crba"),
+        ("all-joint δ̂ (frames given)", &fl_delta, None, pin_case("crba"), "crba"),
+    ];
+    let ns = |v: Option<f64>| v.map_or("–".to_string(), |v| format!("{v:.0}"));
+    let x = |v: Option<f64>| v.map_or("–".to_string(), |v| format!("{v:.2}×"));
+    let machine = machine();
+    let k_version = locked_version("k");
+    let pin_version = pin.as_ref().and_then(|(p, _)| p["version"].as_str().map(String::from));
+    let flags = pin.as_ref().map(|(_, f)| f.clone());
+    println!("machine: {machine}");
+    println!(
+        "faultline {} (release profile), k {k_version}, Pinocchio {} ({}); Panda {} → {}, n = {n}, {nq} configurations cycled",
+        env!("CARGO_PKG_VERSION"),
+        pin_version.as_deref().unwrap_or("not run"),
+        flags.as_deref().unwrap_or("run benches/peers/run.sh to build it"),
+        faultline_peers::BASE,
+        faultline_peers::TIP,
+    );
+    println!(
+        "median ns per call over {} samples of ~{:.1} ms; speed-up = peer ns / faultline ns (> 1: faultline faster)\n",
+        t.samples,
+        t.sample_ns / 1e6
+    );
+    println!(
+        "| case | faultline ns | k ns | Pinocchio ns (function) | speed-up vs k | speed-up vs Pinocchio |"
+    );
+    println!("|---|---:|---:|---:|---:|---:|");
+    for (name, ours, k, p, pin_fn) in &rows {
+        println!(
+            "| {name} | {:.0} | {} | {} ({pin_fn}) | {} | {} |",
+            ours.median_ns,
+            ns(*k),
+            ns(*p),
+            x(ratio(*k, ours.median_ns)),
+            x(ratio(*p, ours.median_ns))
+        );
+    }
+    println!(
+        "\nfaultline δ̂ with the Euclidean φ (frames given): {:.0} ns; Pinocchio forwardKinematics alone: {} ns",
+        fl_delta_euclid.median_ns,
+        ns(pin_case("fk_joints"))
+    );
+    let fk_jac_vs_k = k_fk_jac.median_ns / fl_fk_jac.median_ns;
+    println!(
+        "issue 12 targets: FK + Jacobian ≥ 5× faster than k: {fk_jac_vs_k:.2}× ({}); all-joint δ̂ faster than Pinocchio's crba: {}",
+        if fk_jac_vs_k >= 5.0 { "met" } else { "NOT met" },
+        match pin_case("crba") {
+            Some(c) => format!(
+                "FK + δ̂ {:.2}× ({}), δ̂ alone {:.2}×",
+                c / fl_fk_delta.median_ns,
+                if c > fl_fk_delta.median_ns { "met" } else { "NOT met" },
+                c / fl_delta.median_ns
+            ),
+            None => "Pinocchio not run".into(),
+        }
+    );
+    println!("checks: {}", serde_json::to_string(&checks)?);
+
+    let report = json!({
+        "machine": machine,
+        "versions": { "faultline": env!("CARGO_PKG_VERSION"), "k": k_version, "pinocchio": pin_version },
+        "pinocchio_build": flags,
+        "robot": { "urdf": "fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf",
+                   "base": faultline_peers::BASE, "tip": faultline_peers::TIP, "n": n },
+        "timing": { "configurations": nq, "samples": t.samples, "sample_ns": t.sample_ns, "warmup_ns": t.warmup_ns },
+        "faultline": { "fk": fl_fk.json(), "fk_jacobian": fl_fk_jac.json(), "fk_delta_values": fl_fk_delta.json(),
+                       "delta_values": fl_delta.json(), "delta_values_euclidean": fl_delta_euclid.json() },
+        "k": { "fk": k_fk.json(), "fk_jacobian": k_fk_jac.json() },
+        "pinocchio": pin.as_ref().map(|(p, _)| p["cases"].clone()),
+        "checks": checks,
+    });
+    let text = serde_json::to_string_pretty(&report)?;
+    println!("\n{text}");
+    if let Some(path) = &args.json {
+        std::fs::write(path, text + "\n")?;
+    }
+    Ok(())
+}
+
+/// Runs the Pinocchio benchmark on the same configurations and timing, if it is built:
+/// its JSON report and the flags it was compiled with.
+fn run_pinocchio(args: &Args, urdf: &Path, qs: &[Vec<f64>]) -> Res<Option<(Value, String)>> {
+    if !args.pinocchio.is_file() {
+        eprintln!(
+            "pinocchio: {} not found (benches/peers/run.sh builds it); its columns stay empty",
+            args.pinocchio.display()
+        );
+        return Ok(None);
+    }
+    let configs = std::env::temp_dir().join(format!("faultline-peers-configs-{}.txt", std::process::id()));
+    let text: String = qs
+        .iter()
+        .map(|q| q.iter().map(|v| format!("{v:.17e}")).collect::<Vec<_>>().join(" ") + "\n")
+        .collect();
+    std::fs::write(&configs, text)?;
+    let t = &args.timing;
+    let output = Command::new(&args.pinocchio)
+        .arg(urdf)
+        .arg(&configs)
+        .arg(format!("{}", t.sample_ns))
+        .arg(format!("{}", t.samples))
+        .arg(format!("{}", t.warmup_ns))
+        .output()?;
+    let _ = std::fs::remove_file(&configs);
+    if !output.status.success() {
+        return Err(format!(
+            "{} failed: {}",
+            args.pinocchio.display(),
+            String::from_utf8_lossy(&output.stderr)
+        )
+        .into());
+    }
+    let report: Value = serde_json::from_slice(&output.stdout)?;
+    let flags_file = args.pinocchio.with_file_name("flags.txt");
+    let flags = std::fs::read_to_string(flags_file)
+        .map(|s| s.trim().to_string())
+        .unwrap_or_else(|_| "flags unknown".into());
+    Ok(Some((report, flags)))
+}
+
+/// faultline's δ̂ against `reference/panda_crba_diag.json` (Pinocchio's Python API), if
+/// present: the largest relative difference, path length and Euclidean φ.
+fn reference_check(fl: &Faultline) -> Res<Option<Value>> {
+    let path = repo().join("benches/peers/reference/panda_crba_diag.json");
+    let Ok(text) = std::fs::read_to_string(&path) else {
+        return Ok(None);
+    };
+    let r: Value = serde_json::from_str(&text)?;
+    let scale = 2.0 * (1.0 - 1f64.cos());
+    let (mut path_length, mut euclid, mut count) = (0.0f64, 0.0f64, 0);
+    for c in r["configurations"].as_array().cloned().unwrap_or_default() {
+        let q = numbers(&c["q"]);
+        let diag = numbers(&c["crba_diagonal"]);
+        path_length = path_length.max(max_rel_diff(&fl.delta_hat(&q, &PathLength, 1.0)?, &diag));
+        let scaled: Vec<f64> = diag.iter().map(|d| d * scale).collect();
+        euclid = euclid.max(max_rel_diff(&fl.delta_hat(&q, &EuclideanDistance, 1.0)?, &scaled));
+        count += 1;
+    }
+    Ok(Some(json!({
+        "file": "benches/peers/reference/panda_crba_diag.json",
+        "configurations": count,
+        "path_length_unit_error_vs_crba_diagonal_max_rel": path_length,
+        "euclidean_unit_error_vs_2_1_minus_cos1_times_crba_diagonal_max_rel": euclid,
+    })))
+}
