@@ -1,5 +1,6 @@
 //! One module per `faultline` command; each returns the text to print.
 
+pub mod bench;
 pub mod common;
 pub mod cost;
 pub mod finite;
