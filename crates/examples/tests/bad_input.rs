@@ -66,8 +66,15 @@ fn every_bad_input_is_one_line_exit_1_and_names_what_is_wrong() {
     // Mesh files are used through the robot files that name them.
     for entry in std::fs::read_dir(&dir).unwrap() {
         let file = entry.unwrap().file_name().to_string_lossy().to_string();
-        let named_by_a_robot =
-            ["open.stl", "truncated.stl", "huge-count.stl", "box.ply"].contains(&file.as_str());
+        let named_by_a_robot = [
+            "open.stl",
+            "truncated.stl",
+            "huge-count.stl",
+            "box.ply",
+            "collada-bad-index.dae",
+            "collada-bad-source.dae",
+        ]
+        .contains(&file.as_str());
         assert!(
             file == "cases.json" || used.contains(&file) || named_by_a_robot,
             "{file} is used by no case"

@@ -268,7 +268,7 @@ fn a_weighting_key_in_the_robot_file_points_to_the_flag() {
 /// names a missing source) panicked inside the mesh parser; the panic text, with the build
 /// machine's paths, reached the user. Now one line, no panic text, no source paths.
 #[test]
-fn malformed_collada_prints_one_line_without_panic_text() {
+fn malformed_collada_prints_one_line_without_panic_text_naming_the_index_or_source() {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("bad-collada");
     std::fs::create_dir_all(&dir).unwrap();
     let dae = r##"<?xml version="1.0" encoding="utf-8"?>
@@ -286,7 +286,15 @@ fn malformed_collada_prints_one_line_without_panic_text() {
   <scene><instance_visual_scene url="#s"/></scene>
 </COLLADA>
 "##;
-    for (name, source, indices) in [("index", "m-pos", "0 1 99"), ("source", "no-such-source", "0 1 2")] {
+    for (name, source, indices, says) in [
+        (
+            "index",
+            "m-pos",
+            "0 1 99",
+            "<triangles> index 99 of its VERTEX input is past that source's 3 entries",
+        ),
+        ("source", "no-such-source", "0 1 2", "<input source=\"#no-such-source\"> names no element"),
+    ] {
         std::fs::write(
             dir.join(format!("{name}.dae")),
             dae.replace("SOURCE", source).replace("INDICES", indices),
@@ -309,6 +317,7 @@ fn malformed_collada_prints_one_line_without_panic_text() {
             "{name}: {err}"
         );
         assert!(err.contains(&format!("{name}.dae")), "{name}: {err}");
+        assert!(err.contains(says), "{name}: {err}");
         assert!(out.stdout.is_empty());
     }
 }

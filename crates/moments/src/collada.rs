@@ -90,6 +90,28 @@ pub enum ColladaProblem {
         /// The id looked for.
         id: String,
     },
+    /// A mesh's `<input source="#…">` names an id no element has.
+    #[error("geometry '{geometry}': <input source=\"{reference}\"> names no element")]
+    MissingSource {
+        /// The geometry's id.
+        geometry: String,
+        /// The `source` attribute as written.
+        reference: String,
+    },
+    /// A `<p>` index points past the entries of the source its input reads.
+    #[error("geometry '{geometry}': <{primitive}> index {index} of its {semantic} input is past that source's {count} entries")]
+    IndexOutOfRange {
+        /// The geometry's id.
+        geometry: String,
+        /// The primitive element (`triangles`, `polylist`, …).
+        primitive: String,
+        /// The input's semantic (`VERTEX`, `NORMAL`, …).
+        semantic: String,
+        /// The index found.
+        index: u64,
+        /// The source's entry count (its accessor's `count`).
+        count: u64,
+    },
     /// The scene instantiates too many geometries.
     #[error("more than {max} geometry instances")]
     TooManyInstances {
@@ -166,6 +188,7 @@ pub(crate) fn read(text: &str) -> Result<Scene, ColladaProblem> {
             ids.entry(id).or_insert(e);
         }
     }
+    check_geometries(root, &ids)?;
     let visual_scene = match child(root, "scene").and_then(|s| child(s, "instance_visual_scene")) {
         Some(ivs) => Some(lookup(&ids, attr(ivs, "url").unwrap_or(""), "instance_visual_scene")?),
         // No <scene>: the first visual scene, if any.
@@ -230,6 +253,80 @@ pub(crate) fn read(text: &str) -> Result<Scene, ColladaProblem> {
     }
     stripped.push_str(&text[at..]);
     Ok(Scene { instances, unit, stripped })
+}
+
+/// Checks what mesh-loader would otherwise panic on: every mesh `<input source>` names an
+/// element, and every `<p>` index is below the entry count of the source its input reads
+/// (a `<vertices>` input reads its POSITION source).
+fn check_geometries(root: Node<'_, '_>, ids: &HashMap<&str, Node<'_, '_>>) -> Result<(), ColladaProblem> {
+    let geometries = elements(root)
+        .filter(|&c| name(c) == "library_geometries")
+        .flat_map(elements)
+        .filter(|&g| name(g) == "geometry");
+    for geometry in geometries {
+        let gid = attr(geometry, "id").unwrap_or("").to_string();
+        let Some(mesh) = child(geometry, "mesh") else { continue };
+        let target = |input: Node<'_, '_>| -> Result<Option<Node<'_, '_>>, ColladaProblem> {
+            let Some(source) = attr(input, "source") else { return Ok(None) };
+            let missing =
+                || ColladaProblem::MissingSource { geometry: gid.clone(), reference: source.to_string() };
+            let id = source.strip_prefix('#').ok_or_else(missing)?;
+            ids.get(id).copied().map(Some).ok_or_else(missing)
+        };
+        // every input of the mesh, at any depth (vertices, primitives)
+        for input in mesh.descendants().filter(|&e| e.is_element() && name(e) == "input") {
+            target(input)?;
+        }
+        for primitive in elements(mesh).filter(|&e| child(e, "p").is_some()) {
+            let inputs: Vec<Node<'_, '_>> = elements(primitive).filter(|&e| name(e) == "input").collect();
+            let offset = |i: &Node<'_, '_>| {
+                attr(*i, "offset").and_then(|o| o.trim().parse::<usize>().ok()).unwrap_or(0)
+            };
+            let stride = inputs.iter().map(|i| offset(i) + 1).max().unwrap_or(1);
+            // (offset, semantic, entry count) of every input whose count is known
+            let mut counted = Vec::new();
+            for input in &inputs {
+                let Some(mut node) = target(*input)? else { continue };
+                if name(node) == "vertices" {
+                    let position = elements(node)
+                        .find(|&e| name(e) == "input" && attr(e, "semantic") == Some("POSITION"));
+                    match position.map(target).transpose()?.flatten() {
+                        Some(n) => node = n,
+                        None => continue,
+                    }
+                }
+                let count = child(node, "technique_common")
+                    .and_then(|t| child(t, "accessor"))
+                    .and_then(|a| attr(a, "count"))
+                    .and_then(|c| c.trim().parse::<u64>().ok());
+                if let Some(count) = count {
+                    counted.push((offset(input), attr(*input, "semantic").unwrap_or("?"), count));
+                }
+            }
+            if counted.is_empty() {
+                continue;
+            }
+            for p in elements(primitive).filter(|&e| name(e) == "p") {
+                for (k, word) in p.text().unwrap_or("").split_ascii_whitespace().enumerate() {
+                    let Ok(index) = word.parse::<u64>() else {
+                        return Err(ColladaProblem::NotNumbers { element: "p".into() });
+                    };
+                    for &(o, semantic, count) in &counted {
+                        if k % stride == o && index >= count {
+                            return Err(ColladaProblem::IndexOutOfRange {
+                                geometry: gid.clone(),
+                                primitive: name(primitive).to_string(),
+                                semantic: semantic.to_string(),
+                                index,
+                                count,
+                            });
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The element children of `e`.
