@@ -552,6 +552,38 @@ pub enum UrdfProblem {
     /// The robot has no `<link>`.
     #[error("the robot has no <link>")]
     NoLinks,
+    /// A `<geometry>` with no shape in it.
+    #[error("link '{link}': <{element}> has an empty <geometry> (it needs one of box, cylinder, capsule, sphere, mesh)")]
+    EmptyGeometry {
+        /// The link holding it.
+        link: String,
+        /// `collision` or `visual`.
+        element: &'static str,
+    },
+    /// A `<geometry>` whose shape element URDF does not have.
+    #[error(
+        "link '{link}': <{element}> geometry <{shape}> is not one of box, cylinder, capsule, sphere, mesh"
+    )]
+    UnknownShape {
+        /// The link holding it.
+        link: String,
+        /// `collision` or `visual`.
+        element: &'static str,
+        /// The element found.
+        shape: String,
+    },
+    /// A shape without an attribute it needs (`<box>` without `size`, …).
+    #[error("link '{link}': <{element}> geometry <{shape}> has no {attribute}=\"…\"")]
+    ShapeAttributeMissing {
+        /// The link holding it.
+        link: String,
+        /// `collision` or `visual`.
+        element: &'static str,
+        /// The shape element.
+        shape: String,
+        /// The attribute it needs.
+        attribute: &'static str,
+    },
     /// Two links share a name.
     #[error("two links are named '{link}'")]
     DuplicateLink {

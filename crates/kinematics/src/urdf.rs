@@ -110,7 +110,11 @@ impl<'p> Urdf<'p> {
         let owned = text.to_string();
         let robot = crate::guard::quietly(move || urdf_rs::read_from_string(&owned))
             .map_err(|_| KinematicsError::UrdfReaderPanicked { path: path.to_path_buf() })?
-            .map_err(|source| KinematicsError::UrdfXml { path: path.to_path_buf(), source })?;
+            .map_err(|source| match geometry_problem(text) {
+                // urdf-rs's message for these names no link ("Expected token …", "missing field")
+                Some(problem) => bad(problem),
+                None => KinematicsError::UrdfXml { path: path.to_path_buf(), source },
+            })?;
         if robot.links.is_empty() {
             return Err(bad(UrdfProblem::NoLinks));
         }
@@ -705,6 +709,79 @@ fn xml_shape(text: &str) -> XmlShape {
         }
     }
     XmlShape { max_depth: max, open_at_end: depth, root }
+}
+
+/// The first `<geometry>` that urdf-rs cannot read, as a problem naming its link: empty, or
+/// its shape not one of box, cylinder, capsule, sphere, mesh, or missing an attribute that
+/// shape needs. A cheap text scan, run only after urdf-rs has failed.
+fn geometry_problem(text: &str) -> Option<UrdfProblem> {
+    const SHAPES: [(&str, &[&str]); 5] = [
+        ("box", &["size"]),
+        ("cylinder", &["radius", "length"]),
+        ("capsule", &["radius", "length"]),
+        ("sphere", &["radius"]),
+        ("mesh", &["filename"]),
+    ];
+    let mut at = 0;
+    while let Some(k) = text[at..].find("<geometry") {
+        let start = at + k;
+        at = start + "<geometry".len();
+        let after = &text[at..];
+        if !after.starts_with(['>', '/', ' ', '\t', '\n', '\r']) {
+            continue; // <geometryfoo>
+        }
+        let before = &text[..start];
+        let link = before.rfind("<link").and_then(|l| attribute(&before[l..], "name")).unwrap_or_default();
+        let element = match (before.rfind("<collision"), before.rfind("<visual")) {
+            (Some(c), Some(v)) if v > c => "visual",
+            (Some(_), _) => "collision",
+            (None, Some(_)) => "visual",
+            (None, None) => "geometry",
+        };
+        let open_end = after.find('>')?;
+        if after[..open_end].trim_end().ends_with('/') {
+            return Some(UrdfProblem::EmptyGeometry { link, element });
+        }
+        let inner = &after[open_end + 1..];
+        let inner = &inner[..inner.find("</geometry").unwrap_or(inner.len())];
+        let Some(tag) = inner.find('<').map(|t| &inner[t + 1..]) else {
+            return Some(UrdfProblem::EmptyGeometry { link, element });
+        };
+        if tag.starts_with('/') {
+            return Some(UrdfProblem::EmptyGeometry { link, element });
+        }
+        let shape: String =
+            tag.chars().take_while(|c| c.is_alphanumeric() || *c == '_' || *c == ':').collect();
+        let Some((_, needs)) = SHAPES.iter().find(|(name, _)| *name == shape) else {
+            return Some(UrdfProblem::UnknownShape { link, element, shape: crate::error::one_line(&shape) });
+        };
+        let open = &tag[..tag.find('>').unwrap_or(tag.len())];
+        if let Some(missing) = needs.iter().find(|a| attribute(open, a).is_none()) {
+            return Some(UrdfProblem::ShapeAttributeMissing { link, element, shape, attribute: missing });
+        }
+    }
+    None
+}
+
+/// The value of attribute `name` in the start tag at the beginning of `tag` (text up to
+/// its `>`), if written `name="…"` or `name='…'`.
+fn attribute(tag: &str, name: &str) -> Option<String> {
+    let open = &tag[..tag.find('>').unwrap_or(tag.len())];
+    let mut from = 0;
+    while let Some(k) = open[from..].find(name) {
+        let i = from + k;
+        from = i + name.len();
+        let boundary = i == 0 || open[..i].ends_with(char::is_whitespace);
+        let rest = open[from..].trim_start();
+        if !boundary || !rest.starts_with('=') {
+            continue;
+        }
+        let rest = rest[1..].trim_start();
+        let quote = rest.chars().next().filter(|c| *c == '"' || *c == '\'')?;
+        let value = &rest[1..];
+        return value.find(quote).map(|e| crate::error::one_line(&value[..e]));
+    }
+    None
 }
 
 fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {

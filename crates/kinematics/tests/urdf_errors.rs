@@ -616,3 +616,59 @@ fn xmlns_xmlns_prefix_is_an_error_not_a_panic() {
         );
     }
 }
+
+/// Regression: `<geometry/>` was urdf-rs's "Expected token &XmlEvent::Characters(ref name)
+/// | …, found EndElement(geometry)", and a shape without its attribute or an unknown shape
+/// named no link; each is now a problem naming the link and the element.
+#[test]
+fn regression_empty_or_unknown_geometry_named_no_link() {
+    type Expect = fn(&UrdfProblem) -> bool;
+    let cases: [(&str, Expect); 6] = [
+        (
+            r#"<link name="g"><collision><geometry/></collision></link>"#,
+            |p| matches!(p, UrdfProblem::EmptyGeometry { link, element: "collision" } if link == "g"),
+        ),
+        (
+            r#"<link name="g"><visual><geometry>  </geometry></visual></link>"#,
+            |p| matches!(p, UrdfProblem::EmptyGeometry { link, element: "visual" } if link == "g"),
+        ),
+        (
+            r#"<link name="g"><visual><geometry><cube size="1 1 1"/></geometry></visual></link>"#,
+            |p| matches!(p, UrdfProblem::UnknownShape { link, shape, .. } if link == "g" && shape == "cube"),
+        ),
+        (
+            r#"<link name='g'><collision><geometry><box/></geometry></collision></link>"#,
+            |p| matches!(p, UrdfProblem::ShapeAttributeMissing { link, attribute: "size", .. } if link == "g"),
+        ),
+        (
+            r#"<link name="g"><collision><geometry><cylinder radius="1"/></geometry></collision></link>"#,
+            |p| matches!(p, UrdfProblem::ShapeAttributeMissing { shape, attribute: "length", .. } if shape == "cylinder"),
+        ),
+        (r#"<link name="g"><collision><geometry><mesh scale="1 1 1"/></geometry></collision></link>"#, |p| {
+            matches!(p, UrdfProblem::ShapeAttributeMissing { attribute: "filename", .. })
+        }),
+    ];
+    for (extra, expected) in cases {
+        match parse(&arm(extra), &opts(None, Some("c"))) {
+            Err(KinematicsError::Urdf { problem, .. }) => assert!(expected(&problem), "{extra}: {problem:?}"),
+            other => panic!("{extra}: {other:?}"),
+        }
+    }
+    // a well-formed geometry is not blamed (the file fails for its unconnected link only)
+    let r = parse(
+        &arm(r#"<link name="g"><collision><geometry><sphere radius="0.1"/></geometry></collision></link>"#),
+        &opts(None, Some("c")),
+    );
+    assert!(
+        !matches!(
+            r,
+            Err(KinematicsError::Urdf {
+                problem: UrdfProblem::EmptyGeometry { .. }
+                    | UrdfProblem::UnknownShape { .. }
+                    | UrdfProblem::ShapeAttributeMissing { .. },
+                ..
+            })
+        ),
+        "{r:?}"
+    );
+}
