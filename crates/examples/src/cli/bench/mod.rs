@@ -122,8 +122,8 @@ pub struct RobotOut {
     /// The configuration every case runs at (rad or m).
     pub q: Vec<f64>,
     /// max |∇δ̂ by central differences − analytic ∇δ̂| / max |analytic ∇δ̂| over all i, j:
-    /// the baseline computes what the analytic case does.
-    pub fd_max_rel_error: f64,
+    /// the timed baseline's own output against the analytic case's (null if it did not run).
+    pub fd_max_rel_error: Option<f64>,
 }
 
 /// delta_gradients_fd / delta_gradients for one robot (how much the analytic gradients save).
@@ -251,39 +251,34 @@ pub fn calibration_errors(chain: &Chain, frames: &Frames) -> CliResult<JointErro
     Ok(errors)
 }
 
-/// max |fd − analytic| / max |analytic| of ∇δ̂ (calibration errors, Euclidean φ) at the
-/// robot's q; the absolute difference when the analytic gradient is zero.
-pub fn fd_agreement(r: &BenchRobot) -> CliResult<f64> {
+/// The analytic ∇δ̂ (calibration errors, Euclidean φ) at the robot's q, row-major n × n.
+pub fn analytic_gradients(r: &BenchRobot) -> CliResult<Vec<f64>> {
     let n = r.chain.dof();
     let frames = Frames::at(&r.chain, &r.q)?;
     let errors = calibration_errors(&r.chain, &frames)?;
     let mut out = Measures::new(n);
-    multi_object_gradients(
-        &frames,
-        &r.moments,
-        &EuclideanDistance,
-        &errors,
-        &mut Workspace::new(n),
-        &mut out,
-    )?;
-    let mut fd = vec![0.0; n * n];
-    fd_gradients(
-        &r.chain,
-        &r.q,
-        &r.moments,
-        &EuclideanDistance,
-        &errors,
-        &mut FdScratch::new(&r.chain),
-        &mut fd,
-    )?;
-    let scale = out.gradient.iter().fold(0.0f64, |m, g| m.max(g.abs()));
-    let worst = fd.iter().zip(&out.gradient).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
-    Ok(if scale > 0.0 { worst / scale } else { worst })
+    let mut ws = Workspace::new(n);
+    multi_object_gradients(&frames, &r.moments, &EuclideanDistance, &errors, &mut ws, &mut out)?;
+    Ok(out.gradient)
+}
+
+/// max |fd − analytic| / max |analytic| over all entries; the absolute difference when
+/// the analytic gradient is zero.
+pub fn relative_difference(fd: &[f64], analytic: &[f64]) -> f64 {
+    let scale = analytic.iter().fold(0.0f64, |m, g| m.max(g.abs()));
+    let worst = fd.iter().zip(analytic).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    if scale > 0.0 {
+        worst / scale
+    } else {
+        worst
+    }
 }
 
 /// What happened to one case on one robot.
 enum Outcome {
-    Timed(Timing),
+    /// Timed; for `delta_gradients_fd`, with the relative difference of its last output
+    /// from the analytic gradients.
+    Timed(Timing, Option<f64>),
     Skipped(String),
 }
 
@@ -327,11 +322,14 @@ fn run_case(case: &'static str, r: &BenchRobot, plan: &Plan) -> CliResult<Outcom
         "delta_gradients_fd" => {
             let mut scratch = FdScratch::new(chain);
             let mut gradient = vec![0.0; n * n];
-            timing::time(plan, || {
+            let t = timing::time(plan, || {
                 fd_gradients(chain, black_box(q), moments, phi, &errors, &mut scratch, &mut gradient)?;
                 black_box(&gradient);
                 Ok(())
-            })?
+            })?;
+            // What was timed computes the analytic case's numbers (on its own last output).
+            let agreement = relative_difference(&gradient, &analytic_gradients(r)?);
+            return Ok(Outcome::Timed(t, Some(agreement)));
         }
         "free_swinging_tick" => {
             let model = match &r.free_swinging {
@@ -387,7 +385,7 @@ fn run_case(case: &'static str, r: &BenchRobot, plan: &Plan) -> CliResult<Outcom
         }
         _ => unreachable!("no case {case}"),
     };
-    Ok(Outcome::Timed(timing))
+    Ok(Outcome::Timed(timing, None))
 }
 
 /// The robots of a run: the user's `--robot`, or the built-in set.
@@ -458,15 +456,7 @@ pub fn compute(args: &BenchArgs, progress: bool) -> CliResult<BenchOut> {
     }
     for r in &robots {
         let n = r.chain.dof();
-        bar.set_message(format!("{}: checking the finite-difference baseline", r.name));
-        out.robots.push(RobotOut {
-            name: r.name.clone(),
-            n,
-            source: r.source.clone(),
-            objects: r.objects.clone(),
-            q: r.q.clone(),
-            fd_max_rel_error: fd_agreement(r)?,
-        });
+        let mut fd_error = None;
         for case in CASES {
             bar.set_message(format!("{case} on {}", r.name));
             let outcome = run_case(case, r, &plan).map_err(|source| BenchError::Case {
@@ -475,22 +465,33 @@ pub fn compute(args: &BenchArgs, progress: bool) -> CliResult<BenchOut> {
                 source,
             })?;
             match outcome {
-                Outcome::Timed(t) => out.cases.push(CaseOut {
-                    name: case,
-                    robot: r.name.clone(),
-                    n,
-                    median_ns: t.median_ns,
-                    min_ns: t.min_ns,
-                    max_ns: t.max_ns,
-                    samples: t.samples,
-                    iterations_per_sample: t.iterations_per_sample,
-                }),
+                Outcome::Timed(t, agreement) => {
+                    fd_error = agreement.or(fd_error);
+                    out.cases.push(CaseOut {
+                        name: case,
+                        robot: r.name.clone(),
+                        n,
+                        median_ns: t.median_ns,
+                        min_ns: t.min_ns,
+                        max_ns: t.max_ns,
+                        samples: t.samples,
+                        iterations_per_sample: t.iterations_per_sample,
+                    });
+                }
                 Outcome::Skipped(reason) => {
                     out.skipped.push(SkippedOut { name: case, robot: r.name.clone(), n, reason })
                 }
             }
             bar.inc(1);
         }
+        out.robots.push(RobotOut {
+            name: r.name.clone(),
+            n,
+            source: r.source.clone(),
+            objects: r.objects.clone(),
+            q: r.q.clone(),
+            fd_max_rel_error: fd_error,
+        });
         let median =
             |name: &str| out.cases.iter().find(|c| c.robot == r.name && c.name == name).map(|c| c.median_ns);
         if let (Some(fd), Some(analytic)) = (median("delta_gradients_fd"), median("delta_gradients")) {
@@ -569,7 +570,8 @@ pub fn table(r: &BenchOut) -> Result<String, std::fmt::Error> {
             .robots
             .iter()
             .find(|x| x.name == ratio.robot)
-            .map_or("—".to_string(), |x| format!("{:.1e}", x.fd_max_rel_error));
+            .and_then(|x| x.fd_max_rel_error)
+            .map_or("—".to_string(), |e| format!("{e:.1e}"));
         writeln!(
             s,
             "{:<11} {:>5} {:>21.1}× {:>28}",
@@ -592,6 +594,18 @@ pub fn run(args: &BenchArgs) -> CliResult<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// [`relative_difference`] of a fresh [`fd_gradients`] against [`analytic_gradients`]
+    /// at the robot's q (what the timed `delta_gradients_fd` case checks on its own output).
+    fn fd_agreement(r: &BenchRobot) -> CliResult<f64> {
+        let n = r.chain.dof();
+        let frames = Frames::at(&r.chain, &r.q)?;
+        let errors = calibration_errors(&r.chain, &frames)?;
+        let mut fd = vec![0.0; n * n];
+        let mut scratch = FdScratch::new(&r.chain);
+        fd_gradients(&r.chain, &r.q, &r.moments, &EuclideanDistance, &errors, &mut scratch, &mut fd)?;
+        Ok(relative_difference(&fd, &analytic_gradients(r)?))
+    }
 
     #[test]
     fn the_baseline_computes_the_analytic_gradients_on_the_panda() {
