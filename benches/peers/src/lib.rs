@@ -130,6 +130,31 @@ pub struct Stats {
 }
 
 impl Stats {
+    /// Several rounds of one case as one: the median of the rounds' medians, the min and
+    /// max over every sample, the rounds' samples summed, the first round's count.
+    pub fn pooled(rounds: &[Stats]) -> Stats {
+        let mut medians: Vec<f64> = rounds.iter().map(|s| s.median_ns).collect();
+        medians.sort_by(f64::total_cmp);
+        Stats {
+            median_ns: medians.get(medians.len() / 2).copied().unwrap_or(f64::NAN),
+            min_ns: rounds.iter().map(|s| s.min_ns).fold(f64::INFINITY, f64::min),
+            max_ns: rounds.iter().map(|s| s.max_ns).fold(f64::NEG_INFINITY, f64::max),
+            iters: rounds.first().map_or(0, |s| s.iters),
+            samples: rounds.iter().map(|s| s.samples).sum(),
+        }
+    }
+
+    /// From the JSON of [`Stats::json`] (as `pinocchio/bench.cpp` prints it).
+    pub fn from_json(v: &serde_json::Value) -> Option<Stats> {
+        Some(Stats {
+            median_ns: v["median_ns"].as_f64()?,
+            min_ns: v["min_ns"].as_f64()?,
+            max_ns: v["max_ns"].as_f64()?,
+            iters: v["iters"].as_u64()?,
+            samples: v["samples"].as_u64()? as usize,
+        })
+    }
+
     /// As JSON.
     pub fn json(&self) -> serde_json::Value {
         serde_json::json!({

@@ -2,28 +2,27 @@
 //! in-process on the Panda URDF, runs the compiled Pinocchio benchmark
 //! (`benches/peers/.build/pinocchio-bench`, made by `benches/peers/run.sh`) if it is there,
 //! checks that the three compute the same numbers, and prints the table of ratios and a
-//! JSON report. Options: `--samples N` (101), `--sample-ms T` (2), `--warmup-ms T` (100),
+//! JSON report. Options: `--rounds R` (9; faultline, k, Pinocchio, again), `--samples N` (15
+//! per round), `--sample-ms T` (2), `--warmup-ms T` (50, per case and round),
 //! `--configs N` (64), `--pinocchio PATH`, `--json PATH` (also write the JSON there).
 
+use std::collections::BTreeMap;
 use std::hint::black_box;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use faultline_composite::JointErrors;
 use faultline_kinematics::Frames;
-use faultline_measures::{multi_object_measures, EuclideanDistance, Measures, PathLength, Workspace};
+use faultline_measures::{multi_object_measures, EuclideanDistance, Measures, PathLength, Phi, Workspace};
 use faultline_peers::{configurations, k_arm, panda_urdf, repo, time_case, Faultline, Stats, Timing};
 use nalgebra::{Matrix6xX, Point3};
 use serde_json::{json, Value};
 
 type Res<T> = Result<T, Box<dyn std::error::Error>>;
 
-/// One line of the table: the case, faultline's timing, k's and Pinocchio's medians (ns)
-/// and the Pinocchio function timed.
-type Row<'a> = (&'a str, &'a Stats, Option<f64>, Option<f64>, &'a str);
-
 struct Args {
     timing: Timing,
+    rounds: usize,
     configs: usize,
     pinocchio: PathBuf,
     json: Option<PathBuf>,
@@ -31,7 +30,8 @@ struct Args {
 
 fn parse_args() -> Res<Args> {
     let mut a = Args {
-        timing: Timing { sample_ns: 2e6, samples: 101, warmup_ns: 1e8 },
+        timing: Timing { sample_ns: 2e6, samples: 15, warmup_ns: 5e7 },
+        rounds: 9,
         configs: 64,
         pinocchio: repo().join("benches/peers/.build/pinocchio-bench"),
         json: None,
@@ -43,11 +43,12 @@ fn parse_args() -> Res<Args> {
             "--samples" => a.timing.samples = value()?.parse()?,
             "--sample-ms" => a.timing.sample_ns = value()?.parse::<f64>()? * 1e6,
             "--warmup-ms" => a.timing.warmup_ns = value()?.parse::<f64>()? * 1e6,
+            "--rounds" => a.rounds = value()?.parse::<usize>()?.max(1),
             "--configs" => a.configs = value()?.parse::<usize>()?.max(1),
             "--pinocchio" => a.pinocchio = value()?.into(),
             "--json" => a.json = Some(value()?.into()),
             "-h" | "--help" => {
-                println!("options: --samples N --sample-ms T --warmup-ms T --configs N --pinocchio PATH --json PATH");
+                println!("options: --rounds R --samples N --sample-ms T --warmup-ms T --configs N --pinocchio PATH --json PATH");
                 std::process::exit(0);
             }
             _ => return Err(format!("unknown option {flag} (--help)").into()),
@@ -77,6 +78,13 @@ fn machine() -> String {
     format!("{model}, {cores} cores available, {}; {rustc}", std::env::consts::ARCH)
 }
 
+/// The 1-, 5- and 15-minute load averages (other work on a shared machine).
+fn load_average() -> String {
+    std::fs::read_to_string("/proc/loadavg")
+        .map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
+        .unwrap_or_else(|_| "?".into())
+}
+
 /// The version of package `name` in the workspace's Cargo.lock.
 fn locked_version(name: &str) -> String {
     let lock = std::fs::read_to_string(repo().join("Cargo.lock")).unwrap_or_default();
@@ -97,6 +105,14 @@ fn max_abs_diff(a: impl IntoIterator<Item = f64>, b: impl IntoIterator<Item = f6
 
 fn max_rel_diff(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| (x - y).abs() / y.abs().max(f64::MIN_POSITIVE)).fold(0.0, f64::max)
+}
+
+fn ns(v: Option<f64>) -> String {
+    v.map_or("–".to_string(), |v| format!("{v:.0}"))
+}
+
+fn x(v: Option<f64>) -> String {
+    v.map_or("–".to_string(), |v| format!("{v:.2}×"))
 }
 
 fn numbers(v: &Value) -> Vec<f64> {
@@ -133,95 +149,114 @@ fn main() -> Res<()> {
         fl_values.push((p, jac.clone(), fl.delta_hat(q, &PathLength, 1.0)?));
     }
 
-    // faultline.
+    // The timings, in rounds (faultline, k, Pinocchio, then again), so that a change of the
+    // load of a shared machine falls on all three.
     let t = &args.timing;
     let errors = JointErrors::new(vec![1.0; n], vec![0.0; n * n])?;
     let mut ws = Workspace::new(n);
     let mut out = Measures::new(n);
-    let fl_fk = time_case(
-        |k| {
-            frames.update(&fl.chain, black_box(&qs[k])).unwrap();
-            black_box(frames.tool_pose.translation.x);
-        },
-        nq,
-        t,
-    );
-    let fl_fk_jac = time_case(
-        |k| {
-            frames.update(&fl.chain, black_box(&qs[k])).unwrap();
-            let p = Point3::from(frames.tool_pose.translation.vector);
-            frames.jacobian_into(n, &p, &mut jac).unwrap();
-            black_box(jac[(0, 0)]);
-        },
-        nq,
-        t,
-    );
-    let fl_fk_delta = time_case(
-        |k| {
-            frames.update(&fl.chain, black_box(&qs[k])).unwrap();
-            multi_object_measures(&frames, &fl.moments, &PathLength, &errors, &mut ws, &mut out).unwrap();
-            black_box(out.value[0]);
-        },
-        nq,
-        t,
-    );
     let all_frames: Vec<Frames> = qs.iter().map(|q| Frames::at(&fl.chain, q)).collect::<Result<_, _>>()?;
-    let fl_delta = time_case(
-        |k| {
-            multi_object_measures(
-                black_box(&all_frames[k]),
-                &fl.moments,
-                &PathLength,
-                &errors,
-                &mut ws,
-                &mut out,
-            )
-            .unwrap();
-            black_box(out.value[0]);
-        },
-        nq,
-        t,
-    );
-    let fl_delta_euclid = time_case(
-        |k| {
-            multi_object_measures(
-                black_box(&all_frames[k]),
-                &fl.moments,
-                &EuclideanDistance,
-                &errors,
-                &mut ws,
-                &mut out,
-            )
-            .unwrap();
-            black_box(out.value[0]);
-        },
-        nq,
-        t,
-    );
-
-    // k.
-    let k_fk = time_case(
-        |k| {
-            arm.set_joint_positions(black_box(&qs[k])).unwrap();
-            let poses = arm.update_transforms();
-            black_box(poses.last().map(|p| p.translation.x));
-        },
-        nq,
-        t,
-    );
-    let k_fk_jac = time_case(
-        |k| {
-            arm.set_joint_positions(black_box(&qs[k])).unwrap();
-            let j = k::jacobian(&arm);
-            black_box(j[(0, 0)]);
-        },
-        nq,
-        t,
-    );
-
-    // Pinocchio (C++), when run.sh has built it.
-    let pin = run_pinocchio(&args, &urdf, &qs)?;
-    let pin_case = |name: &str| -> Option<f64> { pin.as_ref()?.0["cases"][name]["median_ns"].as_f64() };
+    let load_before = load_average();
+    let mut rounds: BTreeMap<String, Vec<Stats>> = BTreeMap::new();
+    let mut pin: Option<(Value, String)> = None;
+    for round in 1..=args.rounds {
+        let mut put = |name: &str, s: Stats| rounds.entry(name.to_string()).or_default().push(s);
+        put(
+            "faultline.fk",
+            time_case(
+                |k| {
+                    frames.update(&fl.chain, black_box(&qs[k])).unwrap();
+                    black_box(frames.tool_pose.translation.x);
+                },
+                nq,
+                t,
+            ),
+        );
+        put(
+            "faultline.fk_jacobian",
+            time_case(
+                |k| {
+                    frames.update(&fl.chain, black_box(&qs[k])).unwrap();
+                    let p = Point3::from(frames.tool_pose.translation.vector);
+                    frames.jacobian_into(n, &p, &mut jac).unwrap();
+                    black_box(jac[(0, 0)]);
+                },
+                nq,
+                t,
+            ),
+        );
+        put(
+            "faultline.fk_delta_values",
+            time_case(
+                |k| {
+                    frames.update(&fl.chain, black_box(&qs[k])).unwrap();
+                    multi_object_measures(&frames, &fl.moments, &PathLength, &errors, &mut ws, &mut out)
+                        .unwrap();
+                    black_box(out.value[0]);
+                },
+                nq,
+                t,
+            ),
+        );
+        for (name, phi) in [
+            ("faultline.delta_values", &PathLength as &dyn Phi),
+            ("faultline.delta_values_euclidean", &EuclideanDistance),
+        ] {
+            put(
+                name,
+                time_case(
+                    |k| {
+                        multi_object_measures(
+                            black_box(&all_frames[k]),
+                            &fl.moments,
+                            phi,
+                            &errors,
+                            &mut ws,
+                            &mut out,
+                        )
+                        .unwrap();
+                        black_box(out.value[0]);
+                    },
+                    nq,
+                    t,
+                ),
+            );
+        }
+        put(
+            "k.fk",
+            time_case(
+                |k| {
+                    arm.set_joint_positions(black_box(&qs[k])).unwrap();
+                    let poses = arm.update_transforms();
+                    black_box(poses.last().map(|p| p.translation.x));
+                },
+                nq,
+                t,
+            ),
+        );
+        put(
+            "k.fk_jacobian",
+            time_case(
+                |k| {
+                    arm.set_joint_positions(black_box(&qs[k])).unwrap();
+                    let j = k::jacobian(&arm);
+                    black_box(j[(0, 0)]);
+                },
+                nq,
+                t,
+            ),
+        );
+        // Pinocchio (C++), when run.sh has built it.
+        if let Some((report, flags)) = run_pinocchio(&args, &urdf, &qs)? {
+            for (name, v) in report["cases"].as_object().into_iter().flatten() {
+                put(&format!("pinocchio.{name}"), Stats::from_json(v).ok_or("bad Pinocchio report")?);
+            }
+            pin.get_or_insert((report, flags));
+        }
+        eprintln!("round {round}/{} done", args.rounds);
+    }
+    let stats: BTreeMap<String, Stats> = rounds.iter().map(|(k, v)| (k.clone(), Stats::pooled(v))).collect();
+    let get = |name: &str| stats.get(name).copied();
 
     // Checks: Pinocchio's numbers against faultline's.
     let mut checks = json!({
@@ -247,30 +282,33 @@ fn main() -> Res<()> {
         checks["reference_file"] = r.clone();
     }
 
-    // The table.
-    let ratio = |peer: Option<f64>, ours: f64| peer.map(|p| p / ours);
-    let rows: Vec<Row> = vec![
+    // The table: (case, faultline, k, Pinocchio, the Pinocchio function).
+    let rows: [(&str, &str, Option<&str>, &str, &str); 5] = [
         (
             "FK (hand pose)",
-            &fl_fk,
-            Some(k_fk.median_ns),
-            pin_case("fk"),
+            "faultline.fk",
+            Some("k.fk"),
+            "pinocchio.fk",
             "forwardKinematics + updateFramePlacement",
         ),
         (
             "FK + hand Jacobian (6×7)",
-            &fl_fk_jac,
-            Some(k_fk_jac.median_ns),
-            pin_case("fk_jacobian"),
+            "faultline.fk_jacobian",
+            Some("k.fk_jacobian"),
+            "pinocchio.fk_jacobian",
             "computeFrameJacobian",
         ),
-        ("FK + hand Jacobian", &fl_fk_jac, None, pin_case("joint_jacobians"), "computeJointJacobians"),
-        ("FK + all-joint δ̂", &fl_fk_delta, None, pin_case("crba"), "crba"),
-        ("all-joint δ̂ (frames given)", &fl_delta, None, pin_case("crba"), "crba"),
+        (
+            "FK + hand Jacobian",
+            "faultline.fk_jacobian",
+            None,
+            "pinocchio.joint_jacobians",
+            "computeJointJacobians",
+        ),
+        ("FK + all-joint δ̂", "faultline.fk_delta_values", None, "pinocchio.crba", "crba"),
+        ("all-joint δ̂ (frames given)", "faultline.delta_values", None, "pinocchio.crba", "crba"),
     ];
-    let ns = |v: Option<f64>| v.map_or("–".to_string(), |v| format!("{v:.0}"));
-    let x = |v: Option<f64>| v.map_or("–".to_string(), |v| format!("{v:.2}×"));
-    let machine = machine();
+    let machine = format!("{}; load average {load_before} before, {} after", machine(), load_average());
     let k_version = locked_version("k");
     let pin_version = pin.as_ref().and_then(|(p, _)| p["version"].as_str().map(String::from));
     let flags = pin.as_ref().map(|(_, f)| f.clone());
@@ -284,56 +322,66 @@ fn main() -> Res<()> {
         faultline_peers::TIP,
     );
     println!(
-        "median ns per call over {} samples of ~{:.1} ms; speed-up = peer ns / faultline ns (> 1: faultline faster)\n",
+        "{} rounds × {} samples of ~{:.1} ms per case; speed-up = peer ns / faultline ns (> 1: faultline faster)",
+        args.rounds,
         t.samples,
         t.sample_ns / 1e6
     );
-    println!(
-        "| case | faultline ns | k ns | Pinocchio ns (function) | speed-up vs k | speed-up vs Pinocchio |"
-    );
-    println!("|---|---:|---:|---:|---:|---:|");
-    for (name, ours, k, p, pin_fn) in &rows {
-        println!(
-            "| {name} | {:.0} | {} | {} ({pin_fn}) | {} | {} |",
-            ours.median_ns,
-            ns(*k),
-            ns(*p),
-            x(ratio(*k, ours.median_ns)),
-            x(ratio(*p, ours.median_ns))
-        );
-    }
-    println!(
-        "\nfaultline δ̂ with the Euclidean φ (frames given): {:.0} ns; Pinocchio forwardKinematics alone: {} ns",
-        fl_delta_euclid.median_ns,
-        ns(pin_case("fk_joints"))
-    );
-    let fk_jac_vs_k = k_fk_jac.median_ns / fl_fk_jac.median_ns;
-    println!(
-        "issue 12 targets: FK + Jacobian ≥ 5× faster than k: {fk_jac_vs_k:.2}× ({}); all-joint δ̂ faster than Pinocchio's crba: {}",
-        if fk_jac_vs_k >= 5.0 { "met" } else { "NOT met" },
-        match pin_case("crba") {
-            Some(c) => format!(
-                "FK + δ̂ {:.2}× ({}), δ̂ alone {:.2}×",
-                c / fl_fk_delta.median_ns,
-                if c > fl_fk_delta.median_ns { "met" } else { "NOT met" },
-                c / fl_delta.median_ns
-            ),
-            None => "Pinocchio not run".into(),
+    let at = |name: &str, median: bool| get(name).map(|s| if median { s.median_ns } else { s.min_ns });
+    for (median, what) in [(true, "median of the rounds' medians"), (false, "fastest sample")] {
+        println!("\nns per call, {what}:\n");
+        println!("| case | faultline ns | k ns | Pinocchio ns (function) | speed-up vs k | speed-up vs Pinocchio |");
+        println!("|---|---:|---:|---:|---:|---:|");
+        for (case, ours, k, p, pin_fn) in &rows {
+            let o = at(ours, median).unwrap_or(f64::NAN);
+            let kv = k.and_then(|k| at(k, median));
+            let pv = at(p, median);
+            println!(
+                "| {case} | {o:.0} | {} | {} ({pin_fn}) | {} | {} |",
+                ns(kv),
+                ns(pv),
+                x(kv.map(|v| v / o)),
+                x(pv.map(|v| v / o))
+            );
         }
+    }
+    let med = |name: &str| at(name, true);
+    println!(
+        "\nfaultline δ̂ with the Euclidean φ (frames given): {} ns; Pinocchio forwardKinematics alone: {} ns",
+        ns(med("faultline.delta_values_euclidean")),
+        ns(med("pinocchio.fk_joints"))
+    );
+    let target = |peer: Option<f64>, ours: Option<f64>, need: f64| match (peer, ours) {
+        (Some(p), Some(o)) => format!("{:.2}× ({})", p / o, if p / o >= need { "met" } else { "NOT met" }),
+        _ => "not run".into(),
+    };
+    println!(
+        "issue 12 targets (medians): FK + Jacobian ≥ 5× faster than k: {}; all-joint δ̂ faster than Pinocchio's crba: FK + δ̂ {}, δ̂ alone (frames given) {}",
+        target(med("k.fk_jacobian"), med("faultline.fk_jacobian"), 5.0),
+        target(med("pinocchio.crba"), med("faultline.fk_delta_values"), 1.0),
+        target(med("pinocchio.crba"), med("faultline.delta_values"), 1.0),
     );
     println!("checks: {}", serde_json::to_string(&checks)?);
 
+    let section = |prefix: &str| -> Value {
+        stats
+            .iter()
+            .filter_map(|(k, v)| k.strip_prefix(prefix).map(|name| (name.to_string(), v.json())))
+            .collect::<serde_json::Map<_, _>>()
+            .into()
+    };
     let report = json!({
         "machine": machine,
         "versions": { "faultline": env!("CARGO_PKG_VERSION"), "k": k_version, "pinocchio": pin_version },
         "pinocchio_build": flags,
         "robot": { "urdf": "fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf",
                    "base": faultline_peers::BASE, "tip": faultline_peers::TIP, "n": n },
-        "timing": { "configurations": nq, "samples": t.samples, "sample_ns": t.sample_ns, "warmup_ns": t.warmup_ns },
-        "faultline": { "fk": fl_fk.json(), "fk_jacobian": fl_fk_jac.json(), "fk_delta_values": fl_fk_delta.json(),
-                       "delta_values": fl_delta.json(), "delta_values_euclidean": fl_delta_euclid.json() },
-        "k": { "fk": k_fk.json(), "fk_jacobian": k_fk_jac.json() },
-        "pinocchio": pin.as_ref().map(|(p, _)| p["cases"].clone()),
+        "timing": { "configurations": nq, "rounds": args.rounds, "samples_per_round": t.samples,
+                    "sample_ns": t.sample_ns, "warmup_ns": t.warmup_ns,
+                    "statistic": "median_ns = median of the rounds' medians, min_ns/max_ns over every sample" },
+        "faultline": section("faultline."),
+        "k": section("k."),
+        "pinocchio": section("pinocchio."),
         "checks": checks,
     });
     let text = serde_json::to_string_pretty(&report)?;
