@@ -87,7 +87,7 @@ pub fn from_robot(name: &str, robot: Robot, q: Vec<f64>, source: String) -> CliR
     let (geometry, _notices) = link_moments(chain, Weighting::Geometry, MeshPolicy::Hull)?;
     let with_geometry = geometry[1..].iter().filter(|m| m.m != 0.0).count();
     let (moments, objects) = if with_geometry > 0 {
-        (geometry, format!("geometry (objects, else collision, else visual), ρ = 1 unless the file says; {with_geometry} of {n} links have one"))
+        (geometry, format!("geometry (objects, else collision, else visual), ρ = 1 unless the file says; geometry on {with_geometry} of {n} links"))
     } else {
         let (inertial, _) = link_moments(chain, Weighting::Inertial, MeshPolicy::Hull)?;
         (inertial, "the links' inertials (ρ = mass density): no link has geometry".into())
