@@ -70,12 +70,7 @@ fn sec7_o6_global_minimum_leaves_two_degrees_of_freedom() {
             &task,
             &c,
             &sol.q,
-            &GpOptions {
-                max_iterations: 2000,
-                gradient_tolerance: 1e-15,
-                newton_polish: 20,
-                ..GpOptions::default()
-            },
+            &GpOptions { max_iterations: 2000, newton_polish: 20, ..GpOptions::default() },
         )
         .unwrap();
         reached += 1;
