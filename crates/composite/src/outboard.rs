@@ -114,17 +114,90 @@ pub fn outboard_moments_of<'a>(
     check::frames(frames)?;
     let n = frames.dof();
     check::length(Input::Outboard, n, out.len())?;
-    let mut acc = Outboard::ZERO;
+    // The accumulator about the previous joint's axis point `at`, its inertia kept as the
+    // six entries of a symmetric matrix (the hot loop of every measure: no 3×3 products
+    // that compute both triangles).
+    let mut acc = Sym::ZERO;
     let mut at = Point3::origin();
     for i in (1..=n).rev() {
         let p = frames.axes[i - 1].point;
-        acc = acc.shifted(&(at - p));
+        if acc.mass != 0.0 {
+            acc.shift(&(at - p));
+        }
         if let Some(m) = link(i) {
-            let o = Point3::from(frames.link_poses[i].translation.vector);
-            acc.add(&Outboard::of_link(frames, i, m).shifted(&(o - p)));
+            let pose = &frames.link_poses[i];
+            let r = pose.rotation.to_rotation_matrix();
+            let r = r.matrix();
+            let mut l = Sym::rotated(m.m, &(r * m.h), r, &m.inertia);
+            let o = Point3::from(pose.translation.vector);
+            // a URDF joint's axis point is its link's origin: no shift
+            if o != p {
+                l.shift(&(o - p));
+            }
+            acc.add(&l);
         }
         at = p;
-        out[i - 1] = acc;
+        out[i - 1] = acc.outboard();
     }
     Ok(())
+}
+
+/// Mass, first moment and a symmetric inertia as its six distinct entries (world axes):
+/// the outboard pass's working form.
+#[derive(Debug, Clone, Copy)]
+struct Sym {
+    mass: f64,
+    h: Vector3<f64>,
+    /// xx, yy, zz, xy, xz, yz.
+    i: [f64; 6],
+}
+
+impl Sym {
+    const ZERO: Sym = Sym { mass: 0.0, h: Vector3::new(0.0, 0.0, 0.0), i: [0.0; 6] };
+
+    /// Moments m, h (already in world axes) and inertia `inertia` in link axes rotated to
+    /// world axes by `r`: R I Rᵀ, each of its six entries once.
+    #[inline(always)]
+    fn rotated(mass: f64, h: &Vector3<f64>, r: &Matrix3<f64>, inertia: &Matrix3<f64>) -> Sym {
+        let a = r * inertia; // A = R I; (R I Rᵀ)_bc = A_b · R_c (rows)
+        let e = |b: usize, c: usize| a[(b, 0)] * r[(c, 0)] + a[(b, 1)] * r[(c, 1)] + a[(b, 2)] * r[(c, 2)];
+        Sym { mass, h: *h, i: [e(0, 0), e(1, 1), e(2, 2), e(0, 1), e(0, 2), e(1, 2)] }
+    }
+
+    /// The same set seen from a point `d` = a − b away (reference moved from a to b):
+    /// I += (2 d·h + m|d|²)E − d hᵀ − h dᵀ − m d dᵀ, h += m d — [`Outboard::shifted`].
+    #[inline(always)]
+    fn shift(&mut self, d: &Vector3<f64>) {
+        let (m, h) = (self.mass, self.h);
+        let s = 2.0 * d.dot(&h) + m * d.norm_squared();
+        let md = d * m;
+        // −(d_a h_b + h_a d_b) − m d_a d_b
+        let off = |a: usize, b: usize| -(d[a] * h[b] + h[a] * d[b]) - md[a] * d[b];
+        self.i[0] += s + off(0, 0);
+        self.i[1] += s + off(1, 1);
+        self.i[2] += s + off(2, 2);
+        self.i[3] += off(0, 1);
+        self.i[4] += off(0, 2);
+        self.i[5] += off(1, 2);
+        self.h += md;
+    }
+
+    #[inline(always)]
+    fn add(&mut self, o: &Sym) {
+        self.mass += o.mass;
+        self.h += o.h;
+        for (a, b) in self.i.iter_mut().zip(&o.i) {
+            *a += b;
+        }
+    }
+
+    #[inline(always)]
+    fn outboard(&self) -> Outboard {
+        let [xx, yy, zz, xy, xz, yz] = self.i;
+        Outboard {
+            mass: self.mass,
+            first_moment: self.h,
+            inertia: Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz),
+        }
+    }
 }
