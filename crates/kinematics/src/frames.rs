@@ -1,9 +1,33 @@
 //! Forward kinematics: the per-configuration data (Pinocchio's `Data`) of a [`Chain`].
 
-use nalgebra::{Isometry3, Matrix6xX, Point3, UnitVector3, Vector3};
+use nalgebra::{Isometry3, Matrix6xX, Point3, Quaternion, UnitQuaternion, UnitVector3, Vector3};
 
-use crate::chain::{joint_motion, Chain, JointKind};
+#[cfg(doc)]
+use crate::chain::joint_motion;
+use crate::chain::{Chain, JointKind};
 use crate::error::{KinematicsError, Result};
+
+/// Whether `t` is exactly the identity (a D-H `before` or a URDF `after`).
+#[inline(always)]
+fn is_identity(t: &Isometry3<f64>) -> bool {
+    let q = t.rotation.quaternion();
+    t.translation.vector == Vector3::zeros() && q.i == 0.0 && q.j == 0.0 && q.k == 0.0
+}
+
+/// The image of z under a unit quaternion's rotation, from its entries (R's third column).
+#[inline(always)]
+fn z_of(r: &UnitQuaternion<f64>) -> Vector3<f64> {
+    let (w, x, y, z) = (r.w, r.i, r.j, r.k);
+    Vector3::new(2.0 * (x * z + w * y), 2.0 * (y * z - w * x), 1.0 - 2.0 * (x * x + y * y))
+}
+
+/// The rotation by `q` rad about unit `axis` ([`joint_motion`]'s rotation, one sin_cos).
+#[inline(always)]
+fn turn(axis: &UnitVector3<f64>, q: f64) -> UnitQuaternion<f64> {
+    let (s, c) = (0.5 * q).sin_cos();
+    let a = axis.into_inner() * s;
+    UnitQuaternion::new_unchecked(Quaternion::new(c, a.x, a.y, a.z))
+}
 
 /// A joint axis in the base frame: the line through `point` along unit `direction`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -77,12 +101,24 @@ impl Frames {
         self.link_poses[0] = t;
         for (i, j) in chain.joints.iter().enumerate() {
             self.kinds[i] = j.kind;
-            let joint_frame = t * j.before;
+            // D-H joints have `before = I`, URDF joints `after = I`: skip the identity products
+            let joint_frame = if is_identity(&j.before) { t } else { t * j.before };
+            let axis = j.axis.into_inner();
+            let direction =
+                if axis == Vector3::z() { z_of(&joint_frame.rotation) } else { joint_frame.rotation * axis };
             self.axes[i] = Axis {
                 point: Point3::from(joint_frame.translation.vector),
-                direction: UnitVector3::new_unchecked(joint_frame.rotation * j.axis.into_inner()),
+                direction: UnitVector3::new_unchecked(direction),
             };
-            t = joint_frame * joint_motion(j.kind, &j.axis, self.q[i]) * j.after;
+            // the joint's motion, without multiplying by its zero translation or unit rotation
+            t = joint_frame;
+            match j.kind {
+                JointKind::Revolute => t.rotation *= turn(&j.axis, self.q[i]),
+                JointKind::Prismatic => t.translation.vector += direction * self.q[i],
+            }
+            if !is_identity(&j.after) {
+                t *= j.after;
+            }
             self.link_poses[i + 1] = t;
         }
         self.tool_pose = t * chain.tool;
