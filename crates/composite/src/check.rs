@@ -253,6 +253,12 @@ pub fn link(link: usize, n: usize) -> Result<()> {
 #[inline]
 pub fn link_moments(moments: &[Moments], n: usize) -> Result<()> {
     length(Input::LinkMoments, n + 1, moments.len())?;
+    // Fast path, once per measure call: a sum of finite values (at most ~10²⁵ each within
+    // the input bounds) is finite, and a NaN or infinity anywhere makes it not finite.
+    let sum: f64 = moments.iter().map(|m| m.m + m.h.sum() + m.inertia.sum()).sum();
+    if sum.is_finite() {
+        return Ok(());
+    }
     match moments.iter().position(|m| !m.is_finite()) {
         None => Ok(()),
         Some(link) => Err(InputError::NonFiniteMoments { link }),

@@ -15,6 +15,44 @@ use crate::phi::Phi;
 pub struct Workspace {
     /// The outboard quantities of the last call, `outboard[i-1]` for joint i (world axes).
     pub outboard: Vec<Outboard>,
+    /// Per joint j, what every gradient row i < j reads of it (see `gradients_from_outboard`).
+    terms: Vec<JointTerms>,
+}
+
+/// What ∂(ẑ_i·I*_i ẑ_i)/∂q_j (34) needs of a revolute joint j, computed once for all i < j:
+/// the symmetric part of [ẑ_j]ₓ I*_j (xx, yy, zz, xy, xz, yz), w_j = ẑ_j × h*_j and p_j·w_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct JointTerms {
+    s: [f64; 6],
+    w: Vector3<f64>,
+    pw: f64,
+}
+
+impl JointTerms {
+    const ZERO: JointTerms = JointTerms { s: [0.0; 6], w: Vector3::new(0.0, 0.0, 0.0), pw: 0.0 };
+
+    fn of(z: &Vector3<f64>, p: &Vector3<f64>, ob: &Outboard) -> JointTerms {
+        // B = [z]ₓ I: row a of B is (z × column a of I)ᵀ… computed entrywise; S = (B + Bᵀ)/2
+        let i = &ob.inertia;
+        let b = |r: usize, c: usize| {
+            // ([z]ₓ I)_rc = Σ_k [z]ₓ_rk I_kc, [z]ₓ = [[0, −z3, z2], [z3, 0, −z1], [−z2, z1, 0]]
+            match r {
+                0 => -z.z * i[(1, c)] + z.y * i[(2, c)],
+                1 => z.z * i[(0, c)] - z.x * i[(2, c)],
+                _ => -z.y * i[(0, c)] + z.x * i[(1, c)],
+            }
+        };
+        let s = [
+            b(0, 0),
+            b(1, 1),
+            b(2, 2),
+            0.5 * (b(0, 1) + b(1, 0)),
+            0.5 * (b(0, 2) + b(2, 0)),
+            0.5 * (b(1, 2) + b(2, 1)),
+        ];
+        let w = z.cross(&ob.first_moment);
+        JointTerms { s, w, pw: p.dot(&w) }
+    }
 }
 
 impl Workspace {
@@ -25,12 +63,13 @@ impl Workspace {
     /// assert!(ws.check(7).is_ok() && ws.check(6).is_err());
     /// ```
     pub fn new(n: usize) -> Self {
-        Workspace { outboard: vec![Outboard::ZERO; n] }
+        Workspace { outboard: vec![Outboard::ZERO; n], terms: vec![JointTerms::ZERO; n] }
     }
 
     /// Checks that this workspace was made for an n-joint chain (Pinocchio's
     /// `checkData`): every measure calls it at the door.
     pub fn check(&self, n: usize) -> Result<()> {
+        check::length(Input::Workspace, n, self.terms.len())?;
         Ok(check::length(Input::Workspace, n, self.outboard.len())?)
     }
 }
@@ -152,10 +191,11 @@ pub fn measure(
     out.check(n)?;
     objects.check(n)?;
     outboard_moments_of(frames, |k| objects.of_link(k), &mut ws.outboard)?;
-    values_from_outboard(frames, phi, errors, &ws.outboard, &mut out.value);
     if with_gradients {
         let last = objects.last_moved(n);
-        gradients_from_outboard(frames, phi, errors, &ws.outboard, last, &mut out.gradient);
+        gradients_from_outboard(frames, phi, errors, &ws.outboard, &mut ws.terms, last, out);
+    } else {
+        values_from_outboard(frames, phi, errors, &ws.outboard, &mut out.value);
     }
     Ok(())
 }
@@ -216,16 +256,26 @@ fn gradients_from_outboard(
     phi: &dyn Phi,
     errors: &JointErrors,
     outboard: &[Outboard],
+    terms: &mut [JointTerms],
     last: usize,
-    gradient: &mut [f64],
+    out: &mut Measures,
 ) {
     let n = frames.dof();
+    let last = last.min(n);
+    // (34) as z_iᵀ S_j z_i + d·w_j − (d·z_i)(z_i·w_j), d = p_j − p_i: the j-only parts once
+    for j in 1..last {
+        if frames.kinds[j] == JointKind::Revolute {
+            let z = frames.axes[j].direction.into_inner();
+            terms[j] = JointTerms::of(&z, &frames.axes[j].point.coords, &outboard[j]);
+        }
+    }
     for i in 0..n {
         let q = errors.value[i];
         let dq = errors.gradient_row(i);
-        let row = &mut gradient[i * n..(i + 1) * n];
+        let row = &mut out.gradient[i * n..(i + 1) * n];
         match frames.kinds[i] {
             JointKind::Prismatic => {
+                out.value[i] = q * q * outboard[i].mass;
                 let c = 2.0 * outboard[i].mass * q;
                 for (g, d) in row.iter_mut().zip(dq) {
                     *g = c * d;
@@ -233,32 +283,46 @@ fn gradients_from_outboard(
             }
             JointKind::Revolute => {
                 let zi: Vector3<f64> = frames.axes[i].direction.into_inner();
-                let pi = frames.axes[i].point;
+                let pi = frames.axes[i].point.coords;
                 let g_i = outboard[i].about_axis(&zi);
-                let c = phi.derivative(q) * g_i;
-                let phi_i = phi.value(q);
+                let (phi_i, dphi_i) = phi.value_and_derivative(q);
+                out.value[i] = phi_i * g_i;
+                let c = dphi_i * g_i;
                 for (g, d) in row.iter_mut().zip(dq) {
                     *g = c * d;
                 }
-                if phi_i == 0.0 {
+                if phi_i == 0.0 || i + 1 >= last {
                     continue;
                 }
-                for j in (i + 1)..last.min(n) {
-                    let ob = &outboard[j];
-                    let zj: Vector3<f64> = frames.axes[j].direction.into_inner();
-                    let d = frames.axes[j].point - pi;
-                    let project = |w: Vector3<f64>| d.dot(&w) - d.dot(&zi) * zi.dot(&w);
-                    let dg = match frames.kinds[j] {
+                let (x, y, z) = (zi.x, zi.y, zi.z);
+                let quad = [x * x, y * y, z * z, 2.0 * x * y, 2.0 * x * z, 2.0 * y * z];
+                let pz = pi.dot(&zi);
+                let two_phi = 2.0 * phi_i;
+                let later = (i + 1)..last;
+                let joints = frames.axes[later.clone()].iter().zip(&frames.kinds[later.clone()]);
+                let with = joints.zip(&terms[later.clone()]).zip(&outboard[later.clone()]);
+                for (g, (((axis, kind), t), ob)) in row[later].iter_mut().zip(with) {
+                    let pj = axis.point.coords;
+                    let dg = match kind {
                         JointKind::Revolute => {
-                            2.0 * (zi.cross(&zj).dot(&(ob.inertia * zi))
-                                + project(zj.cross(&ob.first_moment)))
+                            let s = &t.s;
+                            let form = s[0] * quad[0]
+                                + s[1] * quad[1]
+                                + s[2] * quad[2]
+                                + s[3] * quad[3]
+                                + s[4] * quad[4]
+                                + s[5] * quad[5];
+                            let dw = t.pw - pi.dot(&t.w);
+                            let dz = pj.dot(&zi) - pz;
+                            form + dw - dz * zi.dot(&t.w)
                         }
                         JointKind::Prismatic => {
-                            let w = ob.first_moment + d * ob.mass;
-                            2.0 * (w.dot(&zj) - w.dot(&zi) * zi.dot(&zj))
+                            let zj: Vector3<f64> = axis.direction.into_inner();
+                            let w = ob.first_moment + (pj - pi) * ob.mass;
+                            w.dot(&zj) - w.dot(&zi) * zi.dot(&zj)
                         }
                     };
-                    row[j] += phi_i * dg;
+                    *g += two_phi * dg;
                 }
             }
         }

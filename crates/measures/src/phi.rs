@@ -6,6 +6,11 @@ pub trait Phi {
     fn value(&self, q: f64) -> f64;
     /// dφ/dq̃, per rad.
     fn derivative(&self, q: f64) -> f64;
+    /// φ(q) and φ′(q) together, sharing their trigonometry where they have some (the
+    /// gradient pass calls this once per joint); by default `value` then `derivative`.
+    fn value_and_derivative(&self, q: f64) -> (f64, f64) {
+        (self.value(q), self.derivative(q))
+    }
     /// The name used in output (`path-length`, `euclidean`, ...).
     fn name(&self) -> &str;
 }
@@ -38,6 +43,11 @@ impl Phi for EuclideanDistance {
     }
     fn derivative(&self, q: f64) -> f64 {
         2.0 * q.sin()
+    }
+    fn value_and_derivative(&self, q: f64) -> (f64, f64) {
+        // 4 sin²(q/2) and 2 sin q = 4 sin(q/2) cos(q/2), one sin_cos
+        let (s, c) = (0.5 * q).sin_cos();
+        (4.0 * s * s, 4.0 * s * c)
     }
     fn name(&self) -> &str {
         "euclidean"
