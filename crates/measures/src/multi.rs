@@ -7,7 +7,7 @@ use faultline_kinematics::{Frames, JointKind};
 use faultline_moments::Moments;
 use nalgebra::Vector3;
 
-use crate::error::Result;
+use crate::error::{MeasuresError, Result};
 use crate::phi::Phi;
 
 /// Reusable scratch memory for the measures of one chain: nothing allocates per call.
@@ -182,22 +182,28 @@ pub fn measure(
 ) -> Result<()> {
     // The frames are checked by the outboard pass below, before anything indexes them.
     let n = frames.dof();
-    if with_gradients {
-        errors.check(n)?;
-    } else {
-        errors.check_values(n)?;
-    }
+    // O(n) here; ∇q̃'s n² entries are not scanned up front: a non-finite one makes its
+    // output row non-finite, which the row check below catches while the row is in cache.
+    errors.check_values(n)?;
     ws.check(n)?;
     out.check(n)?;
     objects.check(n)?;
     outboard_moments_of(frames, |k| objects.of_link(k), &mut ws.outboard)?;
-    if with_gradients {
+    let bad = if with_gradients {
         let last = objects.last_moved(n);
-        gradients_from_outboard(frames, phi, errors, &ws.outboard, &mut ws.terms, last, out);
+        gradients_from_outboard(frames, phi, errors, &ws.outboard, &mut ws.terms, last, out)
     } else {
         values_from_outboard(frames, phi, errors, &ws.outboard, &mut out.value);
+        out.value.iter().position(|v| !v.is_finite())
+    };
+    match bad {
+        None => Ok(()),
+        Some(i) => {
+            // the precise input error if there is one, else the frames are to blame
+            errors.check(n)?;
+            Err(MeasuresError::NonFiniteResult { joint: i + 1 })
+        }
     }
-    Ok(())
 }
 
 /// δ̂_i for all joints i in O(n): φ(q̃_i)·ẑ·I*ẑ for revolute i (26), q̃_i²·U_i for
@@ -244,13 +250,18 @@ fn values_from_outboard(
 }
 
 /// Gradients from outboard quantities, for the joints j ≤ `last` that move anything
-/// (`last` = n for δ̂, K for o_i(Ω_K)): (33)-(36), with (35) corrected (see below).
+/// (`last` = n for δ̂, K for o_i(Ω_K)): (33)-(36), with (35) corrected (see below); fills
+/// the values too. Returns the first joint (0-based) whose value or row is not finite.
 ///
 /// For revolute i and j > i, with d = p_j − p_i and A = E − ẑ_i ẑ_iᵀ:
-/// - revolute j: ∂(ẑ_i·I*_i ẑ_i)/∂q_j = 2[(ẑ_i × ẑ_j)·(I*_j ẑ_i) + dᵀA(ẑ_j × h*_j)] (34);
+/// - revolute j: ∂(ẑ_i·I*_i ẑ_i)/∂q_j = 2[(ẑ_i × ẑ_j)·(I*_j ẑ_i) + dᵀA(ẑ_j × h*_j)] (34),
+///   the first term being ẑ_iᵀ sym([ẑ_j]ₓ I*_j) ẑ_i;
 /// - prismatic j: 2(h*_j + U_j d)ᵀ A ẑ_j. The paper's (35) prints only the U_j d term;
 ///   the h*_j term is needed whenever the outboard centroid is off joint j's axis point
 ///   (checked against finite differences in the tests).
+///
+/// Rows are independent: above [`PARALLEL_FROM`] joints (feature `parallel`) they are
+/// computed on rayon's threads.
 fn gradients_from_outboard(
     frames: &Frames,
     phi: &dyn Phi,
@@ -259,23 +270,61 @@ fn gradients_from_outboard(
     terms: &mut [JointTerms],
     last: usize,
     out: &mut Measures,
-) {
+) -> Option<usize> {
     let n = frames.dof();
     let last = last.min(n);
-    // (34) as z_iᵀ S_j z_i + d·w_j − (d·z_i)(z_i·w_j), d = p_j − p_i: the j-only parts once
+    // the j-only parts of (34), once
     for j in 1..last {
         if frames.kinds[j] == JointKind::Revolute {
             let z = frames.axes[j].direction.into_inner();
             terms[j] = JointTerms::of(&z, &frames.axes[j].point.coords, &outboard[j]);
         }
     }
-    for i in 0..n {
+    let pass = RowPass { frames, phi, errors, outboard, terms, last };
+    #[cfg(feature = "parallel")]
+    if n >= PARALLEL_FROM {
+        use rayon::prelude::*;
+        return out
+            .gradient
+            .par_chunks_mut(n)
+            .zip(out.value.par_iter_mut())
+            .enumerate()
+            .filter_map(|(i, (row, value))| (!pass.row(i, row, value)).then_some(i))
+            .min();
+    }
+    let mut bad = None;
+    for (i, (row, value)) in out.gradient.chunks_mut(n.max(1)).zip(out.value.iter_mut()).enumerate() {
+        if !pass.row(i, row, value) && bad.is_none() {
+            bad = Some(i);
+        }
+    }
+    bad
+}
+
+/// The joint count from which the gradient rows run in parallel (feature `parallel`),
+/// chosen by the `faultline bench` scaling run on 2 cores (docs/performance.md).
+pub const PARALLEL_FROM: usize = 128;
+
+/// What every gradient row reads.
+struct RowPass<'a> {
+    frames: &'a Frames,
+    phi: &'a dyn Phi,
+    errors: &'a JointErrors,
+    outboard: &'a [Outboard],
+    terms: &'a [JointTerms],
+    last: usize,
+}
+
+impl RowPass<'_> {
+    /// δ̂_i into `value` and ∇δ̂_i into `row` (n entries); whether all are finite.
+    #[inline]
+    fn row(&self, i: usize, row: &mut [f64], value: &mut f64) -> bool {
+        let RowPass { frames, phi, errors, outboard, terms, last } = *self;
         let q = errors.value[i];
         let dq = errors.gradient_row(i);
-        let row = &mut out.gradient[i * n..(i + 1) * n];
         match frames.kinds[i] {
             JointKind::Prismatic => {
-                out.value[i] = q * q * outboard[i].mass;
+                *value = q * q * outboard[i].mass;
                 let c = 2.0 * outboard[i].mass * q;
                 for (g, d) in row.iter_mut().zip(dq) {
                     *g = c * d;
@@ -286,45 +335,45 @@ fn gradients_from_outboard(
                 let pi = frames.axes[i].point.coords;
                 let g_i = outboard[i].about_axis(&zi);
                 let (phi_i, dphi_i) = phi.value_and_derivative(q);
-                out.value[i] = phi_i * g_i;
+                *value = phi_i * g_i;
                 let c = dphi_i * g_i;
                 for (g, d) in row.iter_mut().zip(dq) {
                     *g = c * d;
                 }
-                if phi_i == 0.0 || i + 1 >= last {
-                    continue;
-                }
-                let (x, y, z) = (zi.x, zi.y, zi.z);
-                let quad = [x * x, y * y, z * z, 2.0 * x * y, 2.0 * x * z, 2.0 * y * z];
-                let pz = pi.dot(&zi);
-                let two_phi = 2.0 * phi_i;
-                let later = (i + 1)..last;
-                let joints = frames.axes[later.clone()].iter().zip(&frames.kinds[later.clone()]);
-                let with = joints.zip(&terms[later.clone()]).zip(&outboard[later.clone()]);
-                for (g, (((axis, kind), t), ob)) in row[later].iter_mut().zip(with) {
-                    let pj = axis.point.coords;
-                    let dg = match kind {
-                        JointKind::Revolute => {
-                            let s = &t.s;
-                            let form = s[0] * quad[0]
-                                + s[1] * quad[1]
-                                + s[2] * quad[2]
-                                + s[3] * quad[3]
-                                + s[4] * quad[4]
-                                + s[5] * quad[5];
-                            let dw = t.pw - pi.dot(&t.w);
-                            let dz = pj.dot(&zi) - pz;
-                            form + dw - dz * zi.dot(&t.w)
-                        }
-                        JointKind::Prismatic => {
-                            let zj: Vector3<f64> = axis.direction.into_inner();
-                            let w = ob.first_moment + (pj - pi) * ob.mass;
-                            w.dot(&zj) - w.dot(&zi) * zi.dot(&zj)
-                        }
-                    };
-                    *g += two_phi * dg;
+                if phi_i != 0.0 && i + 1 < last {
+                    let (x, y, z) = (zi.x, zi.y, zi.z);
+                    let quad = [x * x, y * y, z * z, 2.0 * x * y, 2.0 * x * z, 2.0 * y * z];
+                    let pz = pi.dot(&zi);
+                    let two_phi = 2.0 * phi_i;
+                    let later = (i + 1)..last;
+                    let joints = frames.axes[later.clone()].iter().zip(&frames.kinds[later.clone()]);
+                    let with = joints.zip(&terms[later.clone()]).zip(&outboard[later.clone()]);
+                    for (g, (((axis, kind), t), ob)) in row[later].iter_mut().zip(with) {
+                        let pj = axis.point.coords;
+                        let dg = match kind {
+                            JointKind::Revolute => {
+                                let s = &t.s;
+                                let form = s[0] * quad[0]
+                                    + s[1] * quad[1]
+                                    + s[2] * quad[2]
+                                    + s[3] * quad[3]
+                                    + s[4] * quad[4]
+                                    + s[5] * quad[5];
+                                let dw = t.pw - pi.dot(&t.w);
+                                let dz = pj.dot(&zi) - pz;
+                                form + dw - dz * zi.dot(&t.w)
+                            }
+                            JointKind::Prismatic => {
+                                let zj: Vector3<f64> = axis.direction.into_inner();
+                                let w = ob.first_moment + (pj - pi) * ob.mass;
+                                w.dot(&zj) - w.dot(&zi) * zi.dot(&zj)
+                            }
+                        };
+                        *g += two_phi * dg;
+                    }
                 }
             }
         }
+        value.is_finite() && row.iter().all(|g| g.is_finite())
     }
 }

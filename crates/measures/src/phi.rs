@@ -1,7 +1,7 @@
 //! φ, the shape of the point error of a revolute joint: e² = φ(q̃)·‖r*‖² (1).
 
 /// A point-error shape φ(q̃): even, non-negative and differentiable, φ(0) = 0.
-pub trait Phi {
+pub trait Phi: Sync {
     /// φ(q̃), dimensionless; q̃ in rad.
     fn value(&self, q: f64) -> f64;
     /// dφ/dq̃, per rad.

@@ -199,6 +199,19 @@ fn bad_input_gets_typed_errors() {
         multi_object_measures(&broken, &[m; 3], &PathLength, &ok, &mut ws, &mut out),
         Input::FramesPoses
     ));
+    // Regression: a hand-edited pose holding NaN gave NaN measures silently; now typed.
+    let mut nan_pose = frames.clone();
+    nan_pose.link_poses[2].translation.vector.x = f64::NAN;
+    for with_gradients in [false, true] {
+        let pass = if with_gradients { multi_object_gradients } else { multi_object_measures };
+        assert!(
+            matches!(
+                pass(&nan_pose, &[m; 3], &PathLength, &ok, &mut ws, &mut out),
+                Err(MeasuresError::NonFiniteResult { joint: 1 })
+            ),
+            "with gradients: {with_gradients}"
+        );
+    }
 }
 
 /// A hand-computed case: two unit links in a plane, unit point masses at the link ends,
