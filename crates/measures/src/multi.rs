@@ -1,7 +1,7 @@
 //! The multi-object measure δ̂_i = Σ_{k≥i} o_i(Ω_k) (22) for every joint in O(n) (26), (31),
 //! and every gradient ∇δ̂_i in O(n²) (32)-(36).
 
-use faultline_composite::check::{self, Input, InputError};
+use faultline_composite::check::{self, Input, InputError, Quantity};
 use faultline_composite::{outboard_moments_of, JointErrors, Outboard};
 use faultline_kinematics::{Frames, JointKind};
 use faultline_moments::Moments;
@@ -273,14 +273,8 @@ fn gradients_from_outboard(
 ) -> Option<usize> {
     let n = frames.dof();
     let last = last.min(n);
-    // the j-only parts of (34), once
-    for j in 1..last {
-        if frames.kinds[j] == JointKind::Revolute {
-            let z = frames.axes[j].direction.into_inner();
-            terms[j] = JointTerms::of(&z, &frames.axes[j].point.coords, &outboard[j]);
-        }
-    }
-    let pass = RowPass { frames, phi, errors, outboard, terms, last };
+    fill_terms(frames, outboard, terms, 1, last);
+    let pass = RowPass { frames, phi, outboard, terms, last };
     #[cfg(feature = "parallel")]
     if n >= PARALLEL_FROM {
         use rayon::prelude::*;
@@ -289,16 +283,75 @@ fn gradients_from_outboard(
             .par_chunks_mut(n)
             .zip(out.value.par_iter_mut())
             .enumerate()
-            .filter_map(|(i, (row, value))| (!pass.row(i, row, value)).then_some(i))
+            .filter_map(|(i, (row, value))| {
+                (!pass.row(i, errors.value[i], errors.gradient_row(i), row, value)).then_some(i)
+            })
             .min();
     }
     let mut bad = None;
     for (i, (row, value)) in out.gradient.chunks_mut(n.max(1)).zip(out.value.iter_mut()).enumerate() {
-        if !pass.row(i, row, value) && bad.is_none() {
+        if !pass.row(i, errors.value[i], errors.gradient_row(i), row, value) && bad.is_none() {
             bad = Some(i);
         }
     }
     bad
+}
+
+/// The j-only parts of (34) for joints `from..last` (0-based), once for every row.
+fn fill_terms(frames: &Frames, outboard: &[Outboard], terms: &mut [JointTerms], from: usize, last: usize) {
+    for j in from..last {
+        if frames.kinds[j] == JointKind::Revolute {
+            let z = frames.axes[j].direction.into_inner();
+            terms[j] = JointTerms::of(&z, &frames.axes[j].point.coords, &outboard[j]);
+        }
+    }
+}
+
+/// δ̂_i and ∇δ̂_i of one joint (`index` 0..n, joint index+1) in O(n) time and memory — no
+/// n × n matrix anywhere, for chains where only one failure is anticipated: its error
+/// `error` = q̃_i and gradient `error_gradient` = ∇q̃_i (n entries, e.g. from
+/// `FreeSwinging::settle_one`), `moments` as for [`multi_object_gradients`]. Fills `row`
+/// (n entries) and returns δ̂_i; equals row i of the all-joint pass (tested).
+///
+/// ```
+/// use faultline_kinematics::{dh_chain, DhLink, Frames};
+/// use faultline_measures::{multi_object_gradient_row, PathLength, Workspace};
+/// use faultline_moments::Moments;
+/// use nalgebra::{Matrix3, Vector3};
+/// let chain = dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
+/// let frames = Frames::at(&chain, &[0.0, 0.0]).unwrap();
+/// let bob = Moments::from_inertial(1.0, Vector3::zeros(), Matrix3::zeros());
+/// let (mut ws, mut row) = (Workspace::new(2), [0.0; 2]);
+/// let d1 = multi_object_gradient_row(&frames, &[Moments::default(), bob, bob], &PathLength, 0, 1.0, &[0.0; 2], &mut ws, &mut row).unwrap();
+/// assert!((d1 - 5.0).abs() < 1e-12); // 1² + 2²
+/// ```
+#[allow(clippy::too_many_arguments)]
+pub fn multi_object_gradient_row(
+    frames: &Frames,
+    moments: &[Moments],
+    phi: &dyn Phi,
+    index: usize,
+    error: f64,
+    error_gradient: &[f64],
+    ws: &mut Workspace,
+    row: &mut [f64],
+) -> Result<f64> {
+    let n = frames.dof();
+    check::joint_index(index, n)?;
+    check::length(Input::JointErrorGradient, n, error_gradient.len())?;
+    check::length(Input::MeasureGradients, n, row.len())?;
+    check::finite(Quantity::JointError, &[error], None)?;
+    ws.check(n)?;
+    check::link_moments(moments, n)?;
+    outboard_moments_of(frames, |k| moments.get(k), &mut ws.outboard)?;
+    fill_terms(frames, &ws.outboard, &mut ws.terms, index + 1, n);
+    let pass = RowPass { frames, phi, outboard: &ws.outboard, terms: &ws.terms, last: n };
+    let mut value = 0.0;
+    if !pass.row(index, error, error_gradient, row, &mut value) {
+        check::finite(Quantity::JointErrorGradient, error_gradient, None)?;
+        return Err(MeasuresError::NonFiniteResult { joint: index + 1 });
+    }
+    Ok(value)
 }
 
 /// The joint count from which the gradient rows run in parallel (feature `parallel`),
@@ -309,19 +362,17 @@ pub const PARALLEL_FROM: usize = 128;
 struct RowPass<'a> {
     frames: &'a Frames,
     phi: &'a dyn Phi,
-    errors: &'a JointErrors,
     outboard: &'a [Outboard],
     terms: &'a [JointTerms],
     last: usize,
 }
 
 impl RowPass<'_> {
-    /// δ̂_i into `value` and ∇δ̂_i into `row` (n entries); whether all are finite.
+    /// δ̂_i into `value` and ∇δ̂_i into `row` (n entries) for joint error q = q̃_i with
+    /// gradient `dq` = ∇q̃_i; whether all are finite.
     #[inline]
-    fn row(&self, i: usize, row: &mut [f64], value: &mut f64) -> bool {
-        let RowPass { frames, phi, errors, outboard, terms, last } = *self;
-        let q = errors.value[i];
-        let dq = errors.gradient_row(i);
+    fn row(&self, i: usize, q: f64, dq: &[f64], row: &mut [f64], value: &mut f64) -> bool {
+        let RowPass { frames, phi, outboard, terms, last } = *self;
         match frames.kinds[i] {
             JointKind::Prismatic => {
                 *value = q * q * outboard[i].mass;

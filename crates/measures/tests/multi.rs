@@ -6,8 +6,8 @@ use common::{brute_e2, chain_moments, close, scene};
 use faultline_composite::JointErrors;
 use faultline_kinematics::Frames;
 use faultline_measures::{
-    multi_object_gradients, multi_object_measures, object_measures, EuclideanDistance, Measures, PathLength,
-    Phi, Workspace,
+    multi_object_gradient_row, multi_object_gradients, multi_object_measures, object_measures,
+    EuclideanDistance, Measures, PathLength, Phi, Workspace, PARALLEL_FROM,
 };
 use faultline_moments::Moments;
 use proptest::prelude::*;
@@ -228,4 +228,65 @@ fn planar_two_masses_by_hand() {
     let v = values(&frames, &[Moments::default(), m, m], &PathLength, &errors);
     assert!((v[0] - 3.0).abs() < 1e-14, "{v:?}"); // 1 + (√2)²
     assert!((v[1] - 1.0).abs() < 1e-14, "{v:?}");
+}
+
+proptest! {
+    /// One joint's δ̂_i and ∇δ̂_i in O(n) memory equal row i of the all-joint pass, both φ,
+    /// configuration-dependent q̃.
+    #[test]
+    fn one_row_equals_the_all_joint_row((chain, q, clouds, bounds) in scene(1, 12)) {
+        let n = q.len();
+        let frames = Frames::at(&chain, &q).unwrap();
+        let moments = chain_moments(&clouds);
+        let errors = synthetic_errors(&bounds, &q);
+        for phi in [&EuclideanDistance as &dyn Phi, &PathLength as &dyn Phi] {
+            let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+            multi_object_gradients(&frames, &moments, phi, &errors, &mut ws, &mut out).unwrap();
+            for i in 0..n {
+                let mut row = vec![0.0; n];
+                let v = multi_object_gradient_row(&frames, &moments, phi, i, errors.value[i], errors.gradient_row(i), &mut Workspace::new(n), &mut row).unwrap();
+                prop_assert_eq!(v, out.value[i]);
+                prop_assert_eq!(&row[..], out.gradient_row(i));
+            }
+        }
+    }
+}
+
+/// Above `PARALLEL_FROM` joints the rows run on rayon's threads: the same numbers as the
+/// serial one-row pass, row for row, bit for bit (n = 2·PARALLEL_FROM, random chain).
+#[test]
+fn parallel_rows_equal_serial_rows() {
+    use faultline_kinematics::{dh_chain, DhLink};
+    let n = 2 * PARALLEL_FROM;
+    let links: Vec<DhLink> = (0..n)
+        .map(|i| DhLink::revolute(0.1 + 0.01 * (i % 7) as f64, 0.05 * (i % 3) as f64, 0.3 * i as f64))
+        .collect();
+    let chain = dh_chain("long", &links).unwrap();
+    let q: Vec<f64> = (0..n).map(|i| (0.7 * i as f64).sin()).collect();
+    let frames = Frames::at(&chain, &q).unwrap();
+    let bob = Moments::from_inertial(
+        1.0,
+        nalgebra::Vector3::new(0.01, 0.02, 0.0),
+        nalgebra::Matrix3::identity() * 0.01,
+    );
+    let moments = vec![bob; n + 1];
+    let errors = synthetic_errors(&vec![0.1; n], &q);
+    let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+    multi_object_gradients(&frames, &moments, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
+    let mut row = vec![0.0; n];
+    for i in [0, 1, n / 2, n - 2, n - 1] {
+        let v = multi_object_gradient_row(
+            &frames,
+            &moments,
+            &EuclideanDistance,
+            i,
+            errors.value[i],
+            errors.gradient_row(i),
+            &mut ws,
+            &mut row,
+        )
+        .unwrap();
+        assert_eq!(v, out.value[i]);
+        assert_eq!(&row[..], out.gradient_row(i), "row {i}");
+    }
 }
