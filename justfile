@@ -24,3 +24,7 @@ paper:
 # Property tests at depth (10 000 cases each, release build; allow an hour or more).
 test-deep:
     PROPTEST_CASES=10000 cargo test --workspace --release
+
+# Refresh the committed scaling plot of `faultline bench --scaling` (δ̂, ∇δ̂, FK against n; about 30 s).
+bench-scaling:
+    cargo run --release -- bench --scaling --out docs/figures/bench-scaling.svg

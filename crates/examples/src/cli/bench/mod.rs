@@ -4,6 +4,7 @@
 //! gradients. The JSON is a contract (add fields, never rename).
 
 pub mod robots;
+pub mod scaling;
 pub mod timing;
 
 use std::fmt::Write;
@@ -69,6 +70,13 @@ pub struct BenchArgs {
     /// Exactly N samples per case after one warm-up call (for tests: a very short run).
     #[arg(long, hide = true, value_parser = clap::value_parser!(u32).range(1..))]
     samples: Option<u32>,
+    /// Time FK, δ̂ and ∇δ̂ on random chains of n = 10 … 2000 (1000 with --quick), fit the
+    /// growth exponents and write a log-log SVG plot.
+    #[arg(long, conflicts_with = "robot")]
+    scaling: bool,
+    /// Where `--scaling` writes its plot.
+    #[arg(long, requires = "scaling", value_name = "FILE.svg", default_value = scaling::DEFAULT_OUT)]
+    out: PathBuf,
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
@@ -423,11 +431,7 @@ fn machine() -> MachineOut {
 /// Runs every case on every robot; `progress` draws a bar on stderr.
 pub fn compute(args: &BenchArgs, progress: bool) -> CliResult<BenchOut> {
     let started = Instant::now();
-    let plan = match (args.samples, args.quick) {
-        (Some(s), _) => Plan::exactly(s as usize),
-        (None, true) => Plan::QUICK,
-        (None, false) => Plan::DEFAULT,
-    };
+    let plan = plan(args);
     let (robots, missing) = robots(args)?;
     let bar = if progress {
         ProgressBar::with_draw_target(Some((robots.len() * CASES.len()) as u64), ProgressDrawTarget::stderr())
@@ -581,8 +585,25 @@ pub fn table(r: &BenchOut) -> Result<String, std::fmt::Error> {
     Ok(s)
 }
 
+/// The timing plan of `args`: `--samples`, else `--quick`, else the default.
+fn plan(args: &BenchArgs) -> Plan {
+    match (args.samples, args.quick) {
+        (Some(s), _) => Plan::exactly(s as usize),
+        (None, true) => Plan::QUICK,
+        (None, false) => Plan::DEFAULT,
+    }
+}
+
 /// Runs `faultline bench` and returns what to print.
 pub fn run(args: &BenchArgs) -> CliResult<String> {
+    if args.scaling {
+        let report = scaling::compute(&plan(args), args.quick, &args.out, std::io::stderr().is_terminal())?;
+        super::finite::check(&report)?;
+        if args.json {
+            return Ok(serde_json::to_string_pretty(&report)? + "\n");
+        }
+        return Ok(scaling::table(&report)?);
+    }
     let report = compute(args, std::io::stderr().is_terminal())?;
     super::finite::check(&report)?;
     if args.json {
