@@ -20,18 +20,17 @@ pub struct Workspace {
 }
 
 /// What ∂(ẑ_i·I*_i ẑ_i)/∂q_j (34) needs of a revolute joint j, computed once for all i < j:
-/// the symmetric part of [ẑ_j]ₓ I*_j (xx, yy, zz, xy, xz, yz), w_j = ẑ_j × h*_j and p_j·w_j.
+/// the symmetric part of [ẑ_j]ₓ I*_j (xx, yy, zz, xy, xz, yz) and w_j = ẑ_j × h*_j.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct JointTerms {
     s: [f64; 6],
     w: Vector3<f64>,
-    pw: f64,
 }
 
 impl JointTerms {
-    const ZERO: JointTerms = JointTerms { s: [0.0; 6], w: Vector3::new(0.0, 0.0, 0.0), pw: 0.0 };
+    const ZERO: JointTerms = JointTerms { s: [0.0; 6], w: Vector3::new(0.0, 0.0, 0.0) };
 
-    fn of(z: &Vector3<f64>, p: &Vector3<f64>, ob: &Outboard) -> JointTerms {
+    fn of(z: &Vector3<f64>, ob: &Outboard) -> JointTerms {
         // B = [z]ₓ I: row a of B is (z × column a of I)ᵀ… computed entrywise; S = (B + Bᵀ)/2
         let i = &ob.inertia;
         let b = |r: usize, c: usize| {
@@ -50,8 +49,7 @@ impl JointTerms {
             0.5 * (b(0, 2) + b(2, 0)),
             0.5 * (b(1, 2) + b(2, 1)),
         ];
-        let w = z.cross(&ob.first_moment);
-        JointTerms { s, w, pw: p.dot(&w) }
+        JointTerms { s, w: z.cross(&ob.first_moment) }
     }
 }
 
@@ -302,7 +300,7 @@ fn fill_terms(frames: &Frames, outboard: &[Outboard], terms: &mut [JointTerms], 
     for j in from..last {
         if frames.kinds[j] == JointKind::Revolute {
             let z = frames.axes[j].direction.into_inner();
-            terms[j] = JointTerms::of(&z, &frames.axes[j].point.coords, &outboard[j]);
+            terms[j] = JointTerms::of(&z, &outboard[j]);
         }
     }
 }
@@ -394,7 +392,6 @@ impl RowPass<'_> {
                 if phi_i != 0.0 && i + 1 < last {
                     let (x, y, z) = (zi.x, zi.y, zi.z);
                     let quad = [x * x, y * y, z * z, 2.0 * x * y, 2.0 * x * z, 2.0 * y * z];
-                    let pz = pi.dot(&zi);
                     let two_phi = 2.0 * phi_i;
                     let later = (i + 1)..last;
                     let joints = frames.axes[later.clone()].iter().zip(&frames.kinds[later.clone()]);
@@ -410,9 +407,9 @@ impl RowPass<'_> {
                                     + s[3] * quad[3]
                                     + s[4] * quad[4]
                                     + s[5] * quad[5];
-                                let dw = t.pw - pi.dot(&t.w);
-                                let dz = pj.dot(&zi) - pz;
-                                form + dw - dz * zi.dot(&t.w)
+                                // d = p_j − p_i first: p_j·w − p_i·w would cancel |p|/|d| digits
+                                let d = pj - pi;
+                                form + d.dot(&t.w) - d.dot(&zi) * zi.dot(&t.w)
                             }
                             JointKind::Prismatic => {
                                 let zj: Vector3<f64> = axis.direction.into_inner();
