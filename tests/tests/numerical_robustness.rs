@@ -383,31 +383,17 @@ fn thousand_joint_chain_is_finite_and_its_gradient_checks() {
     let mut out = Measures::new(n);
     let mut x = q.clone();
     let scale = m.gradient.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    // δ̂_i at x with q_j set to `value`
+    let mut delta_at = |i: usize, j: usize, value: f64| {
+        x[j] = value;
+        let frames = Frames::at(&chain, &x).unwrap();
+        multi_object_measures(&frames, &moments, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
+        x[j] = q[j];
+        out.value[i]
+    };
     for &(i, j) in &[(0usize, 0usize), (0, 999), (500, 499), (500, 501), (998, 999), (3, 700)] {
         let h = 1e-6;
-        x[j] = q[j] + h;
-        multi_object_measures(
-            &Frames::at(&chain, &x).unwrap(),
-            &moments,
-            &EuclideanDistance,
-            &errors,
-            &mut ws,
-            &mut out,
-        )
-        .unwrap();
-        let plus = out.value[i];
-        x[j] = q[j] - h;
-        multi_object_measures(
-            &Frames::at(&chain, &x).unwrap(),
-            &moments,
-            &EuclideanDistance,
-            &errors,
-            &mut ws,
-            &mut out,
-        )
-        .unwrap();
-        let minus = out.value[i];
-        x[j] = q[j];
+        let (plus, minus) = (delta_at(i, j, q[j] + h), delta_at(i, j, q[j] - h));
         let fd = (plus - minus) / (2.0 * h);
         let an = m.gradient[i * n + j];
         assert!(

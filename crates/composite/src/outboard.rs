@@ -36,7 +36,8 @@ impl Outboard {
     };
 
     /// The same set seen from a point `offset` away: `offset = a − b` moves the reference
-    /// from a to b (parallel-axis shift of h and I), m.
+    /// from a to b (parallel-axis shift of h and I; I read by its upper triangle, symmetric
+    /// as every outboard inertia is), m.
     ///
     /// ```
     /// use faultline_composite::Outboard;
@@ -47,13 +48,9 @@ impl Outboard {
     /// ```
     #[inline]
     pub fn shifted(&self, offset: &Vector3<f64>) -> Outboard {
-        let d = offset;
-        let h = &self.first_moment;
-        let inertia = self.inertia + Matrix3::identity() * (2.0 * d.dot(h) + self.mass * d.norm_squared())
-            - d * h.transpose()
-            - h * d.transpose()
-            - self.mass * d * d.transpose();
-        Outboard { mass: self.mass, first_moment: h + d * self.mass, inertia }
+        let mut s = Sym::of(self);
+        s.shift(offset);
+        s.outboard()
     }
 
     /// Adds another set seen from the same point.
@@ -74,9 +71,7 @@ impl Outboard {
     /// Link k's moments (given in link frame k) in world axes, seen from frame k's origin.
     #[inline]
     pub fn of_link(frames: &Frames, k: usize, m: &Moments) -> Outboard {
-        let r = frames.link_poses[k].rotation.to_rotation_matrix();
-        let r = r.matrix();
-        Outboard { mass: m.m, first_moment: r * m.h, inertia: r * m.inertia * r.transpose() }
+        Sym::of_link(frames, k, m).outboard()
     }
 }
 
@@ -125,11 +120,8 @@ pub fn outboard_moments_of<'a>(
             acc.shift(&(at - p));
         }
         if let Some(m) = link(i) {
-            let pose = &frames.link_poses[i];
-            let r = pose.rotation.to_rotation_matrix();
-            let r = r.matrix();
-            let mut l = Sym::rotated(m.m, &(r * m.h), r, &m.inertia);
-            let o = Point3::from(pose.translation.vector);
+            let mut l = Sym::of_link(frames, i, m);
+            let o = Point3::from(frames.link_poses[i].translation.vector);
             // a URDF joint's axis point is its link's origin: no shift
             if o != p {
                 l.shift(&(o - p));
@@ -155,13 +147,27 @@ struct Sym {
 impl Sym {
     const ZERO: Sym = Sym { mass: 0.0, h: Vector3::new(0.0, 0.0, 0.0), i: [0.0; 6] };
 
-    /// Moments m, h (already in world axes) and inertia `inertia` in link axes rotated to
-    /// world axes by `r`: R I Rᵀ, each of its six entries once.
+    /// Link k's moments (link frame k) in world axes about frame k's origin: h → R h and
+    /// I → R I Rᵀ, each of its six entries once.
     #[inline(always)]
-    fn rotated(mass: f64, h: &Vector3<f64>, r: &Matrix3<f64>, inertia: &Matrix3<f64>) -> Sym {
-        let a = r * inertia; // A = R I; (R I Rᵀ)_bc = A_b · R_c (rows)
+    fn of_link(frames: &Frames, k: usize, m: &Moments) -> Sym {
+        let r = frames.link_poses[k].rotation.to_rotation_matrix();
+        let r = r.matrix();
+        let a = r * m.inertia; // A = R I; (R I Rᵀ)_bc = A_b · R_c (rows)
         let e = |b: usize, c: usize| a[(b, 0)] * r[(c, 0)] + a[(b, 1)] * r[(c, 1)] + a[(b, 2)] * r[(c, 2)];
-        Sym { mass, h: *h, i: [e(0, 0), e(1, 1), e(2, 2), e(0, 1), e(0, 2), e(1, 2)] }
+        Sym { mass: m.m, h: r * m.h, i: [e(0, 0), e(1, 1), e(2, 2), e(0, 1), e(0, 2), e(1, 2)] }
+    }
+
+    /// An [`Outboard`]'s moments, its inertia by the six entries of its upper triangle
+    /// (symmetric by construction).
+    #[inline(always)]
+    fn of(o: &Outboard) -> Sym {
+        let i = &o.inertia;
+        Sym {
+            mass: o.mass,
+            h: o.first_moment,
+            i: [i[(0, 0)], i[(1, 1)], i[(2, 2)], i[(0, 1)], i[(0, 2)], i[(1, 2)]],
+        }
     }
 
     /// The same set seen from a point `d` = a − b away (reference moved from a to b):

@@ -137,7 +137,9 @@ struct Tracer<'a> {
 }
 
 impl<'a> Tracer<'a> {
-    fn new(chain: &'a Chain, task: &'a Task, opts: TraceOptions) -> Result<Self> {
+    fn new(chain: &'a Chain, task: &'a Task, mut opts: TraceOptions) -> Result<Self> {
+        // never below what f64 resolves at this arm's size, once for every corrector step
+        opts.tolerance = opts.tolerance.max(chain.position_resolution());
         let (n, m) = (chain.dof(), task.rows());
         if n != m + 1 {
             return Err(RedundancyError::NoRedundancy {
@@ -164,7 +166,7 @@ impl<'a> Tracer<'a> {
         let mut prev = f64::INFINITY;
         for it in 0..=self.opts.max_corrector_iterations {
             let en = e.norm();
-            if en <= self.opts.tolerance.max(self.chain.position_resolution()) {
+            if en <= self.opts.tolerance {
                 return Ok(Ok(it));
             }
             if !en.is_finite() || (it > 1 && en > 0.5 * prev) || it == self.opts.max_corrector_iterations {
