@@ -1,0 +1,47 @@
+"""faultline: how far each part of a manipulator moves if one joint fails, and how to
+keep that motion small with the arm's spare degrees of freedom.
+
+Implements English & Maciejewski, "Measuring and Reducing the Euclidean-Space Effects of
+Robotic Joint Failures" (IEEE Trans. Robotics and Automation, 2000); equation numbers in
+the docstrings are the paper's. Units SI (m, rad, kg); every vector in the robot's base
+frame; joints are 1..n in messages and 0..n-1 in arrays.
+
+    >>> import faultline
+    >>> robot = faultline.Robot.load("panda.urdf", tip="panda_hand")      # doctest: +SKIP
+    >>> values, gradient = robot.measure("home", failure="free-swinging")  # doctest: +SKIP
+
+`Robot` does the per-configuration work (frames, moments, joint errors, the measures and
+their gradients, settle, IK, optimize, self-motion); `map_points` and `read_map` /
+`write_map` build and store workspace maps; `faultline.distributed` runs a map on a Dask
+cluster.
+"""
+
+from ._faultline import (  # noqa: F401
+    FaultlineError,
+    Frames,
+    IkSolution,
+    InvalidInputError,
+    Loop,
+    LoopPoint,
+    MapError,
+    MeshError,
+    Moments,
+    NumericalError,
+    Optimum,
+    Robot,
+    RobotFileError,
+    SelfMotion,
+    Settle,
+    SingularError,
+    UnreachableError,
+    __version__,
+)
+from . import _faultline as _native
+
+# The map functions exist once the extension is built with them (faultline-maps).
+for _name in ("map_points", "map_grid_size", "read_map", "write_map", "merge_maps"):
+    if hasattr(_native, _name):
+        globals()[_name] = getattr(_native, _name)
+del _name
+
+__all__ = [name for name in dir() if not name.startswith("_")]
