@@ -30,7 +30,8 @@ pub fn vector(v: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> {
     if let Ok(array) = v.extract::<PyReadonlyArray1<'_, f64>>() {
         return Ok(array.as_array().to_vec());
     }
-    v.extract::<Vec<f64>>().map_err(|_| Error::invalid(format!("{what}: expected a 1-D sequence of floats")).into())
+    v.extract::<Vec<f64>>()
+        .map_err(|_| Error::invalid(format!("{what}: expected a 1-D sequence of floats")).into())
 }
 
 /// `count` finite floats (`what` names them in the error).
@@ -58,7 +59,10 @@ pub fn pose(
 }
 
 /// An orientation from `rpy` or `rotation` (see [`pose`]); identity when neither is given.
-pub fn orientation(rpy: Option<&Bound<'_, PyAny>>, rotation: Option<&Bound<'_, PyAny>>) -> PyResult<UnitQuaternion<f64>> {
+pub fn orientation(
+    rpy: Option<&Bound<'_, PyAny>>,
+    rotation: Option<&Bound<'_, PyAny>>,
+) -> PyResult<UnitQuaternion<f64>> {
     match (rpy, rotation) {
         (Some(_), Some(_)) => Err(Error::invalid("give rpy or rotation, not both").into()),
         (Some(r), None) => {
@@ -74,11 +78,16 @@ pub fn orientation(rpy: Option<&Bound<'_, PyAny>>, rotation: Option<&Bound<'_, P
                 },
             };
             if flat.len() != 9 || flat.iter().any(|x| !x.is_finite()) {
-                return Err(Error::invalid("rotation takes a 3×3 matrix (or 9 finite values, row-major)").into());
+                return Err(
+                    Error::invalid("rotation takes a 3×3 matrix (or 9 finite values, row-major)").into()
+                );
             }
             let m = Matrix3::from_row_slice(&flat);
             if (m.transpose() * m - Matrix3::identity()).norm() > 1e-6 || m.determinant() < 0.0 {
-                return Err(Error::invalid("rotation is not a rotation matrix (orthonormal, determinant +1)").into());
+                return Err(Error::invalid(
+                    "rotation is not a rotation matrix (orthonormal, determinant +1)",
+                )
+                .into());
             }
             Ok(UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(m)))
         }

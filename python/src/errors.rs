@@ -56,8 +56,16 @@ static INVALID_INPUT: pyo3::sync::PyOnceLock<Py<pyo3::types::PyType>> = pyo3::sy
 static NUMERICAL: pyo3::sync::PyOnceLock<Py<pyo3::types::PyType>> = pyo3::sync::PyOnceLock::new();
 
 /// A new exception class `faultline.NAME` deriving from `FaultlineError` and `extra`.
-fn two_base_class(py: Python<'_>, name: &str, extra: &Bound<'_, pyo3::types::PyType>, doc: &str) -> PyResult<Py<pyo3::types::PyType>> {
-    let bases = pyo3::types::PyTuple::new(py, [py.get_type::<FaultlineError>().into_any(), extra.clone().into_any()])?;
+fn two_base_class(
+    py: Python<'_>,
+    name: &str,
+    extra: &Bound<'_, pyo3::types::PyType>,
+    doc: &str,
+) -> PyResult<Py<pyo3::types::PyType>> {
+    let bases = pyo3::types::PyTuple::new(
+        py,
+        [py.get_type::<FaultlineError>().into_any(), extra.clone().into_any()],
+    )?;
     let dict = pyo3::types::PyDict::new(py);
     dict.set_item("__doc__", doc)?;
     dict.set_item("__module__", "faultline")?;
@@ -69,7 +77,12 @@ fn two_base_class(py: Python<'_>, name: &str, extra: &Bound<'_, pyo3::types::PyT
 pub fn invalid_input_type(py: Python<'_>) -> PyResult<&Bound<'_, pyo3::types::PyType>> {
     INVALID_INPUT
         .get_or_try_init(py, || {
-            two_base_class(py, "InvalidInputError", &py.get_type::<PyValueError>(), "A bad argument: q, a failure spec, an option.")
+            two_base_class(
+                py,
+                "InvalidInputError",
+                &py.get_type::<PyValueError>(),
+                "A bad argument: q, a failure spec, an option.",
+            )
         })
         .map(|t| t.bind(py))
 }
@@ -78,7 +91,12 @@ pub fn invalid_input_type(py: Python<'_>) -> PyResult<&Bound<'_, pyo3::types::Py
 pub fn numerical_type(py: Python<'_>) -> PyResult<&Bound<'_, pyo3::types::PyType>> {
     NUMERICAL
         .get_or_try_init(py, || {
-            two_base_class(py, "NumericalError", &py.get_type::<PyArithmeticError>(), "A result that is NaN or infinite.")
+            two_base_class(
+                py,
+                "NumericalError",
+                &py.get_type::<PyArithmeticError>(),
+                "A result that is NaN or infinite.",
+            )
         })
         .map(|t| t.bind(py))
 }

@@ -207,7 +207,14 @@ pub struct SelfMotion {
 #[pymethods]
 impl SelfMotion {
     fn __repr__(&self) -> String {
-        let cost = |p: &Option<Py<LoopPoint>>| p.as_ref().map_or("None".to_string(), |p| format!("{:e}", p.get().cost));
-        format!("SelfMotion(loops={}, best={}, worst={})", self.loops.len(), cost(&self.best), cost(&self.worst))
+        let cost = |p: &Option<Py<LoopPoint>>| {
+            p.as_ref().map_or("None".to_string(), |p| format!("{:e}", p.get().cost))
+        };
+        format!(
+            "SelfMotion(loops={}, best={}, worst={})",
+            self.loops.len(),
+            cost(&self.best),
+            cost(&self.worst)
+        )
     }
 }

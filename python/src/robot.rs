@@ -14,9 +14,10 @@ use faultline_measures::{multi_object_gradients, object_gradients, Measures, Wor
 use faultline_moments::{link_moments, MeshPolicy, Moments, Weighting};
 use faultline_redundancy::extended::task_rows;
 use faultline_redundancy::{
-    analyze_loop, find_loops, optimize, project_onto_task, solve_extended, trace_loop, CostMeasure, Direction,
-    ExtremaOptions, FailureCost, GpOptions, LoopPoint as RustLoopPoint, LoopSearchOptions, NewtonOptions,
-    NewtonOutcome, Partition, ProjectionOptions, ProjectionScratch, Stop, Task, TaskKind, TraceOptions,
+    analyze_loop, find_loops, optimize, project_onto_task, solve_extended, trace_loop, CostMeasure,
+    Direction, ExtremaOptions, FailureCost, GpOptions, LoopPoint as RustLoopPoint, LoopSearchOptions,
+    NewtonOptions, NewtonOutcome, Partition, ProjectionOptions, ProjectionScratch, Stop, Task, TaskKind,
+    TraceOptions,
 };
 use nalgebra::{DVector, Isometry3};
 use numpy::{PyArray1, PyArray2};
@@ -24,7 +25,15 @@ use pyo3::prelude::*;
 
 use crate::convert::{self, array1, array2, array3, configuration, homogeneous};
 use crate::errors::{Error, Result};
-use crate::results::{Frames as PyFrames, IkSolution, Loop, LoopPoint, Moments as PyMoments, Optimum, SelfMotion, Settle};
+use crate::results::{
+    Frames as PyFrames, IkSolution, Loop, LoopPoint, Moments as PyMoments, Optimum, SelfMotion, Settle,
+};
+
+/// A vector and a row-major n×n matrix, as numpy arrays.
+type VectorAndMatrix = (Py<PyArray1<f64>>, Py<PyArray2<f64>>);
+
+/// q̃ (n,), ∇q̃ (n×n) and each joint's status, as `Robot.joint_errors` returns them.
+type JointErrorsOut = (Py<PyArray1<f64>>, Py<PyArray2<f64>>, Vec<&'static str>);
 
 /// The interest objects of one (weighting, mesh policy), computed once per robot.
 type MomentsCache = Mutex<HashMap<(&'static str, &'static str), Arc<(Vec<Moments>, Vec<String>)>>>;
@@ -59,9 +68,14 @@ pub struct CostSpec<'a> {
 
 impl Robot {
     /// Link moments for a weighting and mesh policy (cached), with the loader's notices.
-    pub fn link_moments(&self, weighting: Weighting, policy: MeshPolicy) -> Result<Arc<(Vec<Moments>, Vec<String>)>> {
+    pub fn link_moments(
+        &self,
+        weighting: Weighting,
+        policy: MeshPolicy,
+    ) -> Result<Arc<(Vec<Moments>, Vec<String>)>> {
         let key = (weighting.as_str(), policy.as_str());
-        if let Some(m) = self.moments.lock().map_err(|_| Error::invalid("moments cache poisoned"))?.get(&key) {
+        if let Some(m) = self.moments.lock().map_err(|_| Error::invalid("moments cache poisoned"))?.get(&key)
+        {
             return Ok(m.clone());
         }
         let (m, notices) = link_moments(&self.robot.chain, weighting, policy)?;
@@ -78,12 +92,15 @@ impl Robot {
             Some(k) if (1..=n).contains(&k) => CostMeasure::Object { link: k },
             Some(k) => return Err(Error::invalid(format!("link {k}: links are 1..={n}"))),
         };
-        let moments = self.link_moments(convert::weighting(spec.weighting)?, convert::mesh_policy(spec.mesh_policy)?)?;
+        let moments =
+            self.link_moments(convert::weighting(spec.weighting)?, convert::mesh_policy(spec.mesh_policy)?)?;
         let model = parse_failure(spec.failure, &self.robot)?;
         let phi = convert::phi(spec.phi)?;
         Ok(match spec.joint {
             None => FailureCost::sum(model, phi, moments.0.clone(), measure)?,
-            Some(j) if (1..=n).contains(&j) => FailureCost::single(model, phi, moments.0.clone(), measure, j - 1)?,
+            Some(j) if (1..=n).contains(&j) => {
+                FailureCost::single(model, phi, moments.0.clone(), measure, j - 1)?
+            }
             Some(j) => return Err(Error::invalid(format!("joint {j}: joints are 1..={n}"))),
         })
     }
@@ -117,7 +134,9 @@ fn target(
         None => Ok(None),
         Some(p) => {
             if task == "pose" && rpy.is_none() && rotation.is_none() {
-                return Err(Error::invalid("a pose task holds the orientation too: give rpy or rotation").into());
+                return Err(
+                    Error::invalid("a pose task holds the orientation too: give rpy or rotation").into()
+                );
             }
             Ok(Some(convert::pose(p, rpy, rotation)?))
         }
@@ -125,13 +144,16 @@ fn target(
 }
 
 fn loop_point(py: Python<'_>, p: &RustLoopPoint) -> PyResult<Py<LoopPoint>> {
-    Py::new(py, LoopPoint {
-        q: array1(py, p.q.clone()),
-        cost: p.value,
-        loop_index: p.loop_index,
-        at_limit: p.at_limit,
-        arc: p.arc,
-    })
+    Py::new(
+        py,
+        LoopPoint {
+            q: array1(py, p.q.clone()),
+            cost: p.value,
+            loop_index: p.loop_index,
+            at_limit: p.at_limit,
+            arc: p.arc,
+        },
+    )
 }
 
 #[pymethods]
@@ -141,7 +163,13 @@ impl Robot {
     /// (default: the one leaf, the root).
     #[staticmethod]
     #[pyo3(signature = (path, *, tip=None, base=None, package_paths=Vec::new()))]
-    fn load(py: Python<'_>, path: PathBuf, tip: Option<String>, base: Option<String>, package_paths: Vec<PathBuf>) -> PyResult<Robot> {
+    fn load(
+        py: Python<'_>,
+        path: PathBuf,
+        tip: Option<String>,
+        base: Option<String>,
+        package_paths: Vec<PathBuf>,
+    ) -> PyResult<Robot> {
         let options = LoadOptions { base, tip, package_paths };
         let robot = py.detach(|| faultline_kinematics::Robot::load(&path, &options)).map_err(Error::from)?;
         Ok(Robot { robot, moments: Mutex::new(HashMap::new()) })
@@ -180,13 +208,19 @@ impl Robot {
     /// Lower joint limits (rad or m; −inf where unlimited).
     #[getter]
     fn lower<'py>(&self, py: Python<'py>) -> Py<PyArray1<f64>> {
-        array1(py, self.robot.chain.joints.iter().map(|j| j.limits.map_or(f64::NEG_INFINITY, |l| l.lower)).collect())
+        array1(
+            py,
+            self.robot.chain.joints.iter().map(|j| j.limits.map_or(f64::NEG_INFINITY, |l| l.lower)).collect(),
+        )
     }
 
     /// Upper joint limits (rad or m; +inf where unlimited).
     #[getter]
     fn upper<'py>(&self, py: Python<'py>) -> Py<PyArray1<f64>> {
-        array1(py, self.robot.chain.joints.iter().map(|j| j.limits.map_or(f64::INFINITY, |l| l.upper)).collect())
+        array1(
+            py,
+            self.robot.chain.joints.iter().map(|j| j.limits.map_or(f64::INFINITY, |l| l.upper)).collect(),
+        )
     }
 
     /// Gravity in the base frame, m/s².
@@ -231,10 +265,16 @@ impl Robot {
             poses.extend_from_slice(&homogeneous(p));
         }
         let jac = f.tool_jacobian();
-        let jac: Vec<f64> = (0..6).flat_map(|r| (0..n).map(move |c| (r, c))).map(|(r, c)| jac[(r, c)]).collect();
+        let jac: Vec<f64> =
+            (0..6).flat_map(|r| (0..n).map(move |c| (r, c))).map(|(r, c)| jac[(r, c)]).collect();
         Ok(PyFrames {
             q: array1(py, q),
-            axis_points: array2(py, f.axes.iter().flat_map(|a| [a.point.x, a.point.y, a.point.z]).collect(), n, 3)?,
+            axis_points: array2(
+                py,
+                f.axes.iter().flat_map(|a| [a.point.x, a.point.y, a.point.z]).collect(),
+                n,
+                3,
+            )?,
             axis_directions: array2(
                 py,
                 f.axes.iter().flat_map(|a| [a.direction.x, a.direction.y, a.direction.z]).collect(),
@@ -260,7 +300,9 @@ impl Robot {
             first: array2(py, m.0.iter().flat_map(|x| [x.h.x, x.h.y, x.h.z]).collect(), count, 3)?,
             inertia: array3(
                 py,
-                m.0.iter().flat_map(|x| (0..3).flat_map(move |r| (0..3).map(move |c| x.inertia[(r, c)]))).collect(),
+                m.0.iter()
+                    .flat_map(|x| (0..3).flat_map(move |r| (0..3).map(move |c| x.inertia[(r, c)])))
+                    .collect(),
                 count,
                 3,
                 3,
@@ -278,7 +320,7 @@ impl Robot {
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
         failure: &str,
-    ) -> PyResult<(Py<PyArray1<f64>>, Py<PyArray2<f64>>, Vec<&'static str>)> {
+    ) -> PyResult<JointErrorsOut> {
         let q = configuration(&self.robot, q)?;
         let n = self.robot.chain.dof();
         let (errors, status) = py.detach(|| -> Result<_> {
@@ -296,6 +338,7 @@ impl Robot {
     /// δ̂_i (eq. 26, every link's object) or, with `link=K`, o_i(Ω_K) (eq. 21) for joints
     /// i = 1..n; gradient (n×n) with row i = ∂values[i]/∂q (eqs. 29–34). Units ρ-units × m².
     #[pyo3(signature = (q, *, failure, phi="euclidean", weighting="geometry", link=None, mesh_policy="hull"))]
+    #[allow(clippy::too_many_arguments)]
     fn measure<'py>(
         &self,
         py: Python<'py>,
@@ -305,11 +348,12 @@ impl Robot {
         weighting: &str,
         link: Option<usize>,
         mesh_policy: &str,
-    ) -> PyResult<(Py<PyArray1<f64>>, Py<PyArray2<f64>>)> {
+    ) -> PyResult<VectorAndMatrix> {
         let q = configuration(&self.robot, q)?;
         let chain = &self.robot.chain;
         let n = chain.dof();
-        let (w, p, phi) = (convert::weighting(weighting)?, convert::mesh_policy(mesh_policy)?, convert::phi(phi)?);
+        let (w, p, phi) =
+            (convert::weighting(weighting)?, convert::mesh_policy(mesh_policy)?, convert::phi(phi)?);
         let out = py.detach(|| -> Result<Measures> {
             let moments = self.link_moments(w, p)?;
             let model = parse_failure(failure, &self.robot)?;
@@ -375,7 +419,10 @@ impl Robot {
         seed: u64,
     ) -> PyResult<IkSolution> {
         if !position_only && rpy.is_none() && rotation.is_none() {
-            return Err(Error::invalid("give the orientation with rpy or rotation, or pass position_only=True").into());
+            return Err(Error::invalid(
+                "give the orientation with rpy or rotation, or pass position_only=True",
+            )
+            .into());
         }
         let target = convert::pose(xyz, rpy, rotation)?;
         let start = match start {
@@ -423,7 +470,9 @@ impl Robot {
         let direction = match direction {
             "best" => Direction::Best,
             "worst" => Direction::Worst,
-            other => return Err(Error::invalid(format!("direction '{other}': expected best or worst")).into()),
+            other => {
+                return Err(Error::invalid(format!("direction '{other}': expected best or worst")).into())
+            }
         };
         let extended = match method {
             "gradient-projection" => false,
@@ -440,8 +489,10 @@ impl Robot {
         let r = py.detach(|| -> Result<_> {
             let task = self.task(task, &start, goal)?;
             let cost = self.cost(&spec)?;
-            let opt = optimize(chain, &task, &cost, &start, &GpOptions { direction, ..GpOptions::default() })?;
-            let (mut q, mut value, mut iterations, mut stop) = (opt.q.clone(), opt.value, opt.iterations, opt.stop);
+            let opt =
+                optimize(chain, &task, &cost, &start, &GpOptions { direction, ..GpOptions::default() })?;
+            let (mut q, mut value, mut iterations, mut stop) =
+                (opt.q.clone(), opt.value, opt.iterations, opt.stop);
             let mut pnorm = opt.projected_gradient_norm;
             let mut outcome = None;
             if extended {
@@ -449,11 +500,19 @@ impl Robot {
                     let frames = Frames::at(chain, &q)?;
                     let partition = Partition::choose(&task_rows(&task, &frames)?);
                     let mut trial = q.clone();
-                    let o = solve_extended(chain, &task, &cost, &partition, &mut trial, &NewtonOptions::default())?;
+                    let o = solve_extended(
+                        chain,
+                        &task,
+                        &cost,
+                        &partition,
+                        &mut trial,
+                        &NewtonOptions::default(),
+                    )?;
                     outcome = Some(newton_outcome(&o));
                     if let NewtonOutcome::Solved { iterations: it } = o {
                         let f = cost.checked_value(&Frames::at(chain, &trial)?)?;
-                        let worse = direction.sign() * (f - value) > 1e-9 * value.abs().max(f64::MIN_POSITIVE);
+                        let worse =
+                            direction.sign() * (f - value) > 1e-9 * value.abs().max(f64::MIN_POSITIVE);
                         if !worse {
                             q = trial;
                             value = f;
@@ -467,7 +526,17 @@ impl Robot {
                 }
             }
             let frames = Frames::at(chain, &q)?;
-            Ok((opt, q, value, iterations, stop, pnorm, outcome, task.error_norm(&frames), task.kind.as_str()))
+            Ok((
+                opt,
+                q,
+                value,
+                iterations,
+                stop,
+                pnorm,
+                outcome,
+                task.error_norm(&frames),
+                task.kind.as_str(),
+            ))
         })?;
         let (opt, q, value, iterations, stop, pnorm, outcome, task_error, task_kind) = r;
         Ok(Optimum {
@@ -520,7 +589,14 @@ impl Robot {
             let mut projected = start.clone();
             let mut frames = Frames::new(chain);
             let mut scratch = ProjectionScratch::new(chain.dof());
-            project_onto_task(chain, &task, &mut projected, &mut frames, &mut scratch, &ProjectionOptions::default())?;
+            project_onto_task(
+                chain,
+                &task,
+                &mut projected,
+                &mut frames,
+                &mut scratch,
+                &ProjectionOptions::default(),
+            )?;
             let start_cost = cost.checked_value(&frames)?;
             let loops = if all_loops {
                 find_loops(chain, &task, Some(&projected), &trace, &LoopSearchOptions::default())?
@@ -536,30 +612,41 @@ impl Robot {
         })?;
         let candidates =
             || analyses.iter().flat_map(|a| a.local_minima.iter().chain(&a.local_maxima).chain(&a.arc_ends));
-        let worst = candidates().max_by(|a, b| a.value.total_cmp(&b.value)).map(|p| loop_point(py, p)).transpose()?;
-        let best = candidates().min_by(|a, b| a.value.total_cmp(&b.value)).map(|p| loop_point(py, p)).transpose()?;
+        let worst =
+            candidates().max_by(|a, b| a.value.total_cmp(&b.value)).map(|p| loop_point(py, p)).transpose()?;
+        let best =
+            candidates().min_by(|a, b| a.value.total_cmp(&b.value)).map(|p| loop_point(py, p)).transpose()?;
         let n = chain.dof();
         let mut loops = Vec::with_capacity(analyses.len());
         for a in &analyses {
             let mut arcs: Vec<[f64; 2]> = a.arcs.iter().map(|r| [r.start, r.end]).collect();
             arcs.sort_by(|x, y| x[0].total_cmp(&y[0]));
             let count = a.trace.points.len();
-            loops.push(Py::new(py, Loop {
-                closed: a.trace.closed,
-                length: a.trace.length,
-                feasible_fraction: a.feasible_fraction,
-                points: array2(py, a.trace.points.concat(), count, n)?,
-                arc_positions: array1(py, a.trace.arc.clone()),
-                arcs: array2(py, arcs.concat(), arcs.len(), 2)?,
-                winding: a.trace.winding.clone(),
-            })?);
+            loops.push(Py::new(
+                py,
+                Loop {
+                    closed: a.trace.closed,
+                    length: a.trace.length,
+                    feasible_fraction: a.feasible_fraction,
+                    points: array2(py, a.trace.points.concat(), count, n)?,
+                    arc_positions: array1(py, a.trace.arc.clone()),
+                    arcs: array2(py, arcs.concat(), arcs.len(), 2)?,
+                    winding: a.trace.winding.clone(),
+                },
+            )?);
         }
         Ok(SelfMotion {
             loops,
             worst,
             best,
-            local_minima: analyses.iter().flat_map(|a| a.local_minima.iter().map(|p| loop_point(py, p))).collect::<PyResult<_>>()?,
-            local_maxima: analyses.iter().flat_map(|a| a.local_maxima.iter().map(|p| loop_point(py, p))).collect::<PyResult<_>>()?,
+            local_minima: analyses
+                .iter()
+                .flat_map(|a| a.local_minima.iter().map(|p| loop_point(py, p)))
+                .collect::<PyResult<_>>()?,
+            local_maxima: analyses
+                .iter()
+                .flat_map(|a| a.local_maxima.iter().map(|p| loop_point(py, p)))
+                .collect::<PyResult<_>>()?,
             start_cost,
         })
     }
@@ -595,7 +682,12 @@ fn newton_outcome(o: &NewtonOutcome) -> &'static str {
 }
 
 /// ‖(I − J⁺J)∇f‖ at q: what is left of the gradient in the self-motion directions.
-fn projected_gradient(chain: &faultline_kinematics::Chain, task: &Task, cost: &FailureCost, q: &[f64]) -> Result<f64> {
+fn projected_gradient(
+    chain: &faultline_kinematics::Chain,
+    task: &Task,
+    cost: &FailureCost,
+    q: &[f64],
+) -> Result<f64> {
     let frames = Frames::at(chain, q)?;
     let mut g = vec![0.0; chain.dof()];
     faultline_redundancy::checked_gradient(cost, &frames, q, &mut g)?;
