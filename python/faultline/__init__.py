@@ -11,13 +11,13 @@ frame; joints are 1..n in messages and 0..n-1 in arrays.
     >>> values, gradient = robot.measure("home", failure="free-swinging")  # doctest: +SKIP
 
 `Robot` does the per-configuration work (frames, moments, joint errors, the measures and
-their gradients, settle, IK, optimize, self-motion); `map_points` and `read_map` /
-`write_map` build and store workspace maps; `faultline.distributed` runs a map on a Dask
-cluster.
+their gradients, settle, IK, optimize, self-motion) and workspace maps (`Robot.map`,
+`Map`, `read_map`, `merge_maps`); `faultline.distributed` runs a map on a Dask cluster.
 """
 
 from ._faultline import (  # noqa: F401
     FaultlineError,
+    Map,
     Frames,
     IkSolution,
     InvalidInputError,
@@ -35,13 +35,8 @@ from ._faultline import (  # noqa: F401
     SingularError,
     UnreachableError,
     __version__,
+    grid_size,
+    merge_maps,
+    read_map,
 )
-from . import _faultline as _native
-
-# The map functions exist once the extension is built with them (faultline-maps).
-for _name in ("map_points", "map_grid_size", "read_map", "write_map", "merge_maps"):
-    if hasattr(_native, _name):
-        globals()[_name] = getattr(_native, _name)
-del _name
-
 __all__ = [name for name in dir() if not name.startswith("_")]

@@ -23,11 +23,13 @@ use nalgebra::{DVector, Isometry3};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 
-use crate::convert::{self, array1, array2, array3, configuration, homogeneous};
+use crate::convert::{self, array1, array2, array3, configuration, homogeneous, orientation};
 use crate::errors::{Error, Result};
+use crate::map::{cost_text, task_kind, Map};
 use crate::results::{
     Frames as PyFrames, IkSolution, Loop, LoopPoint, Moments as PyMoments, Optimum, SelfMotion, Settle,
 };
+use faultline_maps::{map_points, Grid, MapError as RustMapError, MapMeta, MapOptions, MapTable, Shard};
 
 /// A vector and a row-major n×n matrix, as numpy arrays.
 type VectorAndMatrix = (Py<PyArray1<f64>>, Py<PyArray2<f64>>);
@@ -649,6 +651,65 @@ impl Robot {
                 .collect::<PyResult<_>>()?,
             start_cost,
         })
+    }
+
+    /// The workspace map over `grid` (`"X0:X1:NX,Y0:Y1:NY,Z0:Z1:NZ"`, m, base frame, x
+    /// fastest) with the tool orientation `rpy` or `rotation` (identity if neither), for
+    /// a failure cost (as in `optimize`). `shard="k/N"` computes the k-th of N contiguous
+    /// blocks of grid points (a job of a job array; `merge_maps` joins them). `starts`
+    /// random IK starts per point, seeded per point from `seed`: any split gives the same
+    /// rows. `threads` limits the rayon threads (default: all cores).
+    #[pyo3(signature = (grid, *, failure, rpy=None, rotation=None, phi="euclidean", weighting="geometry", link=None,
+                        joint=None, task="pose", shard="1/1", starts=8, ik_restarts=4, seed=1, threads=None,
+                        mesh_policy="hull"))]
+    #[allow(clippy::too_many_arguments)]
+    fn map(
+        &self,
+        py: Python<'_>,
+        grid: &str,
+        failure: &str,
+        rpy: Option<&Bound<'_, PyAny>>,
+        rotation: Option<&Bound<'_, PyAny>>,
+        phi: &str,
+        weighting: &str,
+        link: Option<usize>,
+        joint: Option<usize>,
+        task: &str,
+        shard: &str,
+        starts: usize,
+        ik_restarts: usize,
+        seed: u64,
+        threads: Option<usize>,
+        mesh_policy: &str,
+    ) -> PyResult<Map> {
+        let grid = Grid::parse(grid).map_err(Error::from)?;
+        let shard = Shard::parse(shard).map_err(Error::from)?;
+        let rotation = orientation(rpy, rotation)?;
+        let kind = task_kind(task)?;
+        let spec = CostSpec { failure, phi, weighting, mesh_policy, link, joint };
+        let description = cost_text(&spec)?;
+        let options = MapOptions { starts, ik_restarts, seed, ..MapOptions::default() };
+        let chain = &self.robot.chain;
+        let table = py.detach(|| -> Result<MapTable> {
+            // A cost that cannot be built is the caller's error (its own class), not a map's.
+            self.cost(&spec)?;
+            // One cost per rayon job; the moments are computed once (cached on the robot).
+            let make_cost = || self.cost(&spec).map_err(|e| RustMapError::Cost { message: e.message });
+            let indices = shard.indices(grid.len());
+            let run =
+                || map_points(chain, &grid, &rotation, kind, make_cost, indices.clone(), &options, &|| {});
+            let rows = match threads {
+                None => run()?,
+                Some(t) => rayon::ThreadPoolBuilder::new()
+                    .num_threads(t)
+                    .build()
+                    .map_err(|e| Error::invalid(format!("threads = {t}: {e}")))?
+                    .install(run)?,
+            };
+            let meta = MapMeta::new(chain, &grid, &rotation, kind, &description, &options, shard);
+            Ok(MapTable { meta, rows })
+        })?;
+        Ok(Map { table })
     }
 
     fn __repr__(&self) -> String {
