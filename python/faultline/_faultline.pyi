@@ -134,6 +134,27 @@ class SelfMotion:
     local_maxima: List[LoopPoint]
     start_cost: float
 
+class Map:
+    """A workspace map: per grid position (one tool orientation) reachability and the best
+    and worst failure cost over every configuration reaching it, with those configurations."""
+
+    @property
+    def columns(self) -> Dict[str, Union[Array, npt.NDArray[np.int64], npt.NDArray[np.bool_], List[str], List[Optional[str]]]]:
+        """index, ix, iy, iz, x, y, z (m), reachable, method, loops, best, worst (NaN where
+        none), best_q, worst_q (rows×n), error."""
+    @property
+    def meta(self) -> List[Tuple[str, str]]: ...
+    def __len__(self) -> int: ...
+    def __eq__(self, other: object) -> bool: ...
+    def write(self, path: Union[str, PathLike[str]]) -> None: ...
+    def to_csv(self) -> str: ...
+    @staticmethod
+    def from_csv(text: str) -> Map: ...
+
+def read_map(path: Union[str, PathLike[str]]) -> Map: ...
+def merge_maps(shards: Sequence[Map]) -> Map: ...
+def grid_size(grid: str) -> int: ...
+
 class Robot:
     """A serial chain from a URDF or D-H robot file, with gravity and named configurations."""
 
@@ -229,3 +250,23 @@ class Robot:
         all_loops: bool = False,
         mesh_policy: str = "hull",
     ) -> SelfMotion: ...
+    def map(
+        self,
+        grid: str,
+        *,
+        failure: str,
+        rpy: Optional[ArrayLike] = None,
+        rotation: Optional[ArrayLike] = None,
+        phi: str = "euclidean",
+        weighting: str = "geometry",
+        link: Optional[int] = None,
+        joint: Optional[int] = None,
+        task: str = "pose",
+        shard: str = "1/1",
+        starts: int = 8,
+        ik_restarts: int = 4,
+        seed: int = 1,
+        threads: Optional[int] = None,
+        mesh_policy: str = "hull",
+    ) -> Map:
+        """The workspace map over grid "X0:X1:NX,Y0:Y1:NY,Z0:Z1:NZ" (m, base frame)."""
