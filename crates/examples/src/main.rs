@@ -33,6 +33,12 @@ enum Command {
     SelfMotion(cli::self_motion::SelfMotionArgs),
     /// The paper's four examples reproduced: figures (SVG), a table, and the numbers as JSON.
     Paper(cli::paper::PaperArgs),
+    /// A workspace map: at each hand position of a grid, reachable or not and a failure cost's best and worst over the self-motion.
+    Map(cli::map::MapArgs),
+    /// Join the shard files of `faultline map --shard K/N` into one map.
+    MapMerge(cli::map::MapMergeArgs),
+    /// Draw a map's best (or worst) cost over one z-slice of its grid as an SVG heat map.
+    MapPlot(cli::map::MapPlotArgs),
     /// Follow a hand path from a CSV while the self-motion minimises or holds a failure cost.
     Track(cli::track::TrackArgs),
     /// Time faultline's own hot paths in-process (FK, δ̂, ∇δ̂, a control tick, a GP step): medians, min, max.
@@ -66,6 +72,9 @@ fn main() -> ExitCode {
         Command::Settle(a) => cli::settle::run(a),
         Command::Optimize(a) => cli::optimize::run(a),
         Command::SelfMotion(a) => cli::self_motion::run(a),
+        Command::Map(a) => cli::map::run(a),
+        Command::MapMerge(a) => cli::map::run_merge(a),
+        Command::MapPlot(a) => cli::map::run_plot(a),
         Command::Track(a) => cli::track::run(a),
         Command::Paper(a) => cli::paper::run(a),
         Command::Bench(a) => cli::bench::run(a),

@@ -76,10 +76,11 @@ pub struct MapOptions {
 }
 
 impl Default for MapOptions {
-    /// 8 starts, 4 IK restarts, seed 1, the default trace.
+    /// 16 starts (on the Panda, 8 missed a loop at 1 of 24 poses that 16 and 32 agree on),
+    /// 4 IK restarts, seed 1, the default trace.
     fn default() -> Self {
         MapOptions {
-            starts: 8,
+            starts: 16,
             ik_restarts: 4,
             seed: 1,
             trace: TraceOptions::default(),

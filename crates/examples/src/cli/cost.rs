@@ -3,7 +3,7 @@
 
 use faultline_failures::parse_failure;
 use faultline_kinematics::Robot;
-use faultline_moments::link_moments;
+use faultline_moments::{link_moments, Moments};
 use faultline_redundancy::{CostMeasure, FailureCost, Task, TaskKind};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion};
 
@@ -97,6 +97,20 @@ pub struct CostArgs {
 impl CostArgs {
     /// The cost criterion for `robot`, or a typed error (bad spec, link or joint number).
     pub fn cost(&self, robot: &Robot) -> CliResult<FailureCost> {
+        let moments = self.moments(robot)?;
+        self.cost_with(robot, moments)
+    }
+
+    /// The link objects' moments the cost uses (the slow part of [`CostArgs::cost`]: meshes
+    /// are read and integrated), to build many costs with [`CostArgs::cost_with`].
+    pub fn moments(&self, robot: &Robot) -> CliResult<Vec<Moments>> {
+        let (moments, _notices) =
+            link_moments(&robot.chain, self.weighting.weighting(), self.mesh_policy.policy())?;
+        Ok(moments)
+    }
+
+    /// [`CostArgs::cost`] with the moments given ([`CostArgs::moments`]).
+    pub fn cost_with(&self, robot: &Robot, moments: Vec<Moments>) -> CliResult<FailureCost> {
         let chain = &robot.chain;
         let n = chain.dof();
         let measure = match self.link {
@@ -104,7 +118,6 @@ impl CostArgs {
             Some(k) if (1..=n).contains(&k) => CostMeasure::Object { link: k },
             Some(link) => return Err(CliError::NoSuchLink { link, n }.into()),
         };
-        let (moments, _notices) = link_moments(chain, self.weighting.weighting(), self.mesh_policy.policy())?;
         let model = parse_failure(&self.failure, robot)?;
         let phi = self.phi.kind();
         Ok(match self.joint {

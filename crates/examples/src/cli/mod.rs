@@ -7,6 +7,7 @@ pub mod finite;
 pub mod format;
 pub mod frames;
 pub mod ik;
+pub mod map;
 pub mod measure;
 pub mod moments;
 pub mod optimize;
