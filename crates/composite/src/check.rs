@@ -255,7 +255,14 @@ pub fn link_moments(moments: &[Moments], n: usize) -> Result<()> {
     length(Input::LinkMoments, n + 1, moments.len())?;
     // Fast path, once per measure call: a sum of finite values (at most ~10²⁵ each within
     // the input bounds) is finite, and a NaN or infinity anywhere makes it not finite.
-    let sum: f64 = moments.iter().map(|m| m.m + m.h.sum() + m.inertia.sum()).sum();
+    // Entrywise sums first (independent additions, two per instruction), then their total.
+    let (mut mass, mut h, mut inertia) = (0.0, nalgebra::Vector3::zeros(), nalgebra::Matrix3::zeros());
+    for m in moments {
+        mass += m.m;
+        h += m.h;
+        inertia += m.inertia;
+    }
+    let sum: f64 = mass + h.sum() + inertia.sum();
     if sum.is_finite() {
         return Ok(());
     }
@@ -266,7 +273,7 @@ pub fn link_moments(moments: &[Moments], n: usize) -> Result<()> {
 }
 
 /// A [`Frames`] value is consistent with itself (n axes, kinds and q values, n + 1 link
-/// poses): the check at the door of every routine that reads frames, so a hand-edited
+/// poses and rotation matrices): the check at the door of every routine that reads frames, so a hand-edited
 /// `Frames` cannot index out of bounds. O(1); q's values are checked by
 /// [`frames_and_q`] for the routines that read q.
 #[inline]
@@ -274,7 +281,8 @@ pub fn frames(frames: &Frames) -> Result<()> {
     let n = frames.dof();
     length(Input::FramesQ, n, frames.q.len())?;
     length(Input::FramesKinds, n, frames.kinds.len())?;
-    length(Input::FramesPoses, n + 1, frames.link_poses.len())
+    length(Input::FramesPoses, n + 1, frames.link_poses.len())?;
+    length(Input::FramesPoses, n + 1, frames.link_rotations.len())
 }
 
 /// [`frames`], and q finite (for routines that read q itself, such as failure models;

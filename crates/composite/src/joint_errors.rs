@@ -51,6 +51,7 @@ impl JointErrors {
 
     /// ∇q̃ of the joint at `index` (0..n, joint index+1): n values, ∂q̃/∂q_j at `[j-1]`.
     /// Panics if `index` ≥ n, like slice indexing.
+    #[inline]
     pub fn gradient_row(&self, index: usize) -> &[f64] {
         let n = self.dof();
         &self.gradient[index * n..(index + 1) * n]

@@ -151,11 +151,24 @@ impl Sym {
     /// I → R I Rᵀ, each of its six entries once.
     #[inline(always)]
     fn of_link(frames: &Frames, k: usize, m: &Moments) -> Sym {
-        let r = frames.link_poses[k].rotation.to_rotation_matrix();
-        let r = r.matrix();
-        let a = r * m.inertia; // A = R I; (R I Rᵀ)_bc = A_b · R_c (rows)
-        let e = |b: usize, c: usize| a[(b, 0)] * r[(c, 0)] + a[(b, 1)] * r[(c, 1)] + a[(b, 2)] * r[(c, 2)];
-        Sym { mass: m.m, h: r * m.h, i: [e(0, 0), e(1, 1), e(2, 2), e(0, 1), e(0, 2), e(1, 2)] }
+        let r = &frames.link_rotations[k];
+        let (i, h) = (&m.inertia, &m.h);
+        // row b of R, and of A = R I (each entry summed over k = 0, 1, 2 in order, as
+        // nalgebra's product); (R I Rᵀ)_bc = A_b · R_c
+        let rr = |b: usize| [r[(b, 0)], r[(b, 1)], r[(b, 2)]];
+        let (r0, r1, r2) = (rr(0), rr(1), rr(2));
+        let ai = |x: &[f64; 3]| {
+            let col = |c: usize| x[0] * i[(0, c)] + x[1] * i[(1, c)] + x[2] * i[(2, c)];
+            [col(0), col(1), col(2)]
+        };
+        let (a0, a1, a2) = (ai(&r0), ai(&r1), ai(&r2));
+        let dot = |a: &[f64; 3], b: &[f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+        let rh = |x: &[f64; 3]| x[0] * h.x + x[1] * h.y + x[2] * h.z;
+        Sym {
+            mass: m.m,
+            h: Vector3::new(rh(&r0), rh(&r1), rh(&r2)),
+            i: [dot(&a0, &r0), dot(&a1, &r1), dot(&a2, &r2), dot(&a0, &r1), dot(&a0, &r2), dot(&a1, &r2)],
+        }
     }
 
     /// An [`Outboard`]'s moments, its inertia by the six entries of its upper triangle
@@ -177,14 +190,14 @@ impl Sym {
         let (m, h) = (self.mass, self.h);
         let s = 2.0 * d.dot(&h) + m * d.norm_squared();
         let md = d * m;
-        // −(d_a h_b + h_a d_b) − m d_a d_b
-        let off = |a: usize, b: usize| -(d[a] * h[b] + h[a] * d[b]) - md[a] * d[b];
-        self.i[0] += s + off(0, 0);
-        self.i[1] += s + off(1, 1);
-        self.i[2] += s + off(2, 2);
-        self.i[3] += off(0, 1);
-        self.i[4] += off(0, 2);
-        self.i[5] += off(1, 2);
+        // d_a h_b + h_a d_b + m d_a d_b, subtracted (−x − y rounds as −(x + y): no negations)
+        let off = |a: usize, b: usize| (d[a] * h[b] + h[a] * d[b]) + md[a] * d[b];
+        self.i[0] += s - off(0, 0);
+        self.i[1] += s - off(1, 1);
+        self.i[2] += s - off(2, 2);
+        self.i[3] -= off(0, 1);
+        self.i[4] -= off(0, 2);
+        self.i[5] -= off(1, 2);
         self.h += md;
     }
 

@@ -1,6 +1,6 @@
 //! Forward kinematics: the per-configuration data (Pinocchio's `Data`) of a [`Chain`].
 
-use nalgebra::{Isometry3, Matrix6xX, Point3, Quaternion, UnitQuaternion, UnitVector3, Vector3};
+use nalgebra::{Isometry3, Matrix3, Matrix6xX, Point3, Quaternion, UnitQuaternion, UnitVector3, Vector3};
 
 #[cfg(doc)]
 use crate::chain::joint_motion;
@@ -29,6 +29,16 @@ fn turn(axis: &UnitVector3<f64>, q: f64) -> UnitQuaternion<f64> {
     UnitQuaternion::new_unchecked(Quaternion::new(c, a.x, a.y, a.z))
 }
 
+/// `r` turned by `q` rad about its own z axis: r · (cos q/2, 0, 0, sin q/2), the product
+/// with the three zero entries left out (each entry of the full product has two non-zero
+/// terms, so this is the full product's value bit for bit) — Pinocchio's `JointModelRZ`.
+#[inline(always)]
+fn turn_z(r: &UnitQuaternion<f64>, q: f64) -> UnitQuaternion<f64> {
+    let (s, c) = (0.5 * q).sin_cos();
+    let (w, x, y, z) = (r.w, r.i, r.j, r.k);
+    UnitQuaternion::new_unchecked(Quaternion::new(w * c - z * s, x * c + y * s, y * c - x * s, z * c + w * s))
+}
+
 /// A joint axis in the base frame: the line through `point` along unit `direction`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Axis {
@@ -47,6 +57,10 @@ pub struct Frames {
     pub q: Vec<f64>,
     /// Pose of link frames 0..=n in the world frame (`link_poses[0]` is the base).
     pub link_poses: Vec<Isometry3<f64>>,
+    /// The rotation of each link pose as a matrix, `link_rotations[k]` =
+    /// `link_poses[k].rotation.to_rotation_matrix()` (what the outboard pass rotates
+    /// tensors with, computed once by forward kinematics; who edits a pose by hand sets both).
+    pub link_rotations: Vec<Matrix3<f64>>,
     /// Axis of joints 1..=n in the world frame (`axes[i-1]` is joint i's, z_{i-1} through o_{i-1} for D-H).
     pub axes: Vec<Axis>,
     /// Joint kinds, copied from the chain so that consumers need only `Frames`.
@@ -62,6 +76,7 @@ impl Frames {
         let mut f = Frames {
             q: vec![0.0; n],
             link_poses: vec![Isometry3::identity(); n + 1],
+            link_rotations: vec![Matrix3::identity(); n + 1],
             axes: vec![Axis { point: Point3::origin(), direction: Vector3::z_axis() }; n],
             kinds: chain.joints.iter().map(|j| j.kind).collect(),
             tool_pose: Isometry3::identity(),
@@ -88,6 +103,7 @@ impl Frames {
             || self.axes.len() != n
             || self.kinds.len() != n
             || self.link_poses.len() != n + 1
+            || self.link_rotations.len() != n + 1
         {
             return Err(KinematicsError::WrongLength { expected: n, got: self.q.len() });
         }
@@ -98,14 +114,23 @@ impl Frames {
 
     fn fill(&mut self, chain: &Chain) {
         let mut t = chain.base;
+        let mut r = t.rotation.to_rotation_matrix().into_inner();
         self.link_poses[0] = t;
+        self.link_rotations[0] = r;
         for (i, j) in chain.joints.iter().enumerate() {
             self.kinds[i] = j.kind;
-            // D-H joints have `before = I`, URDF joints `after = I`: skip the identity products
-            let joint_frame = if is_identity(&j.before) { t } else { t * j.before };
+            // D-H joints have `before = I`, URDF joints `after = I`: skip the identity
+            // products; `before`'s translation is turned by the previous link's matrix
+            // (15 flops, against 30 for a quaternion)
+            let joint_frame = if is_identity(&j.before) {
+                t
+            } else {
+                let p = t.translation.vector + r * j.before.translation.vector;
+                Isometry3::from_parts(p.into(), t.rotation * j.before.rotation)
+            };
             let axis = j.axis.into_inner();
-            let direction =
-                if axis == Vector3::z() { z_of(&joint_frame.rotation) } else { joint_frame.rotation * axis };
+            let z_axis = axis == Vector3::z();
+            let direction = if z_axis { z_of(&joint_frame.rotation) } else { joint_frame.rotation * axis };
             self.axes[i] = Axis {
                 point: Point3::from(joint_frame.translation.vector),
                 direction: UnitVector3::new_unchecked(direction),
@@ -113,13 +138,16 @@ impl Frames {
             // the joint's motion, without multiplying by its zero translation or unit rotation
             t = joint_frame;
             match j.kind {
+                JointKind::Revolute if z_axis => t.rotation = turn_z(&t.rotation, self.q[i]),
                 JointKind::Revolute => t.rotation *= turn(&j.axis, self.q[i]),
                 JointKind::Prismatic => t.translation.vector += direction * self.q[i],
             }
             if !is_identity(&j.after) {
                 t *= j.after;
             }
+            r = t.rotation.to_rotation_matrix().into_inner();
             self.link_poses[i + 1] = t;
+            self.link_rotations[i + 1] = r;
         }
         self.tool_pose = t * chain.tool;
     }

@@ -16,22 +16,51 @@ pub struct Workspace {
     /// The outboard quantities of the last call, `outboard[i-1]` for joint i (world axes).
     pub outboard: Vec<Outboard>,
     /// Per joint j, what every gradient row i < j reads of it (see `gradients_from_outboard`).
-    terms: Vec<JointTerms>,
+    terms: JointTerms,
 }
 
-/// What ∂(ẑ_i·I*_i ẑ_i)/∂q_j (34) needs of a revolute joint j, computed once for all i < j:
-/// the symmetric part of [ẑ_j]ₓ I*_j (xx, yy, zz, xy, xz, yz) and w_j = ẑ_j × h*_j.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// What ∂(ẑ_i·I*_i ẑ_i)/∂q_j (34) needs of each revolute joint j, computed once for all
+/// i < j: the symmetric part S_j of [ẑ_j]ₓ I*_j (xx, yy, zz, xy, xz, yz) and
+/// w_j = ẑ_j × h*_j. Kept per joint (`records`, read with the joint's kind) for short
+/// chains, and as columns (`cols`, one entry per joint, with the axis point p_j) for all-
+/// revolute chains of [`COLUMNS_FROM`] joints or more, so that the pair loop runs over
+/// contiguous memory and the compiler takes two joints per instruction.
+#[derive(Debug, Clone, PartialEq)]
 struct JointTerms {
+    /// Joint j's S_j and w_j at `[j]` (short or mixed chains).
+    records: Vec<JointRecord>,
+    /// Column c of joint j at `[c * n + j]`: S (6 columns), w (3), p (3).
+    cols: Vec<f64>,
+    /// The joint count n (each column's length).
+    n: usize,
+    /// Whether the last fill wrote `cols` (else `records`).
+    columns: bool,
+    /// The pair count from which `cols` is used, [`COLUMNS_FROM`] (a test sets it out of
+    /// reach to compare the two layouts).
+    columns_from: usize,
+}
+
+/// One revolute joint's S_j and w_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct JointRecord {
     s: [f64; 6],
     w: Vector3<f64>,
 }
 
-impl JointTerms {
-    const ZERO: JointTerms = JointTerms { s: [0.0; 6], w: Vector3::new(0.0, 0.0, 0.0) };
+/// Columns of [`JointTerms::cols`].
+const TERM_COLUMNS: usize = 12;
 
-    fn of(z: &Vector3<f64>, ob: &Outboard) -> JointTerms {
-        // B = [z]ₓ I: row a of B is (z × column a of I)ᵀ… computed entrywise; S = (B + Bᵀ)/2
+/// The pair count (joints j after i, on the longest row) from which an all-revolute chain's
+/// gradient rows read the column layout: below it the per-row setup of the two-wide loop
+/// costs more than it saves (Panda, n = 7: 8 050 → 8 820 instructions per call with
+/// columns; n = 100: 471 000 → 367 000).
+const COLUMNS_FROM: usize = 16;
+
+impl JointRecord {
+    const ZERO: JointRecord = JointRecord { s: [0.0; 6], w: Vector3::new(0.0, 0.0, 0.0) };
+
+    fn of(z: &Vector3<f64>, ob: &Outboard) -> JointRecord {
+        // B = [z]ₓ I computed entrywise; S = (B + Bᵀ)/2
         let i = &ob.inertia;
         let b = |r: usize, c: usize| {
             // ([z]ₓ I)_rc = Σ_k [z]ₓ_rk I_kc, [z]ₓ = [[0, −z3, z2], [z3, 0, −z1], [−z2, z1, 0]]
@@ -49,7 +78,47 @@ impl JointTerms {
             0.5 * (b(0, 2) + b(2, 0)),
             0.5 * (b(1, 2) + b(2, 1)),
         ];
-        JointTerms { s, w: z.cross(&ob.first_moment) }
+        JointRecord { s, w: z.cross(&ob.first_moment) }
+    }
+}
+
+impl JointTerms {
+    fn new(n: usize) -> JointTerms {
+        JointTerms {
+            records: vec![JointRecord::ZERO; n],
+            cols: vec![0.0; TERM_COLUMNS * n],
+            n,
+            columns: false,
+            columns_from: COLUMNS_FROM,
+        }
+    }
+
+    fn n(&self) -> usize {
+        self.n
+    }
+
+    /// The j-only parts of (34) for joints `from..last` (0-based), once for every row.
+    fn fill(&mut self, frames: &Frames, outboard: &[Outboard], from: usize, last: usize) {
+        let later = from..last;
+        self.columns = later.len() >= self.columns_from
+            && frames.kinds[later.clone()].iter().all(|k| *k == JointKind::Revolute);
+        for j in later {
+            if frames.kinds[j] != JointKind::Revolute {
+                continue;
+            }
+            let axis = &frames.axes[j];
+            let r = JointRecord::of(&axis.direction.into_inner(), &outboard[j]);
+            if self.columns {
+                let p = axis.point.coords;
+                let [s0, s1, s2, s3, s4, s5] = r.s;
+                let entries = [s0, s1, s2, s3, s4, s5, r.w.x, r.w.y, r.w.z, p.x, p.y, p.z];
+                for (col, v) in self.cols.chunks_exact_mut(self.n).zip(entries) {
+                    col[j] = v;
+                }
+            } else {
+                self.records[j] = r;
+            }
+        }
     }
 }
 
@@ -61,13 +130,13 @@ impl Workspace {
     /// assert!(ws.check(7).is_ok() && ws.check(6).is_err());
     /// ```
     pub fn new(n: usize) -> Self {
-        Workspace { outboard: vec![Outboard::ZERO; n], terms: vec![JointTerms::ZERO; n] }
+        Workspace { outboard: vec![Outboard::ZERO; n], terms: JointTerms::new(n) }
     }
 
     /// Checks that this workspace was made for an n-joint chain (Pinocchio's
     /// `checkData`): every measure calls it at the door.
     pub fn check(&self, n: usize) -> Result<()> {
-        check::length(Input::Workspace, n, self.terms.len())?;
+        check::length(Input::Workspace, n, self.terms.n())?;
         Ok(check::length(Input::Workspace, n, self.outboard.len())?)
     }
 }
@@ -265,13 +334,13 @@ fn gradients_from_outboard(
     phi: &dyn Phi,
     errors: &JointErrors,
     outboard: &[Outboard],
-    terms: &mut [JointTerms],
+    terms: &mut JointTerms,
     last: usize,
     out: &mut Measures,
 ) -> Option<usize> {
     let n = frames.dof();
     let last = last.min(n);
-    fill_terms(frames, outboard, terms, 1, last);
+    terms.fill(frames, outboard, 1, last);
     let pass = RowPass { frames, phi, outboard, terms, last };
     #[cfg(feature = "parallel")]
     if n >= PARALLEL_FROM {
@@ -293,16 +362,6 @@ fn gradients_from_outboard(
         }
     }
     bad
-}
-
-/// The j-only parts of (34) for joints `from..last` (0-based), once for every row.
-fn fill_terms(frames: &Frames, outboard: &[Outboard], terms: &mut [JointTerms], from: usize, last: usize) {
-    for j in from..last {
-        if frames.kinds[j] == JointKind::Revolute {
-            let z = frames.axes[j].direction.into_inner();
-            terms[j] = JointTerms::of(&z, &outboard[j]);
-        }
-    }
 }
 
 /// δ̂_i and ∇δ̂_i of one joint (`index` 0..n, joint index+1) in O(n) time and memory — no
@@ -342,7 +401,7 @@ pub fn multi_object_gradient_row(
     ws.check(n)?;
     check::link_moments(moments, n)?;
     outboard_moments_of(frames, |k| moments.get(k), &mut ws.outboard)?;
-    fill_terms(frames, &ws.outboard, &mut ws.terms, index + 1, n);
+    ws.terms.fill(frames, &ws.outboard, index + 1, n);
     let pass = RowPass { frames, phi, outboard: &ws.outboard, terms: &ws.terms, last: n };
     let mut value = 0.0;
     if !pass.row(index, error, error_gradient, row, &mut value) {
@@ -361,7 +420,7 @@ struct RowPass<'a> {
     frames: &'a Frames,
     phi: &'a dyn Phi,
     outboard: &'a [Outboard],
-    terms: &'a [JointTerms],
+    terms: &'a JointTerms,
     last: usize,
 }
 
@@ -393,35 +452,130 @@ impl RowPass<'_> {
                     let (x, y, z) = (zi.x, zi.y, zi.z);
                     let quad = [x * x, y * y, z * z, 2.0 * x * y, 2.0 * x * z, 2.0 * y * z];
                     let two_phi = 2.0 * phi_i;
-                    let later = (i + 1)..last;
-                    let joints = frames.axes[later.clone()].iter().zip(&frames.kinds[later.clone()]);
-                    let with = joints.zip(&terms[later.clone()]).zip(&outboard[later.clone()]);
-                    for (g, (((axis, kind), t), ob)) in row[later].iter_mut().zip(with) {
-                        let pj = axis.point.coords;
-                        let dg = match kind {
-                            JointKind::Revolute => {
-                                let s = &t.s;
-                                let form = s[0] * quad[0]
-                                    + s[1] * quad[1]
-                                    + s[2] * quad[2]
-                                    + s[3] * quad[3]
-                                    + s[4] * quad[4]
-                                    + s[5] * quad[5];
-                                // d = p_j − p_i first: p_j·w − p_i·w would cancel |p|/|d| digits
-                                let d = pj - pi;
-                                form + d.dot(&t.w) - d.dot(&zi) * zi.dot(&t.w)
-                            }
-                            JointKind::Prismatic => {
-                                let zj: Vector3<f64> = axis.direction.into_inner();
-                                let w = ob.first_moment + (pj - pi) * ob.mass;
-                                w.dot(&zj) - w.dot(&zi) * zi.dot(&zj)
-                            }
-                        };
-                        *g += two_phi * dg;
+                    if terms.columns {
+                        revolute_pairs(terms, i + 1, last, &zi, &pi, &quad, two_phi, &mut row[i + 1..last]);
+                    } else {
+                        self.pairs(i, &zi, &pi, &quad, two_phi, row);
                     }
                 }
             }
         }
         value.is_finite() && row.iter().all(|g| g.is_finite())
+    }
+
+    /// Row i's pair terms j > i from the per-joint records, each joint by its kind.
+    #[inline(always)]
+    fn pairs(
+        &self,
+        i: usize,
+        zi: &Vector3<f64>,
+        pi: &Vector3<f64>,
+        quad: &[f64; 6],
+        two_phi: f64,
+        row: &mut [f64],
+    ) {
+        let RowPass { frames, outboard, terms, last, .. } = *self;
+        let later = (i + 1)..last;
+        let joints = frames.axes[later.clone()].iter().zip(&frames.kinds[later.clone()]);
+        let with = joints.zip(&terms.records[later.clone()]).zip(&outboard[later.clone()]);
+        for (g, (((axis, kind), t), ob)) in row[later].iter_mut().zip(with) {
+            let pj = axis.point.coords;
+            let dg = match kind {
+                JointKind::Revolute => {
+                    let s = &t.s;
+                    let form = s[0] * quad[0]
+                        + s[1] * quad[1]
+                        + s[2] * quad[2]
+                        + s[3] * quad[3]
+                        + s[4] * quad[4]
+                        + s[5] * quad[5];
+                    // d = p_j − p_i first: p_j·w − p_i·w would cancel |p|/|d| digits
+                    let d = pj - pi;
+                    form + d.dot(&t.w) - d.dot(zi) * zi.dot(&t.w)
+                }
+                JointKind::Prismatic => {
+                    let zj: Vector3<f64> = axis.direction.into_inner();
+                    let w = ob.first_moment + (pj - pi) * ob.mass;
+                    w.dot(&zj) - w.dot(zi) * zi.dot(&zj)
+                }
+            };
+            *g += two_phi * dg;
+        }
+    }
+}
+
+/// Row i's pair terms for revolute joints j = `from..last` into `row` (their entries),
+/// from the columns of `terms`: the same arithmetic, in the same order, as
+/// [`RowPass::pairs`]' revolute arm, over contiguous slices of one length (no
+/// bounds checks, two joints per SSE2 instruction).
+#[allow(clippy::too_many_arguments)]
+#[inline(never)]
+fn revolute_pairs(
+    terms: &JointTerms,
+    from: usize,
+    last: usize,
+    zi: &Vector3<f64>,
+    pi: &Vector3<f64>,
+    quad: &[f64; 6],
+    two_phi: f64,
+    row: &mut [f64],
+) {
+    let m = row.len().min(last - from);
+    let (n, base) = (terms.n, &terms.cols[from..]);
+    let col = |c: usize| &base[c * n..c * n + m];
+    let (s0, s1, s2, s3, s4, s5) = (col(0), col(1), col(2), col(3), col(4), col(5));
+    let (wx, wy, wz, px, py, pz) = (col(6), col(7), col(8), col(9), col(10), col(11));
+    let (zx, zy, zz) = (zi.x, zi.y, zi.z);
+    for k in 0..m {
+        let form = s0[k] * quad[0]
+            + s1[k] * quad[1]
+            + s2[k] * quad[2]
+            + s3[k] * quad[3]
+            + s4[k] * quad[4]
+            + s5[k] * quad[5];
+        // d = p_j − p_i first: p_j·w − p_i·w would cancel |p|/|d| digits
+        let (dx, dy, dz) = (px[k] - pi.x, py[k] - pi.y, pz[k] - pi.z);
+        let dw = dx * wx[k] + dy * wy[k] + dz * wz[k];
+        let dzi = dx * zx + dy * zy + dz * zz;
+        let ziw = zx * wx[k] + zy * wy[k] + zz * wz[k];
+        row[k] += two_phi * (form + dw - dzi * ziw);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::EuclideanDistance;
+    use faultline_kinematics::{dh_chain, DhLink};
+
+    /// The column layout (all-revolute chains from `COLUMNS_FROM` pairs) and the per-joint
+    /// records give the same gradients bit for bit: same arithmetic, same order.
+    #[test]
+    fn the_two_term_layouts_agree_bit_for_bit() {
+        let n = 3 * COLUMNS_FROM;
+        let links: Vec<DhLink> = (0..n)
+            .map(|i| DhLink::revolute(0.1 + 0.01 * (i % 5) as f64, 0.04 * (i % 3) as f64, 0.7 * i as f64))
+            .collect();
+        let chain = dh_chain("long", &links).unwrap();
+        let q: Vec<f64> = (0..n).map(|i| (0.3 * i as f64).cos()).collect();
+        let frames = Frames::at(&chain, &q).unwrap();
+        let bob = Moments::from_inertial(
+            1.5,
+            Vector3::new(0.02, -0.01, 0.03),
+            nalgebra::Matrix3::from_diagonal(&Vector3::new(0.01, 0.02, 0.03)),
+        );
+        let moments = vec![bob; n + 1];
+        let gradient: Vec<f64> = (0..n * n).map(|k| (0.1 * k as f64).sin()).collect();
+        let errors = JointErrors::new(vec![0.1; n], gradient).unwrap();
+        let (mut ws, mut columns) = (Workspace::new(n), Measures::new(n));
+        multi_object_gradients(&frames, &moments, &EuclideanDistance, &errors, &mut ws, &mut columns)
+            .unwrap();
+        assert!(ws.terms.columns);
+        let mut records = Measures::new(n);
+        ws.terms.columns_from = usize::MAX;
+        multi_object_gradients(&frames, &moments, &EuclideanDistance, &errors, &mut ws, &mut records)
+            .unwrap();
+        assert!(!ws.terms.columns);
+        assert_eq!(columns, records);
     }
 }
