@@ -12,14 +12,12 @@ use faultline_failures::{joint_index, parse_failure, FreeSwinging, Workspace as 
 use faultline_kinematics::{solve_ik_restarts, Frames, IkOptions, JointKind, LoadOptions};
 use faultline_measures::{multi_object_gradients, object_gradients, Measures, Workspace};
 use faultline_moments::{link_moments, MeshPolicy, Moments, Weighting};
-use faultline_redundancy::extended::task_rows;
 use faultline_redundancy::{
-    analyze_loop, find_loops, optimize, project_onto_task, solve_extended, trace_loop, CostMeasure,
-    Direction, ExtremaOptions, FailureCost, GpOptions, LoopPoint as RustLoopPoint, LoopSearchOptions,
-    NewtonOptions, NewtonOutcome, Partition, ProjectionOptions, ProjectionScratch, Stop, Task, TaskKind,
-    TraceOptions,
+    loops_from, optimize, polish_extended, self_motion_extrema, CostMeasure, Direction, ExtremaOptions,
+    FailureCost, GpOptions, LoopPoint as RustLoopPoint, LoopSearchOptions, NewtonOptions, Polished, Task,
+    TaskKind, TraceOptions,
 };
-use nalgebra::{DVector, Isometry3};
+use nalgebra::Isometry3;
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 
@@ -493,68 +491,36 @@ impl Robot {
             let cost = self.cost(&spec)?;
             let opt =
                 optimize(chain, &task, &cost, &start, &GpOptions { direction, ..GpOptions::default() })?;
-            let (mut q, mut value, mut iterations, mut stop) =
-                (opt.q.clone(), opt.value, opt.iterations, opt.stop);
-            let mut pnorm = opt.projected_gradient_norm;
-            let mut outcome = None;
-            if extended {
-                if opt.active_limits.is_empty() && opt.stop != Stop::Singular {
-                    let frames = Frames::at(chain, &q)?;
-                    let partition = Partition::choose(&task_rows(&task, &frames)?);
-                    let mut trial = q.clone();
-                    let o = solve_extended(
-                        chain,
-                        &task,
-                        &cost,
-                        &partition,
-                        &mut trial,
-                        &NewtonOptions::default(),
-                    )?;
-                    outcome = Some(newton_outcome(&o));
-                    if let NewtonOutcome::Solved { iterations: it } = o {
-                        let f = cost.checked_value(&Frames::at(chain, &trial)?)?;
-                        let worse =
-                            direction.sign() * (f - value) > 1e-9 * value.abs().max(f64::MIN_POSITIVE);
-                        if !worse {
-                            q = trial;
-                            value = f;
-                            iterations += it;
-                            stop = Stop::Converged;
-                            pnorm = projected_gradient(chain, &task, &cost, &q)?;
-                        }
-                    }
-                } else {
-                    outcome = Some("skipped");
+            let p = if extended {
+                polish_extended(chain, &task, &cost, &opt, &NewtonOptions::default())?
+            } else {
+                Polished {
+                    q: opt.q.clone(),
+                    value: opt.value,
+                    iterations: opt.iterations,
+                    stop: opt.stop,
+                    projected_gradient_norm: opt.projected_gradient_norm,
+                    outcome: "",
                 }
-            }
-            let frames = Frames::at(chain, &q)?;
-            Ok((
-                opt,
-                q,
-                value,
-                iterations,
-                stop,
-                pnorm,
-                outcome,
-                task.error_norm(&frames),
-                task.kind.as_str(),
-            ))
+            };
+            let frames = Frames::at(chain, &p.q)?;
+            Ok((opt, p, task.error_norm(&frames), task.kind.as_str()))
         })?;
-        let (opt, q, value, iterations, stop, pnorm, outcome, task_error, task_kind) = r;
+        let (opt, p, task_error, task_kind) = r;
         Ok(Optimum {
             direction: direction.as_str(),
             method: method.to_string(),
             task: task_kind,
             start_q: array1(py, opt.start_q),
-            q: array1(py, q),
+            q: array1(py, p.q),
             start_cost: opt.start_value,
-            cost: value,
+            cost: p.value,
             task_error,
-            projected_gradient_norm: pnorm,
-            iterations,
-            stop: stop.as_str(),
+            projected_gradient_norm: p.projected_gradient_norm,
+            iterations: p.iterations,
+            stop: p.stop.as_str(),
             active_limits: opt.active_limits.iter().map(|i| i + 1).collect(),
-            extended_outcome: outcome,
+            extended_outcome: extended.then_some(p.outcome),
         })
     }
 
@@ -584,43 +550,23 @@ impl Robot {
         let goal = target(xyz, rpy, rotation, task)?;
         let spec = CostSpec { failure, phi, weighting, mesh_policy, link, joint };
         let chain = &self.robot.chain;
-        let (analyses, start_cost) = py.detach(|| -> Result<_> {
+        let (extrema, start_cost) = py.detach(|| -> Result<_> {
             let task = self.task(task, &start, goal)?;
             let cost = self.cost(&spec)?;
             let trace = TraceOptions::default();
-            let mut projected = start.clone();
-            let mut frames = Frames::new(chain);
-            let mut scratch = ProjectionScratch::new(chain.dof());
-            project_onto_task(
-                chain,
-                &task,
-                &mut projected,
-                &mut frames,
-                &mut scratch,
-                &ProjectionOptions::default(),
-            )?;
-            let start_cost = cost.checked_value(&frames)?;
-            let loops = if all_loops {
-                find_loops(chain, &task, Some(&projected), &trace, &LoopSearchOptions::default())?
-            } else {
-                vec![trace_loop(chain, &task, &projected, &trace)?]
-            };
+            let (projected, loops) =
+                loops_from(chain, &task, &start, all_loops, &trace, &LoopSearchOptions::default())?;
+            let start_cost = cost.checked_value(&Frames::at(chain, &projected)?)?;
             let options = ExtremaOptions { trace, ..ExtremaOptions::default() };
-            let mut analyses = Vec::with_capacity(loops.len());
-            for (i, lp) in loops.into_iter().enumerate() {
-                analyses.push(analyze_loop(chain, lp, &cost, i, &options)?);
-            }
-            Ok((analyses, start_cost))
+            let extrema = self_motion_extrema(chain, loops, &cost, &options)?;
+            Ok((extrema, start_cost))
         })?;
-        let candidates =
-            || analyses.iter().flat_map(|a| a.local_minima.iter().chain(&a.local_maxima).chain(&a.arc_ends));
-        let worst =
-            candidates().max_by(|a, b| a.value.total_cmp(&b.value)).map(|p| loop_point(py, p)).transpose()?;
-        let best =
-            candidates().min_by(|a, b| a.value.total_cmp(&b.value)).map(|p| loop_point(py, p)).transpose()?;
+        let analyses = &extrema.loops;
+        let worst = extrema.worst.as_ref().map(|p| loop_point(py, p)).transpose()?;
+        let best = extrema.best.as_ref().map(|p| loop_point(py, p)).transpose()?;
         let n = chain.dof();
         let mut loops = Vec::with_capacity(analyses.len());
-        for a in &analyses {
+        for a in analyses {
             let mut arcs: Vec<[f64; 2]> = a.arcs.iter().map(|r| [r.start, r.end]).collect();
             arcs.sort_by(|x, y| x[0].total_cmp(&y[0]));
             let count = a.trace.points.len();
@@ -660,7 +606,7 @@ impl Robot {
     /// random IK starts per point, seeded per point from `seed`: any split gives the same
     /// rows. `threads` limits the rayon threads (default: all cores).
     #[pyo3(signature = (grid, *, failure, rpy=None, rotation=None, phi="euclidean", weighting="geometry", link=None,
-                        joint=None, task="pose", shard="1/1", starts=8, ik_restarts=4, seed=1, threads=None,
+                        joint=None, task="pose", shard="1/1", starts=16, ik_restarts=4, seed=1, threads=None,
                         mesh_policy="hull"))]
     #[allow(clippy::too_many_arguments)]
     fn map(
@@ -728,32 +674,4 @@ impl Robot {
             self.robot.source.display()
         )
     }
-}
-
-/// The name of an extended-Jacobian outcome (as `faultline optimize` prints it).
-fn newton_outcome(o: &NewtonOutcome) -> &'static str {
-    match o {
-        NewtonOutcome::Solved { .. } => "solved",
-        NewtonOutcome::AlgorithmicSingularity { .. } => "algorithmic-singularity",
-        NewtonOutcome::ArtificialSingularity { .. } => "artificial-singularity",
-        NewtonOutcome::KinematicSingularity { .. } => "kinematic-singularity",
-        NewtonOutcome::JointLimit { .. } => "joint-limit",
-        NewtonOutcome::NotConverged { .. } => "not-converged",
-    }
-}
-
-/// ‖(I − J⁺J)∇f‖ at q: what is left of the gradient in the self-motion directions.
-fn projected_gradient(
-    chain: &faultline_kinematics::Chain,
-    task: &Task,
-    cost: &FailureCost,
-    q: &[f64],
-) -> Result<f64> {
-    let frames = Frames::at(chain, q)?;
-    let mut g = vec![0.0; chain.dof()];
-    faultline_redundancy::checked_gradient(cost, &frames, q, &mut g)?;
-    let j = task_rows(task, &frames)?;
-    let g = DVector::from_vec(g);
-    let pinv = j.clone().pseudo_inverse(1e-12).map_err(|e| Error::invalid(e.to_string()))?;
-    Ok((&g - pinv * (&j * &g)).norm())
 }

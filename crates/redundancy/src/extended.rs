@@ -365,3 +365,106 @@ pub fn algorithmic_null_space(
     let basis = null_basis(&stacked, dimension);
     Ok(AlgorithmicRedundancy { dimension, basis, singular_values: s })
 }
+
+impl NewtonOutcome {
+    /// A short lower-case name for output (`solved`, `algorithmic-singularity`, …).
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            NewtonOutcome::Solved { .. } => "solved",
+            NewtonOutcome::AlgorithmicSingularity { .. } => "algorithmic-singularity",
+            NewtonOutcome::ArtificialSingularity { .. } => "artificial-singularity",
+            NewtonOutcome::KinematicSingularity { .. } => "kinematic-singularity",
+            NewtonOutcome::JointLimit { .. } => "joint-limit",
+            NewtonOutcome::NotConverged { .. } => "not-converged",
+        }
+    }
+}
+
+/// ‖(I − J⁺J)∇f‖ at q: what is left of the criterion's gradient in the self-motion
+/// directions of the task (zero at a constrained critical point; f's units per rad or m).
+pub fn projected_gradient_norm(
+    chain: &Chain,
+    task: &Task,
+    criterion: &dyn Criterion,
+    q: &[f64],
+) -> Result<f64> {
+    let frames = Frames::at(chain, q)?;
+    let mut g = vec![0.0; chain.dof()];
+    checked_gradient(criterion, &frames, q, &mut g)?;
+    let j = task_rows(task, &frames)?;
+    let g = DVector::from_vec(g);
+    // pseudo_inverse fails only for a negative threshold; 1e-12 is not.
+    let pinv = j.clone().pseudo_inverse(1e-12).map_err(|_| RedundancyError::Singular {
+        what: "task Jacobian (no pseudo-inverse)",
+        sigma_min: 0.0,
+    })?;
+    Ok((&g - pinv * (&j * &g)).norm())
+}
+
+/// Gradient projection's optimum after the extended-Jacobian polish ([`polish_extended`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Polished {
+    /// The configuration (rad or m).
+    pub q: Vec<f64>,
+    /// f there.
+    pub value: f64,
+    /// Gradient-projection steps plus the Newton steps kept.
+    pub iterations: usize,
+    /// Why it stopped (`Converged` when Newton's critical point was kept).
+    pub stop: crate::gradient_projection::Stop,
+    /// ‖(I − J⁺J)∇f‖ at q.
+    pub projected_gradient_norm: f64,
+    /// `solved`, another [`NewtonOutcome::as_str`], or `skipped` (the optimum sat at a joint
+    /// limit or a singularity, where the extended Jacobian does not apply).
+    pub outcome: &'static str,
+}
+
+/// Polishes a gradient-projection optimum `opt` with the extended Jacobian (Baillieul):
+/// Newton on [task; (I − J⁺J)∇f] from `opt.q` with the partition chosen there. The
+/// critical point it finds is kept only if it is not on the wrong side of `opt` for its
+/// direction (a saddle or the opposite extremum); otherwise `opt` stands and `outcome`
+/// says why. Skipped when `opt` ended at a joint limit or a singularity.
+pub fn polish_extended(
+    chain: &Chain,
+    task: &Task,
+    criterion: &dyn Criterion,
+    opt: &crate::gradient_projection::Optimum,
+    newton: &NewtonOptions,
+) -> Result<Polished> {
+    use crate::gradient_projection::Stop;
+    let mut out = Polished {
+        q: opt.q.clone(),
+        value: opt.value,
+        iterations: opt.iterations,
+        stop: opt.stop,
+        projected_gradient_norm: opt.projected_gradient_norm,
+        outcome: "skipped",
+    };
+    if !opt.active_limits.is_empty() || opt.stop == Stop::Singular {
+        return Ok(out);
+    }
+    let frames = Frames::at(chain, &opt.q)?;
+    let partition = Partition::choose(&task_rows(task, &frames)?);
+    let mut trial = opt.q.clone();
+    let outcome = solve_extended(chain, task, criterion, &partition, &mut trial, newton)?;
+    out.outcome = outcome.as_str();
+    if let NewtonOutcome::Solved { iterations } = outcome {
+        let f = criterion.value(&Frames::at(chain, &trial)?, &trial);
+        if !f.is_finite() {
+            return Err(RedundancyError::NonFiniteCriterion {
+                name: criterion.name().into(),
+                what: "value",
+                value: f,
+            });
+        }
+        let worse = opt.direction.sign() * (f - opt.value) > 1e-9 * opt.value.abs().max(f64::MIN_POSITIVE);
+        if !worse {
+            out.projected_gradient_norm = projected_gradient_norm(chain, task, criterion, &trial)?;
+            out.q = trial;
+            out.value = f;
+            out.iterations += iterations;
+            out.stop = Stop::Converged;
+        }
+    }
+    Ok(out)
+}

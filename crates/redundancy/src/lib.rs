@@ -48,8 +48,9 @@ pub mod task;
 pub use criterion::{checked_gradient, ClosureCriterion, Criterion, JointLimitCriterion, Manipulability};
 pub use error::{RedundancyError, Result};
 pub use extended::{
-    algorithmic_null_space, extended_jacobian, optimality_residual, solve_augmented, solve_extended,
-    AlgorithmicRedundancy, NewtonOptions, NewtonOutcome, Partition,
+    algorithmic_null_space, extended_jacobian, optimality_residual, polish_extended, projected_gradient_norm,
+    solve_augmented, solve_extended, AlgorithmicRedundancy, NewtonOptions, NewtonOutcome, Partition,
+    Polished,
 };
 pub use failure_cost::{CostMeasure, FailureCost};
 pub use gradient_projection::{
@@ -60,8 +61,8 @@ pub use linalg::DampingSchedule;
 pub use path::{track, TrackMethod, TrackOptions, TrackStop, Trajectory};
 pub use projection::{project_onto_task, ProjectionOptions, ProjectionScratch};
 pub use self_motion::{
-    analyze_loop, distance_to_loop, feasible, find_loops, self_motion_extrema, trace_loop, wrap_into_limits,
-    ExtremaOptions, FeasibleArc, LoopAnalysis, LoopPoint, LoopSearchOptions, SelfMotionExtrema,
-    SelfMotionLoop, TraceOptions,
+    analyze_loop, distance_to_loop, feasible, find_loops, loops_from, self_motion_extrema, trace_loop,
+    wrap_into_limits, ExtremaOptions, FeasibleArc, LoopAnalysis, LoopPoint, LoopSearchOptions,
+    SelfMotionExtrema, SelfMotionLoop, TraceOptions,
 };
 pub use task::{Task, TaskKind};

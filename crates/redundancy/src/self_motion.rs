@@ -703,3 +703,34 @@ pub fn self_motion_extrema(
     let best = candidates().min_by(|a, b| a.value.total_cmp(&b.value)).cloned();
     Ok(SelfMotionExtrema { loops: analyses, worst, best })
 }
+
+/// The self-motion of START's task value: START projected onto the task (Newton
+/// re-projection inside the limits) and the loop through it, or with `all_loops` every
+/// loop of that task value that [`find_loops`] finds (the one through START first).
+/// Returns the projected START with the loops; [`self_motion_extrema`] analyses them.
+pub fn loops_from(
+    chain: &Chain,
+    task: &Task,
+    start: &[f64],
+    all_loops: bool,
+    trace: &TraceOptions,
+    search: &LoopSearchOptions,
+) -> Result<(Vec<f64>, Vec<SelfMotionLoop>)> {
+    let mut projected = start.to_vec();
+    let mut frames = Frames::new(chain);
+    let mut scratch = crate::projection::ProjectionScratch::new(chain.dof());
+    crate::projection::project_onto_task(
+        chain,
+        task,
+        &mut projected,
+        &mut frames,
+        &mut scratch,
+        &crate::projection::ProjectionOptions::default(),
+    )?;
+    let loops = if all_loops {
+        find_loops(chain, task, Some(&projected), trace, search)?
+    } else {
+        vec![trace_loop(chain, task, &projected, trace)?]
+    };
+    Ok((projected, loops))
+}

@@ -3,13 +3,8 @@
 
 use std::fmt::Write;
 
-use faultline_kinematics::{Chain, Frames};
-use faultline_redundancy::extended::task_rows;
-use faultline_redundancy::{
-    checked_gradient, optimize, solve_extended, Criterion, Direction, GpOptions, NewtonOptions,
-    NewtonOutcome, Partition, Stop, Task,
-};
-use nalgebra::DVector;
+use faultline_kinematics::Frames;
+use faultline_redundancy::{optimize, polish_extended, Direction, GpOptions, NewtonOptions};
 use serde::Serialize;
 
 use super::common::{CliResult, RobotArgs};
@@ -109,34 +104,6 @@ pub struct OptimizeOut {
     pub explicit_target: bool,
 }
 
-/// ‖(I − J⁺J)∇f‖ over all joints, by the SVD pseudo-inverse of the task rows.
-pub fn projected_gradient(
-    chain: &Chain,
-    task: &Task,
-    criterion: &dyn Criterion,
-    q: &[f64],
-) -> CliResult<f64> {
-    let frames = Frames::at(chain, q)?;
-    let mut g = vec![0.0; chain.dof()];
-    checked_gradient(criterion, &frames, q, &mut g)?;
-    let j = task_rows(task, &frames)?;
-    let g = DVector::from_vec(g);
-    let pinv = j.clone().pseudo_inverse(1e-12).map_err(|e| e.to_string())?;
-    Ok((&g - pinv * (&j * &g)).norm())
-}
-
-/// The lower-case name of a Newton outcome, as the JSON gives it.
-pub fn outcome_name(o: &NewtonOutcome) -> &'static str {
-    match o {
-        NewtonOutcome::Solved { .. } => "solved",
-        NewtonOutcome::AlgorithmicSingularity { .. } => "algorithmic-singularity",
-        NewtonOutcome::ArtificialSingularity { .. } => "artificial-singularity",
-        NewtonOutcome::KinematicSingularity { .. } => "kinematic-singularity",
-        NewtonOutcome::JointLimit { .. } => "joint-limit",
-        NewtonOutcome::NotConverged { .. } => "not-converged",
-    }
-}
-
 /// Computes `faultline optimize`'s report.
 pub fn compute(args: &OptimizeArgs) -> CliResult<OptimizeOut> {
     let robot = args.robot.load()?;
@@ -147,35 +114,13 @@ pub fn compute(args: &OptimizeArgs) -> CliResult<OptimizeOut> {
     let direction = if args.worst { Direction::Worst } else { Direction::Best };
     let options = GpOptions { direction, ..GpOptions::default() };
     let opt = optimize(chain, &task, &cost, &start, &options)?;
-    let (mut q, mut value, mut iterations, mut stop) = (opt.q.clone(), opt.value, opt.iterations, opt.stop);
-    let mut pnorm = opt.projected_gradient_norm;
-    let mut extended_outcome = None;
-    if args.method == OptimizeMethod::ExtendedJacobian {
-        if opt.active_limits.is_empty() && opt.stop != Stop::Singular {
-            let frames = Frames::at(chain, &q)?;
-            let partition = Partition::choose(&task_rows(&task, &frames)?);
-            let mut trial = q.clone();
-            let outcome =
-                solve_extended(chain, &task, &cost, &partition, &mut trial, &NewtonOptions::default())?;
-            extended_outcome = Some(outcome_name(&outcome));
-            if let NewtonOutcome::Solved { iterations: it } = outcome {
-                let f = cost.checked_value(&Frames::at(chain, &trial)?)?;
-                // Newton finds a critical point; keep it only if it is not on the wrong side
-                // of the gradient-projection optimum (a saddle or the opposite extremum).
-                let worse = direction.sign() * (f - value) > 1e-9 * value.abs().max(f64::MIN_POSITIVE);
-                if !worse {
-                    q = trial;
-                    value = f;
-                    iterations += it;
-                    stop = Stop::Converged;
-                    pnorm = projected_gradient(chain, &task, &cost, &q)?;
-                }
-            }
-            // Otherwise gradient projection's result and stop stand; the outcome says why.
+    let (q, value, iterations, stop, pnorm, extended_outcome) =
+        if args.method == OptimizeMethod::ExtendedJacobian {
+            let p = polish_extended(chain, &task, &cost, &opt, &NewtonOptions::default())?;
+            (p.q, p.value, p.iterations, p.stop, p.projected_gradient_norm, Some(p.outcome))
         } else {
-            extended_outcome = Some("skipped");
-        }
-    }
+            (opt.q.clone(), opt.value, opt.iterations, opt.stop, opt.projected_gradient_norm, None)
+        };
     let frames = Frames::at(chain, &q)?;
     let t = task.target.translation.vector;
     Ok(OptimizeOut {

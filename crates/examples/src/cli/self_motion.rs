@@ -8,8 +8,7 @@ use std::time::Duration;
 
 use faultline_kinematics::Frames;
 use faultline_redundancy::{
-    analyze_loop, find_loops, project_onto_task, trace_loop, ExtremaOptions, LoopPoint, LoopSearchOptions,
-    ProjectionOptions, ProjectionScratch, TraceOptions,
+    loops_from, self_motion_extrema, ExtremaOptions, LoopPoint, LoopSearchOptions, TraceOptions,
 };
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
@@ -134,37 +133,20 @@ pub fn compute(args: &SelfMotionArgs, progress: bool) -> CliResult<SelfMotionOut
     let cost = args.cost.cost(&robot)?;
     let bar = spinner(progress);
     let trace = TraceOptions::default();
-    let mut projected = start.clone();
-    let mut frames = Frames::new(chain);
-    let mut scratch = ProjectionScratch::new(chain.dof());
-    project_onto_task(
-        chain,
-        &task,
-        &mut projected,
-        &mut frames,
-        &mut scratch,
-        &ProjectionOptions::default(),
-    )?;
-    let start_cost = cost.checked_value(&frames)?;
-    let loops = if args.all_loops {
-        bar.set_message("searching every loop (multi-start IK)");
-        find_loops(chain, &task, Some(&projected), &trace, &LoopSearchOptions::default())?
+    bar.set_message(if args.all_loops {
+        "searching every loop (multi-start IK) and analysing them"
     } else {
-        bar.set_message("tracing the loop through START");
-        vec![trace_loop(chain, &task, &projected, &trace)?]
-    };
+        "tracing and analysing the loop through START"
+    });
+    let (projected, loops) =
+        loops_from(chain, &task, &start, args.all_loops, &trace, &LoopSearchOptions::default())?;
+    let start_cost = cost.checked_value(&Frames::at(chain, &projected)?)?;
     let options = ExtremaOptions { trace, ..ExtremaOptions::default() };
-    let count = loops.len();
-    let mut analyses = Vec::with_capacity(count);
-    for (i, lp) in loops.into_iter().enumerate() {
-        bar.set_message(format!("analysing loop {}/{count}", i + 1));
-        analyses.push(analyze_loop(chain, lp, &cost, i, &options)?);
-    }
+    let extrema = self_motion_extrema(chain, loops, &cost, &options)?;
     bar.finish_and_clear();
-    let candidates =
-        || analyses.iter().flat_map(|a| a.local_minima.iter().chain(&a.local_maxima).chain(&a.arc_ends));
-    let worst = candidates().max_by(|a, b| a.value.total_cmp(&b.value)).map(PointOut::from);
-    let best = candidates().min_by(|a, b| a.value.total_cmp(&b.value)).map(PointOut::from);
+    let analyses = &extrema.loops;
+    let worst = extrema.worst.as_ref().map(PointOut::from);
+    let best = extrema.best.as_ref().map(PointOut::from);
     let t = task.target.translation.vector;
     Ok(SelfMotionOut {
         robot: chain.name.clone(),

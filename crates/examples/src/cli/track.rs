@@ -15,7 +15,6 @@ use serde::Serialize;
 
 use super::common::{CliError, CliResult, RobotArgs};
 use super::cost::{CostArgs, TaskArg};
-use super::optimize::outcome_name;
 
 /// How the redundancy is resolved along the path, as the command line names it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
@@ -195,7 +194,7 @@ pub fn compute(args: &TrackArgs) -> CliResult<TrackOut> {
     let traj = track(chain, kind, &poses, &cost, &first, &options)?;
     let (stop, stopped_at, outcome) = match &traj.stop {
         TrackStop::Completed => ("completed", None, None),
-        TrackStop::Failed { index, outcome } => ("failed", Some(index + 1), Some(outcome_name(outcome))),
+        TrackStop::Failed { index, outcome } => ("failed", Some(index + 1), Some(outcome.as_str())),
         TrackStop::Singular { index } => ("singular", Some(index + 1), None),
     };
     Ok(TrackOut {
