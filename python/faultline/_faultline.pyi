@@ -263,7 +263,7 @@ class Robot:
         joint: Optional[int] = None,
         task: str = "pose",
         shard: str = "1/1",
-        starts: int = 8,
+        starts: int = 16,
         ik_restarts: int = 4,
         seed: int = 1,
         threads: Optional[int] = None,

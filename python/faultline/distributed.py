@@ -111,7 +111,7 @@ def main(argv=None) -> None:
     p.add_argument("--phi", default="euclidean")
     p.add_argument("--weighting", default="geometry")
     p.add_argument("--task", default="pose")
-    p.add_argument("--starts", type=int, default=8)
+    p.add_argument("--starts", type=int, default=16)
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--shards", type=int)
     p.add_argument("--out", required=True, help="map file (.csv)")

@@ -18,7 +18,8 @@
 //! (base frame). With exactly one degree of redundancy for the task (a 7-joint arm and
 //! the pose task, a 3-joint planar arm and the plane task) best and worst are the global
 //! extrema over every self-motion loop's arcs inside the limits ([`Method::SelfMotion`]);
-//! otherwise over the distinct multi-start IK solutions ([`Method::Ik`]).
+//! otherwise over the distinct multi-start IK solutions ([`Method::Ik`]). Either way the
+//! best and worst are then polished by gradient projection from them (kept if better).
 //!
 //! ```
 //! use faultline_kinematics::{dh_chain, DhLink};

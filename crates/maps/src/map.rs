@@ -7,8 +7,8 @@ use std::ops::Range;
 
 use faultline_kinematics::{solve_ik_restarts, Chain, Frames, IkOptions, KinematicsError};
 use faultline_redundancy::{
-    find_loops, self_motion_extrema, Criterion, ExtremaOptions, LoopSearchOptions, Task, TaskKind,
-    TraceOptions,
+    find_loops, optimize, self_motion_extrema, Criterion, Direction, ExtremaOptions, GpOptions,
+    LoopSearchOptions, Task, TaskKind, TraceOptions,
 };
 use nalgebra::{Isometry3, Translation3, UnitQuaternion};
 
@@ -317,6 +317,32 @@ fn same_configuration(chain: &Chain, a: &[f64], b: &[f64], tol: f64) -> bool {
     d2.sqrt() < tol
 }
 
+/// An extremum found on the traced loops, improved by gradient projection from it (the
+/// loop analysis locates extrema between trace points to its refinement budget; on the
+/// Panda this gains up to 3e-4 relative). Kept only if strictly better, on the task and
+/// inside the limits; otherwise the extremum stands.
+fn polish(
+    chain: &Chain,
+    task: &Task,
+    cost: &dyn Criterion,
+    direction: Direction,
+    value: f64,
+    q: Vec<f64>,
+) -> (f64, Vec<f64>) {
+    let options = GpOptions { direction, ..GpOptions::default() };
+    match optimize(chain, task, cost, &q, &options) {
+        Ok(opt)
+            if opt.value.is_finite()
+                && direction.sign() * (opt.value - value) < 0.0
+                && opt.task_error <= options.task_tolerance.max(chain.position_resolution())
+                && chain.within_limits(&opt.q) =>
+        {
+            (opt.value, opt.q)
+        }
+        _ => (value, q),
+    }
+}
+
 /// One grid point (what [`map_points`] computes for each index).
 pub fn map_point(
     chain: &Chain,
@@ -375,10 +401,12 @@ pub fn map_point(
             match result {
                 Ok(ex) => {
                     if let (Some(b), Some(w)) = (ex.best, ex.worst) {
-                        row.best = Some(b.value);
-                        row.worst = Some(w.value);
-                        row.best_q = Some(b.q);
-                        row.worst_q = Some(w.q);
+                        let (best, best_q) = polish(chain, &task, cost, Direction::Best, b.value, b.q);
+                        let (worst, worst_q) = polish(chain, &task, cost, Direction::Worst, w.value, w.q);
+                        row.best = Some(best);
+                        row.worst = Some(worst);
+                        row.best_q = Some(best_q);
+                        row.worst_q = Some(worst_q);
                     } else if row.loops == 0 {
                         row.error =
                             Some("no self-motion loop could be traced (a singular configuration?)".into());
@@ -431,10 +459,14 @@ pub fn map_point(
                 }
             }
             if let (Some((b, bq)), Some((w, wq))) = (best, worst) {
+                // With two or more degrees of redundancy gradient projection improves the
+                // best and worst IK solution; with none it has nothing to move (and refuses).
+                let (b, bq) = polish(chain, &task, cost, Direction::Best, b, bq.clone());
+                let (w, wq) = polish(chain, &task, cost, Direction::Worst, w, wq.clone());
                 row.best = Some(b);
                 row.worst = Some(w);
-                row.best_q = Some(bq.clone());
-                row.worst_q = Some(wq.clone());
+                row.best_q = Some(bq);
+                row.worst_q = Some(wq);
             }
         }
     }
