@@ -28,3 +28,8 @@ test-deep:
 # Refresh the committed scaling plot of `faultline bench --scaling` (δ̂, ∇δ̂, FK against n; about 30 s).
 bench-scaling:
     cargo run --release -- bench --scaling --out docs/figures/bench-scaling.svg
+
+# Refresh the README's workspace-map figure: the Panda, 10⁴ hand poses (about 6 min on 2 cores).
+map-panda:
+    cargo run --release -- map --robot fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf --tip panda_hand --grid 0.2:0.7:25,-0.4:0.4:20,0.2:0.8:20 --rpy 3.14159,0,0 --failure free-swinging --out target/map-panda.csv
+    cargo run --release -- map-plot --map target/map-panda.csv --z 0.5 --out docs/figures/map-panda-best.svg
