@@ -368,15 +368,17 @@ pub fn run_plot(args: &MapPlotArgs) -> CliResult<String> {
         let mut cb = ChartBuilder::on(&bar)
             .margin_top(12)
             .margin_bottom(48)
-            .margin_right(50)
+            .margin_right(40)
             .y_label_area_size(0)
-            .right_y_label_area_size(50)
+            .right_y_label_area_size(60)
             .build_cartesian_2d(0.0..1.0, lo..hi)?;
         cb.configure_mesh()
             .disable_mesh()
             .disable_x_axis()
             .y_labels(6)
-            .y_label_formatter(&|v| format!("{v:.3}"))
+            // plotters sizes default labels by the area; the bar's is narrow, so set it
+            .label_style(("sans-serif", 10))
+            .y_label_formatter(&|v| format!("{v:.2e}"))
             .draw()?;
         let steps = 100;
         cb.draw_series((0..steps).map(|k| {
