@@ -145,8 +145,20 @@ pub fn compute(args: &SelfMotionArgs, progress: bool) -> CliResult<SelfMotionOut
     let extrema = self_motion_extrema(chain, loops, &cost, &options)?;
     bar.finish_and_clear();
     let analyses = &extrema.loops;
-    let worst = extrema.worst.as_ref().map(PointOut::from);
-    let best = extrema.best.as_ref().map(PointOut::from);
+    // START is on its loop and inside the limits: a candidate too (the free-swinging cost
+    // can jump at START, e.g. where a joint axis is vertical, which refinement never visits).
+    let start_point =
+        LoopPoint { q: projected.clone(), value: start_cost, loop_index: 0, at_limit: false, arc: 0.0 };
+    let worst = [extrema.worst.as_ref(), Some(&start_point)]
+        .into_iter()
+        .flatten()
+        .max_by(|a, b| a.value.total_cmp(&b.value))
+        .map(PointOut::from);
+    let best = [extrema.best.as_ref(), Some(&start_point)]
+        .into_iter()
+        .flatten()
+        .min_by(|a, b| a.value.total_cmp(&b.value))
+        .map(PointOut::from);
     let t = task.target.translation.vector;
     Ok(SelfMotionOut {
         robot: chain.name.clone(),
