@@ -550,7 +550,7 @@ impl Robot {
         let goal = target(xyz, rpy, rotation, task)?;
         let spec = CostSpec { failure, phi, weighting, mesh_policy, link, joint };
         let chain = &self.robot.chain;
-        let (extrema, start_cost, projected) = py.detach(|| -> Result<_> {
+        let (extrema, start_cost) = py.detach(|| -> Result<_> {
             let task = self.task(task, &start, goal)?;
             let cost = self.cost(&spec)?;
             let trace = TraceOptions::default();
@@ -558,21 +558,14 @@ impl Robot {
                 loops_from(chain, &task, &start, all_loops, &trace, &LoopSearchOptions::default())?;
             let start_cost = cost.checked_value(&Frames::at(chain, &projected)?)?;
             let options = ExtremaOptions { trace, ..ExtremaOptions::default() };
-            let extrema = self_motion_extrema(chain, loops, &cost, &options)?;
-            Ok((extrema, start_cost, projected))
+            let mut extrema = self_motion_extrema(chain, loops, &cost, &options)?;
+            // START is on its loop and inside the limits: a candidate too (as the CLI)
+            extrema.include(&RustLoopPoint::start(projected, start_cost));
+            Ok((extrema, start_cost))
         })?;
         let analyses = &extrema.loops;
-        // START is on its loop and inside the limits: a candidate too (as the CLI).
-        let start_point = RustLoopPoint {
-            q: projected.clone(),
-            value: start_cost,
-            loop_index: 0,
-            at_limit: false,
-            arc: 0.0,
-        };
-        let worst =
-            pick(extrema.worst.as_ref(), &start_point, true).map(|p| loop_point(py, p)).transpose()?;
-        let best = pick(extrema.best.as_ref(), &start_point, false).map(|p| loop_point(py, p)).transpose()?;
+        let worst = extrema.worst.as_ref().map(|p| loop_point(py, p)).transpose()?;
+        let best = extrema.best.as_ref().map(|p| loop_point(py, p)).transpose()?;
         let n = chain.dof();
         let mut loops = Vec::with_capacity(analyses.len());
         for a in analyses {
@@ -682,19 +675,5 @@ impl Robot {
             kinds.concat(),
             self.robot.source.display()
         )
-    }
-}
-
-/// The extremum of `found` and START (the CLI's `max_by`/`min_by`: a tie goes to START for
-/// the worst, to `found` for the best).
-fn pick<'a>(
-    found: Option<&'a RustLoopPoint>,
-    start: &'a RustLoopPoint,
-    worst: bool,
-) -> Option<&'a RustLoopPoint> {
-    match found {
-        None => Some(start),
-        Some(f) if worst => Some(if start.value >= f.value { start } else { f }),
-        Some(f) => Some(if start.value < f.value { start } else { f }),
     }
 }

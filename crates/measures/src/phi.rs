@@ -38,15 +38,15 @@ impl Phi for PathLength {
 impl Phi for EuclideanDistance {
     fn value(&self, q: f64) -> f64 {
         // 2(1 − cos q) = 4 sin²(q/2), without the cancellation near 0.
-        let s = (0.5 * q).sin();
+        let s = libm::sin(0.5 * q);
         4.0 * s * s
     }
     fn derivative(&self, q: f64) -> f64 {
-        2.0 * q.sin()
+        2.0 * libm::sin(q)
     }
     fn value_and_derivative(&self, q: f64) -> (f64, f64) {
-        // 4 sin²(q/2) and 2 sin q = 4 sin(q/2) cos(q/2), one sin_cos
-        let (s, c) = (0.5 * q).sin_cos();
+        // 4 sin²(q/2) and 2 sin q = 4 sin(q/2) cos(q/2), one argument reduction
+        let (s, c) = libm::sincos(0.5 * q);
         (4.0 * s * s, 4.0 * s * c)
     }
     fn name(&self) -> &str {

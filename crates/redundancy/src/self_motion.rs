@@ -88,6 +88,14 @@ pub struct LoopPoint {
     pub at_limit: bool,
 }
 
+impl LoopPoint {
+    /// START as a loop point: the first point (arc 0) of loop 0, the loop through it, with
+    /// f = `value`; `q` projected onto the task inside the limits ([`loops_from`]).
+    pub fn start(q: Vec<f64>, value: f64) -> LoopPoint {
+        LoopPoint { q, value, loop_index: 0, arc: 0.0, at_limit: false }
+    }
+}
+
 /// An arc of a loop inside the joint limits, as arc-length positions [start, end] (end may
 /// exceed the loop length for an arc through the loop's first point).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -124,6 +132,30 @@ pub struct SelfMotionExtrema {
     pub worst: Option<LoopPoint>,
     /// The smallest f over every feasible arc.
     pub best: Option<LoopPoint>,
+}
+
+impl SelfMotionExtrema {
+    /// Counts `point` as a candidate for the worst and the best too; a tie goes to `point`
+    /// for the worst and stays with the extremum found for the best. For START
+    /// ([`LoopPoint::start`]): a cost can jump at START — the free-swinging cost where a
+    /// joint axis is vertical — and the loop refinement never samples the jump.
+    ///
+    /// ```
+    /// use faultline_redundancy::{LoopPoint, SelfMotionExtrema};
+    /// let found = LoopPoint::start(vec![0.3], 1.0);
+    /// let mut e = SelfMotionExtrema { loops: vec![], worst: Some(found.clone()), best: Some(found) };
+    /// e.include(&LoopPoint::start(vec![0.0], 2.0));
+    /// assert_eq!((e.worst.unwrap().value, e.best.unwrap().value), (2.0, 1.0));
+    /// ```
+    pub fn include(&mut self, point: &LoopPoint) {
+        use std::cmp::Ordering::Less;
+        if self.worst.as_ref().is_none_or(|w| point.value.total_cmp(&w.value) != Less) {
+            self.worst = Some(point.clone());
+        }
+        if self.best.as_ref().is_none_or(|b| point.value.total_cmp(&b.value) == Less) {
+            self.best = Some(point.clone());
+        }
+    }
 }
 
 /// Per-configuration scratch of the trace.

@@ -13,7 +13,8 @@ use faultline_measures::PhiKind;
 use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use faultline_redundancy::{
     feasible, find_loops, self_motion_extrema, trace_loop, ClosureCriterion, Criterion, ExtremaOptions,
-    LoopSearchOptions, Manipulability, RedundancyError, Task, TaskKind, TraceOptions,
+    LoopPoint, LoopSearchOptions, Manipulability, RedundancyError, SelfMotionExtrema, Task, TaskKind,
+    TraceOptions,
 };
 use faultline_redundancy::{CostMeasure, FailureCost};
 use nalgebra::Isometry3;
@@ -291,4 +292,45 @@ fn tracing_needs_exactly_one_degree_of_redundancy() {
         trace_loop(&chain, &t, &[0.1, 0.2, 0.3], &TraceOptions::default()),
         Err(RedundancyError::NoRedundancy { .. })
     ));
+}
+
+/// Regression (CI on fc76a48, `self_motion_extrema_bracket_every_local_extremum`): on the
+/// Panda's ready pose the free-swinging cost jumps at START, above every value the loop
+/// refinement visits; START included as a candidate is then the worst. Ties: the worst goes
+/// to START, the best stays with the extremum found (the CLI's `max_by`/`min_by`).
+#[test]
+fn start_above_every_loop_extremum_is_the_worst() {
+    let point = |q: f64, value: f64, loop_index: usize| LoopPoint {
+        q: vec![q],
+        value,
+        loop_index,
+        arc: 1.0,
+        at_limit: false,
+    };
+    let found = SelfMotionExtrema {
+        loops: vec![],
+        worst: Some(point(0.2, 0.018307, 1)),
+        best: Some(point(0.4, 0.01, 1)),
+    };
+
+    let mut e = found.clone();
+    e.include(&LoopPoint::start(vec![0.0], 0.018507));
+    assert_eq!(e.worst, Some(LoopPoint::start(vec![0.0], 0.018507)));
+    assert_eq!(e.best, found.best);
+
+    let mut e = found.clone();
+    e.include(&LoopPoint::start(vec![0.0], 0.005));
+    assert_eq!((e.worst.clone(), e.best), (found.worst.clone(), Some(LoopPoint::start(vec![0.0], 0.005))));
+
+    // ties
+    let mut e =
+        SelfMotionExtrema { loops: vec![], worst: Some(point(0.2, 1.0, 1)), best: Some(point(0.4, 1.0, 1)) };
+    e.include(&LoopPoint::start(vec![0.0], 1.0));
+    assert_eq!(e.worst.unwrap().loop_index, 0);
+    assert_eq!(e.best.unwrap().q, vec![0.4]);
+
+    // no feasible point found: START is both
+    let mut e = SelfMotionExtrema { loops: vec![], worst: None, best: None };
+    e.include(&LoopPoint::start(vec![0.0], 3.0));
+    assert_eq!((e.worst.unwrap().value, e.best.unwrap().value), (3.0, 3.0));
 }

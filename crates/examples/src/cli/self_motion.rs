@@ -142,23 +142,13 @@ pub fn compute(args: &SelfMotionArgs, progress: bool) -> CliResult<SelfMotionOut
         loops_from(chain, &task, &start, args.all_loops, &trace, &LoopSearchOptions::default())?;
     let start_cost = cost.checked_value(&Frames::at(chain, &projected)?)?;
     let options = ExtremaOptions { trace, ..ExtremaOptions::default() };
-    let extrema = self_motion_extrema(chain, loops, &cost, &options)?;
+    let mut extrema = self_motion_extrema(chain, loops, &cost, &options)?;
     bar.finish_and_clear();
+    // START is on its loop and inside the limits: a candidate too
+    extrema.include(&LoopPoint::start(projected.clone(), start_cost));
     let analyses = &extrema.loops;
-    // START is on its loop and inside the limits: a candidate too (the free-swinging cost
-    // can jump at START, e.g. where a joint axis is vertical, which refinement never visits).
-    let start_point =
-        LoopPoint { q: projected.clone(), value: start_cost, loop_index: 0, at_limit: false, arc: 0.0 };
-    let worst = [extrema.worst.as_ref(), Some(&start_point)]
-        .into_iter()
-        .flatten()
-        .max_by(|a, b| a.value.total_cmp(&b.value))
-        .map(PointOut::from);
-    let best = [extrema.best.as_ref(), Some(&start_point)]
-        .into_iter()
-        .flatten()
-        .min_by(|a, b| a.value.total_cmp(&b.value))
-        .map(PointOut::from);
+    let worst = extrema.worst.as_ref().map(PointOut::from);
+    let best = extrema.best.as_ref().map(PointOut::from);
     let t = task.target.translation.vector;
     Ok(SelfMotionOut {
         robot: chain.name.clone(),
