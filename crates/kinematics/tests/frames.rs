@@ -127,7 +127,8 @@ proptest! {
         let local = Point3::new(lx, ly, lz);
         let f = Frames::at(&chain, &q).unwrap();
         let world = f.link_poses[link] * local;
-        let mut jac = Matrix6xX::zeros(n);
+        // NaN-filled: every entry must be written (zero for joints beyond `link`)
+        let mut jac = Matrix6xX::from_element(n, f64::NAN);
         f.jacobian_into(link, &world, &mut jac).unwrap();
         let h = 1e-6;
         for j in 0..n {
