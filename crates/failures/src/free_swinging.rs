@@ -380,31 +380,37 @@ impl FreeSwinging {
         let g = self.gravity_unit;
         let z: Vector3<f64> = frames.axes[i].direction.into_inner();
         let h = ws.outboard[i].first_moment;
-        let r2 = s * s + k * k;
-        let gz = g.dot(&z);
-        let hz = h.dot(&z);
-        for (j, d) in row.iter_mut().enumerate() {
-            let zj: Vector3<f64> = frames.axes[j].direction.into_inner();
+        let inv_r2 = 1.0 / (s * s + k * k);
+        // ∂s, ∂k as dot products with per-row vectors (scalar triple products rearranged):
+        // j < i turns g by dg = g × z_j (in joint i's view): ∂s = z·(h × dg) = dg·(z × h),
+        // ∂k = h·dg − (h·z)(dg·z) = dg·h_⊥; j > i moves h by dh: ∂s = z·(dh × g) = dh·(g × z),
+        // ∂k = dh·g − (dh·z)(g·z) = dh·g_⊥
+        let z_cross_h = z.cross(&h);
+        let h_perp = h - z * h.dot(&z);
+        let g_cross_z = g.cross(&z);
+        let g_perp = g - z * g.dot(&z);
+        let joints = frames.axes.iter().zip(&frames.kinds).zip(&ws.outboard);
+        for (j, (d, ((axis, kind), ob))) in row.iter_mut().zip(joints).enumerate() {
+            let zj: Vector3<f64> = axis.direction.into_inner();
             let (ds, dk) = if j < i {
-                match frames.kinds[j] {
+                match kind {
                     JointKind::Prismatic => (0.0, 0.0),
                     JointKind::Revolute => {
                         let dg = g.cross(&zj);
-                        (z.dot(&h.cross(&dg)), h.dot(&dg) - hz * dg.dot(&z))
+                        (dg.dot(&z_cross_h), dg.dot(&h_perp))
                     }
                 }
             } else if j == i {
                 *d = -1.0;
                 continue;
             } else {
-                let ob = &ws.outboard[j];
-                let dh = match frames.kinds[j] {
+                let dh = match kind {
                     JointKind::Revolute => zj.cross(&ob.first_moment),
                     JointKind::Prismatic => zj * ob.mass,
                 };
-                (z.dot(&dh.cross(&g)), dh.dot(&g) - dh.dot(&z) * gz)
+                (dh.dot(&g_cross_z), dh.dot(&g_perp))
             };
-            *d = (k * ds - s * dk) / r2;
+            *d = (k * ds - s * dk) * inv_r2;
         }
     }
 }
