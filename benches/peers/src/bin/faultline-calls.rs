@@ -1,0 +1,74 @@
+//! `faultline-calls CASE N`: calls one of faultline's hot-path cases N times on the Panda,
+//! cycling the 64 configurations `faultline-peers` times, for an instruction count under
+//! callgrind (`benches/peers/callgrind.sh` runs it at two N and divides the difference, so
+//! the URDF and moment loading cancel). Cases: `fk`, `fk_jacobian`, `delta_values`
+//! (calibration q̃ = 0.1, Euclidean φ, frames given), `delta_gradients` (the same, ∇δ̂ too),
+//! `free_swinging_tick` (FK, free-swinging q̃ and ∇q̃, δ̂ and ∇δ̂ with path-length φ).
+
+use std::hint::black_box;
+
+use faultline_composite::JointErrors;
+use faultline_failures::{FailureModel, FreeSwinging, Workspace as FailureWorkspace};
+use faultline_kinematics::{Frames, LoadOptions, Robot};
+use faultline_measures::{
+    multi_object_gradients, multi_object_measures, EuclideanDistance, Measures, PathLength, Workspace,
+};
+use faultline_peers::{configurations, panda_urdf, Faultline, BASE, TIP};
+use nalgebra::{Matrix6xX, Point3};
+
+/// The cases, in the order `callgrind.sh` counts them.
+const CASES: [&str; 5] = ["fk", "fk_jacobian", "delta_values", "delta_gradients", "free_swinging_tick"];
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let (case, calls) = match args.as_slice() {
+        [case, calls] if CASES.contains(&case.as_str()) => (case.as_str(), calls.parse::<usize>()?),
+        _ => return Err(format!("usage: faultline-calls CASE N, CASE one of {}", CASES.join(", ")).into()),
+    };
+    let urdf = panda_urdf();
+    let fl = Faultline::load(&urdf)?;
+    let options = LoadOptions { base: Some(BASE.into()), tip: Some(TIP.into()), package_paths: vec![] };
+    let model = FreeSwinging::from_robot(&Robot::load(&urdf, &options)?)?;
+    let (chain, n) = (&fl.chain, fl.chain.dof());
+    let qs = configurations(chain, 64);
+    let all: Vec<Frames> = qs.iter().map(|q| Frames::at(chain, q)).collect::<Result<_, _>>()?;
+    let mut frames = Frames::new(chain);
+    let mut jac = Matrix6xX::zeros(n);
+    let calibration = JointErrors::new(vec![0.1; n], vec![0.0; n * n])?;
+    let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+    let (mut fws, mut swing) = (FailureWorkspace::new(n), JointErrors::zeros(n));
+    for k in 0..calls {
+        let (q, given) = (black_box(&qs[k % qs.len()]), black_box(&all[k % all.len()]));
+        match case {
+            "fk" => frames.update(chain, q)?,
+            "fk_jacobian" => {
+                frames.update(chain, q)?;
+                let p = Point3::from(frames.tool_pose.translation.vector);
+                frames.jacobian_into(n, &p, &mut jac)?;
+            }
+            "delta_values" => multi_object_measures(
+                given,
+                &fl.moments,
+                &EuclideanDistance,
+                &calibration,
+                &mut ws,
+                &mut out,
+            )?,
+            "delta_gradients" => multi_object_gradients(
+                given,
+                &fl.moments,
+                &EuclideanDistance,
+                &calibration,
+                &mut ws,
+                &mut out,
+            )?,
+            _ => {
+                frames.update(chain, q)?;
+                model.evaluate(&frames, &mut fws, &mut swing)?;
+                multi_object_gradients(&frames, &fl.moments, &PathLength, &swing, &mut ws, &mut out)?;
+            }
+        }
+    }
+    black_box((&frames, &jac, &out));
+    Ok(())
+}
