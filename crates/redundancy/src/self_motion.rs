@@ -417,7 +417,9 @@ fn along(
 /// Analyses one loop: its feasible arcs, the interior local extrema of `criterion` inside
 /// the limits (each a root of ∇f·t refined on the manifold chart by bisection/secant to
 /// machine precision in the chart parameter, so f is exact to ~1e-15 relative), and the
-/// arc ends at the limits (refined by bisection).
+/// arc ends at the limits (refined by bisection). Where f jumps inside a bracket, the
+/// refinement closes in on the jump and keeps its most extreme iterate: a maximum is the
+/// high side's one-sided limit (to ~1e-15 in the chart parameter), a minimum the low side's.
 pub fn analyze_loop(
     chain: &Chain,
     trace: SelfMotionLoop,
@@ -504,7 +506,12 @@ pub fn analyze_loop(
             }
             let is_max = da > 0.0 || (da == 0.0 && db < 0.0);
             let (mut lo, mut hi, mut dlo, mut dhi) = (0.0, 1.0, da, db);
-            let mut best = a.clone();
+            // The most extreme iterate, not the last: where f jumps inside the bracket (the
+            // free-swinging cost where the outboard centre of mass passes straight over the
+            // axis and one way down meets a stop), the iterates close in on the jump from
+            // both sides, and the last one lands on either side by chance.
+            let sign = if is_max { 1.0 } else { -1.0 };
+            let (mut best, mut best_f, mut best_tau) = (a.clone(), fs[k], 0.0);
             let mut side = 0i8;
             for _ in 0..options.max_refine_iterations {
                 if hi - lo <= 1e-15 {
@@ -517,8 +524,10 @@ pub fn analyze_loop(
                 }
                 let Some(qx) = tr.chart(&a, &b, x)? else { break };
                 let reference: Vec<f64> = trace.tangents[k].clone();
-                let (_, dx) = along(&mut tr, criterion, &qx, &reference, &mut grad, &mut t)?;
-                best = qx;
+                let (fx, dx) = along(&mut tr, criterion, &qx, &reference, &mut grad, &mut t)?;
+                if sign * fx >= sign * best_f {
+                    (best, best_f, best_tau) = (qx, fx, x);
+                }
                 if dx == 0.0 {
                     break;
                 }
@@ -541,7 +550,7 @@ pub fn analyze_loop(
             if let Some(w) = wrap_into_limits(chain, &best) {
                 tr.frames.update(chain, &w)?;
                 let f = criterion.value(&tr.frames, &w);
-                let s = trace.arc[k] + 0.5 * (lo + hi) * (arc_b - trace.arc[k]);
+                let s = trace.arc[k] + best_tau * (arc_b - trace.arc[k]);
                 let p = LoopPoint { q: w, value: f, loop_index, arc: s, at_limit: false };
                 if is_max {
                     local_maxima.push(p);

@@ -125,3 +125,64 @@ fn k1207i_loops_at_pose_37() {
     }
     println!("K-1207i at (37): {} loops; {report}", a.len());
 }
+
+/// Regression (`faultline paper`, the K-1207i mountings at azimuths 220°, 280°, 290°): a
+/// free-swinging joint 1 falls the shorter way, to q̃_1 → ±π as its outboard centre of mass
+/// passes straight over the axis, and one way (+π) meets the stop at 3.141 rad while the
+/// other (−π) does not, so δ̂_1 jumps along the loop there (0.0726 ↔ 0.0570 m² at 220°).
+/// The bracketed "local maximum" closes in on the jump from both sides; the refinement
+/// reported its last iterate, the low side or the high one by chance (an ulp of libm's
+/// atan2 flipped the reported worst at all three). The worst over the loops must match a
+/// dense brute-force scan of the same loops (every loop retraced with a 1e-3 step).
+#[test]
+fn extremum_bracketing_a_jump_reports_the_high_side_k1207i_mountings() {
+    use faultline_failures::FreeSwinging;
+    use faultline_measures::PhiKind;
+    use faultline_moments::{link_moments, MeshPolicy, Weighting};
+    use faultline_redundancy::{trace_loop, wrap_into_limits, CostMeasure, FailureCost};
+    use nalgebra::Vector3;
+
+    let r = robot("fixtures/robots/k1207i-solids.toml", None);
+    let chain = &r.chain;
+    let task = Task::new(TaskKind::Pose, pose37());
+    let trace = TraceOptions::default();
+    let loops =
+        find_loops(chain, &task, Some(&r.configurations["pose37"]), &trace, &LoopSearchOptions::default())
+            .unwrap();
+    let (moments, _) = link_moments(chain, Weighting::Geometry, MeshPolicy::Hull).unwrap();
+    let fine = TraceOptions { initial_step: 1e-3, max_step: 1e-3, max_turn: 0.01, ..trace };
+    let dense: Vec<Vec<f64>> = loops
+        .iter()
+        .flat_map(|l| trace_loop(chain, &task, &l.points[0], &fine).unwrap().points)
+        .filter_map(|q| wrap_into_limits(chain, &q))
+        .collect();
+    for az in [220.0f64, 280.0, 290.0] {
+        let a = az.to_radians();
+        let g = Vector3::new(-9.81 * a.cos(), -9.81 * a.sin(), 0.0);
+        let model = FreeSwinging::from_chain(chain, g).unwrap().only(0).unwrap();
+        let cost = FailureCost::single(
+            Box::new(model),
+            PhiKind::PathLength,
+            moments.clone(),
+            CostMeasure::AllLinks,
+            0,
+        )
+        .unwrap();
+        let worst = self_motion_extrema(chain, loops.clone(), &cost, &ExtremaOptions::default())
+            .unwrap()
+            .worst
+            .unwrap();
+        let oracle = dense
+            .iter()
+            .map(|q| cost.value(&Frames::at(chain, q).unwrap(), q))
+            .fold(f64::NEG_INFINITY, f64::max);
+        // the scan's points lie up to a step from the jump, where δ̂_1 changes by < 1e-4 m²
+        assert!(
+            worst.value >= oracle - 1e-9 && worst.value <= oracle + 1e-4,
+            "azimuth {az}°: reported worst {} (arc {:.5}, loop {}), brute force {oracle}",
+            worst.value,
+            worst.arc,
+            worst.loop_index
+        );
+    }
+}

@@ -210,6 +210,7 @@ fn draw_mountings(path: &Path, out: &FreeSwingingOut) -> CliResult<()> {
             "Only gravity's direction in the x_0-y_0 plane matters for joint 1; gravity along −z_0 gives δ̂_1 = {} (joint 1 is neutral).",
             down.map(|m| format!("{:.1e}", m.worst)).unwrap_or_default()
         ),
+        "Where the self-motion carries joint 1's outboard centre of mass straight over its axis, δ̂_1 jumps along the loop (a fall of nearly π one way, cut short by the stop at 3.141 rad the other): the worst is the high side's limit there, and it can jump with the mounting too (0.0570 at 219.8°, 0.0726 at 220°).".to_string(),
     ];
     write_svg(path, (800, 420), &caption, |area| {
         let mut chart = ChartBuilder::on(area)
