@@ -513,6 +513,7 @@ pub fn analyze_loop(
             let sign = if is_max { 1.0 } else { -1.0 };
             let (mut best, mut best_f, mut best_tau) = (a.clone(), fs[k], 0.0);
             let mut side = 0i8;
+            let reference = &trace.tangents[k];
             for _ in 0..options.max_refine_iterations {
                 if hi - lo <= 1e-15 {
                     break;
@@ -523,8 +524,7 @@ pub fn analyze_loop(
                     x = 0.5 * (lo + hi);
                 }
                 let Some(qx) = tr.chart(&a, &b, x)? else { break };
-                let reference: Vec<f64> = trace.tangents[k].clone();
-                let (fx, dx) = along(&mut tr, criterion, &qx, &reference, &mut grad, &mut t)?;
+                let (fx, dx) = along(&mut tr, criterion, &qx, reference, &mut grad, &mut t)?;
                 if sign * fx >= sign * best_f {
                     (best, best_f, best_tau) = (qx, fx, x);
                 }
