@@ -414,12 +414,86 @@ fn along(
     Ok((f, dot(grad, t)))
 }
 
+/// A point of a segment's chart: τ, q on the manifold, f and ∇f·t there.
+struct Sample {
+    tau: f64,
+    q: Vec<f64>,
+    f: f64,
+    d: f64,
+}
+
+impl Sample {
+    fn at(tau: f64, q: Vec<f64>, f: f64, d: f64) -> Sample {
+        Sample { tau, q, f, d }
+    }
+}
+
+/// How far f's change between two samples is from the trapezoid of its derivative along
+/// the chord: O(Δs³) where f is smooth, O(Δs·Δf′) at a kink, the jump's size at a jump.
+fn trapezoid_mismatch(lo: &Sample, hi: &Sample) -> f64 {
+    (hi.f - lo.f - 0.5 * (lo.d + hi.d) * dist(&lo.q, &hi.q)).abs()
+}
+
+/// A jump of f inside the segment `ends` (τ = 0 → 1 on the chart between their q): halves
+/// the segment towards the half whose trapezoid mismatch is larger until τ is resolved to
+/// 1e-12 and returns the two samples straddling the jump, or None as soon as both halves
+/// agree with their trapezoids to `tolerance` (f smooth there, or only a kink).
+fn locate_jump(
+    tr: &mut Tracer,
+    c: &dyn Criterion,
+    ends: (Sample, Sample),
+    reference: &[f64],
+    tolerance: f64,
+    grad: &mut [f64],
+    t: &mut [f64],
+) -> Result<Option<(Sample, Sample)>> {
+    let (mut lo, mut hi) = ends;
+    if trapezoid_mismatch(&lo, &hi) <= tolerance {
+        return Ok(None);
+    }
+    let (a, b) = (lo.q.clone(), hi.q.clone());
+    while hi.tau - lo.tau > 1e-12 {
+        let x = 0.5 * (lo.tau + hi.tau);
+        let Some(qx) = tr.chart(&a, &b, x)? else { return Ok(None) };
+        let (f, d) = along(tr, c, &qx, reference, grad, t)?;
+        let mid = Sample::at(x, qx, f, d);
+        let (left, right) = (trapezoid_mismatch(&lo, &mid), trapezoid_mismatch(&mid, &hi));
+        if left.max(right) <= tolerance {
+            return Ok(None);
+        }
+        if left >= right {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    Ok(if (hi.f - lo.f).abs() > tolerance { Some((lo, hi)) } else { None })
+}
+
+/// `q` wrapped into the limits as an interior [`LoopPoint`] with f there (None outside).
+fn interior_point(
+    tr: &mut Tracer,
+    c: &dyn Criterion,
+    q: &[f64],
+    arc: f64,
+    loop_index: usize,
+) -> Result<Option<LoopPoint>> {
+    let Some(w) = wrap_into_limits(tr.chain, q) else { return Ok(None) };
+    tr.frames.update(tr.chain, &w)?;
+    let value = c.value(&tr.frames, &w);
+    Ok(Some(LoopPoint { q: w, value, loop_index, arc, at_limit: false }))
+}
+
 /// Analyses one loop: its feasible arcs, the interior local extrema of `criterion` inside
 /// the limits (each a root of ∇f·t refined on the manifold chart by bisection/secant to
 /// machine precision in the chart parameter, so f is exact to ~1e-15 relative), and the
 /// arc ends at the limits (refined by bisection). Where f jumps inside a bracket, the
 /// refinement closes in on the jump and keeps its most extreme iterate: a maximum is the
 /// high side's one-sided limit (to ~1e-15 in the chart parameter), a minimum the low side's.
+/// A segment without a bracket is checked for a jump too (f's change against the trapezoid
+/// of ∇f·t, halved down to 1e-12 in the chart parameter; jumps above 1e-5 of the largest
+/// sampled |f|): a side of the jump where f falls (high side) or rises (low side) moving
+/// away from it is a one-sided local maximum (minimum) and listed as one.
 pub fn analyze_loop(
     chain: &Chain,
     trace: SelfMotionLoop,
@@ -456,6 +530,8 @@ pub fn analyze_loop(
         fs.push(f);
         ds.push(d);
     }
+    // A jump smaller than this (relative to the largest |f| sampled) goes unnoticed.
+    let jump_tolerance = 1e-5 * fs.iter().fold(0.0f64, |m, f| m.max(f.abs())).max(f64::MIN_POSITIVE);
     let feas: Vec<bool> = trace.points.iter().map(|q| feasible(chain, q)).collect();
     let mut local_minima = Vec::new();
     let mut local_maxima = Vec::new();
@@ -547,16 +623,33 @@ pub fn analyze_loop(
                     side = 1;
                 }
             }
-            if let Some(w) = wrap_into_limits(chain, &best) {
-                tr.frames.update(chain, &w)?;
-                let f = criterion.value(&tr.frames, &w);
-                let s = trace.arc[k] + best_tau * (arc_b - trace.arc[k]);
-                let p = LoopPoint { q: w, value: f, loop_index, arc: s, at_limit: false };
-                if is_max {
-                    local_maxima.push(p);
-                } else {
-                    local_minima.push(p);
-                }
+            let s = trace.arc[k] + best_tau * (arc_b - trace.arc[k]);
+            let p = interior_point(&mut tr, criterion, &best, s, loop_index)?;
+            if is_max {
+                local_maxima.extend(p);
+            } else {
+                local_minima.extend(p);
+            }
+        } else {
+            // No bracket, but f may still jump inside the segment (∇f·t of one sign on both
+            // sides of the jump): each side that is a one-sided local extremum is a candidate.
+            let ends = (Sample::at(0.0, a, fs[k], da), Sample::at(1.0, b, fs[kb], db));
+            let reference = &trace.tangents[k];
+            let Some((lo, hi)) =
+                locate_jump(&mut tr, criterion, ends, reference, jump_tolerance, &mut grad, &mut t)?
+            else {
+                continue;
+            };
+            // f's rate moving away from the jump: backwards on the low-τ side, forwards on the other.
+            let high_is_lo = lo.f > hi.f;
+            let (high, low) = if high_is_lo { (&lo, &hi) } else { (&hi, &lo) };
+            let away = |side: &Sample, is_lo: bool| if is_lo { -side.d } else { side.d };
+            let arc_at = |side: &Sample| trace.arc[k] + side.tau * (arc_b - trace.arc[k]);
+            if away(high, high_is_lo) < 0.0 {
+                local_maxima.extend(interior_point(&mut tr, criterion, &high.q, arc_at(high), loop_index)?);
+            }
+            if away(low, !high_is_lo) > 0.0 {
+                local_minima.extend(interior_point(&mut tr, criterion, &low.q, arc_at(low), loop_index)?);
             }
         }
     }

@@ -126,16 +126,21 @@ fn k1207i_loops_at_pose_37() {
     println!("K-1207i at (37): {} loops; {report}", a.len());
 }
 
-/// Regression (`faultline paper`, the K-1207i mountings at azimuths 220°, 280°, 290°): a
-/// free-swinging joint 1 falls the shorter way, to q̃_1 → ±π as its outboard centre of mass
-/// passes straight over the axis, and one way (+π) meets the stop at 3.141 rad while the
-/// other (−π) does not, so δ̂_1 jumps along the loop there (0.0726 ↔ 0.0570 m² at 220°).
-/// The bracketed "local maximum" closes in on the jump from both sides; the refinement
-/// reported its last iterate, the low side or the high one by chance (an ulp of libm's
-/// atan2 flipped the reported worst at all three). The worst over the loops must match a
-/// dense brute-force scan of the same loops (every loop retraced with a 1e-3 step).
-#[test]
-fn extremum_bracketing_a_jump_reports_the_high_side_k1207i_mountings() {
+/// One mounting azimuth: the extrema found and the brute-force oracle's.
+struct Mounting {
+    azimuth: f64,
+    worst: f64,
+    best: f64,
+    max: f64,
+    min: f64,
+}
+
+/// The K-1207i mountings of `faultline paper` (Sec. VI-B): joint 1 free-swinging under
+/// gravity in the base's xy plane at each azimuth, the all-links path-length cost, over the
+/// loops at (37). Per azimuth, the worst and best found by [`self_motion_extrema`] and the
+/// max and min of a dense brute-force scan of the same loops (every loop retraced with a
+/// 1e-3 step), the oracle.
+fn mountings_against_brute_force(azimuths: &[f64]) -> Vec<Mounting> {
     use faultline_failures::FreeSwinging;
     use faultline_measures::PhiKind;
     use faultline_moments::{link_moments, MeshPolicy, Weighting};
@@ -156,33 +161,65 @@ fn extremum_bracketing_a_jump_reports_the_high_side_k1207i_mountings() {
         .flat_map(|l| trace_loop(chain, &task, &l.points[0], &fine).unwrap().points)
         .filter_map(|q| wrap_into_limits(chain, &q))
         .collect();
-    for az in [220.0f64, 280.0, 290.0] {
-        let a = az.to_radians();
-        let g = Vector3::new(-9.81 * a.cos(), -9.81 * a.sin(), 0.0);
-        let model = FreeSwinging::from_chain(chain, g).unwrap().only(0).unwrap();
-        let cost = FailureCost::single(
-            Box::new(model),
-            PhiKind::PathLength,
-            moments.clone(),
-            CostMeasure::AllLinks,
-            0,
-        )
-        .unwrap();
-        let worst = self_motion_extrema(chain, loops.clone(), &cost, &ExtremaOptions::default())
-            .unwrap()
-            .worst
+    azimuths
+        .iter()
+        .map(|&az| {
+            let a = az.to_radians();
+            let g = Vector3::new(-9.81 * a.cos(), -9.81 * a.sin(), 0.0);
+            let model = FreeSwinging::from_chain(chain, g).unwrap().only(0).unwrap();
+            let cost = FailureCost::single(
+                Box::new(model),
+                PhiKind::PathLength,
+                moments.clone(),
+                CostMeasure::AllLinks,
+                0,
+            )
             .unwrap();
-        let oracle = dense
-            .iter()
-            .map(|q| cost.value(&Frames::at(chain, q).unwrap(), q))
-            .fold(f64::NEG_INFINITY, f64::max);
+            let e = self_motion_extrema(chain, loops.clone(), &cost, &ExtremaOptions::default()).unwrap();
+            let values: Vec<f64> =
+                dense.iter().map(|q| cost.value(&Frames::at(chain, q).unwrap(), q)).collect();
+            let max = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            let min = values.iter().copied().fold(f64::INFINITY, f64::min);
+            Mounting { azimuth: az, worst: e.worst.unwrap().value, best: e.best.unwrap().value, max, min }
+        })
+        .collect()
+}
+
+/// Regression (`faultline paper`, the K-1207i mountings at azimuths 220°, 280°, 290°): a
+/// free-swinging joint 1 falls the shorter way, to q̃_1 → ±π as its outboard centre of mass
+/// passes straight over the axis, and one way (+π) meets the stop at 3.141 rad while the
+/// other (−π) does not, so δ̂_1 jumps along the loop there (0.0726 ↔ 0.0570 m² at 220°).
+/// The bracketed "local maximum" closes in on the jump from both sides; the refinement
+/// reported its last iterate, the low side or the high one by chance (an ulp of libm's
+/// atan2 flipped the reported worst at all three). The worst over the loops must match a
+/// dense brute-force scan of the same loops.
+#[test]
+fn extremum_bracketing_a_jump_reports_the_high_side_k1207i_mountings() {
+    for Mounting { azimuth: az, worst, max, .. } in mountings_against_brute_force(&[220.0, 280.0, 290.0]) {
         // the scan's points lie up to a step from the jump, where δ̂_1 changes by < 1e-4 m²
         assert!(
-            worst.value >= oracle - 1e-9 && worst.value <= oracle + 1e-4,
-            "azimuth {az}°: reported worst {} (arc {:.5}, loop {}), brute force {oracle}",
-            worst.value,
-            worst.arc,
-            worst.loop_index
+            worst >= max - 1e-9 && worst <= max + 1e-4,
+            "azimuth {az}°: reported worst {worst}, brute force {max}"
+        );
+    }
+}
+
+/// Regression (`faultline paper`, the K-1207i mounting at azimuth 300°): δ̂_1 jumps down
+/// along loop 0 (arc ≈ 3.79) with ∇f·t of one sign on both sides, so no bracket holds the
+/// jump and the best was reported 0.003293 against a brute-force minimum of 0.002873
+/// (+15 %). Every segment is now checked for a jump. The worst and the best at every 10°
+/// of azimuth must match the brute-force scan.
+#[test]
+fn unbracketed_jump_reports_its_low_side_k1207i_mountings() {
+    let azimuths: Vec<f64> = (0..36).map(|i| 10.0 * i as f64).collect();
+    for Mounting { azimuth: az, worst, best, max, min } in mountings_against_brute_force(&azimuths) {
+        assert!(
+            best <= min + 1e-9 && best >= min - 1e-4,
+            "azimuth {az}°: reported best {best}, brute force {min}"
+        );
+        assert!(
+            worst >= max - 1e-9 && worst <= max + 1e-4,
+            "azimuth {az}°: reported worst {worst}, brute force {max}"
         );
     }
 }

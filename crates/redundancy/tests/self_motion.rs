@@ -334,3 +334,48 @@ fn start_above_every_loop_extremum_is_the_worst() {
     e.include(&LoopPoint::start(vec![0.0], 3.0));
     assert_eq!((e.worst.unwrap().value, e.best.unwrap().value), (3.0, 3.0));
 }
+
+/// Regression (K-1207i mounting at 300°, `unbracketed_jump_reports_its_low_side_k1207i_mountings`):
+/// a jump of f along a loop with ∇f·t of one sign on both sides holds no bracket, and the
+/// search reported nothing there. Closed form, near the base where each loop is a graph
+/// over q1 winding once: the sawtooth f = wrap(q1 − 0.3) ∈ [−π, π) has no interior
+/// extremum, its sup π and inf −π are the two one-sided limits at its jump; and
+/// f = sin q1 + 3·[0 < q1 < π] jumps up where it rises and down where it falls, so neither
+/// side of either jump is a local extremum, and the only ones are 4 (q1 = π/2) and −1.
+#[test]
+fn unbracketed_jump_sides_are_extrema_only_where_f_turns_back() {
+    let chain = planar3();
+    let p = (0.5, 0.2);
+    let loops =
+        find_loops(&chain, &task(p), None, &TraceOptions::default(), &LoopSearchOptions::default()).unwrap();
+    assert_eq!(loops.len(), 2);
+    let wrap = |x: f64| (x + PI).rem_euclid(TAU) - PI;
+    let saw = ClosureCriterion::new("sawtooth", move |q: &[f64]| wrap(q[0] - 0.3)).with_gradient(
+        move |q: &[f64], g: &mut [f64]| {
+            g.copy_from_slice(&[1.0, 0.0, 0.0]);
+            wrap(q[0] - 0.3)
+        },
+    );
+    let ex = self_motion_extrema(&chain, loops.clone(), &saw, &ExtremaOptions::default()).unwrap();
+    for a in &ex.loops {
+        let maxs: Vec<f64> = a.local_maxima.iter().map(|p| p.value).collect();
+        let mins: Vec<f64> = a.local_minima.iter().map(|p| p.value).collect();
+        assert_eq!((maxs.len(), mins.len()), (1, 1), "maxima {maxs:?}, minima {mins:?}");
+        // one-sided limits: the sides lie within 1e-12 of the chart parameter of the jump
+        assert!((maxs[0] - PI).abs() < 1e-9 && (mins[0] + PI).abs() < 1e-9, "{maxs:?} {mins:?}");
+    }
+    let step = move |q1: f64| q1.sin() + if wrap(q1) > 0.0 && wrap(q1) < PI { 3.0 } else { 0.0 };
+    let stepped = ClosureCriterion::new("stepped sine", move |q: &[f64]| step(q[0])).with_gradient(
+        move |q: &[f64], g: &mut [f64]| {
+            g.copy_from_slice(&[q[0].cos(), 0.0, 0.0]);
+            step(q[0])
+        },
+    );
+    let ex = self_motion_extrema(&chain, loops, &stepped, &ExtremaOptions::default()).unwrap();
+    for a in &ex.loops {
+        let maxs: Vec<f64> = a.local_maxima.iter().map(|p| p.value).collect();
+        let mins: Vec<f64> = a.local_minima.iter().map(|p| p.value).collect();
+        assert_eq!((maxs.len(), mins.len()), (1, 1), "maxima {maxs:?}, minima {mins:?}");
+        assert!(close(maxs[0], 4.0, 1e-12) && close(mins[0], -1.0, 1e-12), "{maxs:?} {mins:?}");
+    }
+}
