@@ -87,9 +87,13 @@ fn the_scaling_run_times_every_size_fits_finite_exponents_and_writes_a_plot() {
     let svg = dir.join("x.svg");
     let v =
         json(&["bench", "--scaling", "--quick", "--samples", "2", "--out", svg.to_str().unwrap(), "--json"]);
-    for key in ["figure", "load_average", "machine", "quick", "scaling", "seconds"] {
+    for key in ["figure", "gradient_threads", "load_average", "machine", "quick", "scaling", "seconds"] {
         assert!(keys(&v).contains(&key), "no {key} in {:?}", keys(&v));
     }
+    // rayon's pool: RAYON_NUM_THREADS when set (the child inherits it), else one per core
+    let threads =
+        std::env::var("RAYON_NUM_THREADS").ok().and_then(|t| t.parse::<u64>().ok()).filter(|&t| t > 0);
+    assert_eq!(v["gradient_threads"].as_u64(), threads.or(v["machine"]["cores"].as_u64()));
     let s = &v["scaling"];
     let n: Vec<u64> = s["n"].as_array().unwrap().iter().map(|x| x.as_u64().unwrap()).collect();
     assert_eq!(n, [10, 20, 50, 100, 200, 500, 1000], "--quick stops at 1000");

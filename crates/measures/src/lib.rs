@@ -27,8 +27,8 @@ pub mod point;
 pub use cost::weighted_cost;
 pub use error::{MeasuresError, Result};
 pub use multi::{
-    measure, multi_object_gradient_row, multi_object_gradients, multi_object_measures, Measures, Objects,
-    Workspace, PARALLEL_FROM,
+    gradient_threads, measure, multi_object_gradient_row, multi_object_gradients, multi_object_measures,
+    Measures, Objects, Workspace, PARALLEL_FROM,
 };
 pub use object::{object_gradients, object_measures};
 pub use phi::{EuclideanDistance, PathLength, Phi, PhiKind};

@@ -415,6 +415,19 @@ pub fn multi_object_gradient_row(
 /// chosen by the `faultline bench` scaling run on 2 cores (docs/performance.md).
 pub const PARALLEL_FROM: usize = 128;
 
+/// Threads the gradient rows of a chain of [`PARALLEL_FROM`] joints or more run on: rayon's
+/// global pool (`RAYON_NUM_THREADS`, else one per core), 1 without the feature `parallel`.
+pub fn gradient_threads() -> usize {
+    #[cfg(feature = "parallel")]
+    {
+        rayon::current_num_threads()
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        1
+    }
+}
+
 /// What every gradient row reads.
 struct RowPass<'a> {
     frames: &'a Frames,

@@ -91,6 +91,9 @@ pub struct ScalingOut {
     pub quick: bool,
     /// Where it ran.
     pub machine: MachineOut,
+    /// Threads ∇δ̂'s rows ran on from n = `PARALLEL_FROM` (rayon's pool: `RAYON_NUM_THREADS`,
+    /// else one per core; 1 without faultline-measures' feature `parallel`).
+    pub gradient_threads: usize,
     /// The 1-minute load average when the run started (/proc/loadavg; null elsewhere):
     /// above the core count, other processes shared the CPU and the times read high.
     pub load_average: Option<f64>,
@@ -172,6 +175,7 @@ pub fn compute(plan: &Plan, quick: bool, out: &Path, progress: bool) -> CliResul
         figure: out.display().to_string(),
         quick,
         machine: machine(),
+        gradient_threads: faultline_measures::gradient_threads(),
         load_average,
         seconds: 0.0,
     };
@@ -182,6 +186,11 @@ pub fn compute(plan: &Plan, quick: bool, out: &Path, progress: bool) -> CliResul
     plot(&report, out)?;
     report.seconds = started.elapsed().as_secs_f64();
     Ok(report)
+}
+
+/// "1 thread", "2 threads".
+fn threads(k: usize) -> String {
+    format!("{k} thread{}", if k == 1 { "" } else { "s" })
 }
 
 /// The machine, build and load, as the table and the plot caption say them.
@@ -246,7 +255,8 @@ pub fn table(r: &ScalingOut) -> Result<String, std::fmt::Error> {
     }
     writeln!(
         s,
-        "(∇δ̂ splits its rows over the threads from n = {PARALLEL_FROM}, faultline-measures' default feature parallel)"
+        "(∇δ̂ splits its rows over {} from n = {PARALLEL_FROM}: faultline-measures' default feature parallel, RAYON_NUM_THREADS)",
+        threads(r.gradient_threads)
     )?;
     writeln!(s, "plot: {}", r.figure)?;
     Ok(s)
@@ -306,7 +316,8 @@ fn plot(r: &ScalingOut, path: &Path) -> CliResult<()> {
             TARGETS.0, TARGETS.1
         ),
         format!(
-            "∇δ̂ splits its rows over rayon's threads from n = {PARALLEL_FROM} (faultline-measures' default feature parallel). Machine: {}.",
+            "∇δ̂ splits its rows over {} from n = {PARALLEL_FROM} (faultline-measures' default feature parallel). Machine: {}.",
+            threads(r.gradient_threads),
             machine_line(r)
         ),
     ];
