@@ -3,7 +3,7 @@
 //!
 //! | module | what |
 //! |---|---|
-//! | [`outboard`] | [`Outboard`] U_i, h*_i, I*_i of links i..n about joint i's axis point (paper (25)-(30)), all i in one backward pass: [`outboard_moments`] — Pinocchio's composite-inertia accumulation, child into parent, in world axes |
+//! | [`outboard`] | [`Outboard`] U_i, h*_i, I*_i of links i..n about joint i's axis point (paper (25)-(30)), all i in one backward pass: [`outboard_moments`] — Pinocchio's composite-inertia accumulation, child into parent, in world axes; [`OutboardMass`] U_i, h*_i and ½ tr I*_i alone, for gravity: [`outboard_mass_moments`] |
 //! | [`joint_errors`] | [`JointErrors`]: each joint's error q̃_i (rad or m) and its gradient ∇q̃_i — what a failure model writes and a measure reads |
 //! | [`check`] | the input checks every crate above shares (lengths, finiteness, bounds, indices, frames), each returning an [`InputError`] |
 //!
@@ -19,4 +19,4 @@ pub mod outboard;
 
 pub use check::{Input, InputError, Quantity};
 pub use joint_errors::JointErrors;
-pub use outboard::{outboard_moments, outboard_moments_of, Outboard};
+pub use outboard::{outboard_mass_moments, outboard_moments, outboard_moments_of, Outboard, OutboardMass};

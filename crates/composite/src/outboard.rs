@@ -134,6 +134,84 @@ pub fn outboard_moments_of<'a>(
     Ok(())
 }
 
+/// The links i..n's mass, first moment and polar second moment about joint i's axis point
+/// p_i (world axes): what a gravity model reads, without the inertia's rotations.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OutboardMass {
+    /// U_i = Σ_{k≥i} m_k (27) (kg for physical moments).
+    pub mass: f64,
+    /// h*_i = Σ_{k≥i} ∫ρ (x − p_i) dω (28), world axes: the same value as
+    /// [`Outboard::first_moment`], to the last bit.
+    pub first_moment: Vector3<f64>,
+    /// Σ_{k≥i} ∫ρ ‖x − p_i‖² dω = ½ tr I*_i (ρ-units × m², kg·m² for physical moments).
+    pub polar: f64,
+}
+
+impl OutboardMass {
+    /// Nothing: zero mass and moments.
+    pub const ZERO: OutboardMass =
+        OutboardMass { mass: 0.0, first_moment: Vector3::new(0.0, 0.0, 0.0), polar: 0.0 };
+}
+
+/// [`outboard_moments`] without the inertia: `out[i-1]` gets the mass, first moment and
+/// polar moment of links i..n about joint i's axis point, in O(n), ~⅕ of the full pass's
+/// arithmetic (a link's polar moment is ½ tr of its inertia, which the rotation keeps).
+///
+/// ```
+/// use faultline_composite::{outboard_mass_moments, OutboardMass};
+/// use faultline_kinematics::{dh_chain, DhLink, Frames};
+/// use faultline_moments::Moments;
+/// use nalgebra::{Matrix3, Vector3};
+/// let chain = dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
+/// let frames = Frames::at(&chain, &[0.0, 0.0]).unwrap();
+/// let bob = Moments::from_inertial(1.0, Vector3::zeros(), Matrix3::zeros());
+/// let mut out = [OutboardMass::ZERO; 2];
+/// outboard_mass_moments(&frames, &[Moments::default(), bob, bob], &mut out).unwrap();
+/// assert_eq!((out[0].mass, out[0].first_moment.x), (2.0, 3.0)); // bobs 1 m and 2 m out
+/// assert!((out[0].polar - 5.0).abs() < 1e-12); // 1² + 2²
+/// ```
+pub fn outboard_mass_moments(frames: &Frames, moments: &[Moments], out: &mut [OutboardMass]) -> Result<()> {
+    check::frames(frames)?;
+    check::link_moments(moments, frames.dof())?;
+    let n = frames.dof();
+    check::length(Input::Outboard, n, out.len())?;
+    // The same operations on mass and h as `Sym` (so h* is bit-identical to the full
+    // pass's); the polar moment shifts as J_b = J_a + 2 d·h_a + m|d|², d = a − b.
+    let shift = |acc: &mut OutboardMass, d: &Vector3<f64>| {
+        let (m, h) = (acc.mass, acc.first_moment);
+        acc.polar += 2.0 * d.dot(&h) + m * d.norm_squared();
+        acc.first_moment += d * m;
+    };
+    let mut acc = OutboardMass::ZERO;
+    let mut at = Point3::origin();
+    for i in (1..=n).rev() {
+        let p = frames.axes[i - 1].point;
+        if acc.mass != 0.0 {
+            shift(&mut acc, &(at - p));
+        }
+        if let Some(m) = moments.get(i) {
+            let r = &frames.link_rotations[i];
+            let h = &m.h;
+            let rh = |b: usize| r[(b, 0)] * h.x + r[(b, 1)] * h.y + r[(b, 2)] * h.z;
+            let mut l = OutboardMass {
+                mass: m.m,
+                first_moment: Vector3::new(rh(0), rh(1), rh(2)),
+                polar: 0.5 * m.inertia.trace(),
+            };
+            let o = Point3::from(frames.link_poses[i].translation.vector);
+            if o != p {
+                shift(&mut l, &(o - p));
+            }
+            acc.mass += l.mass;
+            acc.first_moment += l.first_moment;
+            acc.polar += l.polar;
+        }
+        at = p;
+        out[i - 1] = acc;
+    }
+    Ok(())
+}
+
 /// Mass, first moment and a symmetric inertia as its six distinct entries (world axes):
 /// the outboard pass's working form.
 #[derive(Debug, Clone, Copy)]

@@ -1,7 +1,9 @@
 //! The outboard pass (25)-(30) against direct sums of each link's moments moved to the
 //! world and shifted to the joint's axis point, and its typed input errors.
 
-use faultline_composite::{outboard_moments, outboard_moments_of, Input, InputError, Outboard};
+use faultline_composite::{
+    outboard_mass_moments, outboard_moments, outboard_moments_of, Input, InputError, Outboard, OutboardMass,
+};
 use faultline_kinematics::Frames;
 use faultline_moments::Moments;
 use nalgebra::{Matrix3, Vector3};
@@ -35,6 +37,32 @@ proptest! {
             prop_assert!((out[i].mass - mass).abs() < 1e-12 * mass.max(1.0));
             prop_assert!((out[i].first_moment - h).norm() < 1e-10 * (1.0 + h.norm()));
             prop_assert!((out[i].inertia - inertia).norm() < 1e-10 * (1.0 + inertia.norm()));
+        }
+    }
+
+    /// The mass-only pass: U and h* bit for bit the full pass's, and the polar moment the
+    /// direct sum Σ ∫ρ‖x − p_i‖² = Σ ½ tr of each link's inertia about p_i (= ½ tr I*).
+    #[test]
+    fn mass_pass_equals_the_full_pass_and_direct_polar_sums(
+        (chain, q) in faultline_kinematics::strategies::chain_and_q(1, 10),
+        inertials in proptest::collection::vec(faultline_moments::strategies::inertial(), 10),
+    ) {
+        let n = chain.dof();
+        let frames = Frames::at(&chain, &q).unwrap();
+        let base = Moments::from_inertial(3.0, Vector3::new(0.1, 0.2, 0.3), Matrix3::identity());
+        let moments: Vec<Moments> = std::iter::once(base).chain(inertials[..n].iter().map(|(m, c, i)| Moments::from_inertial(*m, *c, *i))).collect();
+        let mut full = vec![Outboard::ZERO; n];
+        outboard_moments(&frames, &moments, &mut full).unwrap();
+        let mut light = vec![OutboardMass::ZERO; n];
+        outboard_mass_moments(&frames, &moments, &mut light).unwrap();
+        for i in 0..n {
+            prop_assert_eq!(light[i].mass, full[i].mass);
+            prop_assert_eq!(light[i].first_moment, full[i].first_moment);
+            let p = frames.axes[i].point.coords;
+            let polar: f64 = moments.iter().enumerate().skip(i + 1)
+                .map(|(k, mk)| 0.5 * mk.transformed(&frames.link_poses[k]).inertia_about(&p).trace())
+                .sum();
+            prop_assert!((light[i].polar - polar).abs() < 1e-10 * (1.0 + polar), "{} vs {}", light[i].polar, polar);
         }
     }
 
@@ -83,6 +111,15 @@ fn bad_shapes_are_typed_errors() {
     );
     assert_eq!(
         outboard_moments(&frames, &[m; 3], &mut out[..1]),
+        Err(InputError::WrongLength { input: Input::Outboard, expected: 2, got: 1 })
+    );
+    let mut light = [OutboardMass::ZERO; 2];
+    assert_eq!(
+        outboard_mass_moments(&frames, &[m, m, Moments { m: f64::NAN, ..m }], &mut light),
+        Err(InputError::NonFiniteMoments { link: 2 })
+    );
+    assert_eq!(
+        outboard_mass_moments(&frames, &[m; 3], &mut light[..1]),
         Err(InputError::WrongLength { input: Input::Outboard, expected: 2, got: 1 })
     );
     // q itself is not read by the pass (only the poses and axes it produced), so a

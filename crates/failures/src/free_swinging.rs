@@ -7,7 +7,7 @@
 //!
 //! For joint i with axis point p_i and unit axis z (world), let U_i, h*_i be the outboard
 //! mass and first moment about p_i of links i..n (physical moments; from the layer below,
-//! [`faultline_composite::outboard_moments`]) and g the gravity vector (world, m/s²). The
+//! [`faultline_composite::outboard_mass_moments`]) and g the gravity vector (world, m/s²). The
 //! outboard centre of mass is p_i + c with c = h*_i/U_i.
 //!
 //! - **Revolute i**: turning the outboard set by θ about z changes its potential energy by
@@ -61,7 +61,7 @@
 //!   past the limit q̃_i = 0 with zero gradient (the joint is pressed against the stop).
 
 use faultline_composite::check::{self, Input};
-use faultline_composite::{outboard_moments, JointErrors};
+use faultline_composite::{outboard_mass_moments, JointErrors};
 use faultline_kinematics::{Chain, Frames, JointKind, Limits, Robot};
 use faultline_moments::{link_moments, MeshPolicy, Moments, Weighting};
 use nalgebra::Vector3;
@@ -297,7 +297,7 @@ impl FreeSwinging {
     fn prepare(&self, frames: &Frames, ws: &mut Workspace) -> Result<()> {
         check_frames(self.dof(), frames, ws)?;
         ws.reset();
-        outboard_moments(frames, &self.moments, &mut ws.outboard)?;
+        outboard_mass_moments(frames, &self.moments, &mut ws.outboard)?;
         Ok(())
     }
 
@@ -349,7 +349,7 @@ impl FreeSwinging {
                 }
                 let h = ob.first_moment;
                 let h_perp = h - z * h.dot(&z);
-                let spread = (ob.mass * 0.5 * ob.inertia.trace()).max(0.0).sqrt();
+                let spread = (ob.mass * ob.polar).max(0.0).sqrt();
                 if h_perp.norm() <= tol * spread {
                     return Ok(neutral(Neutral::CentreOnAxis));
                 }

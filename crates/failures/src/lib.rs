@@ -13,7 +13,7 @@
 //! Every model reads the desired configuration's [`faultline_kinematics::Frames`] (world
 //! axes) and fills a [`faultline_composite::JointErrors`] without allocating; the
 //! free-swinging model reads the outboard sums from the same layer
-//! ([`faultline_composite::outboard_moments`]). Nothing here depends on the measures.
+//! ([`faultline_composite::outboard_mass_moments`]). Nothing here depends on the measures.
 #![forbid(unsafe_code)]
 
 pub mod calibration;

@@ -2,7 +2,7 @@
 //! and the per-joint [`Status`] a model reports beside q̃_i.
 
 use faultline_composite::check::{self, Input};
-use faultline_composite::{JointErrors, Outboard};
+use faultline_composite::{JointErrors, OutboardMass};
 use faultline_kinematics::Frames;
 
 use crate::error::Result;
@@ -88,9 +88,10 @@ impl Status {
 /// allocating.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Workspace {
-    /// Outboard quantities of the physical moments, `outboard[i-1]` about joint i's axis
-    /// point (world axes; kg, kg·m, kg·m²). Filled by the free-swinging model only.
-    pub outboard: Vec<Outboard>,
+    /// Outboard mass, first moment and polar moment of the physical moments, `outboard[i-1]`
+    /// about joint i's axis point (world axes; kg, kg·m, kg·m²). Filled by the free-swinging
+    /// model only.
+    pub outboard: Vec<OutboardMass>,
     /// What the model found for each joint, `status[i-1]` for joint i.
     pub status: Vec<Status>,
     /// Free-swinging only: the amplitude of gravity's drive on joint i — the largest
@@ -109,7 +110,7 @@ impl Workspace {
     /// ```
     pub fn new(n: usize) -> Self {
         Workspace {
-            outboard: vec![Outboard::ZERO; n],
+            outboard: vec![OutboardMass::ZERO; n],
             status: vec![Status::Healthy; n],
             gravity_load: vec![0.0; n],
         }

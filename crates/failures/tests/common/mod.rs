@@ -107,11 +107,11 @@ pub fn cases(default: u32) -> u32 {
     std::env::var("PROPTEST_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(default)
 }
 
-/// The outboard links' "spread" about joint i's axis point, √(U·tr(I*)/2) (kg·m): the
+/// The outboard links' "spread" about joint i's axis point, √(U·½ tr I*) (kg·m): the
 /// largest |h*| their masses could give; the neutral test's scale.
 pub fn spread(ws: &Workspace, i: usize) -> f64 {
     let ob = &ws.outboard[i];
-    (ob.mass * 0.5 * ob.inertia.trace()).max(0.0).sqrt()
+    (ob.mass * ob.polar).max(0.0).sqrt()
 }
 
 /// The world positions and masses of the point masses that joint i (0-based) moves.
