@@ -9,6 +9,17 @@ use faultline_moments::Moments;
 use nalgebra::{Matrix3, Vector3};
 use proptest::prelude::*;
 
+type Inertial = (f64, Vector3<f64>, Matrix3<f64>);
+
+/// Link moments from `inertials` (links 1..n), frame 0 (the base) carrying a mass too: no
+/// joint moves it, so no outboard sum may hold it.
+fn with_base(inertials: &[Inertial]) -> Vec<Moments> {
+    let base = Moments::from_inertial(3.0, Vector3::new(0.1, 0.2, 0.3), Matrix3::identity());
+    std::iter::once(base)
+        .chain(inertials.iter().map(|(m, c, i)| Moments::from_inertial(*m, *c, *i)))
+        .collect()
+}
+
 proptest! {
     /// The outboard pass equals summing each link's shifted moments directly.
     #[test]
@@ -18,9 +29,7 @@ proptest! {
     ) {
         let n = chain.dof();
         let frames = Frames::at(&chain, &q).unwrap();
-        // Frame 0 (the base) carries a mass too: no joint moves it, so no sum may hold it.
-        let base = Moments::from_inertial(3.0, Vector3::new(0.1, 0.2, 0.3), Matrix3::identity());
-        let moments: Vec<Moments> = std::iter::once(base).chain(inertials[..n].iter().map(|(m, c, i)| Moments::from_inertial(*m, *c, *i))).collect();
+        let moments = with_base(&inertials[..n]);
         let mut out = vec![Outboard::ZERO; n];
         outboard_moments(&frames, &moments, &mut out).unwrap();
         for i in 0..n {
@@ -49,8 +58,7 @@ proptest! {
     ) {
         let n = chain.dof();
         let frames = Frames::at(&chain, &q).unwrap();
-        let base = Moments::from_inertial(3.0, Vector3::new(0.1, 0.2, 0.3), Matrix3::identity());
-        let moments: Vec<Moments> = std::iter::once(base).chain(inertials[..n].iter().map(|(m, c, i)| Moments::from_inertial(*m, *c, *i))).collect();
+        let moments = with_base(&inertials[..n]);
         let mut full = vec![Outboard::ZERO; n];
         outboard_moments(&frames, &moments, &mut full).unwrap();
         let mut light = vec![OutboardMass::ZERO; n];
