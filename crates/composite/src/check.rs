@@ -180,6 +180,21 @@ pub fn length(input: Input, expected: usize, got: usize) -> Result<()> {
     Ok(())
 }
 
+/// Whether every value is finite, without a branch per value (the compiler vectorises it):
+/// the fast path of a finiteness check over an n × n gradient, the first bad index then
+/// looked for only when there is one. (For n values a scan that stops at the first bad
+/// one costs no more: `callgrind.sh` counted +22 instructions on the Panda's δ̂ with it.)
+///
+/// ```
+/// use faultline_composite::check::all_finite;
+/// assert!(all_finite(&[1.0, -2.0, f64::MAX]));
+/// assert!(!all_finite(&[1.0, f64::NAN]) && !all_finite(&[f64::NEG_INFINITY]));
+/// ```
+#[inline]
+pub fn all_finite(values: &[f64]) -> bool {
+    values.iter().fold(true, |ok, v| ok & v.is_finite())
+}
+
 /// Every value finite, or [`InputError::NonFinite`] naming the first bad one's joint
 /// (`values[i-1]` is joint i's; with `row_len = Some(n)` the values are an n × n
 /// row-major matrix and the joint is the row).

@@ -464,6 +464,9 @@ impl FailureModel for FreeSwinging {
                 self.settled_row(frames, ws, i, swing.sk, row);
             }
         }
+        if faultline_composite::check::all_finite(&out.gradient) {
+            return Ok(());
+        }
         if let Some((idx, &v)) = out.gradient.iter().enumerate().find(|(_, v)| !v.is_finite()) {
             return Err(FailuresError::NonFiniteResult {
                 joint: idx / n.max(1) + 1,
