@@ -19,4 +19,7 @@ pub mod outboard;
 
 pub use check::{Input, InputError, Quantity};
 pub use joint_errors::JointErrors;
-pub use outboard::{outboard_mass_moments, outboard_moments, outboard_moments_of, Outboard, OutboardMass};
+pub use outboard::{
+    outboard_mass_moments, outboard_mass_moments_of, outboard_moments, outboard_moments_of, Outboard,
+    OutboardMass,
+};

@@ -173,6 +173,18 @@ impl OutboardMass {
 pub fn outboard_mass_moments(frames: &Frames, moments: &[Moments], out: &mut [OutboardMass]) -> Result<()> {
     check::frames(frames)?;
     check::link_moments(moments, frames.dof())?;
+    outboard_mass_moments_of(frames, |k| moments.get(k), out)
+}
+
+/// The same pass with link k's moments given by `link(k)` for k = 1..n (`None` = an empty
+/// link), for a caller whose moments were checked once already (a model that owns them);
+/// checks only `out`'s length (n) and the frames.
+pub fn outboard_mass_moments_of<'a>(
+    frames: &Frames,
+    link: impl Fn(usize) -> Option<&'a Moments>,
+    out: &mut [OutboardMass],
+) -> Result<()> {
+    check::frames(frames)?;
     let n = frames.dof();
     check::length(Input::Outboard, n, out.len())?;
     // The same operations on mass and h as `Sym` (so h* is bit-identical to the full
@@ -189,7 +201,7 @@ pub fn outboard_mass_moments(frames: &Frames, moments: &[Moments], out: &mut [Ou
         if acc.mass != 0.0 {
             shift(&mut acc, &(at - p));
         }
-        if let Some(m) = moments.get(i) {
+        if let Some(m) = link(i) {
             let r = &frames.link_rotations[i];
             let h = &m.h;
             let rh = |b: usize| r[(b, 0)] * h.x + r[(b, 1)] * h.y + r[(b, 2)] * h.z;

@@ -61,13 +61,13 @@
 //!   past the limit q̃_i = 0 with zero gradient (the joint is pressed against the stop).
 
 use faultline_composite::check::{self, Input};
-use faultline_composite::{outboard_mass_moments, JointErrors};
+use faultline_composite::{outboard_mass_moments_of, JointErrors};
 use faultline_kinematics::{Chain, Frames, JointKind, Limits, Robot};
 use faultline_moments::{link_moments, MeshPolicy, Moments, Weighting};
 use nalgebra::Vector3;
 
 use crate::error::{FailuresError, Result};
-use crate::model::{check_frames, check_inputs, FailureModel, Neutral, Status, Stop, Workspace};
+use crate::model::{check_frames, check_joint_errors, FailureModel, Neutral, Status, Stop, Workspace};
 
 /// The default relative tolerance of the neutral tests (see the module docs).
 pub const DEFAULT_TOLERANCE: f64 = 1e-9;
@@ -297,7 +297,8 @@ impl FreeSwinging {
     fn prepare(&self, frames: &Frames, ws: &mut Workspace) -> Result<()> {
         check_frames(self.dof(), frames, ws)?;
         ws.reset();
-        outboard_mass_moments(frames, &self.moments, &mut ws.outboard)?;
+        // the moments were checked once, by `new` (every constructor's way in)
+        outboard_mass_moments_of(frames, |k| self.moments.get(k), &mut ws.outboard)?;
         Ok(())
     }
 
@@ -449,8 +450,8 @@ impl FailureModel for FreeSwinging {
 
     fn evaluate(&self, frames: &Frames, ws: &mut Workspace, out: &mut JointErrors) -> Result<()> {
         let n = self.dof();
-        check_inputs(n, frames, ws, out)?;
-        self.prepare(frames, ws)?;
+        self.prepare(frames, ws)?; // checks the frames and the workspace
+        check_joint_errors(n, out)?;
         out.gradient.fill(0.0);
         for i in 0..n {
             let swing = self.swing(frames, ws, i)?;

@@ -197,6 +197,11 @@ pub fn failed_configuration(desired: &[f64], index: usize, errors: &JointErrors)
 /// Checks the shapes of everything a model's `evaluate` receives, and that q is finite.
 pub(crate) fn check_inputs(n: usize, frames: &Frames, ws: &Workspace, out: &JointErrors) -> Result<()> {
     check_frames(n, frames, ws)?;
+    check_joint_errors(n, out)
+}
+
+/// Checks the output's shape against n joints.
+pub(crate) fn check_joint_errors(n: usize, out: &JointErrors) -> Result<()> {
     check::length(Input::JointErrors, n, out.value.len())?;
     check::length(Input::JointErrorGradient, n * n, out.gradient.len())?;
     Ok(())
