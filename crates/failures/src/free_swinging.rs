@@ -382,36 +382,28 @@ impl FreeSwinging {
         let z: Vector3<f64> = frames.axes[i].direction.into_inner();
         let h = ws.outboard[i].first_moment;
         let inv_r2 = 1.0 / (s * s + k * k);
-        // ∂s, ∂k as dot products with per-row vectors (scalar triple products rearranged):
-        // j < i turns g by dg = g × z_j (in joint i's view): ∂s = z·(h × dg) = dg·(z × h),
-        // ∂k = h·dg − (h·z)(dg·z) = dg·h_⊥; j > i moves h by dh: ∂s = z·(dh × g) = dh·(g × z),
-        // ∂k = dh·g − (dh·z)(g·z) = dh·g_⊥
-        let z_cross_h = z.cross(&h);
-        let h_perp = h - z * h.dot(&z);
-        let g_cross_z = g.cross(&z);
-        let g_perp = g - z * g.dot(&z);
+        // q̃_i = atan2(s, k), so ∂q̃_i = (k ∂s − s ∂k)/(s² + k²). A joint j < i turns g by
+        // dg = g × z_j (in joint i's view): ∂s = z·(h × dg) = dg·(z × h), ∂k = dg·h_⊥; a
+        // joint j > i moves h by dh: ∂s = z·(dh × g) = dh·(g × z), ∂k = dh·g_⊥. Either way
+        // the entry is one dot product with a per-row vector.
+        let before = (z.cross(&h) * k - (h - z * h.dot(&z)) * s) * inv_r2;
+        let after = (g.cross(&z) * k - (g - z * g.dot(&z)) * s) * inv_r2;
         let joints = frames.axes.iter().zip(&frames.kinds).zip(&ws.outboard);
         for (j, (d, ((axis, kind), ob))) in row.iter_mut().zip(joints).enumerate() {
             let zj: Vector3<f64> = axis.direction.into_inner();
-            let (ds, dk) = if j < i {
+            *d = if j < i {
                 match kind {
-                    JointKind::Prismatic => (0.0, 0.0),
-                    JointKind::Revolute => {
-                        let dg = g.cross(&zj);
-                        (dg.dot(&z_cross_h), dg.dot(&h_perp))
-                    }
+                    JointKind::Prismatic => 0.0,
+                    JointKind::Revolute => g.cross(&zj).dot(&before),
                 }
             } else if j == i {
-                *d = -1.0;
-                continue;
+                -1.0
             } else {
-                let dh = match kind {
-                    JointKind::Revolute => zj.cross(&ob.first_moment),
-                    JointKind::Prismatic => zj * ob.mass,
-                };
-                (dh.dot(&g_cross_z), dh.dot(&g_perp))
+                match kind {
+                    JointKind::Revolute => zj.cross(&ob.first_moment).dot(&after),
+                    JointKind::Prismatic => (zj * ob.mass).dot(&after),
+                }
             };
-            *d = (k * ds - s * dk) * inv_r2;
         }
     }
 }
