@@ -106,32 +106,9 @@ pub fn outboard_moments_of<'a>(
     link: impl Fn(usize) -> Option<&'a Moments>,
     out: &mut [Outboard],
 ) -> Result<()> {
-    check::frames(frames)?;
-    let n = frames.dof();
-    check::length(Input::Outboard, n, out.len())?;
-    // The accumulator about the previous joint's axis point `at`, its inertia kept as the
-    // six entries of a symmetric matrix (the hot loop of every measure: no 3×3 products
-    // that compute both triangles).
-    let mut acc = Sym::ZERO;
-    let mut at = Point3::origin();
-    for i in (1..=n).rev() {
-        let p = frames.axes[i - 1].point;
-        if acc.mass != 0.0 {
-            acc.shift(&(at - p));
-        }
-        if let Some(m) = link(i) {
-            let mut l = Sym::of_link(frames, i, m);
-            let o = Point3::from(frames.link_poses[i].translation.vector);
-            // a URDF joint's axis point is its link's origin: no shift
-            if o != p {
-                l.shift(&(o - p));
-            }
-            acc.add(&l);
-        }
-        at = p;
-        out[i - 1] = acc.outboard();
-    }
-    Ok(())
+    // The inertia kept as the six entries of a symmetric matrix (the hot loop of every
+    // measure: no 3×3 products that compute both triangles).
+    backward_pass::<Sym>(frames, link, out)
 }
 
 /// The links i..n's mass, first moment and polar second moment about joint i's axis point
@@ -184,44 +161,99 @@ pub fn outboard_mass_moments_of<'a>(
     link: impl Fn(usize) -> Option<&'a Moments>,
     out: &mut [OutboardMass],
 ) -> Result<()> {
+    backward_pass::<OutboardMass>(frames, link, out)
+}
+
+/// A set of link moments as the backward pass accumulates it (world axes, about a point).
+trait Accumulator: Copy {
+    /// What the pass writes per joint.
+    type Out;
+    const ZERO: Self;
+    fn mass(&self) -> f64;
+    /// Link k's moments (link frame k) in world axes about frame k's origin.
+    fn of_link(frames: &Frames, k: usize, m: &Moments) -> Self;
+    /// The same set seen from a point `d` = a − b away (reference moved from a to b).
+    fn shift(&mut self, d: &Vector3<f64>);
+    fn add(&mut self, other: &Self);
+    fn out(&self) -> Self::Out;
+}
+
+/// The backward pass (25)-(30), child into parent: `out[i-1]` = links i..n about joint i's
+/// axis point, link k's moments from `link(k)`; checks the frames and `out`'s length.
+#[inline(always)]
+fn backward_pass<'a, A: Accumulator>(
+    frames: &Frames,
+    link: impl Fn(usize) -> Option<&'a Moments>,
+    out: &mut [A::Out],
+) -> Result<()> {
     check::frames(frames)?;
     let n = frames.dof();
     check::length(Input::Outboard, n, out.len())?;
-    // The same operations on mass and h as `Sym` (so h* is bit-identical to the full
-    // pass's); the polar moment shifts as J_b = J_a + 2 d·h_a + m|d|², d = a − b.
-    let shift = |acc: &mut OutboardMass, d: &Vector3<f64>| {
-        let (m, h) = (acc.mass, acc.first_moment);
-        acc.polar += 2.0 * d.dot(&h) + m * d.norm_squared();
-        acc.first_moment += d * m;
-    };
-    let mut acc = OutboardMass::ZERO;
+    // the accumulator about the previous joint's axis point `at`
+    let mut acc = A::ZERO;
     let mut at = Point3::origin();
     for i in (1..=n).rev() {
         let p = frames.axes[i - 1].point;
-        if acc.mass != 0.0 {
-            shift(&mut acc, &(at - p));
+        if acc.mass() != 0.0 {
+            acc.shift(&(at - p));
         }
         if let Some(m) = link(i) {
-            let r = &frames.link_rotations[i];
-            let h = &m.h;
-            let rh = |b: usize| r[(b, 0)] * h.x + r[(b, 1)] * h.y + r[(b, 2)] * h.z;
-            let mut l = OutboardMass {
-                mass: m.m,
-                first_moment: Vector3::new(rh(0), rh(1), rh(2)),
-                polar: 0.5 * m.inertia.trace(),
-            };
+            let mut l = A::of_link(frames, i, m);
             let o = Point3::from(frames.link_poses[i].translation.vector);
+            // a URDF joint's axis point is its link's origin: no shift
             if o != p {
-                shift(&mut l, &(o - p));
+                l.shift(&(o - p));
             }
-            acc.mass += l.mass;
-            acc.first_moment += l.first_moment;
-            acc.polar += l.polar;
+            acc.add(&l);
         }
         at = p;
-        out[i - 1] = acc;
+        out[i - 1] = acc.out();
     }
     Ok(())
+}
+
+/// The mass pass: the same operations on mass and h as [`Sym`] (so h* is bit-identical to
+/// the full pass's); the polar moment J shifts as J_b = J_a + 2 d·h_a + m|d|², d = a − b,
+/// and a link's is ½ tr of its inertia, which the rotation keeps.
+impl Accumulator for OutboardMass {
+    type Out = OutboardMass;
+    const ZERO: OutboardMass = OutboardMass::ZERO;
+
+    #[inline(always)]
+    fn mass(&self) -> f64 {
+        self.mass
+    }
+
+    #[inline(always)]
+    fn of_link(frames: &Frames, k: usize, m: &Moments) -> OutboardMass {
+        let r = &frames.link_rotations[k];
+        let h = &m.h;
+        let rh = |b: usize| r[(b, 0)] * h.x + r[(b, 1)] * h.y + r[(b, 2)] * h.z;
+        OutboardMass {
+            mass: m.m,
+            first_moment: Vector3::new(rh(0), rh(1), rh(2)),
+            polar: 0.5 * m.inertia.trace(),
+        }
+    }
+
+    #[inline(always)]
+    fn shift(&mut self, d: &Vector3<f64>) {
+        let (m, h) = (self.mass, self.first_moment);
+        self.polar += 2.0 * d.dot(&h) + m * d.norm_squared();
+        self.first_moment += d * m;
+    }
+
+    #[inline(always)]
+    fn add(&mut self, o: &OutboardMass) {
+        self.mass += o.mass;
+        self.first_moment += o.first_moment;
+        self.polar += o.polar;
+    }
+
+    #[inline(always)]
+    fn out(&self) -> OutboardMass {
+        *self
+    }
 }
 
 /// Mass, first moment and a symmetric inertia as its six distinct entries (world axes):
@@ -308,5 +340,36 @@ impl Sym {
             first_moment: self.h,
             inertia: Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz),
         }
+    }
+}
+
+/// The full pass's accumulator: the inherent methods above.
+impl Accumulator for Sym {
+    type Out = Outboard;
+    const ZERO: Sym = Sym::ZERO;
+
+    #[inline(always)]
+    fn mass(&self) -> f64 {
+        self.mass
+    }
+
+    #[inline(always)]
+    fn of_link(frames: &Frames, k: usize, m: &Moments) -> Sym {
+        Sym::of_link(frames, k, m)
+    }
+
+    #[inline(always)]
+    fn shift(&mut self, d: &Vector3<f64>) {
+        Sym::shift(self, d)
+    }
+
+    #[inline(always)]
+    fn add(&mut self, other: &Sym) {
+        Sym::add(self, other)
+    }
+
+    #[inline(always)]
+    fn out(&self) -> Outboard {
+        self.outboard()
     }
 }

@@ -422,12 +422,6 @@ struct Sample {
     d: f64,
 }
 
-impl Sample {
-    fn at(tau: f64, q: Vec<f64>, f: f64, d: f64) -> Sample {
-        Sample { tau, q, f, d }
-    }
-}
-
 /// How far f's change between two samples is from the trapezoid of its derivative along
 /// the chord: O(Δs³) where f is smooth, O(Δs·Δf′) at a kink, the jump's size at a jump.
 fn trapezoid_mismatch(lo: &Sample, hi: &Sample) -> f64 {
@@ -456,7 +450,7 @@ fn locate_jump(
         let x = 0.5 * (lo.tau + hi.tau);
         let Some(qx) = tr.chart(&a, &b, x)? else { return Ok(None) };
         let (f, d) = along(tr, c, &qx, reference, grad, t)?;
-        let mid = Sample::at(x, qx, f, d);
+        let mid = Sample { tau: x, q: qx, f, d };
         let (left, right) = (trapezoid_mismatch(&lo, &mid), trapezoid_mismatch(&mid, &hi));
         if left.max(right) <= tolerance {
             return Ok(None);
@@ -633,7 +627,8 @@ pub fn analyze_loop(
         } else {
             // No bracket, but f may still jump inside the segment (∇f·t of one sign on both
             // sides of the jump): each side that is a one-sided local extremum is a candidate.
-            let ends = (Sample::at(0.0, a, fs[k], da), Sample::at(1.0, b, fs[kb], db));
+            let ends =
+                (Sample { tau: 0.0, q: a, f: fs[k], d: da }, Sample { tau: 1.0, q: b, f: fs[kb], d: db });
             let reference = &trace.tangents[k];
             let Some((lo, hi)) =
                 locate_jump(&mut tr, criterion, ends, reference, jump_tolerance, &mut grad, &mut t)?
