@@ -10,7 +10,7 @@ cd "$here/../.."
 cargo build --quiet --release -p faultline-peers --bin faultline-calls
 bin="${CARGO_TARGET_DIR:-target}/release/faultline-calls"
 cases=("$@")
-[ ${#cases[@]} -gt 0 ] || cases=(fk fk_jacobian delta_values delta_gradients free_swinging_tick)
+[ ${#cases[@]} -gt 0 ] || cases=(fk fk_jacobian delta_values delta_values_at delta_gradients free_swinging_tick)
 count() { valgrind --tool=callgrind --callgrind-out-file=/dev/null "$bin" "$1" "$2" 2>&1 | sed -n 's/.*refs: *//p' | tr -d ,; }
 printf '%-20s %s\n' case "instructions per call (git $(git rev-parse --short HEAD))"
 for c in "${cases[@]}"; do

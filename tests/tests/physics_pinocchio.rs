@@ -1,9 +1,11 @@
 //! Identity 5: with ρ the links' mass density (URDF `<inertial>`), φ = path length and a
 //! 1 rad bound, δ̂_i equals M_ii of Pinocchio's CRBA for the vendored Franka Panda
-//! (`fixtures/reference/panda_pinocchio.json`, made by `fixtures/reference/pinocchio_reference.py`).
+//! (`fixtures/reference/panda_pinocchio.json`, made by `fixtures/reference/pinocchio_reference.py`),
+//! both from the frames and straight from q ([`multi_object_measures_at`]).
 
+use faultline_composite::LocalChain;
 use faultline_kinematics::{Frames, LoadOptions, Robot};
-use faultline_measures::{multi_object_measures, Measures, PathLength, Workspace};
+use faultline_measures::{multi_object_measures, multi_object_measures_at, Measures, PathLength, Workspace};
 use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use faultline_tests::{floats, panda_urdf, reference_json};
 
@@ -18,22 +20,28 @@ fn panda_delta_hat_equals_crba_diagonal() {
     let errors = faultline_tests::constant_errors(&[1.0; 7]).unwrap();
     let mut ws = Workspace::new(n);
     let mut out = Measures::new(n);
+    let mut fused = Measures::new(n);
+    let local = LocalChain::new(&robot.chain);
+    // every Panda joint placement is a right angle: the pass turns nothing but the joints
+    assert_eq!(local.permutations(), 2 * n - 1);
     let configs = reference["configurations"].as_array().unwrap();
     assert!(configs.len() >= 20);
     for (c, config) in configs.iter().enumerate() {
         let q = floats(&config["q"]);
         let frames = Frames::at(&robot.chain, &q).unwrap();
         multi_object_measures(&frames, &moments, &PathLength, &errors, &mut ws, &mut out).unwrap();
+        multi_object_measures_at(&local, &q, &moments, &PathLength, &errors, &mut ws, &mut fused).unwrap();
         let mass = config["mass_matrix"].as_array().unwrap();
         for i in 0..n {
             let mii = mass[i].as_array().unwrap()[i].as_f64().unwrap();
-            let rel = (out.value[i] - mii).abs() / mii.abs();
-            assert!(
-                rel < 1e-9,
-                "configuration {c}, joint {}: δ̂ {} vs M_ii {mii} (rel {rel:e})",
-                i + 1,
-                out.value[i]
-            );
+            for (how, value) in [("from the frames", out.value[i]), ("straight from q", fused.value[i])] {
+                let rel = (value - mii).abs() / mii.abs();
+                assert!(
+                    rel < 1e-9,
+                    "configuration {c}, joint {}: δ̂ {how} {value} vs M_ii {mii} (rel {rel:e})",
+                    i + 1
+                );
+            }
         }
     }
 }

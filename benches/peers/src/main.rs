@@ -11,9 +11,11 @@ use std::hint::black_box;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use faultline_composite::JointErrors;
+use faultline_composite::{JointErrors, LocalChain};
 use faultline_kinematics::Frames;
-use faultline_measures::{multi_object_measures, EuclideanDistance, Measures, PathLength, Phi, Workspace};
+use faultline_measures::{
+    multi_object_measures, multi_object_measures_at, EuclideanDistance, Measures, PathLength, Phi, Workspace,
+};
 use faultline_peers::{configurations, k_arm, panda_urdf, repo, time_case, Faultline, Stats, Timing};
 use nalgebra::{Matrix6xX, Point3};
 use serde_json::{json, Value};
@@ -198,6 +200,27 @@ fn main() -> Res<()> {
                 t,
             ),
         );
+        let local = LocalChain::new(&fl.chain);
+        put(
+            "faultline.delta_values_at",
+            time_case(
+                |k| {
+                    multi_object_measures_at(
+                        &local,
+                        black_box(&qs[k]),
+                        &fl.moments,
+                        &PathLength,
+                        &errors,
+                        &mut ws,
+                        &mut out,
+                    )
+                    .unwrap();
+                    black_box(out.value[0]);
+                },
+                nq,
+                t,
+            ),
+        );
         for (name, phi) in [
             ("faultline.delta_values", &PathLength as &dyn Phi),
             ("faultline.delta_values_euclidean", &EuclideanDistance),
@@ -283,7 +306,7 @@ fn main() -> Res<()> {
     }
 
     // The table: (case, faultline, k, Pinocchio, the Pinocchio function).
-    let rows: [(&str, &str, Option<&str>, &str, &str); 5] = [
+    let rows: [(&str, &str, Option<&str>, &str, &str); 6] = [
         (
             "FK (hand pose)",
             "faultline.fk",
@@ -306,6 +329,7 @@ fn main() -> Res<()> {
             "computeJointJacobians",
         ),
         ("FK + all-joint δ̂", "faultline.fk_delta_values", None, "pinocchio.crba", "crba"),
+        ("all-joint δ̂ straight from q", "faultline.delta_values_at", None, "pinocchio.crba", "crba"),
         ("all-joint δ̂ (frames given)", "faultline.delta_values", None, "pinocchio.crba", "crba"),
     ];
     let machine = format!("{}; load average {load_before} before, {} after", machine(), load_average());
@@ -356,10 +380,11 @@ fn main() -> Res<()> {
         _ => "not run".into(),
     };
     println!(
-        "issue 12 targets (medians): FK + Jacobian ≥ 5× faster than k: {}; all-joint δ̂ faster than Pinocchio's crba: FK + δ̂ {}, δ̂ alone (frames given) {}",
+        "issue 12 targets (medians): FK + Jacobian ≥ 5× faster than k: {}; all-joint δ̂ faster than Pinocchio's crba: FK + δ̂ {}, δ̂ alone (frames given) {}, δ̂ straight from q {}",
         target(med("k.fk_jacobian"), med("faultline.fk_jacobian"), 5.0),
         target(med("pinocchio.crba"), med("faultline.fk_delta_values"), 1.0),
         target(med("pinocchio.crba"), med("faultline.delta_values"), 1.0),
+        target(med("pinocchio.crba"), med("faultline.delta_values_at"), 1.0),
     );
     println!("checks: {}", serde_json::to_string(&checks)?);
 

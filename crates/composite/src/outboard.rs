@@ -259,15 +259,22 @@ impl Accumulator for OutboardMass {
 /// Mass, first moment and a symmetric inertia as its six distinct entries (world axes):
 /// the outboard pass's working form.
 #[derive(Debug, Clone, Copy)]
-struct Sym {
-    mass: f64,
-    h: Vector3<f64>,
+pub(crate) struct Sym {
+    pub(crate) mass: f64,
+    pub(crate) h: Vector3<f64>,
     /// xx, yy, zz, xy, xz, yz.
-    i: [f64; 6],
+    pub(crate) i: [f64; 6],
 }
 
 impl Sym {
-    const ZERO: Sym = Sym { mass: 0.0, h: Vector3::new(0.0, 0.0, 0.0), i: [0.0; 6] };
+    pub(crate) const ZERO: Sym = Sym { mass: 0.0, h: Vector3::new(0.0, 0.0, 0.0), i: [0.0; 6] };
+
+    /// A link's moments in its own frame, about that frame's origin.
+    #[inline(always)]
+    pub(crate) fn of_moments(m: &Moments) -> Sym {
+        let i = &m.inertia;
+        Sym { mass: m.m, h: m.h, i: [i[(0, 0)], i[(1, 1)], i[(2, 2)], i[(0, 1)], i[(0, 2)], i[(1, 2)]] }
+    }
 
     /// Link k's moments (link frame k) in world axes about frame k's origin: h → R h and
     /// I → R I Rᵀ, each of its six entries once.
@@ -308,7 +315,7 @@ impl Sym {
     /// The same set seen from a point `d` = a − b away (reference moved from a to b):
     /// I += (2 d·h + m|d|²)E − d hᵀ − h dᵀ − m d dᵀ, h += m d — [`Outboard::shifted`].
     #[inline(always)]
-    fn shift(&mut self, d: &Vector3<f64>) {
+    pub(crate) fn shift(&mut self, d: &Vector3<f64>) {
         let (m, h) = (self.mass, self.h);
         let s = 2.0 * d.dot(&h) + m * d.norm_squared();
         let md = d * m;
@@ -324,7 +331,7 @@ impl Sym {
     }
 
     #[inline(always)]
-    fn add(&mut self, o: &Sym) {
+    pub(crate) fn add(&mut self, o: &Sym) {
         self.mass += o.mass;
         self.h += o.h;
         for (a, b) in self.i.iter_mut().zip(&o.i) {

@@ -7,10 +7,11 @@ mod common;
 use common::{json, keys};
 use serde_json::Value;
 
-const CASES: [&str; 7] = [
+const CASES: [&str; 8] = [
     "fk",
     "fk_jacobian",
     "delta_values",
+    "delta_values_at",
     "delta_gradients",
     "delta_gradients_fd",
     "free_swinging_tick",
@@ -72,7 +73,7 @@ fn a_users_robot_is_benched_alone_and_a_task_it_cannot_hold_is_skipped_with_the_
     let cases = v["cases"].as_array().unwrap();
     assert!(cases.iter().all(|c| c["n"] == 3));
     let names: Vec<&str> = cases.iter().map(|c| c["name"].as_str().unwrap()).collect();
-    assert_eq!(names, &CASES[..6]);
+    assert_eq!(names, &CASES[..7]);
     let skipped = v["skipped"].as_array().unwrap();
     assert_eq!(skipped.len(), 1);
     assert_eq!(skipped[0]["name"], "gp_step");

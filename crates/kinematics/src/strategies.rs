@@ -2,7 +2,9 @@
 
 use proptest::prelude::*;
 
-use crate::chain::{Chain, JointKind};
+use nalgebra::{Isometry3, Quaternion, Translation3, Unit, UnitQuaternion, Vector3};
+
+use crate::chain::{Chain, Joint, JointKind, LinkBody};
 use crate::dh::{dh_chain, DhLink};
 
 /// A random D-H link: a, d in [-1, 1] m, α, θ in [-π, π], revolute with probability 3/4.
@@ -16,6 +18,67 @@ pub fn dh_link() -> impl Strategy<Value = DhLink> {
 pub fn dh_chain_of(min: usize, max: usize) -> impl Strategy<Value = Chain> {
     proptest::collection::vec(dh_link(), min..=max)
         .prop_map(|links| dh_chain("random", &links).expect("finite random D-H parameters"))
+}
+
+/// A random constant placement: translation in [-1, 1]³ m; rotation the identity, a URDF
+/// `rpy` of multiples of π/2 (as a URDF loader computes it, so cos(π/2) = 6·10⁻¹⁷, not 0),
+/// or any rotation, each with probability 1/3.
+pub fn placement() -> impl Strategy<Value = Isometry3<f64>> {
+    let t = (-1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64);
+    let quarter_turns = (0..4i32, 0..4i32, 0..4i32);
+    let any = (-1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64);
+    (t, 0..3u8, quarter_turns, any).prop_map(|((x, y, z), pick, (r, p, w), (a, b, c, d))| {
+        let half_pi = std::f64::consts::FRAC_PI_2;
+        let q = Quaternion::new(a, b, c, d);
+        let rotation = match pick {
+            0 => UnitQuaternion::identity(),
+            1 => {
+                UnitQuaternion::from_euler_angles(r as f64 * half_pi, p as f64 * half_pi, w as f64 * half_pi)
+            }
+            _ if q.norm() > 1e-3 => UnitQuaternion::from_quaternion(q),
+            _ => UnitQuaternion::identity(),
+        };
+        Isometry3::from_parts(Translation3::new(x, y, z), rotation)
+    })
+}
+
+/// A random joint axis: ±x, ±y or ±z (half the time), else any unit vector.
+pub fn axis() -> impl Strategy<Value = Unit<Vector3<f64>>> {
+    (0..12u8, -1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64).prop_map(|(pick, x, y, z)| {
+        let sign = if pick % 2 == 0 { 1.0 } else { -1.0 };
+        match pick / 2 {
+            0 => Unit::new_normalize(Vector3::x() * sign),
+            1 => Unit::new_normalize(Vector3::y() * sign),
+            2 => Unit::new_normalize(Vector3::z() * sign),
+            _ if Vector3::new(x, y, z).norm() > 1e-3 => Unit::new_normalize(Vector3::new(x, y, z)),
+            _ => Vector3::z_axis(),
+        }
+    })
+}
+
+/// A random chain of `min..=max` joints in the general form of [`Joint`]: each with a
+/// random `before` ([`placement`]), a random [`axis`], an `after` that is the identity (as
+/// in a URDF) or a random placement, each with probability 1/2, and revolute with
+/// probability 3/4.
+pub fn joint_chain_of(min: usize, max: usize) -> impl Strategy<Value = Chain> {
+    let joint = (placement(), axis(), placement(), any::<bool>(), 0..4u8);
+    proptest::collection::vec(joint, min..=max).prop_map(|joints| {
+        let n = joints.len();
+        let joints = joints
+            .into_iter()
+            .enumerate()
+            .map(|(i, (before, axis, after, urdf, k))| Joint {
+                name: format!("joint{}", i + 1),
+                kind: if k == 0 { JointKind::Prismatic } else { JointKind::Revolute },
+                limits: None,
+                before,
+                axis,
+                after: if urdf { Isometry3::identity() } else { after },
+            })
+            .collect();
+        let bodies = (0..=n).map(|k| LinkBody { name: format!("link{k}"), ..Default::default() }).collect();
+        Chain::new("random", joints, bodies, Isometry3::identity()).expect("finite random joints, unit axes")
+    })
 }
 
 /// A random chain and a random configuration for it (q in [-π, π] rad or [-1, 1] m).

@@ -28,7 +28,7 @@ pub use cost::weighted_cost;
 pub use error::{MeasuresError, Result};
 pub use multi::{
     gradient_threads, measure, multi_object_gradient_row, multi_object_gradients, multi_object_measures,
-    Measures, Objects, Workspace, PARALLEL_FROM,
+    multi_object_measures_at, Measures, Objects, Workspace, PARALLEL_FROM,
 };
 pub use object::{object_gradients, object_measures};
 pub use phi::{EuclideanDistance, PathLength, Phi, PhiKind};

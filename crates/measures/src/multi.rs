@@ -2,7 +2,9 @@
 //! and every gradient ∇δ̂_i in O(n²) (32)-(36).
 
 use faultline_composite::check::{self, Input, InputError, Quantity};
-use faultline_composite::{outboard_moments_of, JointErrors, Outboard};
+use faultline_composite::{
+    outboard_axial_moments, outboard_moments_of, AxialMoments, JointErrors, LocalChain, Outboard,
+};
 use faultline_kinematics::{Frames, JointKind};
 use faultline_moments::Moments;
 use nalgebra::Vector3;
@@ -17,6 +19,8 @@ pub struct Workspace {
     pub outboard: Vec<Outboard>,
     /// Per joint j, what every gradient row i < j reads of it (see `gradients_from_outboard`).
     terms: JointTerms,
+    /// The axial moments of the last [`multi_object_measures_at`] call, joint i's at `[i-1]`.
+    axial: Vec<AxialMoments>,
 }
 
 /// What ∂(ẑ_i·I*_i ẑ_i)/∂q_j (34) needs of each revolute joint j, computed once for all
@@ -130,13 +134,18 @@ impl Workspace {
     /// assert!(ws.check(7).is_ok() && ws.check(6).is_err());
     /// ```
     pub fn new(n: usize) -> Self {
-        Workspace { outboard: vec![Outboard::ZERO; n], terms: JointTerms::new(n) }
+        Workspace {
+            outboard: vec![Outboard::ZERO; n],
+            terms: JointTerms::new(n),
+            axial: vec![AxialMoments::ZERO; n],
+        }
     }
 
     /// Checks that this workspace was made for an n-joint chain (Pinocchio's
     /// `checkData`): every measure calls it at the door.
     pub fn check(&self, n: usize) -> Result<()> {
         check::length(Input::Workspace, n, self.terms.n())?;
+        check::length(Input::Workspace, n, self.axial.len())?;
         Ok(check::length(Input::Workspace, n, self.outboard.len())?)
     }
 }
@@ -285,6 +294,52 @@ pub fn multi_object_measures(
     out: &mut Measures,
 ) -> Result<()> {
     measure(frames, Objects::AllLinks(moments), phi, errors, ws, out, false)
+}
+
+/// δ̂_i for all joints i at configuration `q` (rad or m per joint) straight from the chain,
+/// with no [`Frames`]: the same values as [`multi_object_measures`] at `Frames::at(chain,
+/// q)` (to rounding), from one backward pass in the joints' own frames
+/// ([`faultline_composite::outboard_axial_moments`]) — the forward kinematics fused away.
+/// Fills `out.value`; `out.gradient` is not touched.
+///
+/// ```
+/// use faultline_composite::{JointErrors, LocalChain};
+/// use faultline_kinematics::{dh_chain, DhLink};
+/// use faultline_measures::{multi_object_measures_at, Measures, PathLength, Workspace};
+/// use faultline_moments::Moments;
+/// use nalgebra::{Matrix3, Vector3};
+/// let chain = LocalChain::new(&dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap());
+/// let bob = Moments::from_inertial(1.0, Vector3::zeros(), Matrix3::zeros());
+/// let errors = JointErrors::new(vec![0.5, 0.5], vec![0.0; 4]).unwrap();
+/// let (mut ws, mut out) = (Workspace::new(2), Measures::new(2));
+/// multi_object_measures_at(&chain, &[0.0, 0.0], &[Moments::default(), bob, bob], &PathLength, &errors, &mut ws, &mut out).unwrap();
+/// assert!((out.value[0] - 0.25 * 5.0).abs() < 1e-12); // q̃² (1² + 2²)
+/// ```
+pub fn multi_object_measures_at(
+    chain: &LocalChain,
+    q: &[f64],
+    moments: &[Moments],
+    phi: &dyn Phi,
+    errors: &JointErrors,
+    ws: &mut Workspace,
+    out: &mut Measures,
+) -> Result<()> {
+    let n = chain.dof();
+    errors.check_values(n)?;
+    ws.check(n)?;
+    out.check(n)?;
+    outboard_axial_moments(chain, q, moments, &mut ws.axial)?;
+    for (i, ((v, a), kind)) in out.value.iter_mut().zip(&ws.axial).zip(chain.kinds()).enumerate() {
+        let e = errors.value[i];
+        *v = match kind {
+            JointKind::Revolute => phi.value(e) * a.about_axis,
+            JointKind::Prismatic => e * e * a.mass,
+        };
+    }
+    match out.value.iter().position(|v| !v.is_finite()) {
+        None => Ok(()),
+        Some(i) => Err(MeasuresError::NonFiniteResult { joint: i + 1 }),
+    }
 }
 
 /// δ̂_i and ∇δ̂_i for all joints in O(n²) (32)-(36); `out.value` is filled too.

@@ -2,12 +2,12 @@
 
 mod common;
 
-use common::{brute_e2, chain_moments, close, scene};
-use faultline_composite::JointErrors;
-use faultline_kinematics::Frames;
+use common::{brute_e2, chain_moments, close, cloud, scene, Cloud};
+use faultline_composite::{JointErrors, LocalChain};
+use faultline_kinematics::{Chain, Frames};
 use faultline_measures::{
-    multi_object_gradient_row, multi_object_gradients, multi_object_measures, object_measures,
-    EuclideanDistance, Measures, PathLength, Phi, Workspace, PARALLEL_FROM,
+    multi_object_gradient_row, multi_object_gradients, multi_object_measures, multi_object_measures_at,
+    object_measures, EuclideanDistance, Measures, PathLength, Phi, Workspace, PARALLEL_FROM,
 };
 use faultline_moments::Moments;
 use proptest::prelude::*;
@@ -36,6 +36,19 @@ fn synthetic_errors(bounds: &[f64], q: &[f64]) -> JointErrors {
     e
 }
 
+/// A chain of the general joint form, a configuration, per-link clouds and error magnitudes.
+fn general_scene(min: usize, max: usize) -> impl Strategy<Value = (Chain, Vec<f64>, Vec<Cloud>, Vec<f64>)> {
+    faultline_kinematics::strategies::joint_chain_of(min, max).prop_flat_map(|chain| {
+        let n = chain.dof();
+        (
+            Just(chain),
+            proptest::collection::vec(-3.1..3.1f64, n),
+            proptest::collection::vec(cloud(), n),
+            proptest::collection::vec(-1.5..1.5f64, n),
+        )
+    })
+}
+
 proptest! {
     /// Identity 1: δ̂_i equals direct summation of ρ·e_i² over the points, the points moved
     /// by the true rotation/translation of joint i (exact for point clouds), both φ.
@@ -55,6 +68,32 @@ proptest! {
                     }
                 }
                 prop_assert!(close(got[i], brute, 1e-10, 1e-12), "joint {}: {} vs brute {}", i + 1, got[i], brute);
+            }
+        }
+    }
+
+    /// Identity 1 for the values straight from q ([`multi_object_measures_at`], no frames):
+    /// brute force over chains of every joint form (right-angle and arbitrary placements,
+    /// any axis, `after` the identity or not), both φ.
+    #[test]
+    fn values_straight_from_q_equal_brute_force((chain, q, clouds, bounds) in general_scene(1, 10)) {
+        let n = chain.dof();
+        let frames = Frames::at(&chain, &q).unwrap();
+        let moments = chain_moments(&clouds);
+        let errors = JointErrors { value: bounds.clone(), gradient: vec![0.0; n * n] };
+        let local = LocalChain::new(&chain);
+        let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+        for (phi, euclid) in [(&EuclideanDistance as &dyn Phi, true), (&PathLength as &dyn Phi, false)] {
+            multi_object_measures_at(&local, &q, &moments, phi, &errors, &mut ws, &mut out).unwrap();
+            for i in 0..n {
+                let mut brute = 0.0;
+                for (k, cloud) in clouds.iter().enumerate().skip(i) {
+                    for (p, w) in cloud {
+                        let x = frames.link_poses[k + 1] * p;
+                        brute += w * brute_e2(&frames, i, bounds[i], &x, euclid);
+                    }
+                }
+                prop_assert!(close(out.value[i], brute, 1e-10, 1e-12), "joint {}: {} vs brute {}", i + 1, out.value[i], brute);
             }
         }
     }
@@ -212,6 +251,36 @@ fn bad_input_gets_typed_errors() {
             "with gradients: {with_gradients}"
         );
     }
+    // The values straight from q: the same checks at the door, and q's own.
+    let local = LocalChain::new(&chain);
+    let at =
+        |q: &[f64], moments: &[Moments], errors: &JointErrors, ws: &mut Workspace, out: &mut Measures| {
+            multi_object_measures_at(&local, q, moments, &PathLength, errors, ws, out)
+        };
+    assert!(at(&[0.1, 0.2], &[m; 3], &ok, &mut ws, &mut out).is_ok());
+    assert!(wrong(at(&[0.1], &[m; 3], &ok, &mut ws, &mut out), Input::Configuration));
+    assert!(matches!(
+        at(&[0.1, f64::INFINITY], &[m; 3], &ok, &mut ws, &mut out),
+        Err(MeasuresError::Input(InputError::NonFinite { quantity: Quantity::JointValue, joint: 2, .. }))
+    ));
+    assert!(wrong(at(&[0.1, 0.2], &[m, m], &ok, &mut ws, &mut out), Input::LinkMoments));
+    assert!(matches!(
+        at(&[0.1, 0.2], &[m, m, bad], &ok, &mut ws, &mut out),
+        Err(MeasuresError::Input(InputError::NonFiniteMoments { link: 2 }))
+    ));
+    assert!(wrong(at(&[0.1, 0.2], &[m; 3], &one, &mut ws, &mut out), Input::JointErrors));
+    assert!(matches!(
+        at(&[0.1, 0.2], &[m; 3], &nan, &mut ws, &mut out),
+        Err(MeasuresError::Input(InputError::NonFinite { quantity: Quantity::JointError, joint: 2, .. }))
+    ));
+    assert!(wrong(at(&[0.1, 0.2], &[m; 3], &ok, &mut small, &mut out), Input::Workspace));
+    assert!(wrong(at(&[0.1, 0.2], &[m; 3], &ok, &mut ws, &mut short), Input::MeasureValues));
+    // finite inputs whose product overflows: a typed error, not an infinite value
+    let huge = Moments { m: 1e308, ..m };
+    assert!(matches!(
+        at(&[0.1, 0.2], &[m, huge, huge], &ok, &mut ws, &mut out),
+        Err(MeasuresError::NonFiniteResult { joint: 1 })
+    ));
 }
 
 /// A hand-computed case: two unit links in a plane, unit point masses at the link ends,

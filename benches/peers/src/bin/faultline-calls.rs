@@ -2,22 +2,25 @@
 //! cycling the 64 configurations `faultline-peers` times, for an instruction count under
 //! callgrind (`benches/peers/callgrind.sh` runs it at two N and divides the difference, so
 //! the URDF and moment loading cancel). Cases: `fk`, `fk_jacobian`, `delta_values`
-//! (calibration q̃ = 0.1, Euclidean φ, frames given), `delta_gradients` (the same, ∇δ̂ too),
+//! (calibration q̃ = 0.1, Euclidean φ, frames given), `delta_values_at` (the same values
+//! straight from q, no frames), `delta_gradients` (the same, ∇δ̂ too),
 //! `free_swinging_tick` (FK, free-swinging q̃ and ∇q̃, δ̂ and ∇δ̂ with path-length φ).
 
 use std::hint::black_box;
 
-use faultline_composite::JointErrors;
+use faultline_composite::{JointErrors, LocalChain};
 use faultline_failures::{FailureModel, FreeSwinging, Workspace as FailureWorkspace};
 use faultline_kinematics::{Frames, LoadOptions, Robot};
 use faultline_measures::{
-    multi_object_gradients, multi_object_measures, EuclideanDistance, Measures, PathLength, Workspace,
+    multi_object_gradients, multi_object_measures, multi_object_measures_at, EuclideanDistance, Measures,
+    PathLength, Workspace,
 };
 use faultline_peers::{configurations, panda_urdf, Faultline, BASE, TIP};
 use nalgebra::{Matrix6xX, Point3};
 
 /// The cases, in the order `callgrind.sh` counts them.
-const CASES: [&str; 5] = ["fk", "fk_jacobian", "delta_values", "delta_gradients", "free_swinging_tick"];
+const CASES: [&str; 6] =
+    ["fk", "fk_jacobian", "delta_values", "delta_values_at", "delta_gradients", "free_swinging_tick"];
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -36,6 +39,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut jac = Matrix6xX::zeros(n);
     let calibration = JointErrors::new(vec![0.1; n], vec![0.0; n * n])?;
     let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+    let local = LocalChain::new(chain);
     let (mut fws, mut swing) = (FailureWorkspace::new(n), JointErrors::zeros(n));
     for k in 0..calls {
         let (q, given) = (black_box(&qs[k % qs.len()]), black_box(&all[k % all.len()]));
@@ -48,6 +52,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             }
             "delta_values" => multi_object_measures(
                 given,
+                &fl.moments,
+                &EuclideanDistance,
+                &calibration,
+                &mut ws,
+                &mut out,
+            )?,
+            "delta_values_at" => multi_object_measures_at(
+                &local,
+                q,
                 &fl.moments,
                 &EuclideanDistance,
                 &calibration,

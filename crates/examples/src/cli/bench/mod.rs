@@ -13,12 +13,12 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::time::Instant;
 
-use faultline_composite::JointErrors;
+use faultline_composite::{JointErrors, LocalChain};
 use faultline_failures::{Calibration, FailureModel, Workspace as FailureWorkspace};
 use faultline_kinematics::{Chain, Frames, LoadOptions, Robot};
 use faultline_measures::{
-    multi_object_gradients, multi_object_measures, EuclideanDistance, Measures, PathLength, Phi, PhiKind,
-    Workspace,
+    multi_object_gradients, multi_object_measures, multi_object_measures_at, EuclideanDistance, Measures,
+    PathLength, Phi, PhiKind, Workspace,
 };
 use faultline_moments::Moments;
 use faultline_redundancy::{
@@ -33,10 +33,11 @@ use robots::{BenchRobot, Missing};
 use timing::{human, Plan, Timing};
 
 /// The cases, in output order.
-pub const CASES: [&str; 7] = [
+pub const CASES: [&str; 8] = [
     "fk",
     "fk_jacobian",
     "delta_values",
+    "delta_values_at",
     "delta_gradients",
     "delta_gradients_fd",
     "free_swinging_tick",
@@ -322,6 +323,15 @@ fn run_case(case: &'static str, r: &BenchRobot, plan: &Plan) -> CliResult<Outcom
             black_box(&out.value);
             Ok(())
         })?,
+        "delta_values_at" => {
+            // the same values straight from q: no frames, the forward pass fused away
+            let local = LocalChain::new(chain);
+            timing::time(plan, || {
+                multi_object_measures_at(&local, black_box(q), moments, phi, &errors, &mut ws, &mut out)?;
+                black_box(&out.value);
+                Ok(())
+            })?
+        }
         "delta_gradients" => timing::time(plan, || {
             multi_object_gradients(black_box(&frames), moments, phi, &errors, &mut ws, &mut out)?;
             black_box(&out.gradient);

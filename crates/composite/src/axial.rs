@@ -1,0 +1,316 @@
+//! The outboard moments about each joint's own axis, straight from q: the backward pass of
+//! [`outboard`](crate::outboard) run in the joints' own frames (Pinocchio's `crba`: each
+//! child's composite moments carried into its parent's frame by the constant joint
+//! placement and the joint's motion), with no forward kinematics at all.
+//!
+//! What the values of the multi-object measure (26), (31) read of links i..n is U_i and
+//! ẑ_i·I*_i ẑ_i, and neither depends on where joint i sits in the world. In a frame whose z
+//! is joint i's axis and whose origin is on it, ẑ·I*ẑ is one entry, a revolute joint's
+//! motion is a turn about z (≈ 20 flops on the six entries of a symmetric tensor, against
+//! ≈ 75 for a world rotation R I Rᵀ), and a URDF's constant joint placements, whose `rpy`
+//! are nearly always multiples of 90°, are signed permutations: no arithmetic at all.
+
+use faultline_kinematics::{Chain, JointKind};
+use faultline_moments::Moments;
+use nalgebra::{Isometry3, Matrix3, UnitQuaternion, Vector3};
+
+use crate::check::{self, Input, Quantity, Result};
+use crate::outboard::Sym;
+
+/// Links i..n seen from joint i's axis: what the values of the multi-object measure read.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AxialMoments {
+    /// U_i = Σ_{k≥i} m_k (27) (kg for physical moments).
+    pub mass: f64,
+    /// ẑ_i·I*_i ẑ_i = Σ_{k≥i} ∫ρ ‖(x − p_i) × ẑ_i‖² dω (26): the second moment of links i..n
+    /// about joint i's axis line (ρ-units × m²); the same number as
+    /// [`Outboard::about_axis`](crate::Outboard::about_axis) of joint i's world direction.
+    pub about_axis: f64,
+}
+
+impl AxialMoments {
+    /// Nothing: zero mass and moment.
+    pub const ZERO: AxialMoments = AxialMoments { mass: 0.0, about_axis: 0.0 };
+}
+
+/// A chain's constant joint placements, each in the previous joint's own frame: the
+/// constant model of [`outboard_axial_moments`], made once per chain (Pinocchio's
+/// `Model::jointPlacements`). Made from a [`Chain`] and not updated with it: remake it if
+/// the chain is edited.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LocalChain {
+    joints: Vec<LocalJoint>,
+    kinds: Vec<JointKind>,
+}
+
+/// Joint i's constant data. Its frame G_i is the joint frame after the joint's motion,
+/// turned so that z is the axis; J_i is the same frame before the motion.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct LocalJoint {
+    kind: JointKind,
+    /// Link i's frame into G_i: where the link's moments are added.
+    link: Rigid,
+    /// J_i into G_{i-1}, the previous joint's frame (the identity for joint 1, never read).
+    parent: Rigid,
+}
+
+/// Entries within this of 0 or ±1 make a rotation a signed permutation: URDF's `rpy` of
+/// ±π/2 gives cos = 6.1·10⁻¹⁷, not 0, and a product of a few such rotations ~10⁻¹⁶.
+const SNAP: f64 = 16.0 * f64::EPSILON;
+
+/// A constant rotation R, as the pass applies it to a set of moments.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Turn {
+    /// R = E.
+    Identity,
+    /// Row a of R is ±e_π(a): (R I Rᵀ)_ab = s_a s_b I_π(a)π(b) and (R h)_a = s_a h_π(a);
+    /// the six entries (xx, yy, zz, xy, xz, yz) come from `from` with `sign`, h from
+    /// `h_from` with `h_sign`.
+    Permutation { from: [usize; 6], sign: [f64; 6], h_from: [usize; 3], h_sign: [f64; 3] },
+    /// Any other rotation.
+    General(Matrix3<f64>),
+}
+
+/// The row and column of each of the six entries xx, yy, zz, xy, xz, yz.
+const ENTRIES: [(usize, usize); 6] = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)];
+
+/// Which of the six entries holds (a, b) of a symmetric matrix.
+fn entry(a: usize, b: usize) -> usize {
+    match (a.min(b), a.max(b)) {
+        (0, 0) => 0,
+        (1, 1) => 1,
+        (2, 2) => 2,
+        (0, 1) => 3,
+        (0, 2) => 4,
+        _ => 5,
+    }
+}
+
+impl Turn {
+    /// `r` as a signed permutation if every entry is within [`SNAP`] of 0 or ±1 (and taken
+    /// as exactly that), else as it is.
+    fn of(r: &Matrix3<f64>) -> Turn {
+        let mut column = [0usize; 3];
+        let mut sign = [1.0f64; 3];
+        for a in 0..3 {
+            let ones: Vec<usize> = (0..3).filter(|&b| (r[(a, b)].abs() - 1.0).abs() <= SNAP).collect();
+            let zeros = (0..3).filter(|&b| r[(a, b)].abs() <= SNAP).count();
+            if ones.len() != 1 || zeros != 2 {
+                return Turn::General(*r);
+            }
+            column[a] = ones[0];
+            sign[a] = r[(a, ones[0])].signum();
+        }
+        if column == [0, 1, 2] && sign == [1.0; 3] {
+            return Turn::Identity;
+        }
+        let mut from = [0; 6];
+        let mut entry_sign = [1.0; 6];
+        for (e, &(a, b)) in ENTRIES.iter().enumerate() {
+            from[e] = entry(column[a], column[b]);
+            entry_sign[e] = sign[a] * sign[b];
+        }
+        Turn::Permutation { from, sign: entry_sign, h_from: column, h_sign: sign }
+    }
+
+    /// `s` turned: h → R h, I → R I Rᵀ.
+    #[inline(always)]
+    fn apply(&self, s: &mut Sym) {
+        match self {
+            Turn::Identity => {}
+            Turn::Permutation { from, sign, h_from, h_sign } => {
+                let (i, h) = (s.i, s.h);
+                s.i = std::array::from_fn(|e| sign[e] * i[from[e]]);
+                s.h = Vector3::new(
+                    h_sign[0] * h[h_from[0]],
+                    h_sign[1] * h[h_from[1]],
+                    h_sign[2] * h[h_from[2]],
+                );
+            }
+            Turn::General(r) => {
+                let [xx, yy, zz, xy, xz, yz] = s.i;
+                let i = Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz);
+                // A = R I, then (R I Rᵀ)_ab = A_a · R_b for the six entries
+                let a = r * i;
+                let dot = |p: usize, q: usize| {
+                    a[(p, 0)] * r[(q, 0)] + a[(p, 1)] * r[(q, 1)] + a[(p, 2)] * r[(q, 2)]
+                };
+                s.i = [dot(0, 0), dot(1, 1), dot(2, 2), dot(0, 1), dot(0, 2), dot(1, 2)];
+                s.h = r * s.h;
+            }
+        }
+    }
+}
+
+/// A constant rigid placement x ↦ R x + t of one frame in another.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Rigid {
+    turn: Turn,
+    /// t, m: the placed frame's origin in the other frame (`None` for the origin itself).
+    offset: Option<Vector3<f64>>,
+}
+
+impl Rigid {
+    fn of(iso: &Isometry3<f64>) -> Rigid {
+        let t = iso.translation.vector;
+        Rigid {
+            turn: Turn::of(iso.rotation.to_rotation_matrix().matrix()),
+            offset: (t != Vector3::zeros()).then_some(t),
+        }
+    }
+
+    /// `s`, given in the placed frame about its origin, in the other frame about that
+    /// frame's origin.
+    #[inline(always)]
+    fn apply(&self, s: &mut Sym) {
+        self.turn.apply(s);
+        if let Some(t) = &self.offset {
+            s.shift(t);
+        }
+    }
+}
+
+/// A rotation taking z to unit `axis` (the joint frame turned so that z is the axis).
+fn z_to(axis: &Vector3<f64>) -> UnitQuaternion<f64> {
+    UnitQuaternion::rotation_between(&Vector3::z(), axis)
+        .unwrap_or_else(|| UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI))
+}
+
+/// `s` (about the origin, in G) in J, where G = J turned by `(c, s)` = (cos q, sin q) about
+/// z: x_J = R_z(q) x_G. With a = (xx + yy)/2, b = (xx − yy)/2 and the double angle
+/// (c₂, s₂): xx' = a + b c₂ − xy s₂, yy' = a − b c₂ + xy s₂, xy' = b s₂ + xy c₂.
+#[inline(always)]
+fn turn_z(acc: &mut Sym, (s, c): (f64, f64)) {
+    let [xx, yy, zz, xy, xz, yz] = acc.i;
+    let (c2, s2) = (c * c - s * s, 2.0 * s * c);
+    let (a, b) = (0.5 * (xx + yy), 0.5 * (xx - yy));
+    let (bc, xs) = (b * c2, xy * s2);
+    acc.i = [a + bc - xs, a - bc + xs, zz, b * s2 + xy * c2, c * xz - s * yz, s * xz + c * yz];
+    let h = acc.h;
+    acc.h = Vector3::new(c * h.x - s * h.y, s * h.x + c * h.y, h.z);
+}
+
+impl LocalChain {
+    /// The constant placements of `chain`'s joints, each in the previous joint's frame.
+    ///
+    /// ```
+    /// use faultline_composite::LocalChain;
+    /// use faultline_kinematics::{dh_chain, DhLink};
+    /// let chain = dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
+    /// assert_eq!(LocalChain::new(&chain).dof(), 2);
+    /// ```
+    pub fn new(chain: &Chain) -> LocalChain {
+        let turned: Vec<Isometry3<f64>> = chain
+            .joints
+            .iter()
+            .map(|j| Isometry3::from_parts(Default::default(), z_to(&j.axis.into_inner())))
+            .collect();
+        let joints = chain
+            .joints
+            .iter()
+            .enumerate()
+            .map(|(i, j)| {
+                let w = &turned[i];
+                let parent = if i == 0 {
+                    Isometry3::identity()
+                } else {
+                    turned[i - 1].inverse() * chain.joints[i - 1].after * j.before * w
+                };
+                LocalJoint {
+                    kind: j.kind,
+                    link: Rigid::of(&(w.inverse() * j.after)),
+                    parent: Rigid::of(&parent),
+                }
+            })
+            .collect();
+        LocalChain { joints, kinds: chain.joints.iter().map(|j| j.kind).collect() }
+    }
+
+    /// Number of joints n.
+    pub fn dof(&self) -> usize {
+        self.joints.len()
+    }
+
+    /// The joint kinds, joint i's at `[i-1]`.
+    pub fn kinds(&self) -> &[JointKind] {
+        &self.kinds
+    }
+
+    /// How many of the constant placements (2n − 1: each joint's link, each joint after
+    /// the first in its parent) are signed permutations or the identity, the cases that
+    /// cost no rotation arithmetic.
+    pub fn permutations(&self) -> usize {
+        let cheap = |r: &Rigid| !matches!(r.turn, Turn::General(_));
+        self.joints.iter().map(|j| cheap(&j.link) as usize).sum::<usize>()
+            + self.joints.iter().skip(1).map(|j| cheap(&j.parent) as usize).sum::<usize>()
+    }
+}
+
+/// Fills `out[i-1]` with U_i and ẑ_i·I*_i ẑ_i of links i..n (27), (26) for every joint i at
+/// configuration `q` (rad or m per joint), in O(n) and without forward kinematics: the
+/// backward pass of [`outboard_moments`](crate::outboard_moments) in the joints' own frames.
+/// `moments` has n + 1 entries, link k's at `[k]` in link frame k (the base's at `[0]` is
+/// checked but not read). Checks q (n finite values), the moments and `out`'s length.
+///
+/// ```
+/// use faultline_composite::{outboard_axial_moments, AxialMoments, LocalChain};
+/// use faultline_kinematics::{dh_chain, DhLink};
+/// use faultline_moments::Moments;
+/// use nalgebra::{Matrix3, Vector3};
+/// let chain = LocalChain::new(&dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap());
+/// let bob = Moments::from_inertial(1.0, Vector3::zeros(), Matrix3::zeros());
+/// let mut out = [AxialMoments::ZERO; 2];
+/// outboard_axial_moments(&chain, &[0.3, 0.0], &[Moments::default(), bob, bob], &mut out).unwrap();
+/// assert_eq!(out[0].mass, 2.0);
+/// assert!((out[0].about_axis - 5.0).abs() < 1e-12); // 1² + 2²: the bobs 1 m and 2 m out
+/// assert!((out[1].about_axis - 1.0).abs() < 1e-12);
+/// ```
+pub fn outboard_axial_moments(
+    chain: &LocalChain,
+    q: &[f64],
+    moments: &[Moments],
+    out: &mut [AxialMoments],
+) -> Result<()> {
+    let n = chain.dof();
+    check::length(Input::Configuration, n, q.len())?;
+    check::finite(Quantity::JointValue, q, None)?;
+    check::link_moments(moments, n)?;
+    outboard_axial_moments_of(chain, q, |k| moments.get(k), out)
+}
+
+/// The same pass with link k's moments given by `link(k)` for k = 1..n (`None` = an empty
+/// link), for a caller that checked q and the moments already; checks the lengths of q and
+/// `out` only.
+pub fn outboard_axial_moments_of<'a>(
+    chain: &LocalChain,
+    q: &[f64],
+    link: impl Fn(usize) -> Option<&'a Moments>,
+    out: &mut [AxialMoments],
+) -> Result<()> {
+    let n = chain.dof();
+    check::length(Input::Configuration, n, q.len())?;
+    check::length(Input::Outboard, n, out.len())?;
+    // links i..n in joint i's turned frame G_i, about its origin (on the axis)
+    let mut acc = Sym::ZERO;
+    for (i, (joint, (&qi, slot))) in chain.joints.iter().zip(q.iter().zip(out.iter_mut())).enumerate().rev() {
+        if let Some(m) = link(i + 1) {
+            let mut l = Sym::of_moments(m);
+            joint.link.apply(&mut l);
+            acc.add(&l);
+        }
+        *slot = AxialMoments { mass: acc.mass, about_axis: acc.i[2] };
+        if i > 0 {
+            // into J_i by the joint's motion, then into G_{i-1} by its constant placement
+            match joint.kind {
+                JointKind::Revolute => {
+                    // from the half angle, which needs no argument reduction for |q| < π/2
+                    let (s, c) = libm::sincos(0.5 * qi);
+                    turn_z(&mut acc, (2.0 * s * c, (c - s) * (c + s)))
+                }
+                JointKind::Prismatic => acc.shift(&Vector3::new(0.0, 0.0, qi)),
+            }
+            joint.parent.apply(&mut acc);
+        }
+    }
+    Ok(())
+}
