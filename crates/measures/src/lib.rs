@@ -4,7 +4,8 @@
 //! - [`phi`]: the point-error shape φ — path length (2), Euclidean distance (3), or yours.
 //! - [`point`]: the point error e_i (1)-(4).
 //! - [`multi`]: the multi-object measure δ̂_i for all i in O(n) (22)-(31) and all gradients in O(n²) (32)-(36);
-//!   [`measure`] over any [`Objects`] (all links, or one object) is the one evaluation behind every measure.
+//!   [`measure`] over any [`Objects`] (all links, or one object) is the one evaluation behind every measure;
+//!   [`multi_object_measures_at`] the values straight from q, without [`faultline_kinematics::Frames`].
 //! - [`object`]: the single-object measure o_i(Ω_k) (7), (14), (15) and its gradient (16)-(21).
 //! - [`cost`]: costs over several anticipated failures, f = Σ w_i δ̂_i, and their gradients.
 //!
