@@ -2,6 +2,9 @@
 //! the world-axes outboard pass at `Frames::at(chain, q)` — itself checked against direct
 //! sums in `outboard.rs` — on random chains of every joint form, and its typed errors.
 
+mod common;
+
+use common::{with_base, Inertial};
 use faultline_composite::{
     outboard_axial_moments, outboard_axial_moments_of, outboard_moments, AxialMoments, Input, InputError,
     LocalChain, Outboard, Quantity,
@@ -10,16 +13,6 @@ use faultline_kinematics::{dh_chain, Chain, DhLink, Frames};
 use faultline_moments::Moments;
 use nalgebra::{Matrix3, Vector3};
 use proptest::prelude::*;
-
-type Inertial = (f64, Vector3<f64>, Matrix3<f64>);
-
-/// Link moments from `inertials` (links 1..n) after a heavy base, which no joint moves.
-fn with_base(inertials: &[Inertial]) -> Vec<Moments> {
-    let base = Moments::from_inertial(3.0, Vector3::new(0.1, 0.2, 0.3), Matrix3::identity());
-    std::iter::once(base)
-        .chain(inertials.iter().map(|(m, c, i)| Moments::from_inertial(*m, *c, *i)))
-        .collect()
-}
 
 /// Checks every joint's U_i and ẑ_i·I*_i ẑ_i of the axial pass against the world pass; the
 /// tolerance scales with Σ_{k≥i} (tr I_k + m_k |p_k − p_i|²), the size of the terms

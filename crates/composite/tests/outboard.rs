@@ -1,6 +1,9 @@
 //! The outboard pass (25)-(30) against direct sums of each link's moments moved to the
 //! world and shifted to the joint's axis point, and its typed input errors.
 
+mod common;
+
+use common::with_base;
 use faultline_composite::{
     outboard_mass_moments, outboard_moments, outboard_moments_of, Input, InputError, Outboard, OutboardMass,
 };
@@ -8,17 +11,6 @@ use faultline_kinematics::Frames;
 use faultline_moments::Moments;
 use nalgebra::{Matrix3, Vector3};
 use proptest::prelude::*;
-
-type Inertial = (f64, Vector3<f64>, Matrix3<f64>);
-
-/// Link moments from `inertials` (links 1..n), frame 0 (the base) carrying a mass too: no
-/// joint moves it, so no outboard sum may hold it.
-fn with_base(inertials: &[Inertial]) -> Vec<Moments> {
-    let base = Moments::from_inertial(3.0, Vector3::new(0.1, 0.2, 0.3), Matrix3::identity());
-    std::iter::once(base)
-        .chain(inertials.iter().map(|(m, c, i)| Moments::from_inertial(*m, *c, *i)))
-        .collect()
-}
 
 proptest! {
     /// The outboard pass equals summing each link's shifted moments directly.

@@ -330,11 +330,7 @@ pub fn multi_object_measures_at(
     out.check(n)?;
     outboard_axial_moments(chain, q, moments, &mut ws.axial)?;
     for (i, ((v, a), kind)) in out.value.iter_mut().zip(&ws.axial).zip(chain.kinds()).enumerate() {
-        let e = errors.value[i];
-        *v = match kind {
-            JointKind::Revolute => phi.value(e) * a.about_axis,
-            JointKind::Prismatic => e * e * a.mass,
-        };
+        *v = joint_value(*kind, phi, errors.value[i], a.about_axis, a.mass);
     }
     match out.value.iter().position(|v| !v.is_finite()) {
         None => Ok(()),
@@ -363,11 +359,22 @@ fn values_from_outboard(
     value: &mut [f64],
 ) {
     for (i, v) in value.iter_mut().enumerate() {
-        let q = errors.value[i];
-        *v = match frames.kinds[i] {
-            JointKind::Revolute => phi.value(q) * outboard[i].about_axis(&frames.axes[i].direction),
-            JointKind::Prismatic => q * q * outboard[i].mass,
+        let ob = &outboard[i];
+        let about_axis = match frames.kinds[i] {
+            JointKind::Revolute => ob.about_axis(&frames.axes[i].direction),
+            JointKind::Prismatic => 0.0,
         };
+        *v = joint_value(frames.kinds[i], phi, errors.value[i], about_axis, ob.mass);
+    }
+}
+
+/// One joint's δ̂ from its error `e` and links i..n's moment about its axis (revolute,
+/// (26): φ(q̃)·ẑ·I*ẑ) or their mass (prismatic, (31): q̃²·U).
+#[inline(always)]
+fn joint_value(kind: JointKind, phi: &dyn Phi, e: f64, about_axis: f64, mass: f64) -> f64 {
+    match kind {
+        JointKind::Revolute => phi.value(e) * about_axis,
+        JointKind::Prismatic => e * e * mass,
     }
 }
 
