@@ -44,14 +44,17 @@ pub struct LocalChain {
 }
 
 /// Joint i's constant data. Its frame G_i is the joint frame after the joint's motion,
-/// turned so that z is the axis; J_i is the same frame before the motion.
+/// turned so that z is the axis; J_i is the same frame before the motion; F_i is link i's
+/// frame. Each set of moments is carried F_i → G_i → J_i → F_{i-1}: one placement on each
+/// side of the motion, one of which is the identity for a z axis (a URDF's `after`, a
+/// D-H joint's `before`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct LocalJoint {
     kind: JointKind,
-    /// Link i's frame into G_i: where the link's moments are added.
-    link: Rigid,
-    /// J_i into G_{i-1}, the previous joint's frame (the identity for joint 1, never read).
-    parent: Rigid,
+    /// F_i into G_i (the turned `after`⁻¹ side): links i..n, link i's moments added in F_i.
+    to_joint: Rigid,
+    /// J_i into F_{i-1} (the `before` side; the identity for joint 1, never read).
+    to_link: Rigid,
 }
 
 /// Entries within this of 0 or ±1 make a rotation a signed permutation: URDF's `rpy` of
@@ -127,19 +130,19 @@ impl Turn {
                     h_sign[2] * h[h_from[2]],
                 );
             }
-            Turn::General(r) => {
-                let [xx, yy, zz, xy, xz, yz] = s.i;
-                let i = Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz);
-                // A = R I, then (R I Rᵀ)_ab = A_a · R_b for the six entries
-                let a = r * i;
-                let dot = |p: usize, q: usize| {
-                    a[(p, 0)] * r[(q, 0)] + a[(p, 1)] * r[(q, 1)] + a[(p, 2)] * r[(q, 2)]
-                };
-                s.i = [dot(0, 0), dot(1, 1), dot(2, 2), dot(0, 1), dot(0, 2), dot(1, 2)];
-                s.h = r * s.h;
-            }
+            Turn::General(r) => *s = turned(r, s),
         }
     }
+}
+
+/// `s` turned by a general rotation `r`: h → R h, I → R I Rᵀ (A = R I, then
+/// (R I Rᵀ)_ab = A_a · R_b for the six entries).
+#[inline(always)]
+fn turned(r: &Matrix3<f64>, s: &Sym) -> Sym {
+    let [xx, yy, zz, xy, xz, yz] = s.i;
+    let a = r * Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz);
+    let dot = |p: usize, q: usize| a[(p, 0)] * r[(q, 0)] + a[(p, 1)] * r[(q, 1)] + a[(p, 2)] * r[(q, 2)];
+    Sym { mass: s.mass, h: r * s.h, i: [dot(0, 0), dot(1, 1), dot(2, 2), dot(0, 1), dot(0, 2), dot(1, 2)] }
 }
 
 /// A constant rigid placement x ↦ R x + t of one frame in another.
@@ -208,19 +211,12 @@ impl LocalChain {
         let joints = chain
             .joints
             .iter()
+            .zip(&turned)
             .enumerate()
-            .map(|(i, j)| {
-                let w = &turned[i];
-                let parent = if i == 0 {
-                    Isometry3::identity()
-                } else {
-                    turned[i - 1].inverse() * chain.joints[i - 1].after * j.before * w
-                };
-                LocalJoint {
-                    kind: j.kind,
-                    link: Rigid::of(&(w.inverse() * j.after)),
-                    parent: Rigid::of(&parent),
-                }
+            .map(|(i, (j, w))| LocalJoint {
+                kind: j.kind,
+                to_joint: Rigid::of(&(w.inverse() * j.after)),
+                to_link: Rigid::of(&if i == 0 { Isometry3::identity() } else { j.before * w }),
             })
             .collect();
         LocalChain { joints, kinds: chain.joints.iter().map(|j| j.kind).collect() }
@@ -236,13 +232,13 @@ impl LocalChain {
         &self.kinds
     }
 
-    /// How many of the constant placements (2n − 1: each joint's link, each joint after
-    /// the first in its parent) are signed permutations or the identity, the cases that
-    /// cost no rotation arithmetic.
+    /// How many of the constant placements (2n − 1: each link frame in its joint's frame,
+    /// each joint frame after the first in the previous link's) are signed permutations or
+    /// the identity, the cases that cost no rotation arithmetic.
     pub fn permutations(&self) -> usize {
         let cheap = |r: &Rigid| !matches!(r.turn, Turn::General(_));
-        self.joints.iter().map(|j| cheap(&j.link) as usize).sum::<usize>()
-            + self.joints.iter().skip(1).map(|j| cheap(&j.parent) as usize).sum::<usize>()
+        self.joints.iter().map(|j| cheap(&j.to_joint) as usize).sum::<usize>()
+            + self.joints.iter().skip(1).map(|j| cheap(&j.to_link) as usize).sum::<usize>()
     }
 }
 
@@ -290,17 +286,17 @@ pub fn outboard_axial_moments_of<'a>(
     let n = chain.dof();
     check::length(Input::Configuration, n, q.len())?;
     check::length(Input::Outboard, n, out.len())?;
-    // links i..n in joint i's turned frame G_i, about its origin (on the axis)
+    // links i+1..n in link i's frame F_i, about its origin
     let mut acc = Sym::ZERO;
     for (i, (joint, (&qi, slot))) in chain.joints.iter().zip(q.iter().zip(out.iter_mut())).enumerate().rev() {
         if let Some(m) = link(i + 1) {
-            let mut l = Sym::of_moments(m);
-            joint.link.apply(&mut l);
-            acc.add(&l);
+            acc.add(&Sym::of_moments(m));
         }
+        // links i..n in joint i's turned frame G_i, about its origin (on the axis)
+        joint.to_joint.apply(&mut acc);
         *slot = AxialMoments { mass: acc.mass, about_axis: acc.i[2] };
         if i > 0 {
-            // into J_i by the joint's motion, then into G_{i-1} by its constant placement
+            // into J_i by the joint's motion, then into F_{i-1} by its constant placement
             match joint.kind {
                 JointKind::Revolute => {
                     // from the half angle, which needs no argument reduction for |q| < π/2
@@ -309,7 +305,7 @@ pub fn outboard_axial_moments_of<'a>(
                 }
                 JointKind::Prismatic => acc.shift(&Vector3::new(0.0, 0.0, qi)),
             }
-            joint.parent.apply(&mut acc);
+            joint.to_link.apply(&mut acc);
         }
     }
     Ok(())

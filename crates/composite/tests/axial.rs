@@ -117,10 +117,10 @@ fn right_angle_dh_placements_are_permutations() {
         assert_eq!(compare(&chain, &q, &with_base(&inertials)), 5);
     }
     // a general twist is not a permutation, and is still right: joint 1's α = 0.7 is in
-    // link 1's placement and in joint 2's parent placement; only link 2's (α = 0) is cheap
+    // link 1's placement in joint 1's frame only (joint 2's `before` is the identity)
     let twisted =
         dh_chain("twisted", &[DhLink::revolute(0.3, 0.1, 0.7), DhLink::revolute(0.2, 0.0, 0.0)]).unwrap();
-    assert_eq!(LocalChain::new(&twisted).permutations(), 1);
+    assert_eq!(LocalChain::new(&twisted).permutations(), 2);
     assert_eq!(compare(&twisted, &[0.4, -0.9], &with_base(&inertials[..2])), 2);
 }
 
