@@ -124,8 +124,16 @@ impl Frames {
         let mut r = t.rotation.to_rotation_matrix().into_inner();
         self.link_poses[0] = t;
         self.link_rotations[0] = r;
-        for (i, j) in chain.joints.iter().enumerate() {
-            self.kinds[i] = j.kind;
+        // one zip over the joints and every per-joint output (their lengths were checked
+        // by `update`, or set by `new`): no bounds check per access
+        let outputs = self
+            .kinds
+            .iter_mut()
+            .zip(self.axes.iter_mut())
+            .zip(self.q.iter())
+            .zip(self.link_poses[1..].iter_mut().zip(self.link_rotations[1..].iter_mut()));
+        for (j, (((kind, axis_out), &qi), (pose, rotation))) in chain.joints.iter().zip(outputs) {
+            *kind = j.kind;
             // D-H joints have `before = I`, URDF joints `after = I`: skip the identity
             // products; `before`'s translation is turned by the previous link's matrix
             // (15 flops, against 30 for a quaternion)
@@ -138,23 +146,23 @@ impl Frames {
             let axis = j.axis.into_inner();
             let z_axis = axis == Vector3::z();
             let direction = if z_axis { z_of(&joint_frame.rotation) } else { joint_frame.rotation * axis };
-            self.axes[i] = Axis {
+            *axis_out = Axis {
                 point: Point3::from(joint_frame.translation.vector),
                 direction: UnitVector3::new_unchecked(direction),
             };
             // the joint's motion, without multiplying by its zero translation or unit rotation
             t = joint_frame;
             match j.kind {
-                JointKind::Revolute if z_axis => t.rotation = turn_z(&t.rotation, self.q[i]),
-                JointKind::Revolute => t.rotation *= turn(&j.axis, self.q[i]),
-                JointKind::Prismatic => t.translation.vector += direction * self.q[i],
+                JointKind::Revolute if z_axis => t.rotation = turn_z(&t.rotation, qi),
+                JointKind::Revolute => t.rotation *= turn(&j.axis, qi),
+                JointKind::Prismatic => t.translation.vector += direction * qi,
             }
             if !is_identity(&j.after) {
                 t *= j.after;
             }
             r = t.rotation.to_rotation_matrix().into_inner();
-            self.link_poses[i + 1] = t;
-            self.link_rotations[i + 1] = r;
+            *pose = t;
+            *rotation = r;
         }
         self.tool_pose = t * chain.tool;
     }
