@@ -71,7 +71,7 @@ impl Outboard {
     /// Link k's moments (given in link frame k) in world axes, seen from frame k's origin.
     #[inline]
     pub fn of_link(frames: &Frames, k: usize, m: &Moments) -> Outboard {
-        Sym::of_link(frames, k, m).outboard()
+        Sym::of_link(&frames.link_rotations[k], m).outboard()
     }
 }
 
@@ -170,8 +170,9 @@ trait Accumulator: Copy {
     type Out;
     const ZERO: Self;
     fn mass(&self) -> f64;
-    /// Link k's moments (link frame k) in world axes about frame k's origin.
-    fn of_link(frames: &Frames, k: usize, m: &Moments) -> Self;
+    /// A link's moments (in its frame, whose world rotation is `r`) in world axes about
+    /// the frame's origin.
+    fn of_link(r: &Matrix3<f64>, m: &Moments) -> Self;
     /// The same set seen from a point `d` = a − b away (reference moved from a to b).
     fn shift(&mut self, d: &Vector3<f64>);
     fn add(&mut self, other: &Self);
@@ -192,14 +193,18 @@ fn backward_pass<'a, A: Accumulator>(
     // the accumulator about the previous joint's axis point `at`
     let mut acc = A::ZERO;
     let mut at = Point3::origin();
-    for i in (1..=n).rev() {
-        let p = frames.axes[i - 1].point;
+    // joint i's axis, link i's pose and rotation and joint i's output zipped, last joint
+    // first (the lengths were checked above): no bounds checks
+    let links = frames.link_poses[1..].iter().zip(&frames.link_rotations[1..]);
+    let joints = frames.axes.iter().zip(links).zip(out.iter_mut()).enumerate().rev();
+    for (index, ((axis, (pose, rotation)), slot)) in joints {
+        let p = axis.point;
         if acc.mass() != 0.0 {
             acc.shift(&(at - p));
         }
-        if let Some(m) = link(i) {
-            let mut l = A::of_link(frames, i, m);
-            let o = Point3::from(frames.link_poses[i].translation.vector);
+        if let Some(m) = link(index + 1) {
+            let mut l = A::of_link(rotation, m);
+            let o = Point3::from(pose.translation.vector);
             // a URDF joint's axis point is its link's origin: no shift
             if o != p {
                 l.shift(&(o - p));
@@ -207,7 +212,7 @@ fn backward_pass<'a, A: Accumulator>(
             acc.add(&l);
         }
         at = p;
-        out[i - 1] = acc.out();
+        *slot = acc.out();
     }
     Ok(())
 }
@@ -225,8 +230,7 @@ impl Accumulator for OutboardMass {
     }
 
     #[inline(always)]
-    fn of_link(frames: &Frames, k: usize, m: &Moments) -> OutboardMass {
-        let r = &frames.link_rotations[k];
+    fn of_link(r: &Matrix3<f64>, m: &Moments) -> OutboardMass {
         let h = &m.h;
         let rh = |b: usize| r[(b, 0)] * h.x + r[(b, 1)] * h.y + r[(b, 2)] * h.z;
         OutboardMass {
@@ -276,11 +280,10 @@ impl Sym {
         Sym { mass: m.m, h: m.h, i: [i[(0, 0)], i[(1, 1)], i[(2, 2)], i[(0, 1)], i[(0, 2)], i[(1, 2)]] }
     }
 
-    /// Link k's moments (link frame k) in world axes about frame k's origin: h → R h and
-    /// I → R I Rᵀ, each of its six entries once.
+    /// A link's moments (in its frame, of world rotation `r`) in world axes about the
+    /// frame's origin: h → R h and I → R I Rᵀ, each of its six entries once.
     #[inline(always)]
-    fn of_link(frames: &Frames, k: usize, m: &Moments) -> Sym {
-        let r = &frames.link_rotations[k];
+    fn of_link(r: &Matrix3<f64>, m: &Moments) -> Sym {
         let (i, h) = (&m.inertia, &m.h);
         // row b of R, and of A = R I (each entry summed over k = 0, 1, 2 in order, as
         // nalgebra's product); (R I Rᵀ)_bc = A_b · R_c
@@ -361,8 +364,8 @@ impl Accumulator for Sym {
     }
 
     #[inline(always)]
-    fn of_link(frames: &Frames, k: usize, m: &Moments) -> Sym {
-        Sym::of_link(frames, k, m)
+    fn of_link(r: &Matrix3<f64>, m: &Moments) -> Sym {
+        Sym::of_link(r, m)
     }
 
     #[inline(always)]

@@ -61,7 +61,7 @@
 //!   past the limit q̃_i = 0 with zero gradient (the joint is pressed against the stop).
 
 use faultline_composite::check::{self, Input};
-use faultline_composite::{outboard_mass_moments_of, JointErrors};
+use faultline_composite::{outboard_mass_moments_of, JointErrors, OutboardMass};
 use faultline_kinematics::{Chain, Frames, JointKind, Limits, Robot};
 use faultline_moments::{link_moments, MeshPolicy, Moments, Weighting};
 use nalgebra::Vector3;
@@ -90,6 +90,20 @@ pub struct FreeSwinging {
 
 /// The outcome for one joint before the gradient: value, status, drive, and the
 /// quantities the gradient needs.
+/// Joint i's inputs to [`FreeSwinging::swing`]: whether it fails, links i..n's mass
+/// moments about its axis point, its axis, value, kind and limits (world axes).
+#[derive(Debug, Clone, Copy)]
+struct JointInputs {
+    failed: bool,
+    mass: f64,
+    first_moment: Vector3<f64>,
+    polar: f64,
+    z: Vector3<f64>,
+    q: f64,
+    kind: JointKind,
+    limits: Option<Limits>,
+}
+
 struct Swing {
     value: f64,
     status: Status,
@@ -240,7 +254,7 @@ impl FreeSwinging {
         self.prepare(frames, ws)?;
         check::length(Input::JointErrors, n, value.len())?;
         for (i, v) in value.iter_mut().enumerate() {
-            let swing = self.swing(frames, ws, i)?;
+            let swing = self.swing(&self.joint(frames, ws, i), i)?;
             *v = swing.value;
             ws.status[i] = swing.status;
             ws.gravity_load[i] = swing.load;
@@ -279,13 +293,13 @@ impl FreeSwinging {
         check::length(Input::JointErrorGradient, n, row.len())?;
         self.prepare(frames, ws)?;
         row.fill(0.0);
-        let swing = self.swing(frames, ws, index)?;
+        let swing = self.swing(&self.joint(frames, ws, index), index)?;
         ws.status[index] = swing.status;
         ws.gravity_load[index] = swing.load;
         if let Some(slope) = swing.stop_slope {
             row[index] = slope;
         } else if swing.status == Status::Settled {
-            self.settled_row(frames, ws, index, swing.sk, row);
+            self.settled_row(frames, &ws.outboard, index, swing.sk, row);
         }
         if let Some(&v) = row.iter().find(|v| !v.is_finite()) {
             return Err(FailuresError::NonFiniteResult { joint: index + 1, gradient: true, value: v });
@@ -302,35 +316,50 @@ impl FreeSwinging {
         Ok(())
     }
 
+    /// What [`FreeSwinging::swing`] reads of joint i (0-based), by indexing: for the
+    /// one-joint callers (the all-joint loop zips the same inputs instead).
+    fn joint(&self, frames: &Frames, ws: &Workspace, i: usize) -> JointInputs {
+        JointInputs {
+            failed: self.failed[i],
+            mass: ws.outboard[i].mass,
+            first_moment: ws.outboard[i].first_moment,
+            polar: ws.outboard[i].polar,
+            z: frames.axes[i].direction.into_inner(),
+            q: frames.q[i],
+            kind: frames.kinds[i],
+            limits: self.limits[i],
+        }
+    }
+
     /// Joint i (0-based): its value, status and drive.
-    fn swing(&self, frames: &Frames, ws: &Workspace, i: usize) -> Result<Swing> {
+    #[inline(always)]
+    fn swing(&self, j: &JointInputs, i: usize) -> Result<Swing> {
         let healthy =
             Swing { value: 0.0, status: Status::Healthy, load: 0.0, stop_slope: None, sk: (0.0, 0.0) };
-        if !self.failed[i] {
+        if !j.failed {
             return Ok(healthy);
         }
         let neutral = |why| Swing { status: Status::Neutral(why), ..healthy };
         // Unit gravity: every test below is relative to |g| = 1; loads are scaled back.
         let g = self.gravity_unit;
         let g_norm = self.gravity_norm;
-        let ob = &ws.outboard[i];
-        let z: Vector3<f64> = frames.axes[i].direction.into_inner();
-        let q = frames.q[i];
+        let z = j.z;
+        let q = j.q;
         let tol = self.tolerance;
         if g_norm == 0.0 {
             return Ok(neutral(Neutral::NoGravity));
         }
-        if ob.mass <= 0.0 {
+        if j.mass <= 0.0 {
             return Ok(neutral(Neutral::NoMass));
         }
-        let swing = match frames.kinds[i] {
+        let swing = match j.kind {
             JointKind::Prismatic => {
                 let gz = g.dot(&z);
                 if gz.abs() <= tol {
                     return Ok(neutral(Neutral::AxisHorizontal));
                 }
-                let load = ob.mass * gz.abs() * g_norm;
-                let limits = self.limits[i];
+                let load = j.mass * gz.abs() * g_norm;
+                let limits = j.limits;
                 if gz > 0.0 {
                     let upper = limits
                         .map(|l| l.upper)
@@ -348,9 +377,9 @@ impl FreeSwinging {
                 if g_perp.norm() <= tol {
                     return Ok(neutral(Neutral::AxisAlongGravity));
                 }
-                let h = ob.first_moment;
+                let h = j.first_moment;
                 let h_perp = h - z * h.dot(&z);
-                let spread = (ob.mass * ob.polar).max(0.0).sqrt();
+                let spread = (j.mass * j.polar).max(0.0).sqrt();
                 if h_perp.norm() <= tol * spread {
                     return Ok(neutral(Neutral::CentreOnAxis));
                 }
@@ -362,7 +391,7 @@ impl FreeSwinging {
                 if rest <= -std::f64::consts::PI {
                     rest += 2.0 * std::f64::consts::PI;
                 }
-                match self.limits[i] {
+                match j.limits {
                     Some(l) if rest > 0.0 && q + rest > l.upper => stop(q, l.upper, Stop::Upper, load),
                     Some(l) if rest < 0.0 && q + rest < l.lower => stop(q, l.lower, Stop::Lower, load),
                     _ => Swing { value: rest, status: Status::Settled, load, stop_slope: None, sk: (s, k) },
@@ -377,10 +406,17 @@ impl FreeSwinging {
 
     /// Row i (0-based) of the gradient for a settled revolute joint; (s, k) with unit
     /// gravity, as the row (homogeneous of degree 0 in g) also uses.
-    fn settled_row(&self, frames: &Frames, ws: &Workspace, i: usize, (s, k): (f64, f64), row: &mut [f64]) {
+    fn settled_row(
+        &self,
+        frames: &Frames,
+        outboard: &[OutboardMass],
+        i: usize,
+        (s, k): (f64, f64),
+        row: &mut [f64],
+    ) {
         let g = self.gravity_unit;
         let z: Vector3<f64> = frames.axes[i].direction.into_inner();
-        let h = ws.outboard[i].first_moment;
+        let h = outboard[i].first_moment;
         let inv_r2 = 1.0 / (s * s + k * k);
         // q̃_i = atan2(s, k), so ∂q̃_i = (k ∂s − s ∂k)/(s² + k²). A joint j < i turns g by
         // dg = g × z_j (in joint i's view): ∂s = z·(h × dg) = dg·(z × h), ∂k = dg·h_⊥; a
@@ -388,7 +424,7 @@ impl FreeSwinging {
         // the entry is one dot product with a per-row vector.
         let before = (z.cross(&h) * k - (h - z * h.dot(&z)) * s) * inv_r2;
         let after = (g.cross(&z) * k - (g - z * g.dot(&z)) * s) * inv_r2;
-        let joints = frames.axes.iter().zip(&frames.kinds).zip(&ws.outboard);
+        let joints = frames.axes.iter().zip(&frames.kinds).zip(outboard);
         for (j, (d, ((axis, kind), ob))) in row.iter_mut().zip(joints).enumerate() {
             let zj: Vector3<f64> = axis.direction.into_inner();
             *d = if j < i {
@@ -445,16 +481,38 @@ impl FailureModel for FreeSwinging {
         self.prepare(frames, ws)?; // checks the frames and the workspace
         check_joint_errors(n, out)?;
         out.gradient.fill(0.0);
-        for i in 0..n {
-            let swing = self.swing(frames, ws, i)?;
-            out.value[i] = swing.value;
-            ws.status[i] = swing.status;
-            ws.gravity_load[i] = swing.load;
-            let row = &mut out.gradient[i * n..(i + 1) * n];
+        // every per-joint input and output zipped (lengths checked above): no bounds checks
+        let inputs = self
+            .failed
+            .iter()
+            .zip(&self.limits)
+            .zip(ws.outboard.iter().zip(frames.axes.iter().zip(frames.q.iter().zip(&frames.kinds))));
+        let outputs = out
+            .value
+            .iter_mut()
+            .zip(ws.status.iter_mut().zip(ws.gravity_load.iter_mut()))
+            .zip(out.gradient.chunks_exact_mut(n.max(1)));
+        for (i, (((&failed, &limits), (ob, (axis, (&q, &kind)))), ((value, (status, load)), row))) in
+            inputs.zip(outputs).enumerate()
+        {
+            let j = JointInputs {
+                failed,
+                mass: ob.mass,
+                first_moment: ob.first_moment,
+                polar: ob.polar,
+                z: axis.direction.into_inner(),
+                q,
+                kind,
+                limits,
+            };
+            let swing = self.swing(&j, i)?;
+            *value = swing.value;
+            *status = swing.status;
+            *load = swing.load;
             if let Some(slope) = swing.stop_slope {
                 row[i] = slope;
             } else if swing.status == Status::Settled {
-                self.settled_row(frames, ws, i, swing.sk, row);
+                self.settled_row(frames, &ws.outboard, i, swing.sk, row);
             }
         }
         if faultline_composite::check::all_finite(&out.gradient) {
