@@ -12,7 +12,7 @@
 
 use faultline_kinematics::{Chain, JointKind};
 use faultline_moments::Moments;
-use nalgebra::{Isometry3, Matrix3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Matrix3, Quaternion, UnitQuaternion, Vector3};
 
 use crate::check::{self, Input, Quantity, Result};
 use crate::outboard::Sym;
@@ -173,14 +173,22 @@ impl Rigid {
     }
 }
 
-/// A rotation taking z to unit `axis` (the joint frame turned so that z is the axis).
-fn z_to(axis: &Vector3<f64>) -> UnitQuaternion<f64> {
-    UnitQuaternion::rotation_between(&Vector3::z(), axis)
-        .unwrap_or_else(|| UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI))
+/// A rotation taking z to unit `a` (the joint frame turned so that z is the axis), accurate
+/// for every direction: the half-way quaternion (1 + z·a, z × a), normalised, for a_z ≥ 0,
+/// and for a_z < 0 the one from −z, after a half turn about x. (nalgebra's
+/// `rotation_between` goes through acos(z·a), which returns the identity for an axis within
+/// ~10⁻⁸ rad of z — off by that angle.)
+fn z_to(a: &Vector3<f64>) -> UnitQuaternion<f64> {
+    if a.z >= 0.0 {
+        UnitQuaternion::from_quaternion(Quaternion::new(1.0 + a.z, -a.y, a.x, 0.0))
+    } else {
+        let from_minus_z = UnitQuaternion::from_quaternion(Quaternion::new(1.0 - a.z, a.y, -a.x, 0.0));
+        from_minus_z * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)
+    }
 }
 
-/// `s` (about the origin, in G) in J, where G = J turned by `(c, s)` = (cos q, sin q) about
-/// z: x_J = R_z(q) x_G. With a = (xx + yy)/2, b = (xx − yy)/2 and the double angle
+/// `acc` (about the origin, in G) in J, where G = J turned by q about z, given as
+/// `(s, c)` = (sin q, cos q): x_J = R_z(q) x_G. With a = (xx + yy)/2, b = (xx − yy)/2 and the double angle
 /// (c₂, s₂): xx' = a + b c₂ − xy s₂, yy' = a − b c₂ + xy s₂, xy' = b s₂ + xy c₂.
 #[inline(always)]
 fn turn_z(acc: &mut Sym, (s, c): (f64, f64)) {
@@ -232,9 +240,9 @@ impl LocalChain {
         &self.kinds
     }
 
-    /// How many of the constant placements (2n − 1: each link frame in its joint's frame,
-    /// each joint frame after the first in the previous link's) are signed permutations or
-    /// the identity, the cases that cost no rotation arithmetic.
+    /// How many of the constant placements (each link frame in its joint's frame, each
+    /// joint frame after the first in the previous link's: 2n − 1 for n ≥ 1) are signed
+    /// permutations or the identity, the cases that cost no rotation arithmetic.
     pub fn permutations(&self) -> usize {
         let cheap = |r: &Rigid| !matches!(r.turn, Turn::General(_));
         self.joints.iter().map(|j| cheap(&j.to_joint) as usize).sum::<usize>()
@@ -246,7 +254,8 @@ impl LocalChain {
 /// configuration `q` (rad or m per joint), in O(n) and without forward kinematics: the
 /// backward pass of [`outboard_moments`](crate::outboard_moments) in the joints' own frames.
 /// `moments` has n + 1 entries, link k's at `[k]` in link frame k (the base's at `[0]` is
-/// checked but not read). Checks q (n finite values), the moments and `out`'s length.
+/// checked but not read). Checks q (n finite values of at most
+/// [`MAX_JOINT_VALUE`](crate::check::MAX_JOINT_VALUE)), the moments and `out`'s length.
 ///
 /// ```
 /// use faultline_composite::{outboard_axial_moments, AxialMoments, LocalChain};
@@ -269,7 +278,11 @@ pub fn outboard_axial_moments(
 ) -> Result<()> {
     let n = chain.dof();
     check::length(Input::Configuration, n, q.len())?;
-    check::finite(Quantity::JointValue, q, None)?;
+    // finite and within ±10⁶ (rad or m), as forward kinematics requires of q: one
+    // branch-free pass (NaN fails the comparison), the precise check only on failure
+    if !q.iter().fold(true, |ok, v| ok & (v.abs() <= check::MAX_JOINT_VALUE)) {
+        check::bounded(Quantity::JointValue, q)?;
+    }
     check::link_moments(moments, n)?;
     outboard_axial_moments_of(chain, q, |k| moments.get(k), out)
 }
@@ -286,13 +299,14 @@ pub fn outboard_axial_moments_of<'a>(
     let n = chain.dof();
     check::length(Input::Configuration, n, q.len())?;
     check::length(Input::Outboard, n, out.len())?;
-    // links i+1..n in link i's frame F_i, about its origin
+    // at the top of each step (joint i + 1, 0-based i): the links after it, in its link's
+    // frame F_{i+1}, about that frame's origin
     let mut acc = Sym::ZERO;
     for (i, (joint, (&qi, slot))) in chain.joints.iter().zip(q.iter().zip(out.iter_mut())).enumerate().rev() {
         if let Some(m) = link(i + 1) {
             acc.add(&Sym::of_moments(m));
         }
-        // links i..n in joint i's turned frame G_i, about its origin (on the axis)
+        // with its own link: in the joint's turned frame G_{i+1}, about its origin (on the axis)
         joint.to_joint.apply(&mut acc);
         *slot = AxialMoments { mass: acc.mass, about_axis: acc.i[2] };
         if i > 0 {

@@ -124,8 +124,34 @@ fn right_angle_dh_placements_are_permutations() {
     assert_eq!(compare(&twisted, &[0.4, -0.9], &with_base(&inertials[..2])), 2);
 }
 
-/// q of the wrong length or not finite, and non-finite moments, are typed errors naming
-/// the input and the joint or link.
+/// Regression: the turn of the joint frame onto the axis came from nalgebra's
+/// `rotation_between`, whose acos(z·a) loses the angle near ±z (the identity for an axis
+/// 10⁻⁸ rad off z), so a link with products of inertia was turned about the wrong line.
+#[test]
+fn axis_near_z_is_turned_onto_exactly() {
+    use faultline_kinematics::{Joint, JointKind, LinkBody};
+    use nalgebra::{Isometry3, Unit};
+    for (ax, ay, az) in [(0.0, 1e-7, 1.0), (1e-9, 0.0, 1.0), (3e-8, -2e-8, -1.0), (1.0, 1e-8, 0.0)] {
+        let joint = |name: &str, axis: Vector3<f64>| Joint {
+            name: name.into(),
+            kind: JointKind::Revolute,
+            limits: None,
+            before: Isometry3::translation(0.1, 0.2, 0.3),
+            axis: Unit::new_normalize(axis),
+            after: Isometry3::identity(),
+        };
+        let joints = vec![joint("a", Vector3::new(ax, ay, az)), joint("b", Vector3::new(ay, az, ax))];
+        let bodies = (0..3).map(|k| LinkBody { name: format!("l{k}"), ..Default::default() }).collect();
+        let chain = Chain::new("near z", joints, bodies, Isometry3::identity()).unwrap();
+        let products = Matrix3::new(0.3, 0.1, -0.05, 0.1, 0.2, 0.04, -0.05, 0.04, 0.25);
+        let inertials: Vec<Inertial> =
+            vec![(2.0, Vector3::new(0.3, -0.1, 0.2), products), (1.0, Vector3::new(0.0, 0.4, 0.1), products)];
+        assert_eq!(compare(&chain, &[0.4, -1.1], &with_base(&inertials)), 2, "axis ({ax}, {ay}, {az})");
+    }
+}
+
+/// q of the wrong length, not finite or beyond ±10⁶, and non-finite moments, are typed
+/// errors naming the input and the joint or link.
 #[test]
 fn axial_pass_rejects_bad_input() {
     let chain = LocalChain::new(&dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap());
@@ -138,6 +164,10 @@ fn axial_pass_rejects_bad_input() {
     assert!(matches!(
         outboard_axial_moments(&chain, &[0.0, f64::NAN], &good, &mut out),
         Err(InputError::NonFinite { quantity: Quantity::JointValue, joint: 2, .. })
+    ));
+    assert!(matches!(
+        outboard_axial_moments(&chain, &[2e6, 0.0], &good, &mut out),
+        Err(InputError::TooLarge { quantity: Quantity::JointValue, joint: 1, .. })
     ));
     let mut bad = good.clone();
     bad[2].h.y = f64::INFINITY;

@@ -88,8 +88,6 @@ pub struct FreeSwinging {
     tolerance: f64,
 }
 
-/// The outcome for one joint before the gradient: value, status, drive, and the
-/// quantities the gradient needs.
 /// Joint i's inputs to [`FreeSwinging::swing`]: whether it fails, links i..n's mass
 /// moments about its axis point, its axis, value, kind and limits (world axes).
 #[derive(Debug, Clone, Copy)]
@@ -104,6 +102,8 @@ struct JointInputs {
     limits: Option<Limits>,
 }
 
+/// The outcome for one joint before the gradient: value, status, drive, and the
+/// quantities the gradient needs.
 struct Swing {
     value: f64,
     status: Status,

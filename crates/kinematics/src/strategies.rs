@@ -42,15 +42,19 @@ pub fn placement() -> impl Strategy<Value = Isometry3<f64>> {
     })
 }
 
-/// A random joint axis: ±x, ±y or ±z (half the time), else any unit vector.
+/// A random joint axis: ±x, ±y or ±z (3/8 of the time), within ~10⁻⁷ rad of one of them
+/// (1/4: where an angle from acos(z·a) loses its digits), else any unit vector.
 pub fn axis() -> impl Strategy<Value = Unit<Vector3<f64>>> {
-    (0..12u8, -1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64).prop_map(|(pick, x, y, z)| {
+    (0..16u8, -1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64).prop_map(|(pick, x, y, z)| {
         let sign = if pick % 2 == 0 { 1.0 } else { -1.0 };
+        let principal = [Vector3::x(), Vector3::y(), Vector3::z()];
+        let random = Vector3::new(x, y, z);
         match pick / 2 {
-            0 => Unit::new_normalize(Vector3::x() * sign),
-            1 => Unit::new_normalize(Vector3::y() * sign),
-            2 => Unit::new_normalize(Vector3::z() * sign),
-            _ if Vector3::new(x, y, z).norm() > 1e-3 => Unit::new_normalize(Vector3::new(x, y, z)),
+            k @ 0..=2 => Unit::new_normalize(principal[k as usize] * sign),
+            k @ 3..=4 => Unit::new_normalize(
+                principal[(pick as usize) % 3] * sign + random * 10f64.powi(-6 - k as i32),
+            ),
+            _ if random.norm() > 1e-3 => Unit::new_normalize(random),
             _ => Vector3::z_axis(),
         }
     })

@@ -263,6 +263,10 @@ fn bad_input_gets_typed_errors() {
         at(&[0.1, f64::INFINITY], &[m; 3], &ok, &mut ws, &mut out),
         Err(MeasuresError::Input(InputError::NonFinite { quantity: Quantity::JointValue, joint: 2, .. }))
     ));
+    assert!(matches!(
+        at(&[0.1, -3e6], &[m; 3], &ok, &mut ws, &mut out),
+        Err(MeasuresError::Input(InputError::TooLarge { quantity: Quantity::JointValue, joint: 2, .. }))
+    ));
     assert!(wrong(at(&[0.1, 0.2], &[m, m], &ok, &mut ws, &mut out), Input::LinkMoments));
     assert!(matches!(
         at(&[0.1, 0.2], &[m, m, bad], &ok, &mut ws, &mut out),
