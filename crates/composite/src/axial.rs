@@ -50,7 +50,6 @@ pub struct LocalChain {
 /// D-H joint's `before`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct LocalJoint {
-    kind: JointKind,
     /// F_i into G_i (the turned `after`⁻¹ side): links i..n, link i's moments added in F_i.
     to_joint: Rigid,
     /// J_i into F_{i-1} (the `before` side; the identity for joint 1, never read).
@@ -130,19 +129,9 @@ impl Turn {
                     h_sign[2] * h[h_from[2]],
                 );
             }
-            Turn::General(r) => *s = turned(r, s),
+            Turn::General(r) => *s = Sym::rotated(r, s.mass, &s.h, &s.inertia()),
         }
     }
-}
-
-/// `s` turned by a general rotation `r`: h → R h, I → R I Rᵀ (A = R I, then
-/// (R I Rᵀ)_ab = A_a · R_b for the six entries).
-#[inline(always)]
-fn turned(r: &Matrix3<f64>, s: &Sym) -> Sym {
-    let [xx, yy, zz, xy, xz, yz] = s.i;
-    let a = r * Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz);
-    let dot = |p: usize, q: usize| a[(p, 0)] * r[(q, 0)] + a[(p, 1)] * r[(q, 1)] + a[(p, 2)] * r[(q, 2)];
-    Sym { mass: s.mass, h: r * s.h, i: [dot(0, 0), dot(1, 1), dot(2, 2), dot(0, 1), dot(0, 2), dot(1, 2)] }
 }
 
 /// A constant rigid placement x ↦ R x + t of one frame in another.
@@ -222,7 +211,6 @@ impl LocalChain {
             .zip(&turned)
             .enumerate()
             .map(|(i, (j, w))| LocalJoint {
-                kind: j.kind,
                 to_joint: Rigid::of(&(w.inverse() * j.after)),
                 to_link: Rigid::of(&if i == 0 { Isometry3::identity() } else { j.before * w }),
             })
@@ -278,11 +266,8 @@ pub fn outboard_axial_moments(
 ) -> Result<()> {
     let n = chain.dof();
     check::length(Input::Configuration, n, q.len())?;
-    // finite and within ±10⁶ (rad or m), as forward kinematics requires of q: one
-    // branch-free pass (NaN fails the comparison), the precise check only on failure
-    if !q.iter().fold(true, |ok, v| ok & (v.abs() <= check::MAX_JOINT_VALUE)) {
-        check::bounded(Quantity::JointValue, q)?;
-    }
+    // finite and within ±10⁶ (rad or m), as forward kinematics requires of q
+    check::bounded(Quantity::JointValue, q)?;
     check::link_moments(moments, n)?;
     outboard_axial_moments_of(chain, q, |k| moments.get(k), out)
 }
@@ -302,7 +287,8 @@ pub fn outboard_axial_moments_of<'a>(
     // at the top of each step (joint i + 1, 0-based i): the links after it, in its link's
     // frame F_{i+1}, about that frame's origin
     let mut acc = Sym::ZERO;
-    for (i, (joint, (&qi, slot))) in chain.joints.iter().zip(q.iter().zip(out.iter_mut())).enumerate().rev() {
+    let joints = chain.joints.iter().zip(&chain.kinds);
+    for (i, ((joint, kind), (&qi, slot))) in joints.zip(q.iter().zip(out.iter_mut())).enumerate().rev() {
         if let Some(m) = link(i + 1) {
             acc.add(&Sym::of_moments(m));
         }
@@ -310,8 +296,8 @@ pub fn outboard_axial_moments_of<'a>(
         joint.to_joint.apply(&mut acc);
         *slot = AxialMoments { mass: acc.mass, about_axis: acc.i[2] };
         if i > 0 {
-            // into J_i by the joint's motion, then into F_{i-1} by its constant placement
-            match joint.kind {
+            // into J_{i+1} by the joint's motion, then into F_i by its constant placement
+            match kind {
                 JointKind::Revolute => {
                     // from the half angle, which needs no argument reduction for |q| < π/2
                     let (s, c) = libm::sincos(0.5 * qi);

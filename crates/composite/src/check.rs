@@ -236,7 +236,12 @@ pub const MAX_JOINT_VALUE: f64 = 1e6;
 /// assert!(bounded(Quantity::LockedValue, &[0.5, -3.0]).is_ok());
 /// assert!(bounded(Quantity::LockedValue, &[1e308]).is_err());
 /// ```
+#[inline]
 pub fn bounded(quantity: Quantity, values: &[f64]) -> Result<()> {
+    // one branch-free pass (NaN fails the comparison); the precise checks only on failure
+    if values.iter().fold(true, |ok, v| ok & (v.abs() <= MAX_JOINT_VALUE)) {
+        return Ok(());
+    }
     finite(quantity, values, None)?;
     match values.iter().position(|v| v.abs() > MAX_JOINT_VALUE) {
         None => Ok(()),

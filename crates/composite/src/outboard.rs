@@ -276,15 +276,20 @@ impl Sym {
     /// A link's moments in its own frame, about that frame's origin.
     #[inline(always)]
     pub(crate) fn of_moments(m: &Moments) -> Sym {
-        let i = &m.inertia;
-        Sym { mass: m.m, h: m.h, i: [i[(0, 0)], i[(1, 1)], i[(2, 2)], i[(0, 1)], i[(0, 2)], i[(1, 2)]] }
+        Sym { mass: m.m, h: m.h, i: upper_triangle(&m.inertia) }
     }
 
     /// A link's moments (in its frame, of world rotation `r`) in world axes about the
     /// frame's origin: h → R h and I → R I Rᵀ, each of its six entries once.
     #[inline(always)]
     fn of_link(r: &Matrix3<f64>, m: &Moments) -> Sym {
-        let (i, h) = (&m.inertia, &m.h);
+        Sym::rotated(r, m.m, &m.h, &m.inertia)
+    }
+
+    /// Mass `mass`, first moment `h` and inertia `i` (about a point, in some axes) in the
+    /// axes turned by `r`: h → R h and I → R I Rᵀ, each of its six entries once.
+    #[inline(always)]
+    pub(crate) fn rotated(r: &Matrix3<f64>, mass: f64, h: &Vector3<f64>, i: &Matrix3<f64>) -> Sym {
         // row b of R, and of A = R I (each entry summed over k = 0, 1, 2 in order, as
         // nalgebra's product); (R I Rᵀ)_bc = A_b · R_c
         let rr = |b: usize| [r[(b, 0)], r[(b, 1)], r[(b, 2)]];
@@ -297,7 +302,7 @@ impl Sym {
         let dot = |a: &[f64; 3], b: &[f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
         let rh = |x: &[f64; 3]| x[0] * h.x + x[1] * h.y + x[2] * h.z;
         Sym {
-            mass: m.m,
+            mass,
             h: Vector3::new(rh(&r0), rh(&r1), rh(&r2)),
             i: [dot(&a0, &r0), dot(&a1, &r1), dot(&a2, &r2), dot(&a0, &r1), dot(&a0, &r2), dot(&a1, &r2)],
         }
@@ -307,12 +312,14 @@ impl Sym {
     /// (symmetric by construction).
     #[inline(always)]
     fn of(o: &Outboard) -> Sym {
-        let i = &o.inertia;
-        Sym {
-            mass: o.mass,
-            h: o.first_moment,
-            i: [i[(0, 0)], i[(1, 1)], i[(2, 2)], i[(0, 1)], i[(0, 2)], i[(1, 2)]],
-        }
+        Sym { mass: o.mass, h: o.first_moment, i: upper_triangle(&o.inertia) }
+    }
+
+    /// The inertia as a full symmetric 3×3 matrix.
+    #[inline(always)]
+    pub(crate) fn inertia(&self) -> Matrix3<f64> {
+        let [xx, yy, zz, xy, xz, yz] = self.i;
+        Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
     }
 
     /// The same set seen from a point `d` = a − b away (reference moved from a to b):
@@ -344,13 +351,14 @@ impl Sym {
 
     #[inline(always)]
     fn outboard(&self) -> Outboard {
-        let [xx, yy, zz, xy, xz, yz] = self.i;
-        Outboard {
-            mass: self.mass,
-            first_moment: self.h,
-            inertia: Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz),
-        }
+        Outboard { mass: self.mass, first_moment: self.h, inertia: self.inertia() }
     }
+}
+
+/// The six entries xx, yy, zz, xy, xz, yz of a symmetric matrix's upper triangle.
+#[inline(always)]
+fn upper_triangle(i: &Matrix3<f64>) -> [f64; 6] {
+    [i[(0, 0)], i[(1, 1)], i[(2, 2)], i[(0, 1)], i[(0, 2)], i[(1, 2)]]
 }
 
 /// The full pass's accumulator: the inherent methods above.

@@ -62,7 +62,7 @@
 
 use faultline_composite::check::{self, Input};
 use faultline_composite::{outboard_mass_moments_of, JointErrors, OutboardMass};
-use faultline_kinematics::{Chain, Frames, JointKind, Limits, Robot};
+use faultline_kinematics::{Axis, Chain, Frames, JointKind, Limits, Robot};
 use faultline_moments::{link_moments, MeshPolicy, Moments, Weighting};
 use nalgebra::Vector3;
 
@@ -93,13 +93,25 @@ pub struct FreeSwinging {
 #[derive(Debug, Clone, Copy)]
 struct JointInputs {
     failed: bool,
-    mass: f64,
-    first_moment: Vector3<f64>,
-    polar: f64,
+    limits: Option<Limits>,
+    outboard: OutboardMass,
     z: Vector3<f64>,
     q: f64,
     kind: JointKind,
-    limits: Option<Limits>,
+}
+
+impl JointInputs {
+    #[inline(always)]
+    fn new(
+        failed: bool,
+        limits: Option<Limits>,
+        outboard: &OutboardMass,
+        axis: &Axis,
+        q: f64,
+        kind: JointKind,
+    ) -> Self {
+        JointInputs { failed, limits, outboard: *outboard, z: axis.direction.into_inner(), q, kind }
+    }
 }
 
 /// The outcome for one joint before the gradient: value, status, drive, and the
@@ -319,16 +331,14 @@ impl FreeSwinging {
     /// What [`FreeSwinging::swing`] reads of joint i (0-based), by indexing: for the
     /// one-joint callers (the all-joint loop zips the same inputs instead).
     fn joint(&self, frames: &Frames, ws: &Workspace, i: usize) -> JointInputs {
-        JointInputs {
-            failed: self.failed[i],
-            mass: ws.outboard[i].mass,
-            first_moment: ws.outboard[i].first_moment,
-            polar: ws.outboard[i].polar,
-            z: frames.axes[i].direction.into_inner(),
-            q: frames.q[i],
-            kind: frames.kinds[i],
-            limits: self.limits[i],
-        }
+        JointInputs::new(
+            self.failed[i],
+            self.limits[i],
+            &ws.outboard[i],
+            &frames.axes[i],
+            frames.q[i],
+            frames.kinds[i],
+        )
     }
 
     /// Joint i (0-based): its value, status and drive.
@@ -343,13 +353,14 @@ impl FreeSwinging {
         // Unit gravity: every test below is relative to |g| = 1; loads are scaled back.
         let g = self.gravity_unit;
         let g_norm = self.gravity_norm;
+        let ob = &j.outboard;
         let z = j.z;
         let q = j.q;
         let tol = self.tolerance;
         if g_norm == 0.0 {
             return Ok(neutral(Neutral::NoGravity));
         }
-        if j.mass <= 0.0 {
+        if ob.mass <= 0.0 {
             return Ok(neutral(Neutral::NoMass));
         }
         let swing = match j.kind {
@@ -358,7 +369,7 @@ impl FreeSwinging {
                 if gz.abs() <= tol {
                     return Ok(neutral(Neutral::AxisHorizontal));
                 }
-                let load = j.mass * gz.abs() * g_norm;
+                let load = ob.mass * gz.abs() * g_norm;
                 let limits = j.limits;
                 if gz > 0.0 {
                     let upper = limits
@@ -377,9 +388,9 @@ impl FreeSwinging {
                 if g_perp.norm() <= tol {
                     return Ok(neutral(Neutral::AxisAlongGravity));
                 }
-                let h = j.first_moment;
+                let h = ob.first_moment;
                 let h_perp = h - z * h.dot(&z);
-                let spread = (j.mass * j.polar).max(0.0).sqrt();
+                let spread = (ob.mass * ob.polar).max(0.0).sqrt();
                 if h_perp.norm() <= tol * spread {
                     return Ok(neutral(Neutral::CentreOnAxis));
                 }
@@ -495,17 +506,7 @@ impl FailureModel for FreeSwinging {
         for (i, (((&failed, &limits), (ob, (axis, (&q, &kind)))), ((value, (status, load)), row))) in
             inputs.zip(outputs).enumerate()
         {
-            let j = JointInputs {
-                failed,
-                mass: ob.mass,
-                first_moment: ob.first_moment,
-                polar: ob.polar,
-                z: axis.direction.into_inner(),
-                q,
-                kind,
-                limits,
-            };
-            let swing = self.swing(&j, i)?;
+            let swing = self.swing(&JointInputs::new(failed, limits, ob, axis, q, kind), i)?;
             *value = swing.value;
             *status = swing.status;
             *load = swing.load;
