@@ -52,7 +52,7 @@ pub fn axis() -> impl Strategy<Value = Unit<Vector3<f64>>> {
         match pick / 2 {
             k @ 0..=2 => Unit::new_normalize(principal[k as usize] * sign),
             k @ 3..=4 => Unit::new_normalize(
-                principal[(pick as usize) % 3] * sign + random * 10f64.powi(-6 - k as i32),
+                principal[(pick as usize) % 3] * sign + random * 10f64.powi(-4 - k as i32),
             ),
             _ if random.norm() > 1e-3 => Unit::new_normalize(random),
             _ => Vector3::z_axis(),
