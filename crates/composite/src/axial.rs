@@ -65,27 +65,64 @@ const SNAP: f64 = 16.0 * f64::EPSILON;
 enum Turn {
     /// R = E.
     Identity,
-    /// Row a of R is ±e_π(a): (R I Rᵀ)_ab = s_a s_b I_π(a)π(b) and (R h)_a = s_a h_π(a);
-    /// the six entries (xx, yy, zz, xy, xz, yz) come from `from` with `sign`, h from
-    /// `h_from` with `h_sign`.
-    Permutation { from: [usize; 6], sign: [f64; 6], h_from: [usize; 3], h_sign: [f64; 3] },
+    /// Row a of R is s_a e_π(a): (R I Rᵀ)_ab = s_a s_b I_π(a)π(b) and (R h)_a = s_a h_π(a);
+    /// the signed permutation numbered [`signed_permutation`]'s way (0..48).
+    Permutation(u8),
     /// Any other rotation.
     General(Matrix3<f64>),
 }
 
-/// The row and column of each of the six entries xx, yy, zz, xy, xz, yz.
-const ENTRIES: [(usize, usize); 6] = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)];
+/// The six orderings π of (0, 1, 2), in the order of [`signed_permutation`]'s numbers.
+const ORDERS: [[usize; 3]; 6] = [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]];
 
-/// Which of the six entries holds (a, b) of a symmetric matrix.
-fn entry(a: usize, b: usize) -> usize {
-    match (a.min(b), a.max(b)) {
-        (0, 0) => 0,
-        (1, 1) => 1,
-        (2, 2) => 2,
-        (0, 1) => 3,
-        (0, 2) => 4,
-        _ => 5,
+/// Which of the six entries (xx, yy, zz, xy, xz, yz) holds (a, b) of a symmetric matrix.
+const ENTRY: [[usize; 3]; 3] = [[0, 3, 4], [3, 1, 5], [4, 5, 2]];
+
+/// Signed permutation number `code` (0..48): π = `ORDERS[code / 8]` and s_a = −1 where
+/// bit a of `code % 8` is set.
+const fn signed_permutation(code: usize) -> ([usize; 3], [f64; 3]) {
+    const fn sign(code: usize, bit: usize) -> f64 {
+        if (code >> bit) & 1 == 1 {
+            -1.0
+        } else {
+            1.0
+        }
     }
+    (ORDERS[code / 8], [sign(code, 0), sign(code, 1), sign(code, 2)])
+}
+
+/// Signed permutation `CODE` as compile-time constants, so that its application is a fixed
+/// shuffle of registers with a few sign flips (LLVM folds the products by ±1): a gather
+/// through memory with run-time indices was ~20 instructions per placement.
+struct Shuffle<const CODE: usize>;
+
+impl<const CODE: usize> Shuffle<CODE> {
+    const ORDER: [usize; 3] = signed_permutation(CODE).0;
+    const SIGN: [f64; 3] = signed_permutation(CODE).1;
+
+    #[inline(always)]
+    fn apply(s: &mut Sym) {
+        let (p, g) = (Self::ORDER, Self::SIGN);
+        let (i, h) = (s.i, s.h);
+        let e = |a: usize, b: usize| (g[a] * g[b]) * i[ENTRY[p[a]][p[b]]];
+        s.i = [e(0, 0), e(1, 1), e(2, 2), e(0, 1), e(0, 2), e(1, 2)];
+        s.h = Vector3::new(g[0] * h[p[0]], g[1] * h[p[1]], g[2] * h[p[2]]);
+    }
+}
+
+/// Applies signed permutation `code` (0..48) to `s`: h → R h, I → R I Rᵀ.
+#[inline(always)]
+fn permute(code: u8, s: &mut Sym) {
+    macro_rules! arms {
+        ($($k:literal)*) => {
+            match code {
+                $($k => Shuffle::<$k>::apply(s),)*
+                _ => Shuffle::<47>::apply(s),
+            }
+        };
+    }
+    arms!(0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23
+          24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46)
 }
 
 impl Turn {
@@ -106,13 +143,12 @@ impl Turn {
         if column == [0, 1, 2] && sign == [1.0; 3] {
             return Turn::Identity;
         }
-        let mut from = [0; 6];
-        let mut entry_sign = [1.0; 6];
-        for (e, &(a, b)) in ENTRIES.iter().enumerate() {
-            from[e] = entry(column[a], column[b]);
-            entry_sign[e] = sign[a] * sign[b];
-        }
-        Turn::Permutation { from, sign: entry_sign, h_from: column, h_sign: sign }
+        // (a rotation's rows have their ones in different columns; anything else stays general)
+        let Some(order) = ORDERS.iter().position(|o| *o == column) else {
+            return Turn::General(*r);
+        };
+        let negated = (0..3).filter(|&a| sign[a] < 0.0).map(|a| 1 << a).sum::<usize>();
+        Turn::Permutation((8 * order + negated) as u8)
     }
 
     /// `s` turned: h → R h, I → R I Rᵀ.
@@ -120,15 +156,7 @@ impl Turn {
     fn apply(&self, s: &mut Sym) {
         match self {
             Turn::Identity => {}
-            Turn::Permutation { from, sign, h_from, h_sign } => {
-                let (i, h) = (s.i, s.h);
-                s.i = std::array::from_fn(|e| sign[e] * i[from[e]]);
-                s.h = Vector3::new(
-                    h_sign[0] * h[h_from[0]],
-                    h_sign[1] * h[h_from[1]],
-                    h_sign[2] * h[h_from[2]],
-                );
-            }
+            Turn::Permutation(code) => permute(*code, s),
             Turn::General(r) => *s = Sym::rotated(r, s.mass, &s.h, &s.inertia()),
         }
     }
@@ -309,4 +337,29 @@ pub fn outboard_axial_moments_of<'a>(
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every one of the 48 signed permutations is recognised as itself, and its compiled
+    /// shuffle gives exactly what the general rotation R h, R I Rᵀ gives for that matrix
+    /// (products by 0 and ±1 are exact, so the two agree bit for bit).
+    #[test]
+    fn each_signed_permutation_shuffles_as_its_matrix_rotates() {
+        let s = Sym { mass: 2.5, h: Vector3::new(0.3, -1.7, 0.9), i: [1.1, 2.3, 3.7, 0.13, -0.29, 0.41] };
+        for code in 0..48 {
+            let (order, sign) = signed_permutation(code);
+            let r = Matrix3::from_fn(|a, b| if b == order[a] { sign[a] } else { 0.0 });
+            let turn = Turn::of(&r);
+            let expected = if code == 0 { Turn::Identity } else { Turn::Permutation(code as u8) };
+            assert_eq!(turn, expected, "code {code}, R = {r}");
+            let mut shuffled = s;
+            turn.apply(&mut shuffled);
+            let rotated = Sym::rotated(&r, s.mass, &s.h, &s.inertia());
+            assert_eq!(shuffled.h, rotated.h, "code {code}");
+            assert_eq!(shuffled.i, rotated.i, "code {code}");
+        }
+    }
 }
