@@ -46,6 +46,30 @@ fn turn_z(r: &UnitQuaternion<f64>, q: f64) -> UnitQuaternion<f64> {
     UnitQuaternion::new_unchecked(Quaternion::new(w * c - z * s, x * c + y * s, y * c - x * s, z * c + w * s))
 }
 
+/// The product `r · b` of two unit quaternions, with the products by `b`'s zero entries left
+/// out: a URDF origin's `rpy` is most often a turn about one principal axis (the Panda's
+/// are all about x) or none, and then each entry of the full product has at most two
+/// non-zero terms, so this is its value bit for bit (8 multiplications instead of 16).
+#[inline(always)]
+fn compose(r: &UnitQuaternion<f64>, b: &UnitQuaternion<f64>) -> UnitQuaternion<f64> {
+    let (w, x, y, z) = (r.w, r.i, r.j, r.k);
+    let (bw, bx, by, bz) = (b.w, b.i, b.j, b.k);
+    let q = match (bx == 0.0, by == 0.0, bz == 0.0) {
+        (true, true, true) => return *r,
+        (false, true, true) => {
+            Quaternion::new(w * bw - x * bx, x * bw + w * bx, y * bw + z * bx, z * bw - y * bx)
+        }
+        (true, false, true) => {
+            Quaternion::new(w * bw - y * by, x * bw - z * by, y * bw + w * by, z * bw + x * by)
+        }
+        (true, true, false) => {
+            Quaternion::new(w * bw - z * bz, x * bw + y * bz, y * bw - x * bz, z * bw + w * bz)
+        }
+        _ => return r * b,
+    };
+    UnitQuaternion::new_unchecked(q)
+}
+
 /// A joint axis in the base frame: the line through `point` along unit `direction`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Axis {
@@ -141,7 +165,7 @@ impl Frames {
                 t
             } else {
                 let p = t.translation.vector + r * j.before.translation.vector;
-                Isometry3::from_parts(p.into(), t.rotation * j.before.rotation)
+                Isometry3::from_parts(p.into(), compose(&t.rotation, &j.before.rotation))
             };
             let axis = j.axis.into_inner();
             let z_axis = axis == Vector3::z();
@@ -226,5 +250,33 @@ impl Frames {
         self.jacobian_into(self.dof(), &p, &mut jac)
             .expect("tool link n is in range and the matrix has n columns");
         jac
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        /// `compose` skips only products by zero, so for a turn about a principal axis (and
+        /// for no turn, and for any other) it equals nalgebra's full product bit for bit.
+        #[test]
+        fn compose_equals_the_full_product(
+            r in (-1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64),
+            angle in -7.0..7.0f64,
+            axis in 0usize..5,
+        ) {
+            let r = UnitQuaternion::from_quaternion(Quaternion::new(r.0 + 1.5, r.1, r.2, r.3));
+            let b = match axis {
+                0 => UnitQuaternion::from_axis_angle(&Vector3::x_axis(), angle),
+                1 => UnitQuaternion::from_axis_angle(&Vector3::y_axis(), angle),
+                2 => UnitQuaternion::from_axis_angle(&Vector3::z_axis(), angle),
+                3 => UnitQuaternion::identity(),
+                _ => UnitQuaternion::from_euler_angles(angle, 0.5 * angle, 0.3),
+            };
+            let (fast, full) = (compose(&r, &b), r * b);
+            prop_assert_eq!(fast.coords, full.coords);
+        }
     }
 }
