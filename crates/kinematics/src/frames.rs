@@ -48,8 +48,9 @@ fn turn_z(r: &UnitQuaternion<f64>, q: f64) -> UnitQuaternion<f64> {
 
 /// The product `r · b` of two unit quaternions, with the products by `b`'s zero entries left
 /// out: a URDF origin's `rpy` is most often a turn about one principal axis (the Panda's
-/// are all about x) or none, and then each entry of the full product has at most two
-/// non-zero terms, so this is its value bit for bit (8 multiplications instead of 16).
+/// are all about x) or none, and so is a revolute joint's turn about an x or y axis. Each
+/// entry of the full product then has at most two non-zero terms, so this is its value bit
+/// for bit (8 multiplications instead of 16).
 #[inline(always)]
 fn compose(r: &UnitQuaternion<f64>, b: &UnitQuaternion<f64>) -> UnitQuaternion<f64> {
     let (w, x, y, z) = (r.w, r.i, r.j, r.k);
@@ -178,7 +179,7 @@ impl Frames {
             t = joint_frame;
             match j.kind {
                 JointKind::Revolute if z_axis => t.rotation = turn_z(&t.rotation, qi),
-                JointKind::Revolute => t.rotation *= turn(&j.axis, qi),
+                JointKind::Revolute => t.rotation = compose(&t.rotation, &turn(&j.axis, qi)),
                 JointKind::Prismatic => t.translation.vector += direction * qi,
             }
             if !is_identity(&j.after) {
