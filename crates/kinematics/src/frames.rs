@@ -71,6 +71,21 @@ fn compose(r: &UnitQuaternion<f64>, b: &UnitQuaternion<f64>) -> UnitQuaternion<f
     UnitQuaternion::new_unchecked(q)
 }
 
+/// `r t` with the products by `t`'s zero entries left out: a URDF origin's `xyz` is most
+/// often zero or along one axis (5 of the Panda's 7). With at most one non-zero entry each
+/// component of the full product has at most one non-zero term, so this is its value (up
+/// to the sign of a zero).
+#[inline(always)]
+fn turned(r: &Matrix3<f64>, t: &Vector3<f64>) -> Vector3<f64> {
+    match (t.x == 0.0, t.y == 0.0, t.z == 0.0) {
+        (true, true, true) => Vector3::zeros(),
+        (false, true, true) => r.column(0) * t.x,
+        (true, false, true) => r.column(1) * t.y,
+        (true, true, false) => r.column(2) * t.z,
+        _ => r * t,
+    }
+}
+
 /// A joint axis in the base frame: the line through `point` along unit `direction`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Axis {
@@ -165,7 +180,7 @@ impl Frames {
             let joint_frame = if is_identity(&j.before) {
                 t
             } else {
-                let p = t.translation.vector + r * j.before.translation.vector;
+                let p = t.translation.vector + turned(&r, &j.before.translation.vector);
                 Isometry3::from_parts(p.into(), compose(&t.rotation, &j.before.rotation))
             };
             let axis = j.axis.into_inner();
@@ -278,6 +293,20 @@ mod tests {
             };
             let (fast, full) = (compose(&r, &b), r * b);
             prop_assert_eq!(fast.coords, full.coords);
+        }
+
+        /// `turned` skips only products by zero: equal to the full product (`==`, which
+        /// does not tell −0 from 0) for every pattern of zero entries.
+        #[test]
+        fn turned_equals_the_full_product(
+            angles in (-7.0..7.0f64, -7.0..7.0f64, -7.0..7.0f64),
+            t in (-2.0..2.0f64, -2.0..2.0f64, -2.0..2.0f64),
+            zeros in 0usize..8,
+        ) {
+            let r = UnitQuaternion::from_euler_angles(angles.0, angles.1, angles.2).to_rotation_matrix().into_inner();
+            let keep = |bit: usize, v: f64| if zeros >> bit & 1 == 1 { 0.0 } else { v };
+            let t = Vector3::new(keep(0, t.0), keep(1, t.1), keep(2, t.2));
+            prop_assert_eq!(turned(&r, &t), r * t);
         }
     }
 }
