@@ -204,7 +204,12 @@ impl Frames {
             *pose = t;
             *rotation = r;
         }
-        self.tool_pose = t * chain.tool;
+        // t · tool, its two products with the tool's zero entries left out
+        let tool = &chain.tool;
+        self.tool_pose = Isometry3::from_parts(
+            (t.translation.vector + turned(&r, &tool.translation.vector)).into(),
+            compose(&t.rotation, &tool.rotation),
+        );
     }
 
     /// Number of joints n.
