@@ -164,40 +164,112 @@ impl Stats {
     }
 }
 
+/// A case with its iteration count calibrated, ready to give samples.
+struct Sampler<F: FnMut(usize)> {
+    call: F,
+    /// The next configuration.
+    k: usize,
+    nq: usize,
+    /// Calls per sample.
+    iters: u64,
+}
+
+impl<F: FnMut(usize)> Sampler<F> {
+    /// Warm-up; double the iteration count until a run takes a tenth of the sample target,
+    /// scale it by the fastest of three runs of that length (as `pinocchio/bench.cpp` does).
+    fn new(call: F, nq: usize, timing: &Timing) -> Self {
+        let mut s = Sampler { call, k: 0, nq, iters: 1 };
+        let w0 = Instant::now();
+        while (w0.elapsed().as_nanos() as f64) < timing.warmup_ns {
+            s.run(64);
+        }
+        while s.run(s.iters) < timing.sample_ns / 10.0 {
+            s.iters *= 2;
+        }
+        let t = s.run(s.iters).min(s.run(s.iters)).min(s.run(s.iters));
+        s.iters = ((s.iters as f64 * timing.sample_ns / t) as u64).max(1);
+        s
+    }
+
+    /// ns for `iters` calls, cycling the configurations.
+    fn run(&mut self, iters: u64) -> f64 {
+        let t0 = Instant::now();
+        for _ in 0..iters {
+            (self.call)(self.k);
+            self.k += 1;
+            if self.k == self.nq {
+                self.k = 0;
+            }
+        }
+        t0.elapsed().as_nanos() as f64
+    }
+
+    /// One sample: ns per call.
+    fn sample(&mut self) -> f64 {
+        self.run(self.iters) / self.iters as f64
+    }
+}
+
 /// Times `call(k)` (the case on configuration k, cycling through 0..nq), exactly as
 /// `pinocchio/bench.cpp` does: warm-up; double the iteration count until a run takes a
 /// tenth of the sample target, scale it by the fastest of three runs of that length; then
 /// `samples` runs, each giving ns per call; median, min and max.
-pub fn time_case(mut call: impl FnMut(usize), nq: usize, timing: &Timing) -> Stats {
-    let mut k = 0;
-    let mut run = |iters: u64| {
-        let t0 = Instant::now();
-        for _ in 0..iters {
-            call(k);
-            k += 1;
-            if k == nq {
-                k = 0;
-            }
-        }
-        t0.elapsed().as_nanos() as f64
-    };
-    let w0 = Instant::now();
-    while (w0.elapsed().as_nanos() as f64) < timing.warmup_ns {
-        run(64);
-    }
-    let mut iters = 1u64;
-    while run(iters) < timing.sample_ns / 10.0 {
-        iters *= 2;
-    }
-    let t = run(iters).min(run(iters)).min(run(iters));
-    iters = ((iters as f64 * timing.sample_ns / t) as u64).max(1);
-    let mut per_call: Vec<f64> = (0..timing.samples.max(1)).map(|_| run(iters) / iters as f64).collect();
+pub fn time_case(call: impl FnMut(usize), nq: usize, timing: &Timing) -> Stats {
+    let mut sampler = Sampler::new(call, nq, timing);
+    let mut per_call: Vec<f64> = (0..timing.samples.max(1)).map(|_| sampler.sample()).collect();
     per_call.sort_by(f64::total_cmp);
     Stats {
         median_ns: per_call[per_call.len() / 2],
         min_ns: per_call[0],
         max_ns: per_call[per_call.len() - 1],
-        iters,
+        iters: sampler.iters,
         samples: per_call.len(),
+    }
+}
+
+/// Times `ours` and `peer` in alternating samples (ours, peer, ours, peer, …: each pair
+/// within two sample lengths, ~4 ms), and returns the ratio peer / ours of each pair. On a
+/// shared machine whose speed drifts between seconds, a ratio of two separately timed
+/// medians carries that drift; the ratio within a pair does not.
+pub fn time_pair(ours: impl FnMut(usize), peer: impl FnMut(usize), nq: usize, timing: &Timing) -> Vec<f64> {
+    let mut a = Sampler::new(ours, nq, timing);
+    let mut b = Sampler::new(peer, nq, timing);
+    (0..timing.samples.max(1))
+        .map(|_| {
+            let t = a.sample();
+            b.sample() / t
+        })
+        .collect()
+}
+
+/// Median, min and max of paired ratios (from [`time_pair`], pooled over rounds).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ratios {
+    /// Median ratio.
+    pub median: f64,
+    /// Smallest ratio.
+    pub min: f64,
+    /// Largest ratio.
+    pub max: f64,
+    /// Number of pairs.
+    pub pairs: usize,
+}
+
+impl Ratios {
+    /// Of the given ratios (NaN statistics for none).
+    pub fn of(ratios: &[f64]) -> Ratios {
+        let mut r = ratios.to_vec();
+        r.sort_by(f64::total_cmp);
+        Ratios {
+            median: r.get(r.len() / 2).copied().unwrap_or(f64::NAN),
+            min: r.first().copied().unwrap_or(f64::NAN),
+            max: r.last().copied().unwrap_or(f64::NAN),
+            pairs: r.len(),
+        }
+    }
+
+    /// As JSON.
+    pub fn json(&self) -> serde_json::Value {
+        serde_json::json!({ "median": self.median, "min": self.min, "max": self.max, "pairs": self.pairs })
     }
 }

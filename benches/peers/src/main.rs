@@ -2,7 +2,8 @@
 //! in-process on the Panda URDF, runs the compiled Pinocchio benchmark
 //! (`benches/peers/.build/pinocchio-bench`, made by `benches/peers/run.sh`) if it is there,
 //! checks that the three compute the same numbers, and prints the table of ratios and a
-//! JSON report. Options: `--rounds R` (9; faultline, k, Pinocchio, again), `--samples N` (15
+//! JSON report. FK and FK + Jacobian are also timed against k in alternating samples, whose
+//! per-pair ratio a shared machine's drifting speed does not move. Options: `--rounds R` (9; faultline, k, Pinocchio, again), `--samples N` (15
 //! per round), `--sample-ms T` (2), `--warmup-ms T` (50, per case and round),
 //! `--configs N` (64), `--pinocchio PATH`, `--json PATH` (also write the JSON there).
 
@@ -16,7 +17,9 @@ use faultline_kinematics::Frames;
 use faultline_measures::{
     multi_object_measures, multi_object_measures_at, EuclideanDistance, Measures, PathLength, Phi, Workspace,
 };
-use faultline_peers::{configurations, k_arm, panda_urdf, repo, time_case, Faultline, Stats, Timing};
+use faultline_peers::{
+    configurations, k_arm, panda_urdf, repo, time_case, time_pair, Faultline, Ratios, Stats, Timing,
+};
 use nalgebra::{Matrix6xX, Point3};
 use serde_json::{json, Value};
 
@@ -161,6 +164,7 @@ fn main() -> Res<()> {
     let load_before = load_average();
     let mut rounds: BTreeMap<String, Vec<Stats>> = BTreeMap::new();
     let mut pin: Option<(Value, String)> = None;
+    let mut paired: BTreeMap<&str, Vec<f64>> = BTreeMap::new();
     for round in 1..=args.rounds {
         let mut put = |name: &str, s: Stats| rounds.entry(name.to_string()).or_default().push(s);
         put(
@@ -269,6 +273,38 @@ fn main() -> Res<()> {
                 t,
             ),
         );
+        // faultline and k again, in alternating samples: the ratio within each pair
+        let fl_chain = &fl.chain;
+        let pairs = time_pair(
+            |k| {
+                frames.update(fl_chain, black_box(&qs[k])).unwrap();
+                black_box(frames.tool_pose.translation.x);
+            },
+            |k| {
+                arm.set_joint_positions(black_box(&qs[k])).unwrap();
+                let poses = arm.update_transforms();
+                black_box(poses.last().map(|p| p.translation.x));
+            },
+            nq,
+            t,
+        );
+        paired.entry("fk").or_default().extend(pairs);
+        let pairs = time_pair(
+            |k| {
+                frames.update(fl_chain, black_box(&qs[k])).unwrap();
+                let p = Point3::from(frames.tool_pose.translation.vector);
+                frames.jacobian_into(n, &p, &mut jac).unwrap();
+                black_box(jac[(0, 0)]);
+            },
+            |k| {
+                arm.set_joint_positions(black_box(&qs[k])).unwrap();
+                let j = k::jacobian(&arm);
+                black_box(j[(0, 0)]);
+            },
+            nq,
+            t,
+        );
+        paired.entry("fk_jacobian").or_default().extend(pairs);
         // Pinocchio (C++), when run.sh has built it.
         if let Some((report, flags)) = run_pinocchio(&args, &urdf, &qs)? {
             for (name, v) in report["cases"].as_object().into_iter().flatten() {
@@ -279,6 +315,7 @@ fn main() -> Res<()> {
         eprintln!("round {round}/{} done", args.rounds);
     }
     let stats: BTreeMap<String, Stats> = rounds.iter().map(|(k, v)| (k.clone(), Stats::pooled(v))).collect();
+    let paired: BTreeMap<&str, Ratios> = paired.iter().map(|(k, v)| (*k, Ratios::of(v))).collect();
     let get = |name: &str| stats.get(name).copied();
 
     // Checks: Pinocchio's numbers against faultline's.
@@ -375,13 +412,20 @@ fn main() -> Res<()> {
         ns(med("faultline.delta_values_euclidean")),
         ns(med("pinocchio.fk_joints"))
     );
+    println!("\nk / faultline in alternating samples (each pair within ~2 sample lengths), median (min–max) over the pairs:");
+    for (name, what) in [("fk", "FK (hand pose)"), ("fk_jacobian", "FK + hand Jacobian (6×7)")] {
+        if let Some(r) = paired.get(name) {
+            println!("  {what}: {:.2}× ({:.2}–{:.2}×, {} pairs)", r.median, r.min, r.max, r.pairs);
+        }
+    }
     let target = |peer: Option<f64>, ours: Option<f64>, need: f64| match (peer, ours) {
         (Some(p), Some(o)) => format!("{:.2}× ({})", p / o, if p / o >= need { "met" } else { "NOT met" }),
         _ => "not run".into(),
     };
     println!(
-        "issue 12 targets (medians): FK + Jacobian ≥ 5× faster than k: {}; all-joint δ̂ faster than Pinocchio's crba: FK + δ̂ {}, δ̂ alone (frames given) {}, δ̂ straight from q {}",
+        "issue 12 targets (medians): FK + Jacobian ≥ 5× faster than k: {} (paired samples: {}); all-joint δ̂ faster than Pinocchio's crba: FK + δ̂ {}, δ̂ alone (frames given) {}, δ̂ straight from q {}",
         target(med("k.fk_jacobian"), med("faultline.fk_jacobian"), 5.0),
+        target(paired.get("fk_jacobian").map(|r| r.median), Some(1.0), 5.0),
         target(med("pinocchio.crba"), med("faultline.fk_delta_values"), 1.0),
         target(med("pinocchio.crba"), med("faultline.delta_values"), 1.0),
         target(med("pinocchio.crba"), med("faultline.delta_values_at"), 1.0),
@@ -403,10 +447,12 @@ fn main() -> Res<()> {
                    "base": faultline_peers::BASE, "tip": faultline_peers::TIP, "n": n },
         "timing": { "configurations": nq, "rounds": args.rounds, "samples_per_round": t.samples,
                     "sample_ns": t.sample_ns, "warmup_ns": t.warmup_ns,
-                    "statistic": "median_ns = median of the rounds' medians, min_ns/max_ns over every sample" },
+                    "statistic": "median_ns = median of the rounds' medians, min_ns/max_ns over every sample",
+                    "paired": "paired_k_over_faultline: k's ns / faultline's ns of alternating samples, median/min/max over every pair of every round" },
         "faultline": section("faultline."),
         "k": section("k."),
         "pinocchio": section("pinocchio."),
+        "paired_k_over_faultline": paired.iter().map(|(k, r)| (k.to_string(), r.json())).collect::<serde_json::Map<_, _>>(),
         "checks": checks,
     });
     let text = serde_json::to_string_pretty(&report)?;
