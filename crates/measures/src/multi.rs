@@ -535,7 +535,8 @@ impl RowPass<'_> {
                 }
             }
         }
-        value.is_finite() && row.iter().all(|g| g.is_finite())
+        // x · 0 is ±0 for finite x and NaN otherwise: one multiply-add per entry, no branch
+        row.iter().fold(*value * 0.0, |probe, g| probe + g * 0.0) == 0.0
     }
 
     /// Row i's pair terms j > i from the per-joint records, each joint by its kind.
