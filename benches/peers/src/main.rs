@@ -3,9 +3,10 @@
 //! (`benches/peers/.build/pinocchio-bench`, made by `benches/peers/run.sh`) if it is there,
 //! checks that the three compute the same numbers, and prints the table of ratios and a
 //! JSON report. FK and FK + Jacobian are also timed against k in alternating samples, whose
-//! per-pair ratio a shared machine's drifting speed does not move. Options: `--rounds R` (9; faultline, k, Pinocchio, again), `--samples N` (15
-//! per round), `--sample-ms T` (2), `--warmup-ms T` (50, per case and round),
-//! `--configs N` (64), `--pinocchio PATH`, `--json PATH` (also write the JSON there).
+//! per-pair ratio a shared machine's drifting speed does not move. Options: `--rounds R`
+//! (9; faultline, k, Pinocchio, again), `--samples N` (15 per round), `--sample-ms T` (2),
+//! `--warmup-ms T` (50, per case and round), `--configs N` (64), `--pinocchio PATH`,
+//! `--json PATH` (also write the JSON there).
 
 use std::collections::BTreeMap;
 use std::hint::black_box;
@@ -13,7 +14,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use faultline_composite::{JointErrors, LocalChain};
-use faultline_kinematics::Frames;
+use faultline_kinematics::{Chain, Frames};
 use faultline_measures::{
     multi_object_measures, multi_object_measures_at, EuclideanDistance, Measures, PathLength, Phi, Workspace,
 };
@@ -167,29 +168,10 @@ fn main() -> Res<()> {
     let mut paired: BTreeMap<&str, Vec<f64>> = BTreeMap::new();
     for round in 1..=args.rounds {
         let mut put = |name: &str, s: Stats| rounds.entry(name.to_string()).or_default().push(s);
-        put(
-            "faultline.fk",
-            time_case(
-                |k| {
-                    frames.update(&fl.chain, black_box(&qs[k])).unwrap();
-                    black_box(frames.tool_pose.translation.x);
-                },
-                nq,
-                t,
-            ),
-        );
+        put("faultline.fk", time_case(|k| faultline_fk(&mut frames, &fl.chain, &qs[k]), nq, t));
         put(
             "faultline.fk_jacobian",
-            time_case(
-                |k| {
-                    frames.update(&fl.chain, black_box(&qs[k])).unwrap();
-                    let p = Point3::from(frames.tool_pose.translation.vector);
-                    frames.jacobian_into(n, &p, &mut jac).unwrap();
-                    black_box(jac[(0, 0)]);
-                },
-                nq,
-                t,
-            ),
+            time_case(|k| faultline_fk_jacobian(&mut frames, &fl.chain, &qs[k], &mut jac), nq, t),
         );
         put(
             "faultline.fk_delta_values",
@@ -249,58 +231,15 @@ fn main() -> Res<()> {
                 ),
             );
         }
-        put(
-            "k.fk",
-            time_case(
-                |k| {
-                    arm.set_joint_positions(black_box(&qs[k])).unwrap();
-                    let poses = arm.update_transforms();
-                    black_box(poses.last().map(|p| p.translation.x));
-                },
-                nq,
-                t,
-            ),
-        );
-        put(
-            "k.fk_jacobian",
-            time_case(
-                |k| {
-                    arm.set_joint_positions(black_box(&qs[k])).unwrap();
-                    let j = k::jacobian(&arm);
-                    black_box(j[(0, 0)]);
-                },
-                nq,
-                t,
-            ),
-        );
+        put("k.fk", time_case(|k| k_fk(&arm, &qs[k]), nq, t));
+        put("k.fk_jacobian", time_case(|k| k_fk_jacobian(&arm, &qs[k]), nq, t));
         // faultline and k again, in alternating samples: the ratio within each pair
-        let fl_chain = &fl.chain;
-        let pairs = time_pair(
-            |k| {
-                frames.update(fl_chain, black_box(&qs[k])).unwrap();
-                black_box(frames.tool_pose.translation.x);
-            },
-            |k| {
-                arm.set_joint_positions(black_box(&qs[k])).unwrap();
-                let poses = arm.update_transforms();
-                black_box(poses.last().map(|p| p.translation.x));
-            },
-            nq,
-            t,
-        );
+        let pairs =
+            time_pair(|k| faultline_fk(&mut frames, &fl.chain, &qs[k]), |k| k_fk(&arm, &qs[k]), nq, t);
         paired.entry("fk").or_default().extend(pairs);
         let pairs = time_pair(
-            |k| {
-                frames.update(fl_chain, black_box(&qs[k])).unwrap();
-                let p = Point3::from(frames.tool_pose.translation.vector);
-                frames.jacobian_into(n, &p, &mut jac).unwrap();
-                black_box(jac[(0, 0)]);
-            },
-            |k| {
-                arm.set_joint_positions(black_box(&qs[k])).unwrap();
-                let j = k::jacobian(&arm);
-                black_box(j[(0, 0)]);
-            },
+            |k| faultline_fk_jacobian(&mut frames, &fl.chain, &qs[k], &mut jac),
+            |k| k_fk_jacobian(&arm, &qs[k]),
             nq,
             t,
         );
@@ -461,6 +400,34 @@ fn main() -> Res<()> {
         std::fs::write(path, text + "\n")?;
     }
     Ok(())
+}
+
+/// faultline's FK at q: the hand pose (the case `faultline.fk`).
+fn faultline_fk(frames: &mut Frames, chain: &Chain, q: &[f64]) {
+    frames.update(chain, black_box(q)).unwrap();
+    black_box(frames.tool_pose.translation.x);
+}
+
+/// faultline's FK and 6×n hand Jacobian at q (the case `faultline.fk_jacobian`).
+fn faultline_fk_jacobian(frames: &mut Frames, chain: &Chain, q: &[f64], jac: &mut Matrix6xX<f64>) {
+    frames.update(chain, black_box(q)).unwrap();
+    let p = Point3::from(frames.tool_pose.translation.vector);
+    frames.jacobian_into(chain.dof(), &p, jac).unwrap();
+    black_box(jac[(0, 0)]);
+}
+
+/// k's FK at q: every link's pose (the case `k.fk`).
+fn k_fk(arm: &k::SerialChain<f64>, q: &[f64]) {
+    arm.set_joint_positions(black_box(q)).unwrap();
+    let poses = arm.update_transforms();
+    black_box(poses.last().map(|p| p.translation.x));
+}
+
+/// k's FK and hand Jacobian at q (the case `k.fk_jacobian`).
+fn k_fk_jacobian(arm: &k::SerialChain<f64>, q: &[f64]) {
+    arm.set_joint_positions(black_box(q)).unwrap();
+    let j = k::jacobian(arm);
+    black_box(j[(0, 0)]);
 }
 
 /// Runs the Pinocchio benchmark on the same configurations and timing, if it is built:
