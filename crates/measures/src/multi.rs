@@ -21,6 +21,26 @@ pub struct Workspace {
     terms: JointTerms,
     /// The axial moments of the last [`multi_object_measures_at`] call, joint i's at `[i-1]`.
     axial: Vec<AxialMoments>,
+    /// φ(q̃_i) and φ′(q̃_i) of the last call, joint i's at `[i-1]`.
+    phi: PhiValues,
+}
+
+/// φ and φ′ at every joint's error, from one [`Phi::values`] or
+/// [`Phi::values_and_derivatives`] call (several joints per instruction).
+#[derive(Debug, Clone, PartialEq)]
+struct PhiValues {
+    /// φ(q̃_i) at `[i-1]`.
+    value: Vec<f64>,
+    /// φ′(q̃_i) at `[i-1]`, per rad (left as it was by a values-only call).
+    derivative: Vec<f64>,
+}
+
+impl PhiValues {
+    /// Joint `i`'s (0-based) φ and φ′.
+    #[inline(always)]
+    fn at(&self, i: usize) -> (f64, f64) {
+        (self.value[i], self.derivative[i])
+    }
 }
 
 /// What ∂(ẑ_i·I*_i ẑ_i)/∂q_j (34) needs of each revolute joint j, computed once for all
@@ -138,6 +158,7 @@ impl Workspace {
             outboard: vec![Outboard::ZERO; n],
             terms: JointTerms::new(n),
             axial: vec![AxialMoments::ZERO; n],
+            phi: PhiValues { value: vec![0.0; n], derivative: vec![0.0; n] },
         }
     }
 
@@ -146,6 +167,8 @@ impl Workspace {
     pub fn check(&self, n: usize) -> Result<()> {
         check::length(Input::Workspace, n, self.terms.n())?;
         check::length(Input::Workspace, n, self.axial.len())?;
+        check::length(Input::Workspace, n, self.phi.value.len())?;
+        check::length(Input::Workspace, n, self.phi.derivative.len())?;
         Ok(check::length(Input::Workspace, n, self.outboard.len())?)
     }
 }
@@ -267,9 +290,11 @@ pub fn measure(
     outboard_moments_of(frames, |k| objects.of_link(k), &mut ws.outboard)?;
     let bad = if with_gradients {
         let last = objects.last_moved(n);
-        gradients_from_outboard(frames, phi, errors, &ws.outboard, &mut ws.terms, last, out)
+        phi.values_and_derivatives(&errors.value, &mut ws.phi.value, &mut ws.phi.derivative);
+        gradients_from_outboard(frames, &ws.phi, errors, &ws.outboard, &mut ws.terms, last, out)
     } else {
-        values_from_outboard(frames, phi, errors, &ws.outboard, &mut out.value);
+        phi.values(&errors.value, &mut ws.phi.value);
+        values_from_outboard(frames, &ws.phi.value, errors, &ws.outboard, &mut out.value);
         out.value.iter().position(|v| !v.is_finite())
     };
     match bad {
@@ -329,8 +354,10 @@ pub fn multi_object_measures_at(
     ws.check(n)?;
     out.check(n)?;
     outboard_axial_moments(chain, q, moments, &mut ws.axial)?;
-    for (i, ((v, a), kind)) in out.value.iter_mut().zip(&ws.axial).zip(chain.kinds()).enumerate() {
-        *v = joint_value(*kind, phi, errors.value[i], a.about_axis, a.mass);
+    phi.values(&errors.value, &mut ws.phi.value);
+    let joints = ws.axial.iter().zip(chain.kinds()).zip(errors.value.iter().zip(&ws.phi.value));
+    for (v, ((a, kind), (e, phi_e))) in out.value.iter_mut().zip(joints) {
+        *v = joint_value(*kind, *phi_e, *e, a.about_axis, a.mass);
     }
     match out.value.iter().position(|v| !v.is_finite()) {
         None => Ok(()),
@@ -353,7 +380,7 @@ pub fn multi_object_gradients(
 /// Values from outboard quantities: (26) and (31).
 fn values_from_outboard(
     frames: &Frames,
-    phi: &dyn Phi,
+    phi: &[f64],
     errors: &JointErrors,
     outboard: &[Outboard],
     value: &mut [f64],
@@ -364,16 +391,16 @@ fn values_from_outboard(
             JointKind::Revolute => ob.about_axis(&frames.axes[i].direction),
             JointKind::Prismatic => 0.0,
         };
-        *v = joint_value(frames.kinds[i], phi, errors.value[i], about_axis, ob.mass);
+        *v = joint_value(frames.kinds[i], phi[i], errors.value[i], about_axis, ob.mass);
     }
 }
 
-/// One joint's δ̂ from its error `e` and links i..n's moment about its axis (revolute,
-/// (26): φ(q̃)·ẑ·I*ẑ) or their mass (prismatic, (31): q̃²·U).
+/// One joint's δ̂ from its error `e`, φ(e) and links i..n's moment about its axis
+/// (revolute, (26): φ(q̃)·ẑ·I*ẑ) or their mass (prismatic, (31): q̃²·U).
 #[inline(always)]
-fn joint_value(kind: JointKind, phi: &dyn Phi, e: f64, about_axis: f64, mass: f64) -> f64 {
+fn joint_value(kind: JointKind, phi_e: f64, e: f64, about_axis: f64, mass: f64) -> f64 {
     match kind {
-        JointKind::Revolute => phi.value(e) * about_axis,
+        JointKind::Revolute => phi_e * about_axis,
         JointKind::Prismatic => e * e * mass,
     }
 }
@@ -393,7 +420,7 @@ fn joint_value(kind: JointKind, phi: &dyn Phi, e: f64, about_axis: f64, mass: f6
 /// computed on rayon's threads.
 fn gradients_from_outboard(
     frames: &Frames,
-    phi: &dyn Phi,
+    phi: &PhiValues,
     errors: &JointErrors,
     outboard: &[Outboard],
     terms: &mut JointTerms,
@@ -403,7 +430,7 @@ fn gradients_from_outboard(
     let n = frames.dof();
     let last = last.min(n);
     terms.fill(frames, outboard, 1, last);
-    let pass = RowPass { frames, phi, outboard, terms, last };
+    let pass = RowPass { frames, outboard, terms, last };
     #[cfg(feature = "parallel")]
     if n >= PARALLEL_FROM {
         use rayon::prelude::*;
@@ -413,13 +440,13 @@ fn gradients_from_outboard(
             .zip(out.value.par_iter_mut())
             .enumerate()
             .filter_map(|(i, (row, value))| {
-                (!pass.row(i, errors.value[i], errors.gradient_row(i), row, value)).then_some(i)
+                (!pass.row(i, errors.value[i], phi.at(i), errors.gradient_row(i), row, value)).then_some(i)
             })
             .min();
     }
     let mut bad = None;
     for (i, (row, value)) in out.gradient.chunks_mut(n.max(1)).zip(out.value.iter_mut()).enumerate() {
-        if !pass.row(i, errors.value[i], errors.gradient_row(i), row, value) && bad.is_none() {
+        if !pass.row(i, errors.value[i], phi.at(i), errors.gradient_row(i), row, value) && bad.is_none() {
             bad = Some(i);
         }
     }
@@ -464,9 +491,9 @@ pub fn multi_object_gradient_row(
     check::link_moments(moments, n)?;
     outboard_moments_of(frames, |k| moments.get(k), &mut ws.outboard)?;
     ws.terms.fill(frames, &ws.outboard, index + 1, n);
-    let pass = RowPass { frames, phi, outboard: &ws.outboard, terms: &ws.terms, last: n };
+    let pass = RowPass { frames, outboard: &ws.outboard, terms: &ws.terms, last: n };
     let mut value = 0.0;
-    if !pass.row(index, error, error_gradient, row, &mut value) {
+    if !pass.row(index, error, phi.value_and_derivative(error), error_gradient, row, &mut value) {
         check::finite(Quantity::JointErrorGradient, error_gradient, None)?;
         return Err(MeasuresError::NonFiniteResult { joint: index + 1 });
     }
@@ -493,18 +520,17 @@ pub fn gradient_threads() -> usize {
 /// What every gradient row reads.
 struct RowPass<'a> {
     frames: &'a Frames,
-    phi: &'a dyn Phi,
     outboard: &'a [Outboard],
     terms: &'a JointTerms,
     last: usize,
 }
 
 impl RowPass<'_> {
-    /// δ̂_i into `value` and ∇δ̂_i into `row` (n entries) for joint error q = q̃_i with
-    /// gradient `dq` = ∇q̃_i; whether all are finite.
+    /// δ̂_i into `value` and ∇δ̂_i into `row` (n entries) for joint error q = q̃_i, with
+    /// φ(q) and φ′(q) `phi_q` and gradient `dq` = ∇q̃_i; whether all are finite.
     #[inline]
-    fn row(&self, i: usize, q: f64, dq: &[f64], row: &mut [f64], value: &mut f64) -> bool {
-        let RowPass { frames, phi, outboard, terms, last } = *self;
+    fn row(&self, i: usize, q: f64, phi_q: (f64, f64), dq: &[f64], row: &mut [f64], value: &mut f64) -> bool {
+        let RowPass { frames, outboard, terms, last } = *self;
         match frames.kinds[i] {
             JointKind::Prismatic => {
                 *value = q * q * outboard[i].mass;
@@ -517,7 +543,7 @@ impl RowPass<'_> {
                 let zi: Vector3<f64> = frames.axes[i].direction.into_inner();
                 let pi = frames.axes[i].point.coords;
                 let g_i = outboard[i].about_axis(&zi);
-                let (phi_i, dphi_i) = phi.value_and_derivative(q);
+                let (phi_i, dphi_i) = phi_q;
                 *value = phi_i * g_i;
                 let c = dphi_i * g_i;
                 for (g, d) in row.iter_mut().zip(dq) {

@@ -30,3 +30,23 @@ fn names_parse_back() {
     // Euclidean distance of a point at unit radius turned by π is the diameter: e² = 4.
     assert!((EuclideanDistance.value(std::f64::consts::PI) - 4.0).abs() < 1e-15);
 }
+
+proptest! {
+    /// The batch forms give what one joint at a time gives, bit for bit: every half angle
+    /// within π/4 (the polynomial batch), or some beyond it (libm per joint).
+    #[test]
+    fn batches_equal_one_joint_at_a_time(q in proptest::collection::vec(-1.5..1.5f64, 0..12), far in -7.0..7.0f64) {
+        for q in [q.clone(), [q.as_slice(), &[far]].concat()] {
+            for phi in [&PathLength as &dyn Phi, &EuclideanDistance] {
+                let (mut v, mut dv, mut d) = (vec![0.0; q.len()], vec![0.0; q.len()], vec![0.0; q.len()]);
+                phi.values(&q, &mut v);
+                phi.values_and_derivatives(&q, &mut dv, &mut d);
+                for (i, qi) in q.iter().enumerate() {
+                    prop_assert_eq!(v[i].to_bits(), phi.value(*qi).to_bits(), "{} at {}", phi.name(), qi);
+                    prop_assert_eq!((dv[i], d[i]), phi.value_and_derivative(*qi));
+                    prop_assert_eq!(d[i], phi.derivative(*qi));
+                }
+            }
+        }
+    }
+}
