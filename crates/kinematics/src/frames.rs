@@ -6,6 +6,7 @@ use nalgebra::{Isometry3, Matrix3, Matrix6xX, Point3, Quaternion, UnitQuaternion
 use crate::chain::joint_motion;
 use crate::chain::{Chain, JointKind};
 use crate::error::{KinematicsError, Result};
+use crate::trig::{half_angle_block, BLOCK};
 
 /// Whether `t` is exactly the identity (a D-H `before` or a URDF `after`).
 #[inline(always)]
@@ -21,27 +22,20 @@ fn z_of(r: &UnitQuaternion<f64>) -> Vector3<f64> {
     Vector3::new(2.0 * (x * z + w * y), 2.0 * (y * z - w * x), 1.0 - 2.0 * (x * x + y * y))
 }
 
-/// sin and cos of `x` rad from one argument reduction (`libm::sincos`; `f64::sin_cos` is
-/// two libm calls): 35 % of FK's time on the Panda went to the 7 half-angle pairs.
+/// The rotation about unit `axis` by the angle whose half has sine `s` and cosine `c`
+/// ([`joint_motion`]'s rotation).
 #[inline(always)]
-fn sin_cos(x: f64) -> (f64, f64) {
-    libm::sincos(x)
-}
-
-/// The rotation by `q` rad about unit `axis` ([`joint_motion`]'s rotation, one sin_cos).
-#[inline(always)]
-fn turn(axis: &UnitVector3<f64>, q: f64) -> UnitQuaternion<f64> {
-    let (s, c) = sin_cos(0.5 * q);
+fn turn(axis: &UnitVector3<f64>, (s, c): (f64, f64)) -> UnitQuaternion<f64> {
     let a = axis.into_inner() * s;
     UnitQuaternion::new_unchecked(Quaternion::new(c, a.x, a.y, a.z))
 }
 
-/// `r` turned by `q` rad about its own z axis: r · (cos q/2, 0, 0, sin q/2), the product
-/// with the three zero entries left out (each entry of the full product has two non-zero
-/// terms, so this is the full product's value bit for bit) — Pinocchio's `JointModelRZ`.
+/// `r` turned about its own z axis by the angle whose half has sine `s` and cosine `c`:
+/// r · (c, 0, 0, s), the product with the three zero entries left out (each entry of the
+/// full product has two non-zero terms, so this is the full product's value bit for bit) —
+/// Pinocchio's `JointModelRZ`.
 #[inline(always)]
-fn turn_z(r: &UnitQuaternion<f64>, q: f64) -> UnitQuaternion<f64> {
-    let (s, c) = sin_cos(0.5 * q);
+fn turn_z(r: &UnitQuaternion<f64>, (s, c): (f64, f64)) -> UnitQuaternion<f64> {
     let (w, x, y, z) = (r.w, r.i, r.j, r.k);
     UnitQuaternion::new_unchecked(Quaternion::new(w * c - z * s, x * c + y * s, y * c - x * s, z * c + w * s))
 }
@@ -172,7 +166,15 @@ impl Frames {
             .zip(self.axes.iter_mut())
             .zip(self.q.iter())
             .zip(self.link_poses[1..].iter_mut().zip(self.link_rotations[1..].iter_mut()));
-        for (j, (((kind, axis_out), &qi), (pose, rotation))) in chain.joints.iter().zip(outputs) {
+        // the half-angle sines and cosines of the joint turns, eight joints at a time
+        let mut half = ([0.0; BLOCK], [1.0; BLOCK]);
+        for (index, (j, (((kind, axis_out), &qi), (pose, rotation)))) in
+            chain.joints.iter().zip(outputs).enumerate()
+        {
+            if index % BLOCK == 0 {
+                half = half_angle_block(&self.q, index);
+            }
+            let half_turn = (half.0[index % BLOCK], half.1[index % BLOCK]);
             *kind = j.kind;
             // D-H joints have `before = I`, URDF joints `after = I`: skip the identity
             // products; `before`'s translation is turned by the previous link's matrix
@@ -193,8 +195,8 @@ impl Frames {
             // the joint's motion, without multiplying by its zero translation or unit rotation
             t = joint_frame;
             match j.kind {
-                JointKind::Revolute if z_axis => t.rotation = turn_z(&t.rotation, qi),
-                JointKind::Revolute => t.rotation = compose(&t.rotation, &turn(&j.axis, qi)),
+                JointKind::Revolute if z_axis => t.rotation = turn_z(&t.rotation, half_turn),
+                JointKind::Revolute => t.rotation = compose(&t.rotation, &turn(&j.axis, half_turn)),
                 JointKind::Prismatic => t.translation.vector += direction * qi,
             }
             if !is_identity(&j.after) {

@@ -28,6 +28,7 @@ pub mod read;
 pub mod robot;
 #[cfg(feature = "proptest")]
 pub mod strategies;
+pub mod trig;
 #[cfg(feature = "urdf")]
 pub mod urdf;
 

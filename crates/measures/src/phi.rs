@@ -1,5 +1,7 @@
 //! φ, the shape of the point error of a revolute joint: e² = φ(q̃)·‖r*‖² (1).
 
+use faultline_kinematics::trig::{self, small_cos, small_sin};
+
 /// A point-error shape φ(q̃): even, non-negative and differentiable, φ(0) = 0.
 pub trait Phi: Sync {
     /// φ(q̃), dimensionless; q̃ in rad.
@@ -51,55 +53,9 @@ impl Phi for PathLength {
     }
 }
 
-/// Taylor coefficients (−1)ᵏ/(2k+1)! of sin x / x − 1 in z = x², z¹ to z⁸: for |x| ≤ π/4
-/// the first term left out, x¹⁹/19!, is below 10⁻¹⁹ (each is 1/m! rounded once; m! is exact
-/// in f64 up to 18!).
-const SIN: [f64; 8] = [
-    -1.0 / 6.0,
-    1.0 / 120.0,
-    -1.0 / 5_040.0,
-    1.0 / 362_880.0,
-    -1.0 / 39_916_800.0,
-    1.0 / 6_227_020_800.0,
-    -1.0 / 1_307_674_368_000.0,
-    1.0 / 355_687_428_096_000.0,
-];
-
-/// Taylor coefficients (−1)ᵏ/(2k)! of cos x from z² to z⁸ (z = x²; 1 − z/2 is added apart):
-/// for |x| ≤ π/4 the first term left out, x¹⁸/18!, is below 3·10⁻¹⁸.
-const COS: [f64; 7] = [
-    1.0 / 24.0,
-    -1.0 / 720.0,
-    1.0 / 40_320.0,
-    -1.0 / 3_628_800.0,
-    1.0 / 479_001_600.0,
-    -1.0 / 87_178_291_200.0,
-    1.0 / 20_922_789_888_000.0,
-];
-
 /// The half angles up to which [`EuclideanDistance`] evaluates the polynomials: |q̃/2| ≤ π/4,
 /// any calibration or small free-swinging error. Beyond, libm (which reduces the argument).
-const POLYNOMIAL_UP_TO: f64 = std::f64::consts::FRAC_PI_4;
-
-/// sin x for |x| ≤ π/4, without argument reduction or branches (within 1 ulp of libm).
-#[inline(always)]
-fn small_sin(x: f64) -> f64 {
-    let z = x * x;
-    let p = SIN[0]
-        + z * (SIN[1]
-            + z * (SIN[2] + z * (SIN[3] + z * (SIN[4] + z * (SIN[5] + z * (SIN[6] + z * SIN[7]))))));
-    x + x * z * p
-}
-
-/// cos x for |x| ≤ π/4, without argument reduction or branches (within 1 ulp of libm).
-#[inline(always)]
-fn small_cos(x: f64) -> f64 {
-    let z = x * x;
-    let p = COS[0] + z * (COS[1] + z * (COS[2] + z * (COS[3] + z * (COS[4] + z * (COS[5] + z * COS[6])))));
-    // 1 − z/2 rounded, and what that rounding lost added back with the rest
-    let (half, w) = (0.5 * z, 1.0 - 0.5 * z);
-    w + (((1.0 - w) - half) + z * z * p)
-}
+const POLYNOMIAL_UP_TO: f64 = trig::POLYNOMIAL_UP_TO;
 
 /// sin(q/2).
 #[inline(always)]
@@ -212,35 +168,5 @@ impl std::str::FromStr for PhiKind {
             "euclidean" | "distance" => Ok(PhiKind::Euclidean),
             _ => Err(crate::error::MeasuresError::UnknownPhi { name: s.to_string() }),
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// |a − b| in units of b's last place.
-    fn ulps(a: f64, b: f64) -> f64 {
-        let b_abs = b.abs().max(f64::MIN_POSITIVE);
-        (a - b).abs() / (b_abs.next_up() - b_abs)
-    }
-
-    /// The polynomials against libm over their whole range, 2·10⁵ + 1 evenly spread angles
-    /// and the ends: within 1 ulp, and the last bit the same for all but 1.75 % (sin) and
-    /// 0.3 % (cos) of them (dropping the last Taylor term takes sin to 3 %).
-    #[test]
-    fn the_polynomials_are_within_one_ulp_of_libm_up_to_a_quarter_turn() {
-        let steps = 200_000;
-        let (mut worst_sin, mut worst_cos) = (0.0f64, 0.0f64);
-        let mut differ = (0usize, 0usize);
-        for k in 0..=steps {
-            let x = POLYNOMIAL_UP_TO * (2.0 * k as f64 / steps as f64 - 1.0);
-            worst_sin = worst_sin.max(ulps(small_sin(x), libm::sin(x)));
-            worst_cos = worst_cos.max(ulps(small_cos(x), libm::cos(x)));
-            differ.0 += usize::from(small_sin(x) != libm::sin(x));
-            differ.1 += usize::from(small_cos(x) != libm::cos(x));
-        }
-        assert!(differ.0 < steps / 40 && differ.1 < steps / 100, "{differ:?} of {steps} differ");
-        assert!(worst_sin <= 1.0 && worst_cos <= 1.0, "sin {worst_sin} ulp, cos {worst_cos} ulp");
     }
 }
