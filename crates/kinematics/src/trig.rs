@@ -135,10 +135,9 @@ pub const BLOCK: usize = 8;
 /// ```
 #[inline(never)]
 pub fn half_angle_block(q: &[f64], from: usize) -> ([f64; BLOCK], [f64; BLOCK]) {
-    let mut half = [0.0; BLOCK];
-    for (h, qi) in half.iter_mut().zip(q.iter().skip(from)) {
-        *h = 0.5 * qi;
-    }
+    // built in registers, not stored lane by lane and loaded two at a time (which stalls
+    // the loads: a store cannot forward to a wider load)
+    let half: [f64; BLOCK] = std::array::from_fn(|k| 0.5 * q.get(from + k).copied().unwrap_or(0.0));
     let (mut s, mut c) = ([0.0; BLOCK], [0.0; BLOCK]);
     // one test for all eight (NaN compares false)
     if half.iter().fold(true, |ok, h| ok & (h.abs() <= REDUCED_UP_TO)) {
