@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use faultline_composite::JointErrors;
+use faultline_composite::{JointErrors, LinkMoments};
 use faultline_kinematics::{Chain, Frames, LoadOptions, Robot};
 use faultline_measures::{multi_object_measures, Measures, Phi, Workspace};
 use faultline_moments::{link_moments, MeshPolicy, Moments, Weighting};
@@ -34,6 +34,9 @@ pub struct Faultline {
     pub chain: Chain,
     /// Link moments 0..=n, in each link frame.
     pub moments: Vec<Moments>,
+    /// The same, checked once: what the timed cases pass (a control loop keeps its
+    /// robot's moments so, as Pinocchio's `Model` keeps its inertias).
+    pub links: LinkMoments,
 }
 
 impl Faultline {
@@ -42,7 +45,8 @@ impl Faultline {
         let options = LoadOptions { base: Some(BASE.into()), tip: Some(TIP.into()), package_paths: vec![] };
         let chain = Robot::load(urdf, &options)?.chain;
         let (moments, _notices) = link_moments(&chain, Weighting::Inertial, MeshPolicy::Hull)?;
-        Ok(Faultline { chain, moments })
+        let links = LinkMoments::new(moments.clone())?;
+        Ok(Faultline { chain, moments, links })
     }
 
     /// δ̂_i for every joint at q, with calibration error q̃_i = `error` on every joint and

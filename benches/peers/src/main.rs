@@ -178,7 +178,7 @@ fn main() -> Res<()> {
             time_case(
                 |k| {
                     frames.update(&fl.chain, black_box(&qs[k])).unwrap();
-                    multi_object_measures(&frames, &fl.moments, &PathLength, &errors, &mut ws, &mut out)
+                    multi_object_measures(&frames, &fl.links, &PathLength, &errors, &mut ws, &mut out)
                         .unwrap();
                     black_box(out.value[0]);
                 },
@@ -194,7 +194,7 @@ fn main() -> Res<()> {
                     multi_object_measures_at(
                         &local,
                         black_box(&qs[k]),
-                        &fl.moments,
+                        &fl.links,
                         &PathLength,
                         &errors,
                         &mut ws,
@@ -217,7 +217,7 @@ fn main() -> Res<()> {
                     |k| {
                         multi_object_measures(
                             black_box(&all_frames[k]),
-                            &fl.moments,
+                            &fl.links,
                             phi,
                             &errors,
                             &mut ws,

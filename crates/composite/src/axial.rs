@@ -16,6 +16,7 @@ use faultline_moments::Moments;
 use nalgebra::{Isometry3, Matrix3, Quaternion, UnitQuaternion, Vector3};
 
 use crate::check::{self, Input, Quantity, Result};
+use crate::links::Links;
 use crate::outboard::Sym;
 
 /// Links i..n seen from joint i's axis: what the values of the multi-object measure read.
@@ -271,7 +272,8 @@ impl LocalChain {
 /// configuration `q` (rad or m per joint), in O(n) and without forward kinematics: the
 /// backward pass of [`outboard_moments`](crate::outboard_moments) in the joints' own frames.
 /// `moments` has n + 1 entries, link k's at `[k]` in link frame k (the base's at `[0]` is
-/// checked but not read). Checks q (n finite values of at most
+/// checked but not read): a slice, checked here, or [`LinkMoments`](crate::LinkMoments),
+/// checked once when made. Checks q (n finite values of at most
 /// [`MAX_JOINT_VALUE`](crate::check::MAX_JOINT_VALUE)), the moments and `out`'s length.
 ///
 /// ```
@@ -287,17 +289,18 @@ impl LocalChain {
 /// assert!((out[0].about_axis - 5.0).abs() < 1e-12); // 1² + 2²: the bobs 1 m and 2 m out
 /// assert!((out[1].about_axis - 1.0).abs() < 1e-12);
 /// ```
-pub fn outboard_axial_moments(
+pub fn outboard_axial_moments<L: Links + ?Sized>(
     chain: &LocalChain,
     q: &[f64],
-    moments: &[Moments],
+    moments: &L,
     out: &mut [AxialMoments],
 ) -> Result<()> {
     let n = chain.dof();
     check::length(Input::Configuration, n, q.len())?;
     // finite and within ±10⁶ (rad or m), as forward kinematics requires of q
     check::bounded(Quantity::JointValue, q)?;
-    check::link_moments(moments, n)?;
+    moments.check(n)?;
+    let moments = moments.moments();
     outboard_axial_moments_of(chain, q, |k| moments.get(k), out)
 }
 

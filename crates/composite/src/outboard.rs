@@ -12,6 +12,7 @@ use faultline_moments::Moments;
 use nalgebra::{Matrix3, Point3, Vector3};
 
 use crate::check::{self, Input, Result};
+use crate::links::Links;
 
 /// The links i..n taken together, seen from joint i's axis point p_i (world axes).
 ///
@@ -77,7 +78,8 @@ impl Outboard {
 
 /// Fills `out[i-1]` with the outboard quantities of links i..n about joint i's axis point,
 /// for every joint i in O(n) (25)-(30). `moments` has n + 1 entries, link k's at `[k]` in
-/// link frame k (the base's at `[0]`, which no joint moves, is not read).
+/// link frame k (the base's at `[0]`, which no joint moves, is not read): a slice, checked
+/// here, or [`LinkMoments`](crate::LinkMoments), checked once when made.
 ///
 /// ```
 /// use faultline_composite::{outboard_moments, Outboard};
@@ -92,9 +94,10 @@ impl Outboard {
 /// assert_eq!(out[0].mass, 2.0);
 /// assert!((out[0].about_axis(&Vector3::z()) - 5.0).abs() < 1e-12); // 1² + 2²
 /// ```
-pub fn outboard_moments(frames: &Frames, moments: &[Moments], out: &mut [Outboard]) -> Result<()> {
+pub fn outboard_moments<L: Links + ?Sized>(frames: &Frames, moments: &L, out: &mut [Outboard]) -> Result<()> {
     check::frames(frames)?;
-    check::link_moments(moments, frames.dof())?;
+    moments.check(frames.dof())?;
+    let moments = moments.moments();
     outboard_moments_of(frames, |k| moments.get(k), out)
 }
 
@@ -147,9 +150,14 @@ impl OutboardMass {
 /// assert_eq!((out[0].mass, out[0].first_moment.x), (2.0, 3.0)); // bobs 1 m and 2 m out
 /// assert!((out[0].polar - 5.0).abs() < 1e-12); // 1² + 2²
 /// ```
-pub fn outboard_mass_moments(frames: &Frames, moments: &[Moments], out: &mut [OutboardMass]) -> Result<()> {
+pub fn outboard_mass_moments<L: Links + ?Sized>(
+    frames: &Frames,
+    moments: &L,
+    out: &mut [OutboardMass],
+) -> Result<()> {
     check::frames(frames)?;
-    check::link_moments(moments, frames.dof())?;
+    moments.check(frames.dof())?;
+    let moments = moments.moments();
     outboard_mass_moments_of(frames, |k| moments.get(k), out)
 }
 

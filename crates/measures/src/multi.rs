@@ -3,7 +3,8 @@
 
 use faultline_composite::check::{self, Input, InputError, Quantity};
 use faultline_composite::{
-    outboard_axial_moments, outboard_moments_of, AxialMoments, JointErrors, LocalChain, Outboard,
+    outboard_axial_moments, outboard_moments_of, AxialMoments, JointErrors, LinkMoments, Links, LocalChain,
+    Outboard,
 };
 use faultline_kinematics::{Frames, JointKind};
 use faultline_moments::Moments;
@@ -209,6 +210,9 @@ pub enum Objects<'a> {
     /// One object per frame 0..=n (n + 1 entries, link k's at `[k]` in link frame k; the
     /// base's at `[0]` is checked but moves with no joint): the multi-object measure δ̂_i.
     AllLinks(&'a [Moments]),
+    /// Every link's, as [`Objects::AllLinks`], checked once when the [`LinkMoments`] were
+    /// made (so not scanned again per call).
+    Checked(&'a LinkMoments),
     /// One object rigidly attached to link `link` (0..=n), its moments in that link's
     /// frame: the single-object measure o_i(Ω_K).
     One {
@@ -224,6 +228,7 @@ impl<'a> Objects<'a> {
     pub fn check(&self, n: usize) -> Result<()> {
         match *self {
             Objects::AllLinks(moments) => check::link_moments(moments, n)?,
+            Objects::Checked(links) => links.check(n)?,
             Objects::One { link, moments } => {
                 check::link(link, n)?;
                 if !moments.is_finite() {
@@ -238,6 +243,7 @@ impl<'a> Objects<'a> {
     fn of_link(&self, k: usize) -> Option<&'a Moments> {
         match *self {
             Objects::AllLinks(moments) => moments.get(k),
+            Objects::Checked(links) => links.get(k),
             Objects::One { link, moments } => (k == link).then_some(moments),
         }
     }
@@ -245,7 +251,7 @@ impl<'a> Objects<'a> {
     /// The last joint that moves any object: n for all links, K for one object on link K.
     fn last_moved(&self, n: usize) -> usize {
         match *self {
-            Objects::AllLinks(_) => n,
+            Objects::AllLinks(_) | Objects::Checked(_) => n,
             Objects::One { link, .. } => link,
         }
     }
@@ -279,6 +285,20 @@ pub fn measure(
     out: &mut Measures,
     with_gradients: bool,
 ) -> Result<()> {
+    objects.check(frames.dof())?;
+    evaluate(frames, objects, phi, errors, ws, out, with_gradients)
+}
+
+/// [`measure`] for objects already checked.
+fn evaluate(
+    frames: &Frames,
+    objects: Objects<'_>,
+    phi: &dyn Phi,
+    errors: &JointErrors,
+    ws: &mut Workspace,
+    out: &mut Measures,
+    with_gradients: bool,
+) -> Result<()> {
     // The frames are checked by the outboard pass below, before anything indexes them.
     let n = frames.dof();
     // O(n) here; ∇q̃'s n² entries are not scanned up front: a non-finite one makes its
@@ -286,7 +306,6 @@ pub fn measure(
     errors.check_values(n)?;
     ws.check(n)?;
     out.check(n)?;
-    objects.check(n)?;
     outboard_moments_of(frames, |k| objects.of_link(k), &mut ws.outboard)?;
     let bad = if with_gradients {
         let last = objects.last_moved(n);
@@ -309,16 +328,19 @@ pub fn measure(
 
 /// δ̂_i for all joints i in O(n): φ(q̃_i)·ẑ·I*ẑ for revolute i (26), q̃_i²·U_i for
 /// prismatic i (31). `moments` has n + 1 entries, link k's at `[k]` in link frame k (the
-/// base's at `[0]` is checked but moves with no joint). Fills `out.value`.
-pub fn multi_object_measures(
+/// base's at `[0]` is checked but moves with no joint): a slice, checked on every call, or
+/// a [`LinkMoments`](faultline_composite::LinkMoments), checked once when made. Fills
+/// `out.value`.
+pub fn multi_object_measures<L: Links + ?Sized>(
     frames: &Frames,
-    moments: &[Moments],
+    moments: &L,
     phi: &dyn Phi,
     errors: &JointErrors,
     ws: &mut Workspace,
     out: &mut Measures,
 ) -> Result<()> {
-    measure(frames, Objects::AllLinks(moments), phi, errors, ws, out, false)
+    moments.check(frames.dof())?;
+    evaluate(frames, Objects::AllLinks(moments.moments()), phi, errors, ws, out, false)
 }
 
 /// δ̂_i for all joints i at configuration `q` (rad or m per joint) straight from the chain,
@@ -340,10 +362,10 @@ pub fn multi_object_measures(
 /// multi_object_measures_at(&chain, &[0.0, 0.0], &[Moments::default(), bob, bob], &PathLength, &errors, &mut ws, &mut out).unwrap();
 /// assert!((out.value[0] - 0.25 * 5.0).abs() < 1e-12); // q̃² (1² + 2²)
 /// ```
-pub fn multi_object_measures_at(
+pub fn multi_object_measures_at<L: Links + ?Sized>(
     chain: &LocalChain,
     q: &[f64],
-    moments: &[Moments],
+    moments: &L,
     phi: &dyn Phi,
     errors: &JointErrors,
     ws: &mut Workspace,
@@ -365,16 +387,18 @@ pub fn multi_object_measures_at(
     }
 }
 
-/// δ̂_i and ∇δ̂_i for all joints in O(n²) (32)-(36); `out.value` is filled too.
-pub fn multi_object_gradients(
+/// δ̂_i and ∇δ̂_i for all joints in O(n²) (32)-(36); `out.value` is filled too. `moments`
+/// as for [`multi_object_measures`].
+pub fn multi_object_gradients<L: Links + ?Sized>(
     frames: &Frames,
-    moments: &[Moments],
+    moments: &L,
     phi: &dyn Phi,
     errors: &JointErrors,
     ws: &mut Workspace,
     out: &mut Measures,
 ) -> Result<()> {
-    measure(frames, Objects::AllLinks(moments), phi, errors, ws, out, true)
+    moments.check(frames.dof())?;
+    evaluate(frames, Objects::AllLinks(moments.moments()), phi, errors, ws, out, true)
 }
 
 /// Values from outboard quantities: (26) and (31).
@@ -472,9 +496,9 @@ fn gradients_from_outboard(
 /// assert!((d1 - 5.0).abs() < 1e-12); // 1² + 2²
 /// ```
 #[allow(clippy::too_many_arguments)]
-pub fn multi_object_gradient_row(
+pub fn multi_object_gradient_row<L: Links + ?Sized>(
     frames: &Frames,
-    moments: &[Moments],
+    moments: &L,
     phi: &dyn Phi,
     index: usize,
     error: f64,
@@ -488,7 +512,8 @@ pub fn multi_object_gradient_row(
     check::length(Input::MeasureGradients, n, row.len())?;
     check::finite(Quantity::JointError, &[error], None)?;
     ws.check(n)?;
-    check::link_moments(moments, n)?;
+    moments.check(n)?;
+    let moments = moments.moments();
     outboard_moments_of(frames, |k| moments.get(k), &mut ws.outboard)?;
     ws.terms.fill(frames, &ws.outboard, index + 1, n);
     let pass = RowPass { frames, outboard: &ws.outboard, terms: &ws.terms, last: n };

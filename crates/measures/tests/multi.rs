@@ -3,11 +3,12 @@
 mod common;
 
 use common::{brute_e2, chain_moments, close, cloud, scene, Cloud};
-use faultline_composite::{JointErrors, LocalChain};
+use faultline_composite::{JointErrors, LinkMoments, LocalChain};
 use faultline_kinematics::{Chain, Frames};
 use faultline_measures::{
-    multi_object_gradient_row, multi_object_gradients, multi_object_measures, multi_object_measures_at,
-    object_measures, EuclideanDistance, Measures, PathLength, Phi, Workspace, PARALLEL_FROM,
+    measure, multi_object_gradient_row, multi_object_gradients, multi_object_measures,
+    multi_object_measures_at, object_measures, EuclideanDistance, Measures, Objects, PathLength, Phi,
+    Workspace, PARALLEL_FROM,
 };
 use faultline_moments::Moments;
 use proptest::prelude::*;
@@ -362,4 +363,56 @@ fn parallel_rows_equal_serial_rows() {
         assert_eq!(v, out.value[i]);
         assert_eq!(&row[..], out.gradient_row(i), "row {i}");
     }
+}
+
+proptest! {
+    /// The moments checked once ([`LinkMoments`], [`Objects::Checked`]) give every value and
+    /// gradient that the slice checked per call gives, bit for bit: frames given, straight
+    /// from q, one row, and through [`measure`].
+    #[test]
+    fn checked_moments_equal_the_slice((chain, q, clouds, bounds) in scene(1, 12)) {
+        let n = q.len();
+        let frames = Frames::at(&chain, &q).unwrap();
+        let moments = chain_moments(&clouds);
+        let links = LinkMoments::new(moments.clone()).unwrap();
+        let errors = synthetic_errors(&bounds, &q);
+        let local = LocalChain::new(&chain);
+        for phi in [&EuclideanDistance as &dyn Phi, &PathLength as &dyn Phi] {
+            let ws = || Workspace::new(n);
+            let (mut a, mut b, mut c, mut d) = (Measures::new(n), Measures::new(n), Measures::new(n), Measures::new(n));
+            multi_object_gradients(&frames, &moments, phi, &errors, &mut ws(), &mut a).unwrap();
+            multi_object_gradients(&frames, &links, phi, &errors, &mut ws(), &mut b).unwrap();
+            measure(&frames, Objects::Checked(&links), phi, &errors, &mut ws(), &mut c, true).unwrap();
+            prop_assert_eq!(&a, &b);
+            prop_assert_eq!(&a, &c);
+            multi_object_measures(&frames, &moments, phi, &errors, &mut ws(), &mut a).unwrap();
+            multi_object_measures(&frames, &links, phi, &errors, &mut ws(), &mut b).unwrap();
+            prop_assert_eq!(&a.value, &b.value);
+            multi_object_measures_at(&local, &q, &moments, phi, &errors, &mut ws(), &mut a).unwrap();
+            multi_object_measures_at(&local, &q, &links, phi, &errors, &mut ws(), &mut d).unwrap();
+            prop_assert_eq!(&a.value, &d.value);
+            let (mut r1, mut r2) = (vec![0.0; n], vec![0.0; n]);
+            let i = n - 1;
+            let v1 = multi_object_gradient_row(&frames, &moments, phi, i, errors.value[i], errors.gradient_row(i), &mut ws(), &mut r1).unwrap();
+            let v2 = multi_object_gradient_row(&frames, &links, phi, i, errors.value[i], errors.gradient_row(i), &mut ws(), &mut r2).unwrap();
+            prop_assert_eq!((v1, r1), (v2, r2));
+        }
+    }
+}
+
+/// Moments checked once for another chain are refused by length, as a slice is.
+#[test]
+fn checked_moments_for_another_chain_are_refused() {
+    let chain =
+        faultline_kinematics::dh_chain("two", &[faultline_kinematics::DhLink::revolute(1.0, 0.0, 0.0); 2])
+            .unwrap();
+    let frames = Frames::at(&chain, &[0.1, 0.2]).unwrap();
+    let links = LinkMoments::new(vec![Moments::default(); 4]).unwrap(); // for n = 3
+    let errors = JointErrors::zeros(2);
+    let (mut ws, mut out) = (Workspace::new(2), Measures::new(2));
+    let e = multi_object_measures(&frames, &links, &PathLength, &errors, &mut ws, &mut out).unwrap_err();
+    assert!(e.to_string().contains("link moments"), "{e}");
+    let e = measure(&frames, Objects::Checked(&links), &PathLength, &errors, &mut ws, &mut out, false)
+        .unwrap_err();
+    assert!(e.to_string().contains("link moments"), "{e}");
 }

@@ -11,7 +11,7 @@
 
 use std::cell::RefCell;
 
-use faultline_composite::JointErrors;
+use faultline_composite::{JointErrors, LinkMoments};
 use faultline_failures::{FailureModel, Workspace as FailureWorkspace};
 use faultline_kinematics::Frames;
 use faultline_measures::{measure, weighted_cost, Measures, Objects, PhiKind, Workspace as MeasureWorkspace};
@@ -38,7 +38,8 @@ pub struct FailureCost {
     name: String,
     model: Box<dyn FailureModel>,
     phi: PhiKind,
-    moments: Vec<Moments>,
+    /// Checked once here, not on every evaluation.
+    moments: LinkMoments,
     measure: CostMeasure,
     weights: Vec<f64>,
     scratch: RefCell<Scratch>,
@@ -136,6 +137,7 @@ impl FailureCost {
             CostMeasure::Object { link } => format!("o(Ω_{link})"),
         };
         let name = format!("Σ w·{what} ({}, {})", model.name(), phi.as_str());
+        let moments = LinkMoments::new(moments)?;
         let scratch = Scratch {
             failure: FailureWorkspace::new(n),
             errors: JointErrors::zeros(n),
@@ -205,7 +207,7 @@ impl FailureCost {
         let result: Result<()> = (|| {
             self.model.evaluate(frames, &mut s.failure, &mut s.errors)?;
             let objects = match self.measure {
-                CostMeasure::AllLinks => Objects::AllLinks(&self.moments),
+                CostMeasure::AllLinks => Objects::Checked(&self.moments),
                 CostMeasure::Object { link } => Objects::One { link, moments: &self.moments[link] },
             };
             measure(frames, objects, self.phi.phi(), &s.errors, &mut s.measures, &mut s.out, with_gradients)?;

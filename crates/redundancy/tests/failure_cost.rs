@@ -118,7 +118,8 @@ fn gradients_match_central_differences() {
     assert!(checked * 10 >= total * 6, "only {checked} of {total} points checked");
 }
 
-/// Bad costs are typed errors: wrong lengths, all-zero weights, a link no joint moves; a
+/// Bad costs are typed errors: wrong lengths, all-zero weights, a link no joint moves, a
+/// non-finite link moment; a
 /// configuration the failure model refuses is NaN from the trait and a typed error from
 /// `checked_value`.
 #[test]
@@ -142,6 +143,14 @@ fn bad_costs_are_typed_errors() {
     assert!(matches!(
         FailureCost::sum(m(), PhiKind::Euclidean, moments.clone(), CostMeasure::Object { link: 0 }),
         Err(RedundancyError::ConstantCriterion { .. })
+    ));
+    // A non-finite link moment is refused when the cost is made (it is not scanned again
+    // on every evaluation), naming the link.
+    let mut bad = moments.clone();
+    bad[2].h.y = f64::NAN;
+    assert!(matches!(
+        FailureCost::sum(m(), PhiKind::Euclidean, bad, CostMeasure::AllLinks),
+        Err(RedundancyError::Input(faultline_composite::InputError::NonFiniteMoments { link: 2 }))
     ));
     // A model for 2 joints on a 3-joint chain's frames: the failure model refuses.
     let cost = FailureCost::sum(

@@ -50,35 +50,25 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 let p = Point3::from(frames.tool_pose.translation.vector);
                 frames.jacobian_into(n, &p, &mut jac)?;
             }
-            "delta_values" => multi_object_measures(
-                given,
-                &fl.moments,
-                &EuclideanDistance,
-                &calibration,
-                &mut ws,
-                &mut out,
-            )?,
+            "delta_values" => {
+                multi_object_measures(given, &fl.links, &EuclideanDistance, &calibration, &mut ws, &mut out)?
+            }
             "delta_values_at" => multi_object_measures_at(
                 &local,
                 q,
-                &fl.moments,
+                &fl.links,
                 &EuclideanDistance,
                 &calibration,
                 &mut ws,
                 &mut out,
             )?,
-            "delta_gradients" => multi_object_gradients(
-                given,
-                &fl.moments,
-                &EuclideanDistance,
-                &calibration,
-                &mut ws,
-                &mut out,
-            )?,
+            "delta_gradients" => {
+                multi_object_gradients(given, &fl.links, &EuclideanDistance, &calibration, &mut ws, &mut out)?
+            }
             _ => {
                 frames.update(chain, q)?;
                 model.evaluate(&frames, &mut fws, &mut swing)?;
-                multi_object_gradients(&frames, &fl.moments, &PathLength, &swing, &mut ws, &mut out)?;
+                multi_object_gradients(&frames, &fl.links, &PathLength, &swing, &mut ws, &mut out)?;
             }
         }
     }

@@ -13,7 +13,7 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::time::Instant;
 
-use faultline_composite::{JointErrors, LocalChain};
+use faultline_composite::{JointErrors, LinkMoments, LocalChain};
 use faultline_failures::{Calibration, FailureModel, Workspace as FailureWorkspace};
 use faultline_kinematics::{Chain, Frames, LoadOptions, Robot};
 use faultline_measures::{
@@ -297,6 +297,8 @@ fn run_case(case: &'static str, r: &BenchRobot, plan: &Plan) -> CliResult<Outcom
     let q = r.q.as_slice();
     let n = chain.dof();
     let moments = r.moments.as_slice();
+    // checked once, as a control loop that keeps its robot's moments does
+    let links = LinkMoments::new(r.moments.clone())?;
     let mut frames = Frames::at(chain, q)?;
     let errors = calibration_errors(chain, &frames)?;
     let mut ws = Workspace::new(n);
@@ -319,7 +321,7 @@ fn run_case(case: &'static str, r: &BenchRobot, plan: &Plan) -> CliResult<Outcom
             })?
         }
         "delta_values" => timing::time(plan, || {
-            multi_object_measures(black_box(&frames), moments, phi, &errors, &mut ws, &mut out)?;
+            multi_object_measures(black_box(&frames), &links, phi, &errors, &mut ws, &mut out)?;
             black_box(&out.value);
             Ok(())
         })?,
@@ -327,13 +329,13 @@ fn run_case(case: &'static str, r: &BenchRobot, plan: &Plan) -> CliResult<Outcom
             // the same values straight from q: no frames, the forward pass fused away
             let local = LocalChain::new(chain);
             timing::time(plan, || {
-                multi_object_measures_at(&local, black_box(q), moments, phi, &errors, &mut ws, &mut out)?;
+                multi_object_measures_at(&local, black_box(q), &links, phi, &errors, &mut ws, &mut out)?;
                 black_box(&out.value);
                 Ok(())
             })?
         }
         "delta_gradients" => timing::time(plan, || {
-            multi_object_gradients(black_box(&frames), moments, phi, &errors, &mut ws, &mut out)?;
+            multi_object_gradients(black_box(&frames), &links, phi, &errors, &mut ws, &mut out)?;
             black_box(&out.gradient);
             Ok(())
         })?,
@@ -359,7 +361,7 @@ fn run_case(case: &'static str, r: &BenchRobot, plan: &Plan) -> CliResult<Outcom
             timing::time(plan, || {
                 frames.update(chain, black_box(q))?;
                 model.evaluate(&frames, &mut fws, &mut swing)?;
-                multi_object_gradients(&frames, moments, &PathLength, &swing, &mut ws, &mut out)?;
+                multi_object_gradients(&frames, &links, &PathLength, &swing, &mut ws, &mut out)?;
                 black_box(&out.gradient);
                 Ok(())
             })?
