@@ -10,7 +10,6 @@
 //! ≈ 75 for a world rotation R I Rᵀ), and a URDF's constant joint placements, whose `rpy`
 //! are nearly always multiples of 90°, are signed permutations: no arithmetic at all.
 
-use faultline_kinematics::trig::{half_angle_block, BLOCK};
 use faultline_kinematics::{Chain, JointKind};
 use faultline_moments::Moments;
 use nalgebra::{Isometry3, Matrix3, Quaternion, UnitQuaternion, Vector3};
@@ -319,14 +318,8 @@ pub fn outboard_axial_moments_of<'a>(
     // at the top of each step (joint i + 1, 0-based i): the links after it, in its link's
     // frame F_{i+1}, about that frame's origin
     let mut acc = Sym::ZERO;
-    // the half-angle sines and cosines of the joints of i's block of eight, from the
-    // block's last joint on
-    let mut half = ([0.0; BLOCK], [1.0; BLOCK]);
     let joints = chain.joints.iter().zip(&chain.kinds);
     for (i, ((joint, kind), (&qi, slot))) in joints.zip(q.iter().zip(out.iter_mut())).enumerate().rev() {
-        if i % BLOCK == BLOCK - 1 || i + 1 == n {
-            half = half_angle_block(q, i - i % BLOCK);
-        }
         if let Some(m) = link(i + 1) {
             acc.add(&Sym::of_moments(m));
         }
@@ -337,8 +330,8 @@ pub fn outboard_axial_moments_of<'a>(
             // into J_{i+1} by the joint's motion, then into F_i by its constant placement
             match kind {
                 JointKind::Revolute => {
-                    // the full angle's from the half angle's, which FK's turns use too
-                    let (s, c) = (half.0[i % BLOCK], half.1[i % BLOCK]);
+                    // from the half angle, which needs no argument reduction for |q| < π/2
+                    let (s, c) = libm::sincos(0.5 * qi);
                     turn_z(&mut acc, (2.0 * s * c, (c - s) * (c + s)))
                 }
                 JointKind::Prismatic => acc.shift(&Vector3::new(0.0, 0.0, qi)),

@@ -1,14 +1,20 @@
 //! sin and cos of joint angles by polynomials, several joints per instruction: forward
-//! kinematics, the axial pass and the Euclidean φ need both for every joint, and libm's
-//! `sincos` per joint (~70 instructions with its argument reduction and the branches that
-//! choose it) was a fifth of each. For |x| ≤ 2.35 (a half angle of a joint within ±4.7 rad,
-//! which every limited revolute joint here is) [`sin_cos`] reduces x by k·π/2, k ∈ {−1, 0,
-//! 1}, with plain arithmetic and no branch, and [`half_angle_block`] evaluates eight joints
-//! at a time, two per SSE2 instruction. Beyond (a continuous joint turned further, NaN)
-//! libm is used.
+//! kinematics needs both for every joint's half angle and the Euclidean φ for every
+//! joint's error, and libm's `sincos` per joint (~70 instructions with its argument
+//! reduction and the branches that choose it) was a fifth of FK. For |x| ≤ 2.35 (a half
+//! angle of a joint within ±4.7 rad, which every limited revolute joint here is)
+//! [`sin_cos`] reduces x by k·π/2, k ∈ {−1, 0, 1}, with plain arithmetic and no branch, and
+//! [`half_angle_block`] evaluates eight joints at a time, two per SSE2 instruction. Beyond
+//! (a continuous joint turned further, NaN) libm is used.
+//!
+//! The axial pass keeps libm: it needs its last joint's angle first, and a block's ~90
+//! cycles before its first result cost more there than the instructions saved (δ̂ from q
+//! 177 → 180 ns with the block, 160 ns without, in interleaved runs).
+
+use std::f64::consts::FRAC_PI_4;
 
 /// The largest |x| (rad) at which [`small_sin`] and [`small_cos`] are accurate: π/4.
-pub const POLYNOMIAL_UP_TO: f64 = std::f64::consts::FRAC_PI_4;
+pub const POLYNOMIAL_UP_TO: f64 = FRAC_PI_4;
 
 /// The largest |x| (rad) that [`sin_cos`] reduces itself: 2.35, just inside 3π/4 ≈ 2.3562
 /// so that k = round(2x/π) stays within −1..=1 (at 3π/4 itself 2x/π rounds to 2).
