@@ -26,6 +26,6 @@ pub use check::{Input, InputError, Quantity};
 pub use joint_errors::JointErrors;
 pub use links::{LinkMoments, Links};
 pub use outboard::{
-    outboard_mass_moments, outboard_mass_moments_of, outboard_moments, outboard_moments_of, Outboard,
-    OutboardMass,
+    outboard_mass_moments, outboard_mass_moments_of, outboard_moments, outboard_moments_each,
+    outboard_moments_of, Outboard, OutboardMass,
 };

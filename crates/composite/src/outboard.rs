@@ -114,6 +114,34 @@ pub fn outboard_moments_of<'a>(
     backward_pass::<Sym>(frames, link, out)
 }
 
+/// The same backward pass, handing each joint's outboard set to `visit(i - 1, &outboard)`
+/// as it is reached, joint n first and joint 1 last, instead of writing them to a slice:
+/// for a caller that uses joint i's set at once (the gradient rows of the multi-object
+/// measure start while the pass is still on the joints before them). Checks the frames.
+///
+/// ```
+/// use faultline_composite::outboard_moments_each;
+/// use faultline_kinematics::{dh_chain, DhLink, Frames};
+/// use faultline_moments::Moments;
+/// use nalgebra::{Matrix3, Vector3};
+/// let chain = dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
+/// let frames = Frames::at(&chain, &[0.0, 0.0]).unwrap();
+/// let bob = Moments::from_inertial(1.0, Vector3::zeros(), Matrix3::zeros());
+/// let mut seen = vec![];
+/// outboard_moments_each(&frames, |_| Some(&bob), |i, o| seen.push((i, o.mass))).unwrap();
+/// assert_eq!(seen, [(1, 1.0), (0, 2.0)]);
+/// ```
+pub fn outboard_moments_each<'a>(
+    frames: &Frames,
+    link: impl Fn(usize) -> Option<&'a Moments>,
+    visit: impl FnMut(usize, &Outboard),
+) -> Result<()> {
+    check::frames(frames)?;
+    let mut visit = visit;
+    backward_visit::<Sym>(frames, link, |index, o| visit(index, &o));
+    Ok(())
+}
+
 /// The links i..n's mass, first moment and polar second moment about joint i's axis point
 /// p_i (world axes): what a gravity model reads, without the inertia's rotations.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -196,16 +224,26 @@ fn backward_pass<'a, A: Accumulator>(
     out: &mut [A::Out],
 ) -> Result<()> {
     check::frames(frames)?;
-    let n = frames.dof();
-    check::length(Input::Outboard, n, out.len())?;
+    check::length(Input::Outboard, frames.dof(), out.len())?;
+    backward_visit::<A>(frames, link, |index, o| out[index] = o);
+    Ok(())
+}
+
+/// The backward pass itself, for consistent frames (checked by the caller): `visit(i - 1,
+/// links i..n about p_i)` for joint i = n down to 1.
+#[inline(always)]
+fn backward_visit<'a, A: Accumulator>(
+    frames: &Frames,
+    link: impl Fn(usize) -> Option<&'a Moments>,
+    mut visit: impl FnMut(usize, A::Out),
+) {
     // the accumulator about the previous joint's axis point `at`
     let mut acc = A::ZERO;
     let mut at = Point3::origin();
-    // joint i's axis, link i's pose and rotation and joint i's output zipped, last joint
-    // first (the lengths were checked above): no bounds checks
+    // joint i's axis and link i's pose and rotation zipped, last joint first (the frames
+    // are consistent): no bounds checks
     let links = frames.link_poses[1..].iter().zip(&frames.link_rotations[1..]);
-    let joints = frames.axes.iter().zip(links).zip(out.iter_mut()).enumerate().rev();
-    for (index, ((axis, (pose, rotation)), slot)) in joints {
+    for (index, (axis, (pose, rotation))) in frames.axes.iter().zip(links).enumerate().rev() {
         let p = axis.point;
         if acc.mass() != 0.0 {
             acc.shift(&(at - p));
@@ -220,9 +258,8 @@ fn backward_pass<'a, A: Accumulator>(
             acc.add(&l);
         }
         at = p;
-        *slot = acc.out();
+        visit(index, acc.out());
     }
-    Ok(())
 }
 
 /// The mass pass: the same operations on mass and h as [`Sym`] (so h* is bit-identical to

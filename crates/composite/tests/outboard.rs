@@ -5,7 +5,8 @@ mod common;
 
 use common::with_base;
 use faultline_composite::{
-    outboard_mass_moments, outboard_moments, outboard_moments_of, Input, InputError, Outboard, OutboardMass,
+    outboard_mass_moments, outboard_moments, outboard_moments_each, outboard_moments_of, Input, InputError,
+    Outboard, OutboardMass,
 };
 use faultline_kinematics::Frames;
 use faultline_moments::Moments;
@@ -137,4 +138,24 @@ fn bad_shapes_are_typed_errors() {
         outboard_moments(&broken, &[m; 3], &mut out),
         Err(InputError::WrongLength { input: Input::FramesPoses, expected: 3, got: 2 })
     );
+}
+
+proptest! {
+    /// `outboard_moments_each` hands each joint the set the slice form writes, bit for
+    /// bit, joint n first, each joint once.
+    #[test]
+    fn each_joint_is_handed_what_the_slice_pass_writes(
+        (chain, q) in faultline_kinematics::strategies::chain_and_q(1, 10),
+        inertials in proptest::collection::vec(faultline_moments::strategies::inertial(), 10),
+    ) {
+        let n = chain.dof();
+        let frames = Frames::at(&chain, &q).unwrap();
+        let moments = with_base(&inertials[..n]);
+        let mut out = vec![Outboard::ZERO; n];
+        outboard_moments(&frames, &moments, &mut out).unwrap();
+        let mut seen = Vec::new();
+        outboard_moments_each(&frames, |k| moments.get(k), |i, o| seen.push((i, *o))).unwrap();
+        let expected: Vec<(usize, Outboard)> = out.iter().copied().enumerate().rev().collect();
+        prop_assert_eq!(seen, expected);
+    }
 }

@@ -3,8 +3,8 @@
 
 use faultline_composite::check::{self, Input, InputError, Quantity};
 use faultline_composite::{
-    outboard_axial_moments, outboard_moments_of, AxialMoments, JointErrors, LinkMoments, Links, LocalChain,
-    Outboard,
+    outboard_axial_moments, outboard_moments_each, outboard_moments_of, AxialMoments, JointErrors,
+    LinkMoments, Links, LocalChain, Outboard,
 };
 use faultline_kinematics::{Frames, JointKind};
 use faultline_moments::Moments;
@@ -124,25 +124,36 @@ impl JointTerms {
 
     /// The j-only parts of (34) for joints `from..last` (0-based), once for every row.
     fn fill(&mut self, frames: &Frames, outboard: &[Outboard], from: usize, last: usize) {
+        self.choose_layout(frames, from, last);
+        for j in from..last {
+            self.fill_joint(frames, &outboard[j], j);
+        }
+    }
+
+    /// Which layout the rows will read for joints `from..last`: [`JointTerms::columns`].
+    fn choose_layout(&mut self, frames: &Frames, from: usize, last: usize) {
         let later = from..last;
         self.columns = later.len() >= self.columns_from
             && frames.kinds[later.clone()].iter().all(|k| *k == JointKind::Revolute);
-        for j in later {
-            if frames.kinds[j] != JointKind::Revolute {
-                continue;
+    }
+
+    /// Joint j's (0-based) part of (34) from its outboard set, in the chosen layout.
+    #[inline(always)]
+    fn fill_joint(&mut self, frames: &Frames, outboard: &Outboard, j: usize) {
+        if frames.kinds[j] != JointKind::Revolute {
+            return;
+        }
+        let axis = &frames.axes[j];
+        let r = JointRecord::of(&axis.direction.into_inner(), outboard);
+        if self.columns {
+            let p = axis.point.coords;
+            let [s0, s1, s2, s3, s4, s5] = r.s;
+            let entries = [s0, s1, s2, s3, s4, s5, r.w.x, r.w.y, r.w.z, p.x, p.y, p.z];
+            for (col, v) in self.cols.chunks_exact_mut(self.n).zip(entries) {
+                col[j] = v;
             }
-            let axis = &frames.axes[j];
-            let r = JointRecord::of(&axis.direction.into_inner(), &outboard[j]);
-            if self.columns {
-                let p = axis.point.coords;
-                let [s0, s1, s2, s3, s4, s5] = r.s;
-                let entries = [s0, s1, s2, s3, s4, s5, r.w.x, r.w.y, r.w.z, p.x, p.y, p.z];
-                for (col, v) in self.cols.chunks_exact_mut(self.n).zip(entries) {
-                    col[j] = v;
-                }
-            } else {
-                self.records[j] = r;
-            }
+        } else {
+            self.records[j] = r;
         }
     }
 }
@@ -306,12 +317,26 @@ fn evaluate(
     errors.check_values(n)?;
     ws.check(n)?;
     out.check(n)?;
-    outboard_moments_of(frames, |k| objects.of_link(k), &mut ws.outboard)?;
     let bad = if with_gradients {
         let last = objects.last_moved(n);
         phi.values_and_derivatives(&errors.value, &mut ws.phi.value, &mut ws.phi.derivative);
-        gradients_from_outboard(frames, &ws.phi, errors, &ws.outboard, &mut ws.terms, last, out)
+        if n >= PARALLEL_FROM && gradient_threads() > 1 {
+            outboard_moments_of(frames, |k| objects.of_link(k), &mut ws.outboard)?;
+            gradients_from_outboard(frames, &ws.phi, errors, &ws.outboard, &mut ws.terms, last, out)
+        } else {
+            gradients_in_the_pass(
+                frames,
+                &objects,
+                &ws.phi,
+                errors,
+                &mut ws.outboard,
+                &mut ws.terms,
+                last,
+                out,
+            )?
+        }
     } else {
+        outboard_moments_of(frames, |k| objects.of_link(k), &mut ws.outboard)?;
         phi.values(&errors.value, &mut ws.phi.value);
         values_from_outboard(frames, &ws.phi.value, errors, &ws.outboard, &mut out.value);
         out.value.iter().position(|v| !v.is_finite())
@@ -475,6 +500,50 @@ fn gradients_from_outboard(
         }
     }
     bad
+}
+
+/// [`gradients_from_outboard`] one thread, each row computed as soon as the backward pass
+/// has reached its joint (joint n's row first): row i reads joint i's outboard set and the
+/// per-joint terms of the joints after it, all written by then, so the rows' work overlaps
+/// the pass's serial chain of shifts instead of waiting for its end. The same arithmetic,
+/// bit for bit. Returns the first joint (0-based) whose value or row is not finite.
+#[allow(clippy::too_many_arguments)]
+fn gradients_in_the_pass(
+    frames: &Frames,
+    objects: &Objects<'_>,
+    phi: &PhiValues,
+    errors: &JointErrors,
+    outboard: &mut [Outboard],
+    terms: &mut JointTerms,
+    last: usize,
+    out: &mut Measures,
+) -> Result<Option<usize>> {
+    let n = frames.dof();
+    let last = last.min(n);
+    terms.choose_layout(frames, 1, last);
+    let mut bad = None;
+    // every length is n (or n²), checked at the door: sliced once, not per row
+    let (error, error_gradient) = (&errors.value[..n], &errors.gradient[..n * n]);
+    let (phi_value, phi_derivative) = (&phi.value[..n], &phi.derivative[..n]);
+    let (value, gradient) = (&mut out.value[..n], &mut out.gradient[..n * n]);
+    let outboard = &mut outboard[..n];
+    outboard_moments_each(
+        frames,
+        |k| objects.of_link(k),
+        |i, ob| {
+            outboard[i] = *ob;
+            if i >= 1 && i < last {
+                terms.fill_joint(frames, ob, i);
+            }
+            let pass = RowPass { frames, outboard, terms, last };
+            let (row, dq) = (&mut gradient[i * n..(i + 1) * n], &error_gradient[i * n..(i + 1) * n]);
+            if !pass.row(i, error[i], (phi_value[i], phi_derivative[i]), dq, row, &mut value[i]) {
+                // joint n first: the last one found is the first joint
+                bad = Some(i);
+            }
+        },
+    )?;
+    Ok(bad)
 }
 
 /// δ̂_i and ∇δ̂_i of one joint (`index` 0..n, joint index+1) in O(n) time and memory — no
