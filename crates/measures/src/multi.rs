@@ -16,8 +16,10 @@ use crate::phi::Phi;
 /// Reusable scratch memory for the measures of one chain: nothing allocates per call.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Workspace {
-    /// The outboard quantities of the last call, `outboard[i-1]` for joint i (world axes).
-    pub outboard: Vec<Outboard>,
+    /// The outboard quantities of the last call, `outboard[i-1]` for joint i (world axes);
+    /// a one-thread gradient call on an all-revolute chain leaves it as it was (its rows
+    /// read each joint's set straight from the pass).
+    outboard: Vec<Outboard>,
     /// Per joint j, what every gradient row i < j reads of it (see `gradients_from_outboard`).
     terms: JointTerms,
     /// The axial moments of the last [`multi_object_measures_at`] call, joint i's at `[i-1]`.
@@ -489,13 +491,16 @@ fn gradients_from_outboard(
             .zip(out.value.par_iter_mut())
             .enumerate()
             .filter_map(|(i, (row, value))| {
-                (!pass.row(i, errors.value[i], phi.at(i), errors.gradient_row(i), row, value)).then_some(i)
+                (!pass.row(i, &outboard[i], errors.value[i], phi.at(i), errors.gradient_row(i), row, value))
+                    .then_some(i)
             })
             .min();
     }
     let mut bad = None;
     for (i, (row, value)) in out.gradient.chunks_mut(n.max(1)).zip(out.value.iter_mut()).enumerate() {
-        if !pass.row(i, errors.value[i], phi.at(i), errors.gradient_row(i), row, value) && bad.is_none() {
+        if !pass.row(i, &outboard[i], errors.value[i], phi.at(i), errors.gradient_row(i), row, value)
+            && bad.is_none()
+        {
             bad = Some(i);
         }
     }
@@ -527,17 +532,21 @@ fn gradients_in_the_pass(
     let (phi_value, phi_derivative) = (&phi.value[..n], &phi.derivative[..n]);
     let (value, gradient) = (&mut out.value[..n], &mut out.gradient[..n * n]);
     let outboard = &mut outboard[..n];
+    let prismatic = frames.kinds.contains(&JointKind::Prismatic);
     outboard_moments_each(
         frames,
         |k| objects.of_link(k),
         |i, ob| {
-            outboard[i] = *ob;
+            // only a prismatic joint's pair term reads another joint's set
+            if prismatic {
+                outboard[i] = *ob;
+            }
             if i >= 1 && i < last {
                 terms.fill_joint(frames, ob, i);
             }
             let pass = RowPass { frames, outboard, terms, last };
             let (row, dq) = (&mut gradient[i * n..(i + 1) * n], &error_gradient[i * n..(i + 1) * n]);
-            if !pass.row(i, error[i], (phi_value[i], phi_derivative[i]), dq, row, &mut value[i]) {
+            if !pass.row(i, ob, error[i], (phi_value[i], phi_derivative[i]), dq, row, &mut value[i]) {
                 // joint n first: the last one found is the first joint
                 bad = Some(i);
             }
@@ -587,7 +596,8 @@ pub fn multi_object_gradient_row<L: Links + ?Sized>(
     ws.terms.fill(frames, &ws.outboard, index + 1, n);
     let pass = RowPass { frames, outboard: &ws.outboard, terms: &ws.terms, last: n };
     let mut value = 0.0;
-    if !pass.row(index, error, phi.value_and_derivative(error), error_gradient, row, &mut value) {
+    let own = &ws.outboard[index];
+    if !pass.row(index, own, error, phi.value_and_derivative(error), error_gradient, row, &mut value) {
         check::finite(Quantity::JointErrorGradient, error_gradient, None)?;
         return Err(MeasuresError::NonFiniteResult { joint: index + 1 });
     }
@@ -621,14 +631,25 @@ struct RowPass<'a> {
 
 impl RowPass<'_> {
     /// δ̂_i into `value` and ∇δ̂_i into `row` (n entries) for joint error q = q̃_i, with
-    /// φ(q) and φ′(q) `phi_q` and gradient `dq` = ∇q̃_i; whether all are finite.
+    /// φ(q) and φ′(q) `phi_q` and gradient `dq` = ∇q̃_i, and `own` joint i's outboard set;
+    /// whether all are finite.
     #[inline]
-    fn row(&self, i: usize, q: f64, phi_q: (f64, f64), dq: &[f64], row: &mut [f64], value: &mut f64) -> bool {
-        let RowPass { frames, outboard, terms, last } = *self;
+    #[allow(clippy::too_many_arguments)]
+    fn row(
+        &self,
+        i: usize,
+        own: &Outboard,
+        q: f64,
+        phi_q: (f64, f64),
+        dq: &[f64],
+        row: &mut [f64],
+        value: &mut f64,
+    ) -> bool {
+        let RowPass { frames, terms, last, .. } = *self;
         match frames.kinds[i] {
             JointKind::Prismatic => {
-                *value = q * q * outboard[i].mass;
-                let c = 2.0 * outboard[i].mass * q;
+                *value = q * q * own.mass;
+                let c = 2.0 * own.mass * q;
                 for (g, d) in row.iter_mut().zip(dq) {
                     *g = c * d;
                 }
@@ -636,7 +657,7 @@ impl RowPass<'_> {
             JointKind::Revolute => {
                 let zi: Vector3<f64> = frames.axes[i].direction.into_inner();
                 let pi = frames.axes[i].point.coords;
-                let g_i = outboard[i].about_axis(&zi);
+                let g_i = own.about_axis(&zi);
                 let (phi_i, dphi_i) = phi_q;
                 *value = phi_i * g_i;
                 let c = dphi_i * g_i;
