@@ -523,6 +523,9 @@ fn gradients_in_the_pass(
     last: usize,
     out: &mut Measures,
 ) -> Result<Option<usize>> {
+    // the frames' shape before `choose_layout` and the closure index them (the pass would
+    // check it too, but only once it starts)
+    check::frames(frames)?;
     let n = frames.dof();
     let last = last.min(n);
     terms.choose_layout(frames, 1, last);

@@ -416,3 +416,26 @@ fn checked_moments_for_another_chain_are_refused() {
         .unwrap_err();
     assert!(e.to_string().contains("link moments"), "{e}");
 }
+
+/// Regression: the gradient rows computed inside the backward pass chose their layout from
+/// the joint kinds before the pass had checked the frames' shape, which indexed out of
+/// bounds on a long chain (40 joints: the column layout's length test passes) whose frames
+/// were short of a kind. Such frames are refused with a typed error.
+#[test]
+fn frames_short_of_a_kind_are_refused_by_the_gradient_rows() {
+    use faultline_composite::{Input, InputError};
+    use faultline_kinematics::{dh_chain, DhLink};
+    use faultline_measures::MeasuresError;
+    let n = 40;
+    let chain = dh_chain("long", &vec![DhLink::revolute(0.1, 0.0, 0.3); n]).unwrap();
+    let mut frames = Frames::at(&chain, &vec![0.2; n]).unwrap();
+    frames.kinds.pop();
+    let bob = Moments::from_inertial(1.0, nalgebra::Vector3::zeros(), nalgebra::Matrix3::zeros());
+    let errors = JointErrors::new(vec![0.1; n], vec![0.0; n * n]).unwrap();
+    let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+    let e = multi_object_gradients(&frames, &vec![bob; n + 1], &PathLength, &errors, &mut ws, &mut out);
+    assert!(
+        matches!(e, Err(MeasuresError::Input(InputError::WrongLength { input: Input::FramesKinds, .. }))),
+        "{e:?}"
+    );
+}
