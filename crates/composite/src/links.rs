@@ -102,6 +102,37 @@ impl<const N: usize> Links for [Moments; N] {
     }
 }
 
+/// Through a reference or a smart pointer, as the pointee.
+impl<T: Links + ?Sized> Links for &T {
+    fn moments(&self) -> &[Moments] {
+        (**self).moments()
+    }
+    #[inline]
+    fn check(&self, n: usize) -> Result<()> {
+        (**self).check(n)
+    }
+}
+
+impl<T: Links + ?Sized> Links for Box<T> {
+    fn moments(&self) -> &[Moments] {
+        (**self).moments()
+    }
+    #[inline]
+    fn check(&self, n: usize) -> Result<()> {
+        (**self).check(n)
+    }
+}
+
+impl<T: Links + ?Sized> Links for std::sync::Arc<T> {
+    fn moments(&self) -> &[Moments] {
+        (**self).moments()
+    }
+    #[inline]
+    fn check(&self, n: usize) -> Result<()> {
+        (**self).check(n)
+    }
+}
+
 impl Links for LinkMoments {
     fn moments(&self) -> &[Moments] {
         &self.moments

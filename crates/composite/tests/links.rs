@@ -34,3 +34,27 @@ fn checked_moments_are_checked_for_length_alone() {
     assert_eq!(links[1].m, 2.0);
     assert_eq!(links.into_inner().len(), 3);
 }
+
+/// Regression: the generic moments parameter refused what deref coercion used to accept
+/// (a `&[Moments]` variable passed by reference, an `Arc<Vec<_>>`, a `Box<[_]>`); each now
+/// gives what the plain slice gives.
+#[test]
+fn references_and_smart_pointers_are_taken_as_their_moments() {
+    use faultline_composite::{outboard_moments, Outboard};
+    use faultline_kinematics::{dh_chain, DhLink, Frames};
+    use std::sync::Arc;
+    let chain = dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
+    let frames = Frames::at(&chain, &[0.3, -0.2]).unwrap();
+    let owned = vec![bob(1.0), bob(2.0), bob(3.0)];
+    let slice: &[Moments] = &owned;
+    let (arc, boxed) = (Arc::new(owned.clone()), owned.clone().into_boxed_slice());
+    let mut want = [Outboard::ZERO; 2];
+    outboard_moments(&frames, slice, &mut want).unwrap();
+    let mut got = [Outboard::ZERO; 2];
+    outboard_moments(&frames, &slice, &mut got).unwrap();
+    assert_eq!(got, want);
+    outboard_moments(&frames, &arc, &mut got).unwrap();
+    assert_eq!(got, want);
+    outboard_moments(&frames, &boxed, &mut got).unwrap();
+    assert_eq!(got, want);
+}

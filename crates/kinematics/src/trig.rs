@@ -2,10 +2,11 @@
 //! kinematics needs both for every joint's half angle and the Euclidean φ for every
 //! joint's error, and libm's `sincos` per joint (~70 instructions with its argument
 //! reduction and the branches that choose it) was a fifth of FK. For |x| ≤ 2.35 (a half
-//! angle of a joint within ±4.7 rad, which every limited revolute joint here is)
-//! [`sin_cos`] reduces x by k·π/2, k ∈ {−1, 0, 1}, with plain arithmetic and no branch, and
-//! [`half_angle_block`] evaluates eight joints at a time, two per SSE2 instruction. Beyond
-//! (a continuous joint turned further, NaN) libm is used.
+//! angle of a joint within ±4.7 rad: every joint of the Panda's range; the K-1207i's ±2π
+//! joints beyond it take the per-joint fallback) [`sin_cos`] reduces x by k·π/2, k ∈ {−1,
+//! 0, 1}, with plain arithmetic and no branch, and [`half_angle_block`] evaluates eight
+//! joints at a time, two per SSE2 instruction. Beyond (a joint turned further, NaN) libm is
+//! used. Both sin(±0) give +0 (libm keeps the sign).
 //!
 //! The axial pass keeps libm: it needs its last joint's angle first, and a block's ~90
 //! cycles before its first result cost more there than the instructions saved (δ̂ from q
@@ -143,7 +144,8 @@ pub const BLOCK: usize = 8;
 pub fn half_angle_block(q: &[f64], from: usize) -> ([f64; BLOCK], [f64; BLOCK]) {
     // built in registers, not stored lane by lane and loaded two at a time (which stalls
     // the loads: a store cannot forward to a wider load)
-    let half: [f64; BLOCK] = std::array::from_fn(|k| 0.5 * q.get(from + k).copied().unwrap_or(0.0));
+    let at = |k: usize| from.checked_add(k).and_then(|i| q.get(i)).copied().unwrap_or(0.0);
+    let half: [f64; BLOCK] = std::array::from_fn(|k| 0.5 * at(k));
     let (mut s, mut c) = ([0.0; BLOCK], [0.0; BLOCK]);
     // one test for all eight (NaN compares false)
     if half.iter().fold(true, |ok, h| ok & (h.abs() <= REDUCED_UP_TO)) {
@@ -207,7 +209,8 @@ mod tests {
     }
 
     /// The block gives what [`sin_cos`] gives of each half angle, bit for bit, on both of
-    /// its paths, and libm's numbers beyond π.
+    /// its paths, libm's numbers beyond 4.7 rad, and (0, 1) past the end (even from near
+    /// `usize::MAX`).
     #[test]
     fn the_block_equals_one_joint_at_a_time() {
         let q: Vec<f64> = (0..19).map(|k| 3.1 * (0.7 * k as f64).sin()).collect();
@@ -223,5 +226,6 @@ mod tests {
         assert_eq!((s[1], c[1]), libm::sincos(2.5));
         assert_eq!((s[0], c[0]), (small_sin(0.05), small_cos(0.05)));
         assert!(s[2].is_nan() && c[2].is_nan());
+        assert_eq!(half_angle_block(&far, usize::MAX - 2), ([0.0; BLOCK], [1.0; BLOCK]));
     }
 }

@@ -36,6 +36,20 @@ struct PhiValues {
     value: Vec<f64>,
     /// φ′(q̃_i) at `[i-1]`, per rad (left as it was by a values-only call).
     derivative: Vec<f64>,
+    /// The errors φ was evaluated at, when some joint is prismatic (its entry 0).
+    input: Vec<f64>,
+}
+
+/// The joint errors φ is evaluated at: `errors` as they are when every joint is revolute,
+/// else a copy in `scratch` with each prismatic joint's entry (m, which φ does not take) 0.
+fn revolute_errors<'a>(kinds: &[JointKind], errors: &'a [f64], scratch: &'a mut [f64]) -> &'a [f64] {
+    if !kinds.contains(&JointKind::Prismatic) {
+        return errors;
+    }
+    for ((s, e), kind) in scratch.iter_mut().zip(errors).zip(kinds) {
+        *s = if *kind == JointKind::Revolute { *e } else { 0.0 };
+    }
+    scratch
 }
 
 impl PhiValues {
@@ -172,7 +186,7 @@ impl Workspace {
             outboard: vec![Outboard::ZERO; n],
             terms: JointTerms::new(n),
             axial: vec![AxialMoments::ZERO; n],
-            phi: PhiValues { value: vec![0.0; n], derivative: vec![0.0; n] },
+            phi: PhiValues { value: vec![0.0; n], derivative: vec![0.0; n], input: vec![0.0; n] },
         }
     }
 
@@ -183,6 +197,7 @@ impl Workspace {
         check::length(Input::Workspace, n, self.axial.len())?;
         check::length(Input::Workspace, n, self.phi.value.len())?;
         check::length(Input::Workspace, n, self.phi.derivative.len())?;
+        check::length(Input::Workspace, n, self.phi.input.len())?;
         Ok(check::length(Input::Workspace, n, self.outboard.len())?)
     }
 }
@@ -321,7 +336,8 @@ fn evaluate(
     out.check(n)?;
     let bad = if with_gradients {
         let last = objects.last_moved(n);
-        phi.values_and_derivatives(&errors.value, &mut ws.phi.value, &mut ws.phi.derivative);
+        let PhiValues { value, derivative, input } = &mut ws.phi;
+        phi.values_and_derivatives(revolute_errors(&frames.kinds, &errors.value, input), value, derivative);
         if n >= PARALLEL_FROM && gradient_threads() > 1 {
             outboard_moments_of(frames, |k| objects.of_link(k), &mut ws.outboard)?;
             gradients_from_outboard(frames, &ws.phi, errors, &ws.outboard, &mut ws.terms, last, out)
@@ -339,7 +355,8 @@ fn evaluate(
         }
     } else {
         outboard_moments_of(frames, |k| objects.of_link(k), &mut ws.outboard)?;
-        phi.values(&errors.value, &mut ws.phi.value);
+        let PhiValues { value, input, .. } = &mut ws.phi;
+        phi.values(revolute_errors(&frames.kinds, &errors.value, input), value);
         values_from_outboard(frames, &ws.phi.value, errors, &ws.outboard, &mut out.value);
         out.value.iter().position(|v| !v.is_finite())
     };
@@ -403,7 +420,8 @@ pub fn multi_object_measures_at<L: Links + ?Sized>(
     ws.check(n)?;
     out.check(n)?;
     outboard_axial_moments(chain, q, moments, &mut ws.axial)?;
-    phi.values(&errors.value, &mut ws.phi.value);
+    let PhiValues { value, input, .. } = &mut ws.phi;
+    phi.values(revolute_errors(chain.kinds(), &errors.value, input), value);
     let joints = ws.axial.iter().zip(chain.kinds()).zip(errors.value.iter().zip(&ws.phi.value));
     for (v, ((a, kind), (e, phi_e))) in out.value.iter_mut().zip(joints) {
         *v = joint_value(*kind, *phi_e, *e, a.about_axis, a.mass);

@@ -15,7 +15,8 @@ pub trait Phi: Sync {
     }
     /// φ(q[i]) into `value[i]` for every i (the shorter length): what the all-joint values
     /// read of φ, in one call so that a φ with trigonometry can evaluate several joints per
-    /// instruction; by default `value` per joint, and it must give the same numbers.
+    /// instruction; by default `value` per joint, and it must give the same numbers. The
+    /// measures pass every revolute joint's error, and 0 for a prismatic joint's (metres).
     fn values(&self, q: &[f64], value: &mut [f64]) {
         for (v, qi) in value.iter_mut().zip(q) {
             *v = self.value(*qi);

@@ -439,3 +439,40 @@ fn frames_short_of_a_kind_are_refused_by_the_gradient_rows() {
         "{e:?}"
     );
 }
+
+/// Regression: the φ batch ran over every joint's error, a prismatic joint's (metres)
+/// too, which φ is not defined for; a φ that refuses angles beyond ±π then panicked. The
+/// measures pass a prismatic joint's entry as 0, and its value (q̃²·U) never reads φ.
+#[test]
+fn phi_sees_no_prismatic_error() {
+    struct Strict;
+    impl Phi for Strict {
+        fn value(&self, q: f64) -> f64 {
+            assert!(q.abs() <= std::f64::consts::PI, "φ given {q}");
+            q * q
+        }
+        fn derivative(&self, q: f64) -> f64 {
+            assert!(q.abs() <= std::f64::consts::PI, "φ′ given {q}");
+            2.0 * q
+        }
+        fn name(&self) -> &str {
+            "strict"
+        }
+    }
+    use faultline_kinematics::{dh_chain, DhLink};
+    let chain =
+        dh_chain("rp", &[DhLink::revolute(0.5, 0.0, 0.0), DhLink::prismatic(0.3, 0.0, 0.0, 0.0)]).unwrap();
+    let q = [0.2, 0.4];
+    let frames = Frames::at(&chain, &q).unwrap();
+    let bob = Moments::from_inertial(1.0, nalgebra::Vector3::new(0.1, 0.0, 0.0), nalgebra::Matrix3::zeros());
+    let moments = [bob; 3];
+    let errors = JointErrors::new(vec![0.1, 5.0], vec![0.0; 4]).unwrap();
+    let (mut ws, mut out) = (Workspace::new(2), Measures::new(2));
+    multi_object_gradients(&frames, &moments, &Strict, &errors, &mut ws, &mut out).unwrap();
+    let mut values = Measures::new(2);
+    multi_object_measures(&frames, &moments, &Strict, &errors, &mut ws, &mut values).unwrap();
+    multi_object_measures_at(&LocalChain::new(&chain), &q, &moments, &Strict, &errors, &mut ws, &mut values)
+        .unwrap();
+    // the prismatic joint's value is q̃²·U, with U its outboard mass (1 kg)
+    assert!((out.value[1] - 25.0).abs() < 1e-12, "{}", out.value[1]);
+}
