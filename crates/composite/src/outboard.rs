@@ -134,10 +134,9 @@ pub fn outboard_moments_of<'a>(
 pub fn outboard_moments_each<'a>(
     frames: &Frames,
     link: impl Fn(usize) -> Option<&'a Moments>,
-    visit: impl FnMut(usize, &Outboard),
+    mut visit: impl FnMut(usize, &Outboard),
 ) -> Result<()> {
     check::frames(frames)?;
-    let mut visit = visit;
     backward_visit::<Sym>(frames, link, |index, o| visit(index, &o));
     Ok(())
 }

@@ -54,31 +54,11 @@ impl Phi for PathLength {
     }
 }
 
-/// The half angles up to which [`EuclideanDistance`] evaluates the polynomials: |q̃/2| ≤ π/4,
-/// any calibration or small free-swinging error. Beyond, libm (which reduces the argument).
+/// The half angles up to which [`EuclideanDistance`]'s batches evaluate the polynomials
+/// alone: |q̃/2| ≤ π/4, any calibration or small free-swinging error. There
+/// [`trig::sin_cos`] (which the one-joint methods call) takes k = 0 and gives the same
+/// numbers bit for bit; beyond, each joint goes through it.
 const POLYNOMIAL_UP_TO: f64 = trig::POLYNOMIAL_UP_TO;
-
-/// sin(q/2).
-#[inline(always)]
-fn half_sin(q: f64) -> f64 {
-    let x = 0.5 * q;
-    if x.abs() <= POLYNOMIAL_UP_TO {
-        small_sin(x)
-    } else {
-        libm::sin(x)
-    }
-}
-
-/// sin(q/2) and cos(q/2).
-#[inline(always)]
-fn half_sin_cos(q: f64) -> (f64, f64) {
-    let x = 0.5 * q;
-    if x.abs() <= POLYNOMIAL_UP_TO {
-        (small_sin(x), small_cos(x))
-    } else {
-        libm::sincos(x)
-    }
-}
 
 /// Whether every half angle of `q` is within [`POLYNOMIAL_UP_TO`] (NaN is not): one branch
 /// for a whole batch.
@@ -90,16 +70,16 @@ fn all_small(q: &[f64]) -> bool {
 impl Phi for EuclideanDistance {
     fn value(&self, q: f64) -> f64 {
         // 2(1 − cos q) = 4 sin²(q/2), without the cancellation near 0.
-        let s = half_sin(q);
+        let s = trig::sin_cos(0.5 * q).0;
         4.0 * s * s
     }
     fn derivative(&self, q: f64) -> f64 {
         // 2 sin q = 4 sin(q/2) cos(q/2): the value's half angle
-        let (s, c) = half_sin_cos(q);
+        let (s, c) = trig::sin_cos(0.5 * q);
         4.0 * s * c
     }
     fn value_and_derivative(&self, q: f64) -> (f64, f64) {
-        let (s, c) = half_sin_cos(q);
+        let (s, c) = trig::sin_cos(0.5 * q);
         (4.0 * s * s, 4.0 * s * c)
     }
     fn values(&self, q: &[f64], value: &mut [f64]) {

@@ -33,7 +33,7 @@ fn names_parse_back() {
 
 proptest! {
     /// The batch forms give what one joint at a time gives, bit for bit: every half angle
-    /// within π/4 (the polynomial batch), or some beyond it (libm per joint).
+    /// within π/4 (the polynomial batch), or some beyond it (`trig::sin_cos` per joint).
     #[test]
     fn batches_equal_one_joint_at_a_time(q in proptest::collection::vec(-1.5..1.5f64, 0..12), far in -7.0..7.0f64) {
         for q in [q.clone(), [q.as_slice(), &[far]].concat()] {
