@@ -61,16 +61,16 @@ impl PhiValues {
 }
 
 /// What ∂(ẑ_i·I*_i ẑ_i)/∂q_j (34) needs of each revolute joint j, computed once for all
-/// i < j: the symmetric part S_j of [ẑ_j]ₓ I*_j (xx, yy, zz, xy, xz, yz) and
-/// w_j = ẑ_j × h*_j. Kept per joint (`records`, read with the joint's kind) for short
-/// chains, and as columns (`cols`, one entry per joint, with the axis point p_j) for all-
-/// revolute chains of [`COLUMNS_FROM`] joints or more, so that the pair loop runs over
-/// contiguous memory and the compiler takes two joints per instruction.
+/// i < j: the column half b_j of the pair product a_i · b_j (see [`PAIR_TERMS`]). Kept per
+/// joint (`records`, read with the joint's kind) for short chains, and as columns (`cols`,
+/// one entry per joint) for all-revolute chains of [`COLUMNS_FROM`] joints or more, so that
+/// the pair loop runs over contiguous memory and the compiler takes two joints per
+/// instruction.
 #[derive(Debug, Clone, PartialEq)]
 struct JointTerms {
     /// Joint j's S_j and w_j at `[j]` (short or mixed chains).
     records: Vec<JointRecord>,
-    /// Column c of joint j at `[c * n + j]`: S (6 columns), w (3), p (3).
+    /// Entry c of joint j's b_j at `[c * n + j]`.
     cols: Vec<f64>,
     /// The joint count n (each column's length).
     n: usize,
@@ -79,17 +79,26 @@ struct JointTerms {
     /// The pair count from which `cols` is used, [`COLUMNS_FROM`] (a test sets it out of
     /// reach to compare the two layouts).
     columns_from: usize,
+    /// The point r the pair product measures positions from (world frame, m): joint 1's
+    /// axis point at the last fill.
+    origin: Vector3<f64>,
 }
 
-/// One revolute joint's S_j and w_j.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct JointRecord {
-    s: [f64; 6],
-    w: Vector3<f64>,
-}
-
-/// Columns of [`JointTerms::cols`].
-const TERM_COLUMNS: usize = 12;
+/// The length of the two halves of a revolute pair term. For revolute i and j > i, with
+/// d = p_j − p_i, A = E − ẑ_i ẑ_iᵀ, S_j the symmetric part of [ẑ_j]ₓ I*_j and
+/// w_j = ẑ_j × h*_j (h*_j about p_j), half of (34) is
+/// ẑ_iᵀ S_j ẑ_i + dᵀ A w_j. With positions p̄ = p − r from a common point r, it expands to
+/// ẑ_iᵀ (S_j − sym(p̄_j w_jᵀ)) ẑ_i + p̄_j·w_j − p̄_i⊥·w_j, p̄_i⊥ = p̄_i − ẑ_i (ẑ_i·p̄_i): one
+/// dot product a_i · b_j of
+/// - a_i = (ẑ_i ẑ_iᵀ as xx, yy, zz, 2xy, 2xz, 2yz; 1; −p̄_i⊥), per row, and
+/// - b_j = (S_j − sym(p̄_j w_jᵀ) as xx, yy, zz, xy, xz, yz; p̄_j·w_j; w_j), per joint,
+///
+/// ten products per pair instead of the ~33 operations of the factored form. The factored
+/// form's d = p_j − p_i carries FK's rounding of p (≈ ε|p|) anyway; the expansion adds
+/// errors of the same order, ε|p̄||w_j|, and r = joint 1's axis point keeps |p̄| within the
+/// arm's reach wherever the robot stands in the world (tested against the factored form
+/// far from the world origin).
+const PAIR_TERMS: usize = 10;
 
 /// The pair count (joints j after i, on the longest row) from which an all-revolute chain's
 /// gradient rows read the column layout: below it the per-row setup of the two-wide loop
@@ -97,40 +106,105 @@ const TERM_COLUMNS: usize = 12;
 /// columns; n = 100: 471 000 → 367 000).
 const COLUMNS_FROM: usize = 16;
 
+/// One revolute joint's S_j and w_j, for the factored form of the pair term.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct JointRecord {
+    s: [f64; 6],
+    w: Vector3<f64>,
+}
+
 impl JointRecord {
     const ZERO: JointRecord = JointRecord { s: [0.0; 6], w: Vector3::new(0.0, 0.0, 0.0) };
 
+    #[inline(always)]
     fn of(z: &Vector3<f64>, ob: &Outboard) -> JointRecord {
-        // B = [z]ₓ I computed entrywise; S = (B + Bᵀ)/2
-        let i = &ob.inertia;
-        let b = |r: usize, c: usize| {
-            // ([z]ₓ I)_rc = Σ_k [z]ₓ_rk I_kc, [z]ₓ = [[0, −z3, z2], [z3, 0, −z1], [−z2, z1, 0]]
-            match r {
-                0 => -z.z * i[(1, c)] + z.y * i[(2, c)],
-                1 => z.z * i[(0, c)] - z.x * i[(2, c)],
-                _ => -z.y * i[(0, c)] + z.x * i[(1, c)],
-            }
-        };
-        let s = [
-            b(0, 0),
-            b(1, 1),
-            b(2, 2),
-            0.5 * (b(0, 1) + b(1, 0)),
-            0.5 * (b(0, 2) + b(2, 0)),
-            0.5 * (b(1, 2) + b(2, 1)),
-        ];
-        JointRecord { s, w: z.cross(&ob.first_moment) }
+        let (s, w) = symmetric_part(z, ob);
+        JointRecord { s, w }
     }
+}
+
+/// S_j, the symmetric part of [ẑ]ₓ I* (xx, yy, zz, xy, xz, yz), and w_j = ẑ × h* of a
+/// joint's outboard set (world frame, about its axis point).
+#[inline(always)]
+fn symmetric_part(z: &Vector3<f64>, ob: &Outboard) -> ([f64; 6], Vector3<f64>) {
+    // B = [z]ₓ I computed entrywise; S = (B + Bᵀ)/2
+    let i = &ob.inertia;
+    let b = |r: usize, c: usize| {
+        // ([z]ₓ I)_rc = Σ_k [z]ₓ_rk I_kc, [z]ₓ = [[0, −z3, z2], [z3, 0, −z1], [−z2, z1, 0]]
+        match r {
+            0 => -z.z * i[(1, c)] + z.y * i[(2, c)],
+            1 => z.z * i[(0, c)] - z.x * i[(2, c)],
+            _ => -z.y * i[(0, c)] + z.x * i[(1, c)],
+        }
+    };
+    let s = [
+        b(0, 0),
+        b(1, 1),
+        b(2, 2),
+        0.5 * (b(0, 1) + b(1, 0)),
+        0.5 * (b(0, 2) + b(2, 0)),
+        0.5 * (b(1, 2) + b(2, 1)),
+    ];
+    (s, z.cross(&ob.first_moment))
+}
+
+/// Joint j's b_j ([`PAIR_TERMS`]) from its axis direction `z`, its axis point from the
+/// origin `p` (m) and its outboard set.
+#[inline(always)]
+fn pair_column(z: &Vector3<f64>, p: &Vector3<f64>, ob: &Outboard) -> [f64; PAIR_TERMS] {
+    let (s, w) = symmetric_part(z, ob);
+    // S − sym(p wᵀ)
+    [
+        s[0] - p.x * w.x,
+        s[1] - p.y * w.y,
+        s[2] - p.z * w.z,
+        s[3] - 0.5 * (p.x * w.y + p.y * w.x),
+        s[4] - 0.5 * (p.x * w.z + p.z * w.x),
+        s[5] - 0.5 * (p.y * w.z + p.z * w.y),
+        p.dot(&w),
+        w.x,
+        w.y,
+        w.z,
+    ]
+}
+
+/// Row i's a_i ([`PAIR_TERMS`]) times 2φ(q̃_i) `two_phi`, from its axis direction `z` and
+/// its axis point from the origin `p` (m).
+#[inline(always)]
+fn pair_row(z: &Vector3<f64>, p: &Vector3<f64>, two_phi: f64) -> [f64; PAIR_TERMS] {
+    let perp = p - z * z.dot(p);
+    let (x, y, zz) = (z.x, z.y, z.z);
+    let t = two_phi;
+    [
+        t * (x * x),
+        t * (y * y),
+        t * (zz * zz),
+        t * (2.0 * x * y),
+        t * (2.0 * x * zz),
+        t * (2.0 * y * zz),
+        t,
+        -t * perp.x,
+        -t * perp.y,
+        -t * perp.z,
+    ]
+}
+
+/// a · b, summed as a tree (the same order in both layouts: they agree bit for bit).
+#[inline(always)]
+fn pair_product(a: &[f64; PAIR_TERMS], b: [f64; PAIR_TERMS]) -> f64 {
+    let m = |k: usize| a[k] * b[k];
+    ((m(0) + m(1)) + (m(2) + m(3))) + ((m(4) + m(5)) + (m(6) + m(7))) + (m(8) + m(9))
 }
 
 impl JointTerms {
     fn new(n: usize) -> JointTerms {
         JointTerms {
             records: vec![JointRecord::ZERO; n],
-            cols: vec![0.0; TERM_COLUMNS * n],
+            cols: vec![0.0; PAIR_TERMS * n],
             n,
             columns: false,
             columns_from: COLUMNS_FROM,
+            origin: Vector3::zeros(),
         }
     }
 
@@ -146,11 +220,13 @@ impl JointTerms {
         }
     }
 
-    /// Which layout the rows will read for joints `from..last`: [`JointTerms::columns`].
+    /// Which layout the rows will read for joints `from..last` ([`JointTerms::columns`]),
+    /// and the origin of the positions both halves of the pair product use.
     fn choose_layout(&mut self, frames: &Frames, from: usize, last: usize) {
         let later = from..last;
         self.columns = later.len() >= self.columns_from
             && frames.kinds[later.clone()].iter().all(|k| *k == JointKind::Revolute);
+        self.origin = frames.axes.first().map_or(Vector3::zeros(), |a| a.point.coords);
     }
 
     /// Joint j's (0-based) part of (34) from its outboard set, in the chosen layout.
@@ -160,16 +236,14 @@ impl JointTerms {
             return;
         }
         let axis = &frames.axes[j];
-        let r = JointRecord::of(&axis.direction.into_inner(), outboard);
+        let z = axis.direction.into_inner();
         if self.columns {
-            let p = axis.point.coords;
-            let [s0, s1, s2, s3, s4, s5] = r.s;
-            let entries = [s0, s1, s2, s3, s4, s5, r.w.x, r.w.y, r.w.z, p.x, p.y, p.z];
-            for (col, v) in self.cols.chunks_exact_mut(self.n).zip(entries) {
+            let b = pair_column(&z, &(axis.point.coords - self.origin), outboard);
+            for (col, v) in self.cols.chunks_exact_mut(self.n).zip(b) {
                 col[j] = v;
             }
         } else {
-            self.records[j] = r;
+            self.records[j] = JointRecord::of(&z, outboard);
         }
     }
 }
@@ -682,17 +756,21 @@ impl RowPass<'_> {
                 let (phi_i, dphi_i) = phi_q;
                 *value = phi_i * g_i;
                 let c = dphi_i * g_i;
-                for (g, d) in row.iter_mut().zip(dq) {
+                // the pair terms j > i, added to c·∂q̃_i/∂q_j in one pass over the row
+                let pairs = phi_i != 0.0 && i + 1 < last;
+                let own_part = if pairs { i + 1 } else { row.len() };
+                for (g, d) in row[..own_part].iter_mut().zip(dq) {
                     *g = c * d;
                 }
-                if phi_i != 0.0 && i + 1 < last {
-                    let (x, y, z) = (zi.x, zi.y, zi.z);
-                    let quad = [x * x, y * y, z * z, 2.0 * x * y, 2.0 * x * z, 2.0 * y * z];
-                    let two_phi = 2.0 * phi_i;
+                if pairs {
                     if terms.columns {
-                        revolute_pairs(terms, i + 1, last, &zi, &pi, &quad, two_phi, &mut row[i + 1..last]);
+                        let a = pair_row(&zi, &(pi - terms.origin), 2.0 * phi_i);
+                        revolute_pairs(terms, i + 1, &a, c, &dq[i + 1..last], &mut row[i + 1..last]);
                     } else {
-                        self.pairs(i, &zi, &pi, &quad, two_phi, row);
+                        self.pairs(i, &zi, &pi, 2.0 * phi_i, c, dq, row);
+                    }
+                    for (g, d) in row[last..].iter_mut().zip(&dq[last..]) {
+                        *g = c * d;
                     }
                 }
             }
@@ -701,22 +779,27 @@ impl RowPass<'_> {
         row.iter().fold(*value * 0.0, |probe, g| probe + g * 0.0) == 0.0
     }
 
-    /// Row i's pair terms j > i from the per-joint records, each joint by its kind.
+    /// Row i's entries j > i, c·∂q̃_i/∂q_j plus the pair terms (34), from the per-joint
+    /// records, each joint by its kind, in the factored form (`two_phi` = 2φ(q̃_i)).
+    #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     fn pairs(
         &self,
         i: usize,
         zi: &Vector3<f64>,
         pi: &Vector3<f64>,
-        quad: &[f64; 6],
         two_phi: f64,
+        c: f64,
+        dq: &[f64],
         row: &mut [f64],
     ) {
         let RowPass { frames, outboard, terms, last, .. } = *self;
+        let (x, y, z) = (zi.x, zi.y, zi.z);
+        let quad = [x * x, y * y, z * z, 2.0 * x * y, 2.0 * x * z, 2.0 * y * z];
         let later = (i + 1)..last;
         let joints = frames.axes[later.clone()].iter().zip(&frames.kinds[later.clone()]);
         let with = joints.zip(&terms.records[later.clone()]).zip(&outboard[later.clone()]);
-        for (g, (((axis, kind), t), ob)) in row[later].iter_mut().zip(with) {
+        for ((g, d), (((axis, kind), t), ob)) in row[later.clone()].iter_mut().zip(&dq[later]).zip(with) {
             let pj = axis.point.coords;
             let dg = match kind {
                 JointKind::Revolute => {
@@ -732,51 +815,39 @@ impl RowPass<'_> {
                     form + d.dot(&t.w) - d.dot(zi) * zi.dot(&t.w)
                 }
                 JointKind::Prismatic => {
+                    // (h*_j + U_j d)ᵀ A ẑ_j
                     let zj: Vector3<f64> = axis.direction.into_inner();
                     let w = ob.first_moment + (pj - pi) * ob.mass;
                     w.dot(&zj) - w.dot(zi) * zi.dot(&zj)
                 }
             };
-            *g += two_phi * dg;
+            *g = c * d + two_phi * dg;
         }
     }
 }
 
-/// Row i's pair terms for revolute joints j = `from..last` into `row` (their entries),
-/// from the columns of `terms`: the same arithmetic, in the same order, as
-/// [`RowPass::pairs`]' revolute arm, over contiguous slices of one length (no
-/// bounds checks, two joints per SSE2 instruction).
-#[allow(clippy::too_many_arguments)]
+/// Row i's entries for revolute joints j = `from..` (as many as `row` holds, `row` and `dq`
+/// starting at joint `from`): c·∂q̃_i/∂q_j + a·b_j from the columns of `terms`, a = 2φ·a_i
+/// ([`PAIR_TERMS`]), over contiguous slices of one length (no bounds checks, two joints
+/// per SSE2 instruction, and the ten constants of a stay in registers).
 #[inline(never)]
 fn revolute_pairs(
     terms: &JointTerms,
     from: usize,
-    last: usize,
-    zi: &Vector3<f64>,
-    pi: &Vector3<f64>,
-    quad: &[f64; 6],
-    two_phi: f64,
+    a: &[f64; PAIR_TERMS],
+    c: f64,
+    dq: &[f64],
     row: &mut [f64],
 ) {
-    let m = row.len().min(last - from);
+    let m = row.len().min(dq.len()).min(terms.n.saturating_sub(from));
     let (n, base) = (terms.n, &terms.cols[from..]);
-    let col = |c: usize| &base[c * n..c * n + m];
-    let (s0, s1, s2, s3, s4, s5) = (col(0), col(1), col(2), col(3), col(4), col(5));
-    let (wx, wy, wz, px, py, pz) = (col(6), col(7), col(8), col(9), col(10), col(11));
-    let (zx, zy, zz) = (zi.x, zi.y, zi.z);
+    let col = |k: usize| &base[k * n..k * n + m];
+    let (b0, b1, b2, b3, b4) = (col(0), col(1), col(2), col(3), col(4));
+    let (b5, b6, b7, b8, b9) = (col(5), col(6), col(7), col(8), col(9));
+    let (row, dq) = (&mut row[..m], &dq[..m]);
     for k in 0..m {
-        let form = s0[k] * quad[0]
-            + s1[k] * quad[1]
-            + s2[k] * quad[2]
-            + s3[k] * quad[3]
-            + s4[k] * quad[4]
-            + s5[k] * quad[5];
-        // d = p_j − p_i first: p_j·w − p_i·w would cancel |p|/|d| digits
-        let (dx, dy, dz) = (px[k] - pi.x, py[k] - pi.y, pz[k] - pi.z);
-        let dw = dx * wx[k] + dy * wy[k] + dz * wz[k];
-        let dzi = dx * zx + dy * zy + dz * zz;
-        let ziw = zx * wx[k] + zy * wy[k] + zz * wz[k];
-        row[k] += two_phi * (form + dw - dzi * ziw);
+        let pair = pair_product(a, [b0[k], b1[k], b2[k], b3[k], b4[k], b5[k], b6[k], b7[k], b8[k], b9[k]]);
+        row[k] = c * dq[k] + pair;
     }
 }
 
@@ -786,34 +857,52 @@ mod tests {
     use crate::EuclideanDistance;
     use faultline_kinematics::{dh_chain, DhLink};
 
-    /// The column layout (all-revolute chains from `COLUMNS_FROM` pairs) and the per-joint
-    /// records give the same gradients bit for bit: same arithmetic, same order.
+    /// The column layout (all-revolute chains from `COLUMNS_FROM` pairs, the expanded pair
+    /// product) and the per-joint records (the factored form) give the same gradients to
+    /// rounding (a few ε of the largest entry), with the robot standing near and far from
+    /// the world origin: two ways of
+    /// writing (34), each the other's oracle (both are also checked against finite
+    /// differences in tests/multi.rs).
     #[test]
-    fn the_two_term_layouts_agree_bit_for_bit() {
+    fn the_two_term_layouts_agree_to_rounding() {
         let n = 3 * COLUMNS_FROM;
         let links: Vec<DhLink> = (0..n)
             .map(|i| DhLink::revolute(0.1 + 0.01 * (i % 5) as f64, 0.04 * (i % 3) as f64, 0.7 * i as f64))
             .collect();
-        let chain = dh_chain("long", &links).unwrap();
         let q: Vec<f64> = (0..n).map(|i| (0.3 * i as f64).cos()).collect();
-        let frames = Frames::at(&chain, &q).unwrap();
         let bob = Moments::from_inertial(
             1.5,
             Vector3::new(0.02, -0.01, 0.03),
             nalgebra::Matrix3::from_diagonal(&Vector3::new(0.01, 0.02, 0.03)),
         );
         let moments = vec![bob; n + 1];
-        let gradient: Vec<f64> = (0..n * n).map(|k| (0.1 * k as f64).sin()).collect();
-        let errors = JointErrors::new(vec![0.1; n], gradient).unwrap();
-        let (mut ws, mut columns) = (Workspace::new(n), Measures::new(n));
-        multi_object_gradients(&frames, &moments, &EuclideanDistance, &errors, &mut ws, &mut columns)
-            .unwrap();
-        assert!(ws.terms.columns);
-        let mut records = Measures::new(n);
-        ws.terms.columns_from = usize::MAX;
-        multi_object_gradients(&frames, &moments, &EuclideanDistance, &errors, &mut ws, &mut records)
-            .unwrap();
-        assert!(!ws.terms.columns);
-        assert_eq!(columns, records);
+        // ∇q̃ = 0: every entry is its pair terms alone
+        let errors = JointErrors::new(vec![0.1; n], vec![0.0; n * n]).unwrap();
+        let mut worst = 0.0f64;
+        for offset in [Vector3::zeros(), Vector3::new(40.0, -25.0, 10.0)] {
+            let base = nalgebra::Isometry3::new(offset, Vector3::new(0.3, -0.2, 0.1));
+            let chain = dh_chain("long", &links).unwrap().with_base(base);
+            let frames = Frames::at(&chain, &q).unwrap();
+            let (mut ws, mut columns) = (Workspace::new(n), Measures::new(n));
+            multi_object_gradients(&frames, &moments, &EuclideanDistance, &errors, &mut ws, &mut columns)
+                .unwrap();
+            assert!(ws.terms.columns);
+            let mut records = Measures::new(n);
+            ws.terms.columns_from = usize::MAX;
+            multi_object_gradients(&frames, &moments, &EuclideanDistance, &errors, &mut ws, &mut records)
+                .unwrap();
+            assert!(!ws.terms.columns);
+            assert_eq!(columns.value, records.value);
+            let scale = records.gradient.iter().fold(0.0f64, |m, g| m.max(g.abs()));
+            let differ = columns.gradient.iter().zip(&records.gradient).filter(|(a, b)| a != b).count();
+            for (a, b) in columns.gradient.iter().zip(&records.gradient) {
+                worst = worst.max((a - b).abs() / scale);
+            }
+            eprintln!("offset {offset:?}: {differ} of {} entries differ, worst {worst:.1e}", n * n);
+            // the pair terms' own rounding (not the c·∂q̃/∂q part) differs between the forms
+            assert!(differ > 0, "the two layouts are meant to use different forms");
+        }
+        // 4.5e-16 measured; 8.5e-15 at the 40 m offset with positions from the world origin
+        assert!(worst <= 2e-15, "the layouts differ by {worst:e} of the largest entry");
     }
 }

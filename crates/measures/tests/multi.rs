@@ -4,7 +4,7 @@ mod common;
 
 use common::{brute_e2, chain_moments, close, cloud, scene, Cloud};
 use faultline_composite::{JointErrors, LinkMoments, LocalChain};
-use faultline_kinematics::{Chain, Frames};
+use faultline_kinematics::{dh_chain, Chain, DhLink, Frames, JointKind};
 use faultline_measures::{
     measure, multi_object_gradient_row, multi_object_gradients, multi_object_measures,
     multi_object_measures_at, object_measures, EuclideanDistance, Measures, Objects, PathLength, Phi,
@@ -40,6 +40,22 @@ fn synthetic_errors(bounds: &[f64], q: &[f64]) -> JointErrors {
 /// A chain of the general joint form, a configuration, per-link clouds and error magnitudes.
 fn general_scene(min: usize, max: usize) -> impl Strategy<Value = (Chain, Vec<f64>, Vec<Cloud>, Vec<f64>)> {
     faultline_kinematics::strategies::joint_chain_of(min, max).prop_flat_map(|chain| {
+        let n = chain.dof();
+        (
+            Just(chain),
+            proptest::collection::vec(-3.1..3.1f64, n),
+            proptest::collection::vec(cloud(), n),
+            proptest::collection::vec(-1.5..1.5f64, n),
+        )
+    })
+}
+
+/// An all-revolute D-H chain of `min..=max` joints, a configuration, clouds and errors.
+fn revolute_scene(min: usize, max: usize) -> impl Strategy<Value = (Chain, Vec<f64>, Vec<Cloud>, Vec<f64>)> {
+    let link =
+        faultline_kinematics::strategies::dh_link().prop_map(|l| DhLink { kind: JointKind::Revolute, ..l });
+    proptest::collection::vec(link, min..=max).prop_flat_map(|links| {
+        let chain = dh_chain("revolute", &links).expect("finite random D-H parameters");
         let n = chain.dof();
         (
             Just(chain),
@@ -147,6 +163,33 @@ proptest! {
                     let g = out.gradient[i * n + j];
                     prop_assert!((fd - g).abs() <= 1e-7 * scale.max(1e-3), "{} d{}/dq{}: analytic {} vs fd {}", phi.name(), i + 1, j + 1, g, fd);
                 }
+            }
+        }
+    }
+
+    /// Identity 3 on all-revolute chains of 17 to 24 joints, long enough for the rows' pair
+    /// terms to take the column layout (the expanded pair product of `multi.rs`).
+    #[test]
+    fn long_revolute_gradients_equal_finite_differences((chain, q, clouds, bounds) in revolute_scene(17, 24)) {
+        let n = q.len();
+        let moments = chain_moments(&clouds);
+        let frames = Frames::at(&chain, &q).unwrap();
+        let errors = synthetic_errors(&bounds, &q);
+        let mut ws = Workspace::new(n);
+        let mut out = Measures::new(n);
+        multi_object_gradients(&frames, &moments, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
+        let h = 1e-5;
+        let scale = out.gradient.iter().fold(out.value.iter().fold(0.0f64, |a, v| a.max(v.abs())), |a, v| a.max(v.abs()));
+        for j in 0..n {
+            let (mut qp, mut qm) = (q.clone(), q.clone());
+            qp[j] += h;
+            qm[j] -= h;
+            let vp = values(&Frames::at(&chain, &qp).unwrap(), &moments, &EuclideanDistance, &synthetic_errors(&bounds, &qp));
+            let vm = values(&Frames::at(&chain, &qm).unwrap(), &moments, &EuclideanDistance, &synthetic_errors(&bounds, &qm));
+            for i in 0..n {
+                let fd = (vp[i] - vm[i]) / (2.0 * h);
+                let g = out.gradient[i * n + j];
+                prop_assert!((fd - g).abs() <= 1e-7 * scale.max(1e-3), "d{}/dq{}: analytic {} vs fd {}", i + 1, j + 1, g, fd);
             }
         }
     }
