@@ -88,17 +88,18 @@ struct JointTerms {
 /// d = p_j − p_i, A = E − ẑ_i ẑ_iᵀ, S_j the symmetric part of [ẑ_j]ₓ I*_j and
 /// w_j = ẑ_j × h*_j (h*_j about p_j), half of (34) is
 /// ẑ_iᵀ S_j ẑ_i + dᵀ A w_j. With positions p̄ = p − r from a common point r, it expands to
-/// ẑ_iᵀ (S_j − sym(p̄_j w_jᵀ)) ẑ_i + p̄_j·w_j − p̄_i⊥·w_j, p̄_i⊥ = p̄_i − ẑ_i (ẑ_i·p̄_i): one
-/// dot product a_i · b_j of
-/// - a_i = (ẑ_i ẑ_iᵀ as xx, yy, zz, 2xy, 2xz, 2yz; 1; −p̄_i⊥), per row, and
-/// - b_j = (S_j − sym(p̄_j w_jᵀ) as xx, yy, zz, xy, xz, yz; p̄_j·w_j; w_j), per joint,
+/// ẑ_iᵀ M_j ẑ_i + p̄_j·w_j − p̄_i⊥·w_j, M_j = S_j − sym(p̄_j w_jᵀ), p̄_i⊥ = p̄_i − ẑ_i (ẑ_i·p̄_i),
+/// and as |ẑ_i| = 1, ẑ_iᵀ M ẑ_i = M_zz + (M_xx − M_zz) x² + (M_yy − M_zz) y² + 2M_xy xy +
+/// 2M_xz xz + 2M_yz yz: one dot product a_i · b_j of
+/// - a_i = (x², y², 2xy, 2xz, 2yz; 1; −p̄_i⊥) of ẑ_i = (x, y, z), per row, and
+/// - b_j = (M_xx − M_zz, M_yy − M_zz, M_xy, M_xz, M_yz; p̄_j·w_j + M_zz; w_j), per joint,
 ///
-/// ten products per pair instead of the ~33 operations of the factored form. The factored
+/// nine products per pair instead of the ~33 operations of the factored form. The factored
 /// form's d = p_j − p_i carries FK's rounding of p (≈ ε|p|) anyway; the expansion adds
 /// errors of the same order, ε|p̄||w_j|, and r = joint 1's axis point keeps |p̄| within the
 /// arm's reach wherever the robot stands in the world (tested against the factored form
 /// far from the world origin).
-const PAIR_TERMS: usize = 10;
+const PAIR_TERMS: usize = 9;
 
 /// The pair count (joints j after i, on the longest row) from which an all-revolute chain's
 /// gradient rows read the column layout: below it the per-row setup of the two-wide loop
@@ -153,15 +154,15 @@ fn symmetric_part(z: &Vector3<f64>, ob: &Outboard) -> ([f64; 6], Vector3<f64>) {
 #[inline(always)]
 fn pair_column(z: &Vector3<f64>, p: &Vector3<f64>, ob: &Outboard) -> [f64; PAIR_TERMS] {
     let (s, w) = symmetric_part(z, ob);
-    // S − sym(p wᵀ)
+    // M = S − sym(p wᵀ)
+    let zz = s[2] - p.z * w.z;
     [
-        s[0] - p.x * w.x,
-        s[1] - p.y * w.y,
-        s[2] - p.z * w.z,
+        (s[0] - p.x * w.x) - zz,
+        (s[1] - p.y * w.y) - zz,
         s[3] - 0.5 * (p.x * w.y + p.y * w.x),
         s[4] - 0.5 * (p.x * w.z + p.z * w.x),
         s[5] - 0.5 * (p.y * w.z + p.z * w.y),
-        p.dot(&w),
+        p.dot(&w) + zz,
         w.x,
         w.y,
         w.z,
@@ -178,7 +179,6 @@ fn pair_row(z: &Vector3<f64>, p: &Vector3<f64>, two_phi: f64) -> [f64; PAIR_TERM
     [
         t * (x * x),
         t * (y * y),
-        t * (zz * zz),
         t * (2.0 * x * y),
         t * (2.0 * x * zz),
         t * (2.0 * y * zz),
@@ -189,11 +189,11 @@ fn pair_row(z: &Vector3<f64>, p: &Vector3<f64>, two_phi: f64) -> [f64; PAIR_TERM
     ]
 }
 
-/// a · b, summed as a tree (the same order in both layouts: they agree bit for bit).
+/// a · b, summed as a tree.
 #[inline(always)]
 fn pair_product(a: &[f64; PAIR_TERMS], b: [f64; PAIR_TERMS]) -> f64 {
     let m = |k: usize| a[k] * b[k];
-    ((m(0) + m(1)) + (m(2) + m(3))) + ((m(4) + m(5)) + (m(6) + m(7))) + (m(8) + m(9))
+    (((m(0) + m(1)) + (m(2) + m(3))) + ((m(4) + m(5)) + (m(6) + m(7)))) + m(8)
 }
 
 impl JointTerms {
@@ -829,7 +829,7 @@ impl RowPass<'_> {
 /// Row i's entries for revolute joints j = `from..` (as many as `row` holds, `row` and `dq`
 /// starting at joint `from`): c·∂q̃_i/∂q_j + a·b_j from the columns of `terms`, a = 2φ·a_i
 /// ([`PAIR_TERMS`]), over contiguous slices of one length (no bounds checks, two joints
-/// per SSE2 instruction, and the ten constants of a stay in registers).
+/// per SSE2 instruction, and the nine constants of a stay in registers).
 #[inline(never)]
 fn revolute_pairs(
     terms: &JointTerms,
@@ -843,10 +843,10 @@ fn revolute_pairs(
     let (n, base) = (terms.n, &terms.cols[from..]);
     let col = |k: usize| &base[k * n..k * n + m];
     let (b0, b1, b2, b3, b4) = (col(0), col(1), col(2), col(3), col(4));
-    let (b5, b6, b7, b8, b9) = (col(5), col(6), col(7), col(8), col(9));
+    let (b5, b6, b7, b8) = (col(5), col(6), col(7), col(8));
     let (row, dq) = (&mut row[..m], &dq[..m]);
     for k in 0..m {
-        let pair = pair_product(a, [b0[k], b1[k], b2[k], b3[k], b4[k], b5[k], b6[k], b7[k], b8[k], b9[k]]);
+        let pair = pair_product(a, [b0[k], b1[k], b2[k], b3[k], b4[k], b5[k], b6[k], b7[k], b8[k]]);
         row[k] = c * dq[k] + pair;
     }
 }
@@ -902,7 +902,7 @@ mod tests {
             // the pair terms' own rounding (not the c·∂q̃/∂q part) differs between the forms
             assert!(differ > 0, "the two layouts are meant to use different forms");
         }
-        // 4.5e-16 measured; 8.5e-15 at the 40 m offset with positions from the world origin
-        assert!(worst <= 2e-15, "the layouts differ by {worst:e} of the largest entry");
+        // 1.9e-15 measured; 1.4e-14 at the 40 m offset with positions from the world origin
+        assert!(worst <= 4e-15, "the layouts differ by {worst:e} of the largest entry");
     }
 }
