@@ -716,6 +716,17 @@ pub fn gradient_threads() -> usize {
     }
 }
 
+/// Whether `value` and every entry of `row` are finite: the exponent bits of each, OR-ed
+/// together as integers (which the compiler takes two at a time, with no chain of float adds
+/// through the row and no branch per entry), reach all-ones only for an infinity or NaN.
+#[inline(always)]
+fn all_finite(value: f64, row: &[f64]) -> bool {
+    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+    // x − x is 0 for finite x and NaN for ±∞ or NaN, whose exponent bits are all ones
+    let bits = row.iter().fold((value - value).to_bits(), |acc, g| acc | (g - g).to_bits());
+    bits & EXPONENT != EXPONENT
+}
+
 /// What every gradient row reads.
 struct RowPass<'a> {
     frames: &'a Frames,
@@ -775,8 +786,7 @@ impl RowPass<'_> {
                 }
             }
         }
-        // x · 0 is ±0 for finite x and NaN otherwise: one multiply-add per entry, no branch
-        row.iter().fold(*value * 0.0, |probe, g| probe + g * 0.0) == 0.0
+        all_finite(*value, row)
     }
 
     /// Row i's entries j > i, c·∂q̃_i/∂q_j plus the pair terms (34), from the per-joint
