@@ -716,14 +716,14 @@ pub fn gradient_threads() -> usize {
     }
 }
 
-/// Whether `value` and every entry of `row` are finite: the exponent bits of each, OR-ed
+/// Whether `value` and every entry of `row` are finite: the exponent bits of x · 0, OR-ed
 /// together as integers (which the compiler takes two at a time, with no chain of float adds
 /// through the row and no branch per entry), reach all-ones only for an infinity or NaN.
 #[inline(always)]
 fn all_finite(value: f64, row: &[f64]) -> bool {
     const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
-    // x − x is 0 for finite x and NaN for ±∞ or NaN, whose exponent bits are all ones
-    let bits = row.iter().fold((value - value).to_bits(), |acc, g| acc | (g - g).to_bits());
+    // x · 0 is ±0 for finite x (exponent bits 0) and NaN for ±∞ or NaN (all ones)
+    let bits = row.iter().fold((value * 0.0).to_bits(), |acc, g| acc | (g * 0.0).to_bits());
     bits & EXPONENT != EXPONENT
 }
 
