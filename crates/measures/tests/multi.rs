@@ -256,6 +256,17 @@ fn bad_input_gets_typed_errors() {
             ..
         }))
     ));
+    // an infinite entry (not only NaN) in one row is found by the rows' finiteness probe
+    let infinite_gradient =
+        JointErrors { value: vec![0.1, 0.1], gradient: vec![0.0, f64::NEG_INFINITY, 0.0, 0.0] };
+    assert!(matches!(
+        multi_object_gradients(&frames, &[m; 3], &PathLength, &infinite_gradient, &mut ws, &mut out),
+        Err(MeasuresError::Input(InputError::NonFinite {
+            quantity: Quantity::JointErrorGradient,
+            joint: 1,
+            ..
+        }))
+    ));
     let bad = Moments { m: f64::INFINITY, ..m };
     assert!(matches!(
         multi_object_measures(&frames, &[m, m, bad], &PathLength, &ok, &mut ws, &mut out),
