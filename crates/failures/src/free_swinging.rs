@@ -439,18 +439,116 @@ impl FreeSwinging {
         for (j, (d, ((axis, kind), ob))) in row.iter_mut().zip(joints).enumerate() {
             let zj: Vector3<f64> = axis.direction.into_inner();
             *d = if j < i {
-                match kind {
-                    JointKind::Prismatic => 0.0,
-                    JointKind::Revolute => g.cross(&zj).dot(&before),
-                }
+                dot(&turns_g(&g, &zj, *kind), &before)
             } else if j == i {
                 -1.0
             } else {
-                match kind {
-                    JointKind::Revolute => zj.cross(&ob.first_moment).dot(&after),
-                    JointKind::Prismatic => (zj * ob.mass).dot(&after),
-                }
+                dot(&moves_h(&zj, *kind, ob), &after)
             };
+        }
+    }
+
+    /// [`FreeSwinging::settled_row`] from every joint's [`turns_g`] and [`moves_h`], computed once
+    /// for all rows into `columns`: the same numbers, bit for bit, each entry one dot product
+    /// over contiguous columns (two joints per SSE2 instruction).
+    #[inline(never)]
+    fn settled_row_from(
+        &self,
+        frames: &Frames,
+        outboard: &[OutboardMass],
+        columns: &SettledColumns,
+        i: usize,
+        (s, k): (f64, f64),
+        row: &mut [f64],
+    ) {
+        let g = self.gravity_unit;
+        let z: Vector3<f64> = frames.axes[i].direction.into_inner();
+        let h = outboard[i].first_moment;
+        let inv_r2 = 1.0 / (s * s + k * k);
+        let before = (z.cross(&h) * k - (h - z * h.dot(&z)) * s) * inv_r2;
+        let after = (g.cross(&z) * k - (g - z * g.dot(&z)) * s) * inv_r2;
+        let [ux, uy, uz] = &columns.turns_g;
+        let [vx, vy, vz] = &columns.moves_h;
+        let n = row.len().min(ux.len());
+        let (head, tail) = row[..n].split_at_mut(i.min(n));
+        let columns = ux[..head.len()].iter().zip(&uy[..head.len()]).zip(&uz[..head.len()]);
+        for (d, ((x, y), z)) in head.iter_mut().zip(columns) {
+            *d = dot(&Vector3::new(*x, *y, *z), &before);
+        }
+        if let Some((own, later)) = tail.split_first_mut() {
+            *own = -1.0;
+            let from = i + 1;
+            let columns = vx[from..n].iter().zip(&vy[from..n]).zip(&vz[from..n]);
+            for (d, ((x, y), z)) in later.iter_mut().zip(columns) {
+                *d = dot(&Vector3::new(*x, *y, *z), &after);
+            }
+        }
+    }
+}
+
+/// Joint j's part of the settled rows i > j (world frame, unit gravity `g`, axis direction
+/// `z`): g × ẑ_j, how a revolute joint j turns g per rad (0 for a prismatic one).
+#[inline(always)]
+fn turns_g(g: &Vector3<f64>, z: &Vector3<f64>, kind: JointKind) -> Vector3<f64> {
+    match kind {
+        JointKind::Revolute => g.cross(z),
+        JointKind::Prismatic => Vector3::zeros(),
+    }
+}
+
+/// Joint j's part of the settled rows i < j (world frame, axis direction `z`, outboard set
+/// `ob`): how joint j moves row i's outboard first moment, ẑ_j × h*_j per rad (revolute)
+/// or U_j ẑ_j per m (prismatic).
+#[inline(always)]
+fn moves_h(z: &Vector3<f64>, kind: JointKind, ob: &OutboardMass) -> Vector3<f64> {
+    match kind {
+        JointKind::Revolute => z.cross(&ob.first_moment),
+        JointKind::Prismatic => z * ob.mass,
+    }
+}
+
+/// a · b summed x, y, z in order (one order for both row forms: they agree bit for bit).
+#[inline(always)]
+fn dot(a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
+    a.x * b.x + a.y * b.y + a.z * b.z
+}
+
+/// The joint count from which [`FailureModel::evaluate`] computes every joint's part of the
+/// settled rows once ([`SettledColumns`]) rather than per entry. On the Panda (n = 7) the
+/// columns cost more than they save: 13 159 against 12 943 instructions per control tick
+/// (`benches/peers/callgrind.sh free_swinging_tick`); on the 100-joint bench chain the tick
+/// went from 41.7 to 25.6 µs with them (medians, `faultline bench --quick`).
+const SETTLED_COLUMNS_FROM: usize = 12;
+
+/// Every joint's [`turns_g`] and [`moves_h`] at the last evaluation, as six columns (x, y,
+/// z of each vector, joint j's at `[j]`).
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct SettledColumns {
+    turns_g: [Vec<f64>; 3],
+    moves_h: [Vec<f64>; 3],
+}
+
+impl SettledColumns {
+    /// Zeroed columns for n joints.
+    pub(crate) fn new(n: usize) -> SettledColumns {
+        SettledColumns {
+            turns_g: std::array::from_fn(|_| vec![0.0; n]),
+            moves_h: std::array::from_fn(|_| vec![0.0; n]),
+        }
+    }
+
+    /// The joint count the columns hold.
+    pub(crate) fn len(&self) -> usize {
+        self.turns_g[0].len()
+    }
+
+    /// Joint j's entries.
+    fn set(&mut self, j: usize, u: Vector3<f64>, v: Vector3<f64>) {
+        for (col, x) in self.turns_g.iter_mut().zip([u.x, u.y, u.z]) {
+            col[j] = x;
+        }
+        for (col, x) in self.moves_h.iter_mut().zip([v.x, v.y, v.z]) {
+            col[j] = x;
         }
     }
 }
@@ -492,6 +590,16 @@ impl FailureModel for FreeSwinging {
         self.prepare(frames, ws)?; // checks the frames and the workspace
         check_joint_errors(n, out)?;
         out.gradient.fill(0.0);
+        // long chains: each joint's part of the settled rows once, for all rows
+        let columns = n >= SETTLED_COLUMNS_FROM;
+        if columns {
+            let g = self.gravity_unit;
+            let joints = frames.axes.iter().zip(&frames.kinds).zip(&ws.outboard).enumerate();
+            for (j, ((axis, kind), ob)) in joints {
+                let z = axis.direction.into_inner();
+                ws.settled.set(j, turns_g(&g, &z, *kind), moves_h(&z, *kind, ob));
+            }
+        }
         // every per-joint input and output zipped (lengths checked above): no bounds checks
         let inputs = self
             .failed
@@ -513,7 +621,11 @@ impl FailureModel for FreeSwinging {
             if let Some(slope) = swing.stop_slope {
                 row[i] = slope;
             } else if swing.status == Status::Settled {
-                self.settled_row(frames, &ws.outboard, i, swing.sk, row);
+                if columns {
+                    self.settled_row_from(frames, &ws.outboard, &ws.settled, i, swing.sk, row);
+                } else {
+                    self.settled_row(frames, &ws.outboard, i, swing.sk, row);
+                }
             }
         }
         if faultline_composite::check::all_finite(&out.gradient) {

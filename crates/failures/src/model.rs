@@ -6,6 +6,7 @@ use faultline_composite::{JointErrors, OutboardMass};
 use faultline_kinematics::Frames;
 
 use crate::error::Result;
+use crate::free_swinging::SettledColumns;
 
 /// Which joint stop a free-swinging joint came to rest against.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -99,6 +100,8 @@ pub struct Workspace {
     /// gravity force along the axis, U_i·|g·z| (N), for a prismatic one; 0 otherwise. A
     /// small value beside [`Status::Settled`] means near-neutral (large ∇q̃_i).
     pub gravity_load: Vec<f64>,
+    /// Free-swinging only: what every settled row reads of each joint.
+    pub(crate) settled: SettledColumns,
 }
 
 impl Workspace {
@@ -113,6 +116,7 @@ impl Workspace {
             outboard: vec![OutboardMass::ZERO; n],
             status: vec![Status::Healthy; n],
             gravity_load: vec![0.0; n],
+            settled: SettledColumns::new(n),
         }
     }
 
@@ -139,6 +143,7 @@ impl Workspace {
         check::length(Input::Workspace, n, self.status.len())?;
         check::length(Input::Workspace, n, self.outboard.len())?;
         check::length(Input::Workspace, n, self.gravity_load.len())?;
+        check::length(Input::Workspace, n, self.settled.len())?;
         Ok(())
     }
 

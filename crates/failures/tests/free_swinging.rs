@@ -706,9 +706,10 @@ proptest! {
 
     /// Regression: `settle` of one joint built the full n × n gradient (778 MB at n = 10⁴);
     /// `settle_one` gives joint i's value, gradient row, status and load in O(n), equal to
-    /// what the all-joint evaluation gives for that joint.
+    /// what the all-joint evaluation gives for that joint, bit for bit — also from 12 joints
+    /// on, where the all-joint rows read each joint's part from columns computed once.
     #[test]
-    fn settle_one_equals_the_all_joint_row((chain, q, g) in scene(1, 7), pick in 0..7usize) {
+    fn settle_one_equals_the_all_joint_row((chain, q, g) in scene(1, 20), pick in 0..20usize) {
         let n = chain.dof();
         let i = pick % n;
         let (all, ws_all) = evaluate(&chain, &q, &g);
