@@ -214,16 +214,19 @@ impl JointTerms {
 
     /// The j-only parts of (34) for joints `from..last` (0-based), once for every row.
     fn fill(&mut self, frames: &Frames, outboard: &[Outboard], from: usize, last: usize) {
-        self.choose_layout(frames, from, last);
+        self.choose_layout(frames, last);
         for j in from..last {
             self.fill_joint(frames, &outboard[j], j);
         }
     }
 
-    /// Which layout the rows will read for joints `from..last` ([`JointTerms::columns`]),
-    /// and the origin of the positions both halves of the pair product use.
-    fn choose_layout(&mut self, frames: &Frames, from: usize, last: usize) {
-        let later = from..last;
+    /// Which layout the rows will read ([`JointTerms::columns`]) and the origin of the
+    /// positions both halves of the pair product use, from the joints 2..=`last` that any
+    /// row pairs with: one choice per chain, so that one row alone
+    /// ([`multi_object_gradient_row`]) takes the layout the all-joint pass takes and gives
+    /// its numbers bit for bit.
+    fn choose_layout(&mut self, frames: &Frames, last: usize) {
+        let later = 1..last.max(1);
         self.columns = later.len() >= self.columns_from
             && frames.kinds[later.clone()].iter().all(|k| *k == JointKind::Revolute);
         self.origin = frames.axes.first().map_or(Vector3::zeros(), |a| a.point.coords);
@@ -620,7 +623,7 @@ fn gradients_in_the_pass(
     check::frames(frames)?;
     let n = frames.dof();
     let last = last.min(n);
-    terms.choose_layout(frames, 1, last);
+    terms.choose_layout(frames, last);
     let mut bad = None;
     // every length is n (or n²), checked at the door: sliced once, not per row
     let (error, error_gradient) = (&errors.value[..n], &errors.gradient[..n * n]);
@@ -700,8 +703,9 @@ pub fn multi_object_gradient_row<L: Links + ?Sized>(
 }
 
 /// The joint count from which the gradient rows run in parallel (feature `parallel`),
-/// chosen by the `faultline bench` scaling run on 2 cores (docs/performance.md).
-pub const PARALLEL_FROM: usize = 128;
+/// chosen on 2 cores with `benches/peers`' `parallel-rows`: since the rows got twice as
+/// fast (session 11) two threads gain nothing below ~160 joints (docs/performance.md).
+pub const PARALLEL_FROM: usize = 200;
 
 /// Threads the gradient rows of a chain of [`PARALLEL_FROM`] joints or more run on: rayon's
 /// global pool (`RAYON_NUM_THREADS`, else one per core), 1 without the feature `parallel`.

@@ -194,6 +194,25 @@ proptest! {
         }
     }
 
+    /// Regression: one row of a long all-revolute chain chose its layout from its own
+    /// joints j > i (the records near the chain's end) while the all-joint pass took the
+    /// columns, so the two forms of the pair term gave rows that differed in the last bits.
+    #[test]
+    fn one_row_of_a_long_chain_takes_the_all_joint_layout((chain, q, clouds, bounds) in revolute_scene(17, 30)) {
+        let n = q.len();
+        let moments = chain_moments(&clouds);
+        let frames = Frames::at(&chain, &q).unwrap();
+        let errors = synthetic_errors(&bounds, &q);
+        let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+        multi_object_gradients(&frames, &moments, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
+        let mut row = vec![0.0; n];
+        for i in 0..n {
+            let v = multi_object_gradient_row(&frames, &moments, &EuclideanDistance, i, errors.value[i], errors.gradient_row(i), &mut ws, &mut row).unwrap();
+            prop_assert_eq!(v, out.value[i]);
+            prop_assert_eq!(&row[..], out.gradient_row(i), "row {}", i);
+        }
+    }
+
     /// Identity 4: moving the base by any rigid transform changes no value or gradient.
     #[test]
     fn invariant_under_base_motion((chain, q, clouds, bounds) in scene(1, 10), t in proptest::array::uniform3(-3.0..3.0f64), r in proptest::array::uniform3(-3.0..3.0f64)) {
