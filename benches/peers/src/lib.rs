@@ -7,9 +7,10 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use faultline_composite::{JointErrors, LinkMoments};
-use faultline_kinematics::{Chain, Frames, LoadOptions, Robot};
+use faultline_kinematics::{dh_chain, Chain, DhLink, Frames, LoadOptions, Robot};
 use faultline_measures::{multi_object_measures, Measures, Phi, Workspace};
 use faultline_moments::{link_moments, MeshPolicy, Moments, Weighting};
+use nalgebra::{Matrix3, Vector3};
 
 /// The chain's base link.
 pub const BASE: &str = "panda_link0";
@@ -275,5 +276,44 @@ impl Ratios {
     /// As JSON.
     pub fn json(&self) -> serde_json::Value {
         serde_json::json!({ "median": self.median, "min": self.min, "max": self.max, "pairs": self.pairs })
+    }
+}
+
+/// A seeded random revolute chain for the long-chain cases (`faultline-calls
+/// delta_gradients_100`, `parallel-rows`): n D-H links of about 4/n m, one unit-ish bob per
+/// link off its joint axis, and `count` configurations in (−2.5, 2.5) rad.
+pub struct LongChain {
+    /// The chain.
+    pub chain: Chain,
+    /// Link moments 0..=n, checked.
+    pub links: LinkMoments,
+    /// The configurations.
+    pub configurations: Vec<Vec<f64>>,
+}
+
+impl LongChain {
+    /// The chain of n joints (the same for a given n in every tool).
+    pub fn new(n: usize, count: usize) -> Result<Self, Box<dyn std::error::Error>> {
+        let mut s = 0x9e37_79b9_7f4a_7c15u64 ^ n as u64;
+        let mut next = move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let scale = 4.0 / n.max(1) as f64;
+        let links: Vec<DhLink> =
+            (0..n).map(|_| DhLink::revolute(next() * scale, next() * scale, 3.0 * next())).collect();
+        let chain = dh_chain("random", &links)?;
+        let inertia = Matrix3::from_diagonal(&Vector3::new(0.2, 0.3, 0.4)) * scale * scale;
+        let moments: Vec<Moments> = (0..=n)
+            .map(|_| {
+                let com = Vector3::new(next(), next(), next()) * scale;
+                Moments::from_inertial(1.0 + next().abs(), com, inertia)
+            })
+            .collect();
+        let links = LinkMoments::new(moments)?;
+        let configurations = (0..count).map(|_| (0..n).map(|_| 2.5 * next()).collect()).collect();
+        Ok(LongChain { chain, links, configurations })
     }
 }

@@ -415,6 +415,30 @@ impl FreeSwinging {
         Ok(swing)
     }
 
+    /// The per-row vectors of a settled row i (0-based), world frame, with (s, k) at unit
+    /// gravity: entry j < i is (g × ẑ_j)·`before`, entry j > i is (how joint j moves h*_i)·`after`.
+    ///
+    /// q̃_i = atan2(s, k), so ∂q̃_i = (k ∂s − s ∂k)/(s² + k²). A joint j < i turns g by
+    /// dg = g × z_j (in joint i's view): ∂s = z·(h × dg) = dg·(z × h), ∂k = dg·h_⊥; a joint
+    /// j > i moves h by dh: ∂s = z·(dh × g) = dh·(g × z), ∂k = dh·g_⊥. Either way the entry
+    /// is one dot product with a per-row vector.
+    #[inline(always)]
+    fn settled_row_vectors(
+        &self,
+        frames: &Frames,
+        outboard: &[OutboardMass],
+        i: usize,
+        (s, k): (f64, f64),
+    ) -> (Vector3<f64>, Vector3<f64>) {
+        let g = self.gravity_unit;
+        let z: Vector3<f64> = frames.axes[i].direction.into_inner();
+        let h = outboard[i].first_moment;
+        let inv_r2 = 1.0 / (s * s + k * k);
+        let before = (z.cross(&h) * k - (h - z * h.dot(&z)) * s) * inv_r2;
+        let after = (g.cross(&z) * k - (g - z * g.dot(&z)) * s) * inv_r2;
+        (before, after)
+    }
+
     /// Row i (0-based) of the gradient for a settled revolute joint; (s, k) with unit
     /// gravity, as the row (homogeneous of degree 0 in g) also uses.
     fn settled_row(
@@ -426,15 +450,7 @@ impl FreeSwinging {
         row: &mut [f64],
     ) {
         let g = self.gravity_unit;
-        let z: Vector3<f64> = frames.axes[i].direction.into_inner();
-        let h = outboard[i].first_moment;
-        let inv_r2 = 1.0 / (s * s + k * k);
-        // q̃_i = atan2(s, k), so ∂q̃_i = (k ∂s − s ∂k)/(s² + k²). A joint j < i turns g by
-        // dg = g × z_j (in joint i's view): ∂s = z·(h × dg) = dg·(z × h), ∂k = dg·h_⊥; a
-        // joint j > i moves h by dh: ∂s = z·(dh × g) = dh·(g × z), ∂k = dh·g_⊥. Either way
-        // the entry is one dot product with a per-row vector.
-        let before = (z.cross(&h) * k - (h - z * h.dot(&z)) * s) * inv_r2;
-        let after = (g.cross(&z) * k - (g - z * g.dot(&z)) * s) * inv_r2;
+        let (before, after) = self.settled_row_vectors(frames, outboard, i, (s, k));
         let joints = frames.axes.iter().zip(&frames.kinds).zip(outboard);
         for (j, (d, ((axis, kind), ob))) in row.iter_mut().zip(joints).enumerate() {
             let zj: Vector3<f64> = axis.direction.into_inner();
@@ -461,12 +477,7 @@ impl FreeSwinging {
         (s, k): (f64, f64),
         row: &mut [f64],
     ) {
-        let g = self.gravity_unit;
-        let z: Vector3<f64> = frames.axes[i].direction.into_inner();
-        let h = outboard[i].first_moment;
-        let inv_r2 = 1.0 / (s * s + k * k);
-        let before = (z.cross(&h) * k - (h - z * h.dot(&z)) * s) * inv_r2;
-        let after = (g.cross(&z) * k - (g - z * g.dot(&z)) * s) * inv_r2;
+        let (before, after) = self.settled_row_vectors(frames, outboard, i, (s, k));
         let [ux, uy, uz] = &columns.turns_g;
         let [vx, vy, vz] = &columns.moves_h;
         let n = row.len().min(ux.len());

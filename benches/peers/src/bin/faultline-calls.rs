@@ -5,21 +5,20 @@
 //! (calibration q̃ = 0.1, Euclidean φ, frames given), `delta_values_at` (the same values
 //! straight from q, no frames), `delta_gradients` (the same, ∇δ̂ too),
 //! `free_swinging_tick` (FK, free-swinging q̃ and ∇q̃, δ̂ and ∇δ̂ with path-length φ), and
-//! `delta_gradients_100`: `delta_gradients` on a 100-joint random revolute chain (the size
+//! `delta_gradients_100`: `delta_gradients` on a 100-joint random revolute chain ([`LongChain`]) (the size
 //! of the n = 100 finite-difference target), where the O(n²) pair terms dominate.
 
 use std::hint::black_box;
 
-use faultline_composite::{JointErrors, LinkMoments, LocalChain};
+use faultline_composite::{JointErrors, LocalChain};
 use faultline_failures::{FailureModel, FreeSwinging, Workspace as FailureWorkspace};
-use faultline_kinematics::{dh_chain, DhLink, Frames, LoadOptions, Robot};
+use faultline_kinematics::{Frames, LoadOptions, Robot};
 use faultline_measures::{
     multi_object_gradients, multi_object_measures, multi_object_measures_at, EuclideanDistance, Measures,
     PathLength, Workspace,
 };
-use faultline_moments::Moments;
-use faultline_peers::{configurations, panda_urdf, Faultline, BASE, TIP};
-use nalgebra::{Matrix3, Matrix6xX, Point3, Vector3};
+use faultline_peers::{configurations, panda_urdf, Faultline, LongChain, BASE, TIP};
+use nalgebra::{Matrix6xX, Point3};
 
 /// The cases, in the order `callgrind.sh` counts them.
 const CASES: [&str; 7] = [
@@ -89,36 +88,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     Ok(())
 }
 
-/// `delta_gradients` on a seeded random revolute chain of n joints (links ~2/n m, unit-ish
-/// bobs off the joint axes), 16 configurations cycled.
+/// `delta_gradients` on the seeded random revolute chain of n joints ([`LongChain`]), 16
+/// configurations cycled.
 fn long_chain_gradients(n: usize, calls: usize) -> Result<(), Box<dyn std::error::Error>> {
-    let mut s = 0x9e37_79b9_7f4a_7c15u64;
-    let mut next = move || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    };
-    let scale = 2.0 / n as f64;
-    let links: Vec<DhLink> =
-        (0..n).map(|_| DhLink::revolute(next() * scale, next() * scale, 3.0 * next())).collect();
-    let chain = dh_chain("random", &links)?;
-    let moments: Vec<Moments> = (0..=n)
-        .map(|_| {
-            let com = Vector3::new(next(), next(), next()) * scale;
-            let inertia = Matrix3::from_diagonal(&Vector3::new(0.2, 0.3, 0.4)) * scale * scale;
-            Moments::from_inertial(1.0 + next().abs(), com, inertia)
-        })
-        .collect();
-    let links = LinkMoments::new(moments)?;
-    let all: Vec<Frames> = (0..16)
-        .map(|_| Frames::at(&chain, &(0..n).map(|_| 2.5 * next()).collect::<Vec<_>>()))
-        .collect::<Result<_, _>>()?;
+    let long = LongChain::new(n, 16)?;
+    let all: Vec<Frames> =
+        long.configurations.iter().map(|q| Frames::at(&long.chain, q)).collect::<Result<_, _>>()?;
     let calibration = JointErrors::new(vec![0.1; n], vec![0.0; n * n])?;
     let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
     for k in 0..calls {
         let given = black_box(&all[k % all.len()]);
-        multi_object_gradients(given, &links, &EuclideanDistance, &calibration, &mut ws, &mut out)?;
+        multi_object_gradients(given, &long.links, &EuclideanDistance, &calibration, &mut ws, &mut out)?;
     }
     black_box(&out);
     Ok(())
