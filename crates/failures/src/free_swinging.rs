@@ -531,7 +531,8 @@ fn dot(a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
 /// went from 41.7 to 25.6 µs with them (medians, `faultline bench --quick`).
 const SETTLED_COLUMNS_FROM: usize = 12;
 
-/// Every joint's [`turns_g`] and [`moves_h`] at the last evaluation, as six columns (x, y,
+/// Every joint's [`turns_g`] and [`moves_h`] at the last evaluation of a chain of
+/// [`SETTLED_COLUMNS_FROM`] joints or more (left as they were below that), as six columns (x, y,
 /// z of each vector, joint j's at `[j]`).
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct SettledColumns {

@@ -61,11 +61,12 @@ impl PhiValues {
 }
 
 /// What ∂(ẑ_i·I*_i ẑ_i)/∂q_j (34) needs of each revolute joint j, computed once for all
-/// i < j: the column half b_j of the pair product a_i · b_j (see [`PAIR_TERMS`]). Kept per
-/// joint (`records`, read with the joint's kind) for short chains, and as columns (`cols`,
-/// one entry per joint) for all-revolute chains of [`COLUMNS_FROM`] joints or more, so that
-/// the pair loop runs over contiguous memory and the compiler takes two joints per
-/// instruction.
+/// i < j: S_j and w_j per joint (`records`, the factored form, read with the joint's kind)
+/// for short or mixed chains, or the column half b_j of the pair product a_i · b_j (see
+/// [`PAIR_TERMS`]) as columns (`cols`, one entry per joint) when every joint 2..=last is
+/// revolute and there are [`COLUMNS_FROM`] of them or more (17 joints or more when every row
+/// pairs with the chain's end), so that the pair loop runs over contiguous memory and the
+/// compiler takes two joints per instruction.
 #[derive(Debug, Clone, PartialEq)]
 struct JointTerms {
     /// Joint j's S_j and w_j at `[j]` (short or mixed chains).
@@ -79,8 +80,8 @@ struct JointTerms {
     /// The pair count from which `cols` is used, [`COLUMNS_FROM`] (a test sets it out of
     /// reach to compare the two layouts).
     columns_from: usize,
-    /// The point r the pair product measures positions from (world frame, m): joint 1's
-    /// axis point at the last fill.
+    /// The point r the pair product measures positions from (world frame, m): the axis
+    /// point of the last joint any row pairs with, at the last fill.
     origin: Vector3<f64>,
 }
 
@@ -96,15 +97,19 @@ struct JointTerms {
 ///
 /// nine products per pair instead of the ~33 operations of the factored form. The factored
 /// form's d = p_j − p_i carries FK's rounding of p (≈ ε|p|) anyway; the expansion adds
-/// errors of the same order, ε|p̄||w_j|, and r = joint 1's axis point keeps |p̄| within the
-/// arm's reach wherever the robot stands in the world (tested against the factored form
-/// far from the world origin).
+/// errors ε|p̄||w_j|, which relative to a row's own entries (of order |d||w_j|) grow as
+/// |p̄|/|d|. r is the axis point of the last joint paired with (the chain's far end): that
+/// keeps |p̄| within the arm's reach wherever the robot stands in the world, and smallest for
+/// the rows whose entries are smallest, so that per row the difference from the factored form
+/// stays within what FK's rounding alone moves the row (tested on a stretched 400-joint arm;
+/// with r at joint 1 it was 22× that).
 const PAIR_TERMS: usize = 9;
 
 /// The pair count (joints j after i, on the longest row) from which an all-revolute chain's
 /// gradient rows read the column layout: below it the per-row setup of the two-wide loop
-/// costs more than it saves (Panda, n = 7: 8 050 → 8 820 instructions per call with
-/// columns; n = 100: 471 000 → 367 000).
+/// costs more than it saves (Panda, n = 7: 6 855 instructions per call with the records,
+/// 7 301 with the columns of the nine-term product; chosen at 16 for the older twelve-column
+/// layout, and not re-measured between 8 and 16 pairs).
 const COLUMNS_FROM: usize = 16;
 
 /// One revolute joint's S_j and w_j, for the factored form of the pair term.
@@ -229,7 +234,9 @@ impl JointTerms {
         let later = 1..last.max(1);
         self.columns = later.len() >= self.columns_from
             && frames.kinds[later.clone()].iter().all(|k| *k == JointKind::Revolute);
-        self.origin = frames.axes.first().map_or(Vector3::zeros(), |a| a.point.coords);
+        // the far end: its rows' entries are the smallest, and their |p̄| now too
+        self.origin =
+            frames.axes[..last.min(frames.axes.len())].last().map_or(Vector3::zeros(), |a| a.point.coords);
     }
 
     /// Joint j's (0-based) part of (34) from its outboard set, in the chosen layout.
@@ -871,6 +878,66 @@ mod tests {
     use crate::EuclideanDistance;
     use faultline_kinematics::{dh_chain, DhLink};
 
+    /// Regression (review of c899fe7): with positions from joint 1's axis point, the rows
+    /// near the far end of a long stretched arm — the smallest entries — differed from the
+    /// factored form by 1.2·10⁻¹¹ of their own largest entry, 22× what FK's rounding alone
+    /// moves them (the base turned). From the far end's axis point they stay within it.
+    #[test]
+    fn the_column_layout_is_as_accurate_per_row_as_fk_allows() {
+        let mut s = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        // 400 links of 5 cm, nearly straight: 20 m of reach, |p̄|/|d| up to 400
+        let n = 400;
+        let links: Vec<DhLink> = (0..n).map(|_| DhLink::revolute(0.05, 0.0, 0.2 * next())).collect();
+        let q: Vec<f64> = (0..n).map(|_| 0.05 * next()).collect();
+        let moments: Vec<Moments> = (0..=n)
+            .map(|_| {
+                let com = Vector3::new(next(), next(), next()) * 0.05;
+                let inertia = nalgebra::Matrix3::from_diagonal(&Vector3::new(0.2, 0.3, 0.4)) * 0.0025;
+                Moments::from_inertial(1.0 + next().abs(), com, inertia)
+            })
+            .collect();
+        let errors = JointErrors::new(vec![0.3; n], vec![0.0; n * n]).unwrap();
+        let gradients = |turn: Vector3<f64>, columns: bool| {
+            let chain = dh_chain("stretched", &links)
+                .unwrap()
+                .with_base(nalgebra::Isometry3::new(Vector3::zeros(), turn));
+            let frames = Frames::at(&chain, &q).unwrap();
+            let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+            if !columns {
+                ws.terms.columns_from = usize::MAX;
+            }
+            multi_object_gradients(&frames, &moments, &EuclideanDistance, &errors, &mut ws, &mut out)
+                .unwrap();
+            assert_eq!(ws.terms.columns, columns);
+            out
+        };
+        // the largest difference of two gradients relative to each row's own largest entry
+        let per_row = |a: &Measures, b: &Measures| {
+            (0..n).fold(0.0f64, |worst, i| {
+                let (ra, rb) = (a.gradient_row(i), b.gradient_row(i));
+                let scale = rb.iter().fold(0.0f64, |m, g| m.max(g.abs()));
+                ra.iter()
+                    .zip(rb)
+                    .fold(worst, |w, (x, y)| if scale > 0.0 { w.max((x - y).abs() / scale) } else { w })
+            })
+        };
+        let records = gradients(Vector3::zeros(), false);
+        let fk_rounding = per_row(&gradients(Vector3::new(0.3, -0.2, 0.1), false), &records);
+        let layouts = per_row(&gradients(Vector3::zeros(), true), &records);
+        eprintln!("per row: FK's rounding (base turned) {fk_rounding:.2e}, columns vs records {layouts:.2e}");
+        // 5.4e-13 and 1.8e-13 measured (1.2e-11 with r at joint 1)
+        assert!(
+            layouts <= fk_rounding,
+            "columns differ by {layouts:e} per row, FK's rounding {fk_rounding:e}"
+        );
+    }
+
     /// The column layout (all-revolute chains from `COLUMNS_FROM` pairs, the expanded pair
     /// product) and the per-joint records (the factored form) give the same gradients to
     /// rounding (a few ε of the largest entry), with the robot standing near and far from
@@ -916,7 +983,8 @@ mod tests {
             // the pair terms' own rounding (not the c·∂q̃/∂q part) differs between the forms
             assert!(differ > 0, "the two layouts are meant to use different forms");
         }
-        // 1.9e-15 measured; 1.4e-14 at the 40 m offset with positions from the world origin
+        // 7.8e-16 measured (1.9e-15 with r at joint 1); 1.4e-14 at the 40 m offset with
+        // positions from the world origin
         assert!(worst <= 4e-15, "the layouts differ by {worst:e} of the largest entry");
     }
 }

@@ -20,7 +20,8 @@ use faultline_measures::{
 use faultline_peers::{configurations, panda_urdf, Faultline, LongChain, BASE, TIP};
 use nalgebra::{Matrix6xX, Point3};
 
-/// The cases, in the order `callgrind.sh` counts them.
+/// The cases: the Panda's in the order `callgrind.sh` counts them by default, then
+/// `delta_gradients_100` (asked for by name).
 const CASES: [&str; 7] = [
     "fk",
     "fk_jacobian",

@@ -1,7 +1,8 @@
 //! `parallel-rows [N ...]`: all-joint ∇δ̂ (`multi_object_gradients`, calibration q̃ = 0.1,
 //! Euclidean φ, frames given) on the seeded random revolute chain of each N joints
-//! (`faultline_peers::LongChain`), inside a rayon pool of 1 thread and of 2, best of 7
-//! timed loops each; prints both and the speed-up. On one thread the rows are computed inside the backward pass; on more, from
+//! (`faultline_peers::LongChain`), inside a rayon pool of 1 thread and of 2: one untimed
+//! loop in each, then the best of 7 timed loops each, the two pools alternating which goes
+//! first; prints both and the speed-up. On one thread the rows are computed inside the backward pass; on more, from
 //! `PARALLEL_FROM` joints on, they are split over the pool (docs/performance.md, "Large n").
 //!
 //!     cargo run --release -p faultline-peers --bin parallel-rows -- 100 128 200 500 1000
@@ -24,34 +25,36 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let frames = Frames::at(&long.chain, &long.configurations[0])?;
         let links = long.links;
         let errors = JointErrors::new(vec![0.1; n], vec![0.0; n * n])?;
-        let mut best = [f64::MAX; 2];
-        for (threads, best) in [1usize, 2].into_iter().zip(&mut best) {
-            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build()?;
-            let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
-            let calls = (2_000_000 / (n * n)).max(3);
-            pool.install(|| -> Result<(), faultline_measures::MeasuresError> {
-                for _ in 0..7 {
-                    let start = Instant::now();
-                    for _ in 0..calls {
-                        multi_object_gradients(
-                            &frames,
-                            &links,
-                            &EuclideanDistance,
-                            &errors,
-                            &mut ws,
-                            &mut out,
-                        )?;
-                    }
-                    *best = best.min(start.elapsed().as_secs_f64() / calls as f64);
+        let pools = [1usize, 2].map(|threads| rayon::ThreadPoolBuilder::new().num_threads(threads).build());
+        let pools =
+            [pools[0].as_ref().map_err(|e| e.to_string())?, pools[1].as_ref().map_err(|e| e.to_string())?];
+        let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+        let calls = (2_000_000 / (n * n)).max(3);
+        let mut timed = |pool: &rayon::ThreadPool| {
+            pool.install(|| -> Result<f64, faultline_measures::MeasuresError> {
+                let start = Instant::now();
+                for _ in 0..calls {
+                    multi_object_gradients(&frames, &links, &EuclideanDistance, &errors, &mut ws, &mut out)?;
                 }
-                Ok(())
-            })?;
+                Ok(start.elapsed().as_secs_f64() / calls as f64)
+            })
+        };
+        // one untimed loop in each pool, then 7 rounds alternating which pool goes first
+        for pool in pools {
+            timed(pool)?;
+        }
+        let mut best = [f64::MAX; 2];
+        for round in 0..7 {
+            for k in [round % 2, 1 - round % 2] {
+                best[k] = best[k].min(timed(pools[k])?);
+            }
         }
         println!(
-            "n = {n:5}   1 thread {:>10.1} µs   2 threads {:>10.1} µs   speed-up {:.2}×",
+            "n = {n:5}   1 thread {:>10.1} µs   2 threads {:>10.1} µs   speed-up {:.2}×{}",
             best[0] * 1e6,
             best[1] * 1e6,
-            best[0] / best[1]
+            best[0] / best[1],
+            if n < PARALLEL_FROM { "   (below PARALLEL_FROM: both serial)" } else { "" }
         );
     }
     Ok(())
