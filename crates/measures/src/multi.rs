@@ -64,7 +64,7 @@ impl PhiValues {
 /// i < j: S_j and w_j per joint (`records`, the factored form, read with the joint's kind)
 /// for short or mixed chains, or the column half b_j of the pair product a_i · b_j (see
 /// [`PAIR_TERMS`]) as columns (`cols`, one entry per joint) when every joint 2..=last is
-/// revolute and there are [`COLUMNS_FROM`] of them or more (17 joints or more when every row
+/// revolute and there are [`COLUMNS_FROM`] of them or more (13 joints or more when every row
 /// pairs with the chain's end), so that the pair loop runs over contiguous memory and the
 /// compiler takes two joints per instruction.
 #[derive(Debug, Clone, PartialEq)]
@@ -107,10 +107,10 @@ const PAIR_TERMS: usize = 9;
 
 /// The pair count (joints j after i, on the longest row) from which an all-revolute chain's
 /// gradient rows read the column layout: below it the per-row setup of the two-wide loop
-/// costs more than it saves (Panda, n = 7: 6 855 instructions per call with the records,
-/// 7 301 with the columns of the nine-term product; chosen at 16 for the older twelve-column
-/// layout, and not re-measured between 8 and 16 pairs).
-const COLUMNS_FROM: usize = 16;
+/// costs more than it saves. Instructions per all-joint ∇δ̂ call, records → columns
+/// (`faultline-calls` on seeded chains): n = 9: 9 664 → 9 970, n = 11: 12 597 → 12 610,
+/// n = 13: 15 527 → 15 094, n = 15: 19 016 → 17 990; the Panda (n = 7): 6 855 → 7 301.
+const COLUMNS_FROM: usize = 12;
 
 /// One revolute joint's S_j and w_j, for the factored form of the pair term.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -167,10 +167,10 @@ proptest! {
         }
     }
 
-    /// Identity 3 on all-revolute chains of 17 to 24 joints, long enough for the rows' pair
+    /// Identity 3 on all-revolute chains of 13 to 24 joints, long enough for the rows' pair
     /// terms to take the column layout (the expanded pair product of `multi.rs`).
     #[test]
-    fn long_revolute_gradients_equal_finite_differences((chain, q, clouds, bounds) in revolute_scene(17, 24)) {
+    fn long_revolute_gradients_equal_finite_differences((chain, q, clouds, bounds) in revolute_scene(13, 24)) {
         let n = q.len();
         let moments = chain_moments(&clouds);
         let frames = Frames::at(&chain, &q).unwrap();
@@ -198,7 +198,7 @@ proptest! {
     /// joints j > i (the records near the chain's end) while the all-joint pass took the
     /// columns, so the two forms of the pair term gave rows that differed in the last bits.
     #[test]
-    fn one_row_of_a_long_chain_takes_the_all_joint_layout((chain, q, clouds, bounds) in revolute_scene(17, 30)) {
+    fn one_row_of_a_long_chain_takes_the_all_joint_layout((chain, q, clouds, bounds) in revolute_scene(13, 30)) {
         let n = q.len();
         let moments = chain_moments(&clouds);
         let frames = Frames::at(&chain, &q).unwrap();
