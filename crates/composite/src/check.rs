@@ -180,10 +180,12 @@ pub fn length(input: Input, expected: usize, got: usize) -> Result<()> {
     Ok(())
 }
 
-/// Whether every value is finite, without a branch per value (the compiler vectorises it):
-/// the fast path of a finiteness check over an n × n gradient, the first bad index then
-/// looked for only when there is one. (For n values a scan that stops at the first bad
-/// one costs no more: `callgrind.sh` counted +22 instructions on the Panda's δ̂ with it.)
+/// Whether every value is finite, without a branch per value: the exponent bits of each
+/// x · 0 (±0 for finite x, NaN with all-ones exponent for ±∞ or NaN), OR-ed together as
+/// integers, which the compiler vectorises with no chain through the float unit. The fast
+/// path of a finiteness check over an n × n gradient, the first bad index then looked for
+/// only when there is one. (For n values a scan that stops at the first bad one costs no
+/// more: `callgrind.sh` counted +22 instructions on the Panda's δ̂ with it.)
 ///
 /// ```
 /// use faultline_composite::check::all_finite;
@@ -192,7 +194,8 @@ pub fn length(input: Input, expected: usize, got: usize) -> Result<()> {
 /// ```
 #[inline]
 pub fn all_finite(values: &[f64]) -> bool {
-    values.iter().fold(true, |ok, v| ok & v.is_finite())
+    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+    values.iter().fold(0u64, |bits, v| bits | (v * 0.0).to_bits()) & EXPONENT != EXPONENT
 }
 
 /// Every value finite, or [`InputError::NonFinite`] naming the first bad one's joint

@@ -727,17 +727,6 @@ pub fn gradient_threads() -> usize {
     }
 }
 
-/// Whether `value` and every entry of `row` are finite: the exponent bits of x · 0, OR-ed
-/// together as integers (which the compiler takes two at a time, with no chain of float adds
-/// through the row and no branch per entry), reach all-ones only for an infinity or NaN.
-#[inline(always)]
-fn all_finite(value: f64, row: &[f64]) -> bool {
-    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
-    // x · 0 is ±0 for finite x (exponent bits 0) and NaN for ±∞ or NaN (all ones)
-    let bits = row.iter().fold((value * 0.0).to_bits(), |acc, g| acc | (g * 0.0).to_bits());
-    bits & EXPONENT != EXPONENT
-}
-
 /// What every gradient row reads.
 struct RowPass<'a> {
     frames: &'a Frames,
@@ -797,7 +786,7 @@ impl RowPass<'_> {
                 }
             }
         }
-        all_finite(*value, row)
+        check::all_finite(row) & value.is_finite()
     }
 
     /// Row i's entries j > i, c·∂q̃_i/∂q_j plus the pair terms (34), from the per-joint
