@@ -1,11 +1,13 @@
 //! The link moments a backward pass reads, checked per call or once: a plain slice is
 //! scanned for finiteness on every call (209 of the ~2 780 instructions of the Panda's δ̂
 //! straight from q), [`LinkMoments`] once when it is made — what a control loop that keeps
-//! its robot's moments hands the passes.
+//! its robot's moments hands the passes. `LinkMoments` also keeps each link split for
+//! rotation ([`SplitMoments`]), which the world-axes values pass reads.
 
 use std::ops::Deref;
 
-use faultline_moments::Moments;
+use faultline_moments::{principal_of, Moments};
+use nalgebra::{Matrix3, Vector3};
 
 use crate::check::{self, Input, Result};
 
@@ -26,6 +28,63 @@ use crate::check::{self, Input, Result};
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinkMoments {
     moments: Vec<Moments>,
+    /// The same moments split for rotation, link k's at `[k]`; `None` if one would not
+    /// split to within [`SplitMoments::TOLERANCE`] (no finite tensor met so far).
+    split: Option<Vec<SplitMoments>>,
+}
+
+/// A link's moments as a world-axes pass rotates them fastest (link frame): mass, first
+/// moment, and the inertia about the frame origin split as I = λE + a aᵀ + b bᵀ, with λ its
+/// smallest principal moment and a, b the other two principal axes scaled by √(λ₂ − λ) and
+/// √(λ₃ − λ). Then R I Rᵀ = λE + (Ra)(Ra)ᵀ + (Rb)(Rb)ᵀ: with R h, three products R v and
+/// 21 flops for the six entries, 66 flops against 90 for R h and R I Rᵀ.
+///
+/// ```
+/// use faultline_composite::SplitMoments;
+/// use faultline_moments::Moments;
+/// use nalgebra::{Matrix3, Vector3};
+/// let rod = Moments::from_inertial(2.0, Vector3::new(0.5, 0.0, 0.0), Matrix3::from_diagonal(&Vector3::new(0.0, 0.1, 0.1)));
+/// let split = SplitMoments::of(&rod).unwrap();
+/// assert!((split.inertia() - rod.inertia).norm() < 1e-15);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SplitMoments {
+    /// m = ∫ρ dω (ρ-units: kg for physical moments).
+    pub mass: f64,
+    /// h = ∫ρ r dω, link frame (ρ-units × m).
+    pub first_moment: Vector3<f64>,
+    /// λ: the smallest principal moment of the inertia about the frame origin (ρ-units × m²).
+    pub floor: f64,
+    /// a: the middle principal axis, scaled by √(λ₂ − λ), link frame (√(ρ-units) × m).
+    pub a: Vector3<f64>,
+    /// b: the largest principal axis, scaled by √(λ₃ − λ), link frame (√(ρ-units) × m).
+    pub b: Vector3<f64>,
+}
+
+impl SplitMoments {
+    /// How far λE + a aᵀ + b bᵀ may be from I, relative to I's largest entry, for the split
+    /// to stand in for I (nalgebra's symmetric eigensolver gives a few ε).
+    pub const TOLERANCE: f64 = 64.0 * f64::EPSILON;
+
+    /// `m` split; `None` if its inertia is not finite or does not split to within
+    /// [`SplitMoments::TOLERANCE`].
+    pub fn of(m: &Moments) -> Option<SplitMoments> {
+        let principal = principal_of(&m.inertia)?;
+        let [low, mid, high] = [principal.values.x, principal.values.y, principal.values.z];
+        let axes = principal.axes.matrix();
+        let scaled = |c: usize, value: f64| axes.column(c) * (value - low).max(0.0).sqrt();
+        let split =
+            SplitMoments { mass: m.m, first_moment: m.h, floor: low, a: scaled(1, mid), b: scaled(2, high) };
+        let scale = m.inertia.amax();
+        let off = (split.inertia() - m.inertia).amax();
+        (off <= Self::TOLERANCE * scale).then_some(split)
+    }
+
+    /// λE + a aᵀ + b bᵀ: the inertia about the frame origin this split stands for (link
+    /// frame, ρ-units × m²).
+    pub fn inertia(&self) -> Matrix3<f64> {
+        Matrix3::from_diagonal_element(self.floor) + self.a * self.a.transpose() + self.b * self.b.transpose()
+    }
 }
 
 impl LinkMoments {
@@ -35,7 +94,14 @@ impl LinkMoments {
     pub fn new(moments: Vec<Moments>) -> Result<LinkMoments> {
         let n = moments.len().saturating_sub(1);
         check::link_moments(&moments, n)?;
-        Ok(LinkMoments { moments })
+        let split = moments.iter().map(SplitMoments::of).collect();
+        Ok(LinkMoments { moments, split })
+    }
+
+    /// The moments split for a world-axes pass, link k's at `[k]` ([`SplitMoments`]); `None`
+    /// if a link's inertia did not split to within [`SplitMoments::TOLERANCE`].
+    pub fn split(&self) -> Option<&[SplitMoments]> {
+        self.split.as_deref()
     }
 
     /// The joint count n of the chain these are for (entries − 1).
@@ -70,6 +136,11 @@ pub trait Links {
     fn moments(&self) -> &[Moments];
     /// Checks them for an n-joint chain.
     fn check(&self, n: usize) -> Result<()>;
+    /// The same moments split for rotation, link k's at `[k]`, if kept ([`LinkMoments`]
+    /// keeps them; a slice does not).
+    fn split(&self) -> Option<&[SplitMoments]> {
+        None
+    }
 }
 
 impl Links for [Moments] {
@@ -111,6 +182,9 @@ impl<T: Links + ?Sized> Links for &T {
     fn check(&self, n: usize) -> Result<()> {
         (**self).check(n)
     }
+    fn split(&self) -> Option<&[SplitMoments]> {
+        (**self).split()
+    }
 }
 
 impl<T: Links + ?Sized> Links for Box<T> {
@@ -120,6 +194,9 @@ impl<T: Links + ?Sized> Links for Box<T> {
     #[inline]
     fn check(&self, n: usize) -> Result<()> {
         (**self).check(n)
+    }
+    fn split(&self) -> Option<&[SplitMoments]> {
+        (**self).split()
     }
 }
 
@@ -131,6 +208,9 @@ impl<T: Links + ?Sized> Links for std::sync::Arc<T> {
     fn check(&self, n: usize) -> Result<()> {
         (**self).check(n)
     }
+    fn split(&self) -> Option<&[SplitMoments]> {
+        (**self).split()
+    }
 }
 
 impl Links for LinkMoments {
@@ -140,5 +220,8 @@ impl Links for LinkMoments {
     #[inline]
     fn check(&self, n: usize) -> Result<()> {
         check::length(Input::LinkMoments, n + 1, self.moments.len())
+    }
+    fn split(&self) -> Option<&[SplitMoments]> {
+        LinkMoments::split(self)
     }
 }

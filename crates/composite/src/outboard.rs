@@ -7,12 +7,13 @@
 //! free-swinging failure model (physical masses), and by the redundancy resolvers through
 //! both; so they live here, below all three.
 
-use faultline_kinematics::Frames;
+use faultline_kinematics::{Axis, Frames};
 use faultline_moments::Moments;
 use nalgebra::{Matrix3, Point3, Vector3};
 
+use crate::axial::AxialMoments;
 use crate::check::{self, Input, Result};
-use crate::links::Links;
+use crate::links::{Links, SplitMoments};
 
 /// The links i..n taken together, seen from joint i's axis point p_i (world axes).
 ///
@@ -137,7 +138,74 @@ pub fn outboard_moments_each<'a>(
     mut visit: impl FnMut(usize, &Outboard),
 ) -> Result<()> {
     check::frames(frames)?;
-    backward_visit::<Sym>(frames, link, |index, o| visit(index, &o));
+    backward_visit::<Sym>(frames, link, |index, _, acc| visit(index, &acc.outboard()));
+    Ok(())
+}
+
+/// The same backward pass reduced to what the multi-object measure's values (26), (31)
+/// read: `out[i-1]` gets U_i and ẑ_i·I*_i ẑ_i of links i..n about joint i's world axis
+/// line (ẑ_i its direction in `frames`), link k's moments from `link(k)` for k = 1..n
+/// (`None` = an empty link). The numbers [`outboard_axial_moments`](crate::outboard_axial_moments)
+/// gives from q, for a caller that has the frames; each joint's six inertia entries are
+/// read where the pass makes them, none written out. Checks the frames and `out`'s length.
+///
+/// ```
+/// use faultline_composite::{outboard_axial_moments_in_frames, AxialMoments};
+/// use faultline_kinematics::{dh_chain, DhLink, Frames};
+/// use faultline_moments::Moments;
+/// use nalgebra::{Matrix3, Vector3};
+/// let chain = dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
+/// let frames = Frames::at(&chain, &[0.3, 0.0]).unwrap();
+/// let bob = Moments::from_inertial(1.0, Vector3::zeros(), Matrix3::zeros());
+/// let mut out = [AxialMoments::ZERO; 2];
+/// outboard_axial_moments_in_frames(&frames, |_| Some(&bob), &mut out).unwrap();
+/// assert_eq!(out[0].mass, 2.0);
+/// assert!((out[0].about_axis - 5.0).abs() < 1e-12); // 1² + 2²: the bobs 1 m and 2 m out
+/// assert!((out[1].about_axis - 1.0).abs() < 1e-12);
+/// ```
+pub fn outboard_axial_moments_in_frames<'a>(
+    frames: &Frames,
+    link: impl Fn(usize) -> Option<&'a Moments>,
+    out: &mut [AxialMoments],
+) -> Result<()> {
+    check::frames(frames)?;
+    check::length(Input::Outboard, frames.dof(), out.len())?;
+    backward_visit::<Sym>(frames, link, |index, axis, acc| {
+        out[index] = AxialMoments { mass: acc.mass, about_axis: acc.about_axis(&axis.direction) }
+    });
+    Ok(())
+}
+
+/// [`outboard_axial_moments_in_frames`] over a chain's split link moments (link k's at
+/// `[k]`, n + 1 entries, as [`LinkMoments::split`](crate::LinkMoments::split) keeps them):
+/// each link rotated as λE + (Ra)(Ra)ᵀ + (Rb)(Rb)ᵀ, ~⅔ of R I Rᵀ's arithmetic; the same
+/// numbers to rounding. Checks the frames and the lengths of `split` and `out`.
+///
+/// ```
+/// use faultline_composite::{outboard_axial_moments_split, AxialMoments, LinkMoments};
+/// use faultline_kinematics::{dh_chain, DhLink, Frames};
+/// use faultline_moments::Moments;
+/// use nalgebra::{Matrix3, Vector3};
+/// let chain = dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
+/// let frames = Frames::at(&chain, &[0.3, 0.0]).unwrap();
+/// let bob = Moments::from_inertial(1.0, Vector3::zeros(), Matrix3::zeros());
+/// let links = LinkMoments::new(vec![Moments::default(), bob, bob]).unwrap();
+/// let mut out = [AxialMoments::ZERO; 2];
+/// outboard_axial_moments_split(&frames, links.split().unwrap(), &mut out).unwrap();
+/// assert!((out[0].about_axis - 5.0).abs() < 1e-12); // 1² + 2²: the bobs 1 m and 2 m out
+/// ```
+pub fn outboard_axial_moments_split(
+    frames: &Frames,
+    split: &[SplitMoments],
+    out: &mut [AxialMoments],
+) -> Result<()> {
+    check::frames(frames)?;
+    check::length(Input::LinkMoments, frames.dof() + 1, split.len())?;
+    check::length(Input::Outboard, frames.dof(), out.len())?;
+    let link = |k: usize, r: &Matrix3<f64>| Some(Sym::of_split(r, &split[k]));
+    backward_visit_rotated::<Sym>(frames, link, |index, axis, acc| {
+        out[index] = AxialMoments { mass: acc.mass, about_axis: acc.about_axis(&axis.direction) }
+    });
     Ok(())
 }
 
@@ -224,32 +292,45 @@ fn backward_pass<'a, A: Accumulator>(
 ) -> Result<()> {
     check::frames(frames)?;
     check::length(Input::Outboard, frames.dof(), out.len())?;
-    backward_visit::<A>(frames, link, |index, o| out[index] = o);
+    backward_visit::<A>(frames, link, |index, _, acc| out[index] = acc.out());
     Ok(())
 }
 
 /// The backward pass itself, for consistent frames (checked by the caller): `visit(i - 1,
-/// links i..n about p_i)` for joint i = n down to 1.
+/// joint i's axis, links i..n about p_i)` for joint i = n down to 1.
 #[inline(always)]
 fn backward_visit<'a, A: Accumulator>(
     frames: &Frames,
     link: impl Fn(usize) -> Option<&'a Moments>,
-    mut visit: impl FnMut(usize, A::Out),
+    visit: impl FnMut(usize, &Axis, &A),
+) {
+    backward_visit_rotated(frames, |k, r| link(k).map(|m| A::of_link(r, m)), visit)
+}
+
+/// [`backward_visit`] with link k's moments in world axes about its frame origin given by
+/// `link(k, R_k)` (R_k its frame's world rotation).
+#[inline(always)]
+fn backward_visit_rotated<A: Accumulator>(
+    frames: &Frames,
+    link: impl Fn(usize, &Matrix3<f64>) -> Option<A>,
+    mut visit: impl FnMut(usize, &Axis, &A),
 ) {
     // the accumulator about the previous joint's axis point `at`
     let mut acc = A::ZERO;
     let mut at = Point3::origin();
-    // joint i's axis and link i's pose and rotation zipped, last joint first (the frames
-    // are consistent): no bounds checks
-    let links = frames.link_poses[1..].iter().zip(&frames.link_rotations[1..]);
-    for (index, (axis, (pose, rotation))) in frames.axes.iter().zip(links).enumerate().rev() {
+    // joint i's axis and link i's pose and rotation, last joint first, each slice n long
+    // (the frames are consistent): indices below n need no bounds checks
+    let n = frames.dof();
+    let (axes, poses, rotations) =
+        (&frames.axes[..n], &frames.link_poses[1..=n], &frames.link_rotations[1..=n]);
+    for index in (0..n).rev() {
+        let axis = &axes[index];
         let p = axis.point;
         if acc.mass() != 0.0 {
             acc.shift(&(at - p));
         }
-        if let Some(m) = link(index + 1) {
-            let mut l = A::of_link(rotation, m);
-            let o = Point3::from(pose.translation.vector);
+        if let Some(mut l) = link(index + 1, &rotations[index]) {
+            let o = Point3::from(poses[index].translation.vector);
             // a URDF joint's axis point is its link's origin: no shift
             if o != p {
                 l.shift(&(o - p));
@@ -257,7 +338,7 @@ fn backward_visit<'a, A: Accumulator>(
             acc.add(&l);
         }
         at = p;
-        visit(index, acc.out());
+        visit(index, axis, &acc);
     }
 }
 
@@ -330,6 +411,25 @@ impl Sym {
         Sym::rotated(r, m.m, &m.h, &m.inertia)
     }
 
+    /// A link's split moments (link frame, of world rotation `r`) in world axes about the
+    /// frame's origin: h → R h (as [`Sym::rotated`] sums it) and
+    /// I → λE + (Ra)(Ra)ᵀ + (Rb)(Rb)ᵀ.
+    #[inline(always)]
+    fn of_split(r: &Matrix3<f64>, s: &SplitMoments) -> Sym {
+        let turn = |v: &Vector3<f64>| {
+            let row = |b: usize| r[(b, 0)] * v.x + r[(b, 1)] * v.y + r[(b, 2)] * v.z;
+            [row(0), row(1), row(2)]
+        };
+        let (a, b, h) = (turn(&s.a), turn(&s.b), turn(&s.first_moment));
+        let e = |x: usize, y: usize| a[x] * a[y] + b[x] * b[y];
+        let l = s.floor;
+        Sym {
+            mass: s.mass,
+            h: Vector3::new(h[0], h[1], h[2]),
+            i: [l + e(0, 0), l + e(1, 1), l + e(2, 2), e(0, 1), e(0, 2), e(1, 2)],
+        }
+    }
+
     /// Mass `mass`, first moment `h` and inertia `i` (about a point, in some axes) in the
     /// axes turned by `r`: h → R h and I → R I Rᵀ, each of its six entries once.
     #[inline(always)]
@@ -359,6 +459,15 @@ impl Sym {
         Sym { mass: o.mass, h: o.first_moment, i: upper_triangle(&o.inertia) }
     }
 
+    /// The second moment about the line through the reference point along unit `z`,
+    /// z·I z from the six entries (the value of [`Outboard::about_axis`] to rounding).
+    #[inline(always)]
+    fn about_axis(&self, z: &Vector3<f64>) -> f64 {
+        let [xx, yy, zz, xy, xz, yz] = self.i;
+        let (x, y, w) = (z.x, z.y, z.z);
+        x * (xx * x + 2.0 * (xy * y + xz * w)) + y * (yy * y + 2.0 * yz * w) + zz * w * w
+    }
+
     /// The inertia as a full symmetric 3×3 matrix.
     #[inline(always)]
     pub(crate) fn inertia(&self) -> Matrix3<f64> {
@@ -368,20 +477,22 @@ impl Sym {
 
     /// The same set seen from a point `d` = a − b away (reference moved from a to b):
     /// I += (2 d·h + m|d|²)E − d hᵀ − h dᵀ − m d dᵀ, h += m d — [`Outboard::shifted`].
+    /// With g = h + (m/2) d the inertia's change is 2(d·g)E − d gᵀ − g dᵀ: 46 flops, not 61.
     #[inline(always)]
     pub(crate) fn shift(&mut self, d: &Vector3<f64>) {
         let (m, h) = (self.mass, self.h);
-        let s = 2.0 * d.dot(&h) + m * d.norm_squared();
-        let md = d * m;
-        // d_a h_b + h_a d_b + m d_a d_b, subtracted (−x − y rounds as −(x + y): no negations)
-        let off = |a: usize, b: usize| (d[a] * h[b] + h[a] * d[b]) + md[a] * d[b];
-        self.i[0] += s - off(0, 0);
-        self.i[1] += s - off(1, 1);
-        self.i[2] += s - off(2, 2);
+        let g = h + d * (0.5 * m);
+        let s = 2.0 * d.dot(&g);
+        // d_a g_b + g_a d_b, subtracted (−x − y rounds as −(x + y): no negations)
+        let off = |a: usize, b: usize| d[a] * g[b] + g[a] * d[b];
+        let diagonal = |a: usize| 2.0 * (d[a] * g[a]);
+        self.i[0] += s - diagonal(0);
+        self.i[1] += s - diagonal(1);
+        self.i[2] += s - diagonal(2);
         self.i[3] -= off(0, 1);
         self.i[4] -= off(0, 2);
         self.i[5] -= off(1, 2);
-        self.h += md;
+        self.h += d * m;
     }
 
     #[inline(always)]

@@ -1,7 +1,7 @@
 //! Link moments checked once (`LinkMoments`) or per call (a slice): the same checks, made
 //! at different times.
 
-use faultline_composite::{InputError, LinkMoments, Links};
+use faultline_composite::{InputError, LinkMoments, Links, SplitMoments};
 use faultline_moments::Moments;
 use nalgebra::{Matrix3, Vector3};
 
@@ -57,4 +57,73 @@ fn references_and_smart_pointers_are_taken_as_their_moments() {
     assert_eq!(got, want);
     outboard_moments(&frames, &boxed, &mut got).unwrap();
     assert_eq!(got, want);
+}
+
+/// λE + a aᵀ + b bᵀ within [`SplitMoments::TOLERANCE`] of I (relative to its largest
+/// entry), with λ the smallest eigenvalue (so a aᵀ + b bᵀ is what lies above it), a ⊥ b,
+/// and m and h kept as they are.
+fn assert_splits(m: &Moments) {
+    let split = SplitMoments::of(m).unwrap_or_else(|| panic!("{m:?} did not split"));
+    let scale = m.inertia.amax();
+    let off = (split.inertia() - m.inertia).amax();
+    assert!(off <= SplitMoments::TOLERANCE * scale, "off by {off:e} of {scale:e}: {m:?}");
+    let smallest = m.inertia.symmetric_eigenvalues().min();
+    assert!(
+        (split.floor - smallest).abs() <= 1e-14 * scale.max(f64::MIN_POSITIVE),
+        "λ {} vs {smallest}",
+        split.floor
+    );
+    assert!(split.a.dot(&split.b).abs() <= 1e-14 * scale.max(f64::MIN_POSITIVE));
+    assert_eq!((split.mass, split.first_moment), (m.m, m.h));
+}
+
+proptest::proptest! {
+    /// Any physical moments (weighted points, so also flat and collinear sets) and any
+    /// rigid body split, and the split stands for the inertia.
+    #[test]
+    fn split_moments_stand_for_their_inertia(
+        points in faultline_moments::strategies::moments(),
+        (m, c, i) in faultline_moments::strategies::inertial(),
+    ) {
+        assert_splits(&points);
+        assert_splits(&Moments::from_inertial(m, c, i));
+    }
+}
+
+/// The degenerate tensors: nothing, a point mass off the origin (rank 2), a thin rod
+/// along its own axis through the origin, an isotropic body (a = b = 0), two equal
+/// principal moments.
+#[test]
+fn degenerate_inertias_split() {
+    let c = Vector3::new(0.3, -0.2, 0.5);
+    for m in [
+        Moments::default(),
+        Moments::from_inertial(2.0, c, Matrix3::zeros()),
+        Moments::from_inertial(1.0, Vector3::zeros(), Matrix3::from_diagonal(&Vector3::new(0.0, 0.2, 0.2))),
+        Moments::from_inertial(1.0, Vector3::zeros(), Matrix3::identity() * 0.4),
+        Moments::from_inertial(1.0, c, Matrix3::from_diagonal(&Vector3::new(0.1, 0.1, 0.3))),
+    ] {
+        assert_splits(&m);
+    }
+    let empty = SplitMoments::of(&Moments::default()).unwrap();
+    assert_eq!((empty.floor, empty.a, empty.b), (0.0, Vector3::zeros(), Vector3::zeros()));
+}
+
+/// `LinkMoments` keeps every link's split, in order; references and smart pointers hand
+/// it on, and a slice has none.
+#[test]
+fn link_moments_keep_their_split() {
+    use std::sync::Arc;
+    let moments = vec![bob(1.0), bob(2.0), Moments::from_inertial(3.0, Vector3::x(), Matrix3::zeros())];
+    let links = LinkMoments::new(moments.clone()).unwrap();
+    let split = links.split().expect("every link splits");
+    assert_eq!(split.len(), 3);
+    for (s, m) in split.iter().zip(&moments) {
+        assert_eq!(Some(*s), SplitMoments::of(m));
+    }
+    assert_eq!(Links::split(&&links), Some(split));
+    assert_eq!(Arc::new(links.clone()).split(), Some(split));
+    assert_eq!(Box::new(links.clone()).split(), Some(split));
+    assert_eq!(Links::split(&moments[..]), None);
+    assert_eq!(Links::split(&moments), None);
 }

@@ -5,8 +5,9 @@ mod common;
 
 use common::with_base;
 use faultline_composite::{
-    outboard_mass_moments, outboard_moments, outboard_moments_each, outboard_moments_of, Input, InputError,
-    Outboard, OutboardMass,
+    outboard_axial_moments_in_frames, outboard_axial_moments_split, outboard_mass_moments, outboard_moments,
+    outboard_moments_each, outboard_moments_of, AxialMoments, Input, InputError, LinkMoments, Outboard,
+    OutboardMass,
 };
 use faultline_kinematics::Frames;
 use faultline_moments::Moments;
@@ -158,4 +159,75 @@ proptest! {
         let expected: Vec<(usize, Outboard)> = out.iter().copied().enumerate().rev().collect();
         prop_assert_eq!(seen, expected);
     }
+}
+
+proptest! {
+    /// The values-only passes with frames given — link moments as they are, and split for
+    /// rotation ([`LinkMoments::split`]) — against direct sums of each link's second moment
+    /// about joint i's axis line, ẑ_i·I_k(p_i)ẑ_i; the tolerance scales with the size of
+    /// the terms that cancel, Σ_{k≥i} (tr I_k + m_k|o_k − p_i|² + 2|h_k||o_k − p_i|). Also
+    /// any joint form (`joint_chain_of`: URDF-like, prismatic, axes anywhere), where a
+    /// link's origin need not be on its joint's axis.
+    #[test]
+    fn axial_moments_in_frames_equal_direct_sums(
+        (dh, dh_q) in faultline_kinematics::strategies::chain_and_q(1, 10),
+        general in faultline_kinematics::strategies::joint_chain_of(1, 10),
+        general_q in proptest::collection::vec(-3.1..3.1f64, 10),
+        inertials in proptest::collection::vec(faultline_moments::strategies::inertial(), 10),
+        points in proptest::collection::vec(faultline_moments::strategies::moments(), 11),
+    ) {
+        let n = general.dof();
+        for (chain, q, moments) in [
+            (&dh, &dh_q[..], with_base(&inertials[..dh.dof()])),
+            (&general, &general_q[..n], points[..=n].to_vec()),
+        ] {
+            let n = chain.dof();
+            let frames = Frames::at(chain, q).unwrap();
+            let links = LinkMoments::new(moments.clone()).unwrap();
+            let (mut plain, mut split) = (vec![AxialMoments::ZERO; n], vec![AxialMoments::ZERO; n]);
+            outboard_axial_moments_in_frames(&frames, |k| moments.get(k), &mut plain).unwrap();
+            outboard_axial_moments_split(&frames, links.split().unwrap(), &mut split).unwrap();
+            for i in 0..n {
+                let (p, z) = (frames.axes[i].point, frames.axes[i].direction);
+                let (mut mass, mut about, mut scale) = (0.0, 0.0, 0.0);
+                for (k, mk) in moments.iter().enumerate().skip(i + 1) {
+                    let w = mk.transformed(&frames.link_poses[k]);
+                    mass += w.m;
+                    about += z.dot(&(w.inertia_about(&p.coords) * z.into_inner()));
+                    let d = (frames.link_poses[k].translation.vector - p.coords).norm();
+                    scale += mk.inertia.trace() + mk.m * d * d + 2.0 * mk.h.norm() * d;
+                }
+                for (name, got) in [("plain", &plain[i]), ("split", &split[i])] {
+                    prop_assert!((got.about_axis - about).abs() <= 1e-12 * scale, "{} joint {}: {} vs {} (scale {})", name, i + 1, got.about_axis, about, scale);
+                    prop_assert!((got.mass - mass).abs() <= 1e-13 * mass, "{} joint {} mass", name, i + 1);
+                }
+            }
+        }
+    }
+}
+
+/// The split pass checks what it is handed: one split per frame (n + 1) and one output
+/// per joint.
+#[test]
+fn split_pass_refuses_wrong_lengths() {
+    let chain =
+        faultline_kinematics::dh_chain("two", &[faultline_kinematics::DhLink::revolute(1.0, 0.0, 0.0); 2])
+            .unwrap();
+    let frames = Frames::at(&chain, &[0.1, 0.2]).unwrap();
+    let links = LinkMoments::new(with_base(&[(1.0, Vector3::x(), Matrix3::identity()); 2])).unwrap();
+    let split = links.split().unwrap();
+    let mut out = vec![AxialMoments::ZERO; 2];
+    assert!(matches!(
+        outboard_axial_moments_split(&frames, &split[..2], &mut out),
+        Err(InputError::WrongLength { input: Input::LinkMoments, expected: 3, got: 2 })
+    ));
+    assert!(matches!(
+        outboard_axial_moments_split(&frames, split, &mut out[..1]),
+        Err(InputError::WrongLength { input: Input::Outboard, expected: 2, got: 1 })
+    ));
+    assert!(matches!(
+        outboard_axial_moments_in_frames(&frames, |k| links.get(k), &mut out[..1]),
+        Err(InputError::WrongLength { input: Input::Outboard, expected: 2, got: 1 })
+    ));
+    assert!(outboard_axial_moments_split(&frames, split, &mut out).is_ok());
 }

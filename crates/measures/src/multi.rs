@@ -3,8 +3,9 @@
 
 use faultline_composite::check::{self, Input, InputError, Quantity};
 use faultline_composite::{
-    outboard_axial_moments, outboard_moments_each, outboard_moments_of, AxialMoments, JointErrors,
-    LinkMoments, Links, LocalChain, Outboard,
+    outboard_axial_moments, outboard_axial_moments_in_frames, outboard_axial_moments_split,
+    outboard_moments_each, outboard_moments_of, AxialMoments, JointErrors, LinkMoments, Links, LocalChain,
+    Outboard, SplitMoments,
 };
 use faultline_kinematics::{Frames, JointKind};
 use faultline_moments::Moments;
@@ -16,13 +17,13 @@ use crate::phi::Phi;
 /// Reusable scratch memory for the measures of one chain: nothing allocates per call.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Workspace {
-    /// The outboard quantities of the last call, `outboard[i-1]` for joint i (world axes);
-    /// a one-thread gradient call on an all-revolute chain leaves it as it was (its rows
-    /// read each joint's set straight from the pass).
+    /// The outboard quantities of the last gradient call, `outboard[i-1]` for joint i
+    /// (world axes); a one-thread call on an all-revolute chain leaves it as it was (its
+    /// rows read each joint's set straight from the pass), as do the values alone.
     outboard: Vec<Outboard>,
     /// Per joint j, what every gradient row i < j reads of it (see `gradients_from_outboard`).
     terms: JointTerms,
-    /// The axial moments of the last [`multi_object_measures_at`] call, joint i's at `[i-1]`.
+    /// U_i and ẑ_i·I*_i ẑ_i of the last values-only call, joint i's at `[i-1]`.
     axial: Vec<AxialMoments>,
     /// φ(q̃_i) and φ′(q̃_i) of the last call, joint i's at `[i-1]`.
     phi: PhiValues,
@@ -360,6 +361,15 @@ impl<'a> Objects<'a> {
         }
     }
 
+    /// The same objects split for rotation, if kept: [`LinkMoments::split`] of
+    /// [`Objects::Checked`].
+    fn split(&self) -> Option<&'a [SplitMoments]> {
+        match *self {
+            Objects::Checked(links) => links.split(),
+            Objects::AllLinks(_) | Objects::One { .. } => None,
+        }
+    }
+
     /// The last joint that moves any object: n for all links, K for one object on link K.
     fn last_moved(&self, n: usize) -> usize {
         match *self {
@@ -398,13 +408,16 @@ pub fn measure(
     with_gradients: bool,
 ) -> Result<()> {
     objects.check(frames.dof())?;
-    evaluate(frames, objects, phi, errors, ws, out, with_gradients)
+    evaluate(frames, objects, objects.split(), phi, errors, ws, out, with_gradients)
 }
 
-/// [`measure`] for objects already checked.
+/// [`measure`] for objects already checked; the values alone read `split` (the same
+/// objects split for rotation, [`LinkMoments::split`]) where there is one.
+#[allow(clippy::too_many_arguments)]
 fn evaluate(
     frames: &Frames,
     objects: Objects<'_>,
+    split: Option<&[SplitMoments]>,
     phi: &dyn Phi,
     errors: &JointErrors,
     ws: &mut Workspace,
@@ -438,10 +451,13 @@ fn evaluate(
             )?
         }
     } else {
-        outboard_moments_of(frames, |k| objects.of_link(k), &mut ws.outboard)?;
+        match split {
+            Some(split) => outboard_axial_moments_split(frames, split, &mut ws.axial)?,
+            None => outboard_axial_moments_in_frames(frames, |k| objects.of_link(k), &mut ws.axial)?,
+        }
         let PhiValues { value, input, .. } = &mut ws.phi;
         phi.values(revolute_errors(&frames.kinds, &errors.value, input), value);
-        values_from_outboard(frames, &ws.phi.value, errors, &ws.outboard, &mut out.value);
+        values_from_axial(&frames.kinds, &ws.phi.value, errors, &ws.axial, &mut out.value);
         out.value.iter().position(|v| !v.is_finite())
     };
     match bad {
@@ -457,7 +473,8 @@ fn evaluate(
 /// δ̂_i for all joints i in O(n): φ(q̃_i)·ẑ·I*ẑ for revolute i (26), q̃_i²·U_i for
 /// prismatic i (31). `moments` has n + 1 entries, link k's at `[k]` in link frame k (the
 /// base's at `[0]` is checked but moves with no joint): a slice, checked on every call, or
-/// a [`LinkMoments`](faultline_composite::LinkMoments), checked once when made. Fills
+/// a [`LinkMoments`](faultline_composite::LinkMoments), checked once when made and kept
+/// split for rotation (~⅔ of the rotation arithmetic; the same values to rounding). Fills
 /// `out.value`.
 pub fn multi_object_measures<L: Links + ?Sized>(
     frames: &Frames,
@@ -468,7 +485,7 @@ pub fn multi_object_measures<L: Links + ?Sized>(
     out: &mut Measures,
 ) -> Result<()> {
     moments.check(frames.dof())?;
-    evaluate(frames, Objects::AllLinks(moments.moments()), phi, errors, ws, out, false)
+    evaluate(frames, Objects::AllLinks(moments.moments()), moments.split(), phi, errors, ws, out, false)
 }
 
 /// δ̂_i for all joints i at configuration `q` (rad or m per joint) straight from the chain,
@@ -506,10 +523,7 @@ pub fn multi_object_measures_at<L: Links + ?Sized>(
     outboard_axial_moments(chain, q, moments, &mut ws.axial)?;
     let PhiValues { value, input, .. } = &mut ws.phi;
     phi.values(revolute_errors(chain.kinds(), &errors.value, input), value);
-    let joints = ws.axial.iter().zip(chain.kinds()).zip(errors.value.iter().zip(&ws.phi.value));
-    for (v, ((a, kind), (e, phi_e))) in out.value.iter_mut().zip(joints) {
-        *v = joint_value(*kind, *phi_e, *e, a.about_axis, a.mass);
-    }
+    values_from_axial(chain.kinds(), &ws.phi.value, errors, &ws.axial, &mut out.value);
     match out.value.iter().position(|v| !v.is_finite()) {
         None => Ok(()),
         Some(i) => Err(MeasuresError::NonFiniteResult { joint: i + 1 }),
@@ -527,24 +541,20 @@ pub fn multi_object_gradients<L: Links + ?Sized>(
     out: &mut Measures,
 ) -> Result<()> {
     moments.check(frames.dof())?;
-    evaluate(frames, Objects::AllLinks(moments.moments()), phi, errors, ws, out, true)
+    evaluate(frames, Objects::AllLinks(moments.moments()), None, phi, errors, ws, out, true)
 }
 
-/// Values from outboard quantities: (26) and (31).
-fn values_from_outboard(
-    frames: &Frames,
+/// Values from each joint's U_i and ẑ_i·I*_i ẑ_i: (26) and (31).
+fn values_from_axial(
+    kinds: &[JointKind],
     phi: &[f64],
     errors: &JointErrors,
-    outboard: &[Outboard],
+    axial: &[AxialMoments],
     value: &mut [f64],
 ) {
-    for (i, v) in value.iter_mut().enumerate() {
-        let ob = &outboard[i];
-        let about_axis = match frames.kinds[i] {
-            JointKind::Revolute => ob.about_axis(&frames.axes[i].direction),
-            JointKind::Prismatic => 0.0,
-        };
-        *v = joint_value(frames.kinds[i], phi[i], errors.value[i], about_axis, ob.mass);
+    let joints = axial.iter().zip(kinds).zip(errors.value.iter().zip(phi));
+    for (v, ((a, kind), (e, phi_e))) in value.iter_mut().zip(joints) {
+        *v = joint_value(*kind, *phi_e, *e, a.about_axis, a.mass);
     }
 }
 

@@ -441,7 +441,10 @@ fn parallel_rows_equal_serial_rows() {
 proptest! {
     /// The moments checked once ([`LinkMoments`], [`Objects::Checked`]) give every value and
     /// gradient that the slice checked per call gives, bit for bit: frames given, straight
-    /// from q, one row, and through [`measure`].
+    /// from q, one row, and through [`measure`] — except the values alone with frames given,
+    /// which rotate each link's split inertia ([`SplitMoments`]): those agree to rounding,
+    /// and the two routes to them (`multi_object_measures`, `measure` without gradients)
+    /// bit for bit.
     #[test]
     fn checked_moments_equal_the_slice((chain, q, clouds, bounds) in scene(1, 12)) {
         let n = q.len();
@@ -460,7 +463,12 @@ proptest! {
             prop_assert_eq!(&a, &c);
             multi_object_measures(&frames, &moments, phi, &errors, &mut ws(), &mut a).unwrap();
             multi_object_measures(&frames, &links, phi, &errors, &mut ws(), &mut b).unwrap();
-            prop_assert_eq!(&a.value, &b.value);
+            measure(&frames, Objects::Checked(&links), phi, &errors, &mut ws(), &mut c, false).unwrap();
+            prop_assert_eq!(&b.value, &c.value);
+            let largest = a.value.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            for (x, y) in a.value.iter().zip(&b.value) {
+                prop_assert!((x - y).abs() <= 1e-13 * largest, "{} vs {} (largest {})", x, y, largest);
+            }
             multi_object_measures_at(&local, &q, &moments, phi, &errors, &mut ws(), &mut a).unwrap();
             multi_object_measures_at(&local, &q, &links, phi, &errors, &mut ws(), &mut d).unwrap();
             prop_assert_eq!(&a.value, &d.value);
