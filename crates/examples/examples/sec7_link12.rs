@@ -61,7 +61,7 @@ fn main() -> Result<(), Box<dyn Error>> {
     // first-order steps crawl: a few reduced-Newton steps finish it.
     let target = pose39();
     let task = Task::new(TaskKind::Pose, target);
-    let options = GpOptions { max_iterations: 2000, newton_polish: 20, ..GpOptions::default() };
+    let options = GpOptions { max_iterations: 2000, newton_polish: 50, ..GpOptions::default() };
     let mut best: Option<Optimum> = None;
     for seed in 0..if quick { 1 } else { 6 } {
         let ik = solve_ik_restarts(chain, &target, home, &IkOptions::default(), 20, seed)?;

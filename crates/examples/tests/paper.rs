@@ -243,6 +243,13 @@ fn link12_minimum_is_the_closed_form_and_the_three_configurations_share_it() {
         along.push((ax.point.coords - point).dot(&dir));
     }
     assert!(along[0] < along[1] && along[1] < along[2], "joint 6 slides along the line: {along:?}");
+    // Regression: with the polish capped at 20 steps, one rounding path (the outboard shift
+    // rewritten, 58530c6) ended at `max-iterations` with the axis 4.9e-8 m off the line.
+    assert_eq!(l["stop"], "converged");
+    for e in l["axis_errors"].as_array().unwrap() {
+        let (distance, angle) = (f(&e[0]), f(&e[1]));
+        assert!(distance < 1e-10 && angle.abs() < 1e-12, "axis error {e}");
+    }
     for v in vecf(&l["configuration_o6"]) {
         assert!((v - closed).abs() / closed < 1e-8, "{v} vs {closed}");
     }

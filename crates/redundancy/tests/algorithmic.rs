@@ -70,7 +70,7 @@ fn sec7_o6_global_minimum_leaves_two_degrees_of_freedom() {
             &task,
             &c,
             &sol.q,
-            &GpOptions { max_iterations: 2000, newton_polish: 20, ..GpOptions::default() },
+            &GpOptions { max_iterations: 2000, newton_polish: 50, ..GpOptions::default() },
         )
         .unwrap();
         reached += 1;
@@ -87,6 +87,10 @@ fn sec7_o6_global_minimum_leaves_two_degrees_of_freedom() {
     // First-order gradient projection crawls along this degenerate minimum (35k iterations
     // to 4e-9 relative); the reduced-Newton polish converges.
     assert_eq!(best.stop, Stop::Converged, "{best:?}");
+    // The polish ends by converging (‖g_r‖ within tolerance), not at its cap of 50: this
+    // minimum needs 15-23 steps depending on rounding, and a cap of 20 once ended the CLI's
+    // run at `max-iterations` with joint 6's axis 5e-8 m off the line (`tests/paper.rs`).
+    assert!(best.polish_steps < 50, "the polish ran to its cap: {best:?}");
     let rel = (best.value - global) / global;
     println!(
         "12-link at (39): o_6 = {:.15e}, phi*lambda_min = {global:.15e}, relative {rel:e}, {} iterations",
@@ -94,7 +98,7 @@ fn sec7_o6_global_minimum_leaves_two_degrees_of_freedom() {
     );
     assert!(rel.abs() < 1e-9, "relative gap {rel}");
     let (d, ang) = line_errors(chain, &best.q);
-    assert!(d < 1e-5 && ang < 1e-9, "axis 6 off the predicted line: distance {d}, 1-|cos| {ang}");
+    assert!(d < 1e-10 && ang < 1e-12, "axis 6 off the predicted line: distance {d}, 1-|cos| {ang}");
     // The null space of [J; H_6] at the optimum.
     let alg = algorithmic_null_space(chain, &task, &c, &best.q, 1e4).unwrap();
     println!("singular values of [J; H_6]: {:?}", alg.singular_values.as_slice());

@@ -113,7 +113,7 @@ fn minimise(
     q: &[f64],
     iterations: usize,
 ) -> CliResult<Optimum> {
-    let opts = GpOptions { max_iterations: iterations, newton_polish: 20, ..GpOptions::default() };
+    let opts = GpOptions { max_iterations: iterations, newton_polish: 50, ..GpOptions::default() };
     Ok(optimize(chain, task, cost, q, &opts)?)
 }
 
