@@ -6,7 +6,8 @@
 //! straight from q, no frames), `delta_gradients` (the same, ∇δ̂ too),
 //! `free_swinging_tick` (FK, free-swinging q̃ and ∇q̃, δ̂ and ∇δ̂ with path-length φ), and
 //! `delta_gradients_100`: `delta_gradients` on a 100-joint random revolute chain ([`LongChain`]) (the size
-//! of the n = 100 finite-difference target), where the O(n²) pair terms dominate.
+//! of the n = 100 finite-difference target), where the O(n²) pair terms dominate, and
+//! `delta_values_1000`, `delta_values_at_1000`: the values on a 1000-joint one.
 
 use std::hint::black_box;
 
@@ -22,7 +23,7 @@ use nalgebra::{Matrix6xX, Point3};
 
 /// The cases: the Panda's in the order `callgrind.sh` counts them by default, then
 /// `delta_gradients_100` (asked for by name).
-const CASES: [&str; 7] = [
+const CASES: [&str; 9] = [
     "fk",
     "fk_jacobian",
     "delta_values",
@@ -30,6 +31,8 @@ const CASES: [&str; 7] = [
     "delta_gradients",
     "free_swinging_tick",
     "delta_gradients_100",
+    "delta_values_1000",
+    "delta_values_at_1000",
 ];
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -38,8 +41,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         [case, calls] if CASES.contains(&case.as_str()) => (case.as_str(), calls.parse::<usize>()?),
         _ => return Err(format!("usage: faultline-calls CASE N, CASE one of {}", CASES.join(", ")).into()),
     };
-    if case == "delta_gradients_100" {
-        return long_chain_gradients(100, calls);
+    match case {
+        "delta_gradients_100" => return long_chain(case, 100, calls),
+        "delta_values_1000" | "delta_values_at_1000" => return long_chain(case, 1000, calls),
+        _ => {}
     }
     let urdf = panda_urdf();
     let fl = Faultline::load(&urdf)?;
@@ -89,17 +94,25 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     Ok(())
 }
 
-/// `delta_gradients` on the seeded random revolute chain of n joints ([`LongChain`]), 16
-/// configurations cycled.
-fn long_chain_gradients(n: usize, calls: usize) -> Result<(), Box<dyn std::error::Error>> {
+/// `case` (`delta_gradients_*`, `delta_values_*` or `delta_values_at_*`) on the seeded
+/// random revolute chain of n joints ([`LongChain`]), 16 configurations cycled.
+fn long_chain(case: &str, n: usize, calls: usize) -> Result<(), Box<dyn std::error::Error>> {
     let long = LongChain::new(n, 16)?;
     let all: Vec<Frames> =
         long.configurations.iter().map(|q| Frames::at(&long.chain, q)).collect::<Result<_, _>>()?;
     let calibration = JointErrors::new(vec![0.1; n], vec![0.0; n * n])?;
     let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+    let local = LocalChain::new(&long.chain);
     for k in 0..calls {
-        let given = black_box(&all[k % all.len()]);
-        multi_object_gradients(given, &long.links, &EuclideanDistance, &calibration, &mut ws, &mut out)?;
+        let (q, given) = (black_box(&long.configurations[k % 16]), black_box(&all[k % all.len()]));
+        let (links, phi) = (&long.links, &EuclideanDistance);
+        if case.starts_with("delta_gradients") {
+            multi_object_gradients(given, links, phi, &calibration, &mut ws, &mut out)?;
+        } else if case.starts_with("delta_values_at") {
+            multi_object_measures_at(&local, q, links, phi, &calibration, &mut ws, &mut out)?;
+        } else {
+            multi_object_measures(given, links, phi, &calibration, &mut ws, &mut out)?;
+        }
     }
     black_box(&out);
     Ok(())
