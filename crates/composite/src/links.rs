@@ -29,7 +29,8 @@ use crate::check::{self, Input, Result};
 pub struct LinkMoments {
     moments: Vec<Moments>,
     /// The same moments split for rotation, link k's at `[k]`; `None` if one would not
-    /// split to within [`SplitMoments::TOLERANCE`] (no finite tensor met so far).
+    /// split to within [`SplitMoments::TOLERANCE`] (e.g. entries near f64::MAX or
+    /// subnormal, or an I asymmetric beyond rounding), and then every pass rotates I.
     split: Option<Vec<SplitMoments>>,
 }
 
@@ -63,7 +64,8 @@ pub struct SplitMoments {
 
 impl SplitMoments {
     /// How far λE + a aᵀ + b bᵀ may be from I, relative to I's largest entry, for the split
-    /// to stand in for I (nalgebra's symmetric eigensolver gives a few ε).
+    /// to stand in for I (nalgebra's symmetric eigensolver: up to ~22 ε on physical
+    /// tensors, ~60 ε on tiny ones, in the review's 10⁶ samples).
     pub const TOLERANCE: f64 = 64.0 * f64::EPSILON;
 
     /// `m` split; `None` if its inertia is not finite or does not split to within
@@ -75,9 +77,11 @@ impl SplitMoments {
         let scaled = |c: usize, value: f64| axes.column(c) * (value - low).max(0.0).sqrt();
         let split =
             SplitMoments { mass: m.m, first_moment: m.h, floor: low, a: scaled(1, mid), b: scaled(2, high) };
+        // (an eigensolver overflow can leave NaN in λ or the axes, which `amax` may skip)
+        let finite = split.floor.is_finite() && split.a.iter().chain(split.b.iter()).all(|v| v.is_finite());
         let scale = m.inertia.amax();
         let off = (split.inertia() - m.inertia).amax();
-        (off <= Self::TOLERANCE * scale).then_some(split)
+        (finite && off <= Self::TOLERANCE * scale).then_some(split)
     }
 
     /// λE + a aᵀ + b bᵀ: the inertia about the frame origin this split stands for (link

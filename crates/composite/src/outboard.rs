@@ -142,6 +142,44 @@ pub fn outboard_moments_each<'a>(
     Ok(())
 }
 
+/// [`outboard_moments`] over a chain's split link moments (link k's at `[k]`, n + 1
+/// entries, as [`LinkMoments::split`](crate::LinkMoments::split) keeps them): each link
+/// rotated as λE + (Ra)(Ra)ᵀ + (Rb)(Rb)ᵀ, ~⅔ of R I Rᵀ's arithmetic; the same sets to
+/// rounding. Checks the frames and the lengths of `split` and `out`.
+///
+/// ```
+/// use faultline_composite::{outboard_moments_split, LinkMoments, Outboard};
+/// use faultline_kinematics::{dh_chain, DhLink, Frames};
+/// use faultline_moments::Moments;
+/// use nalgebra::{Matrix3, Vector3};
+/// let chain = dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
+/// let frames = Frames::at(&chain, &[0.0, 0.0]).unwrap();
+/// let bob = Moments::from_inertial(1.0, Vector3::zeros(), Matrix3::zeros());
+/// let links = LinkMoments::new(vec![Moments::default(), bob, bob]).unwrap();
+/// let mut out = [Outboard::ZERO; 2];
+/// outboard_moments_split(&frames, links.split().unwrap(), &mut out).unwrap();
+/// assert!((out[0].about_axis(&Vector3::z()) - 5.0).abs() < 1e-12); // 1² + 2²
+/// ```
+pub fn outboard_moments_split(frames: &Frames, split: &[SplitMoments], out: &mut [Outboard]) -> Result<()> {
+    check::length(Input::Outboard, frames.dof(), out.len())?;
+    outboard_moments_each_split(frames, split, |index, o| out[index] = *o)
+}
+
+/// [`outboard_moments_each`] over split link moments ([`outboard_moments_split`]): each
+/// joint's set handed to `visit(i - 1, &outboard)` as the pass reaches it, joint n first.
+/// Checks the frames and the length of `split`.
+pub fn outboard_moments_each_split(
+    frames: &Frames,
+    split: &[SplitMoments],
+    mut visit: impl FnMut(usize, &Outboard),
+) -> Result<()> {
+    check::frames(frames)?;
+    check::length(Input::LinkMoments, frames.dof() + 1, split.len())?;
+    let link = |k: usize, r: &Matrix3<f64>| Some(Sym::of_split(r, &split[k]));
+    backward_visit_rotated::<Sym>(frames, link, |index, _, acc| visit(index, &acc.outboard()));
+    Ok(())
+}
+
 /// The same backward pass reduced to what the multi-object measure's values (26), (31)
 /// read: `out[i-1]` gets U_i and ẑ_i·I*_i ẑ_i of links i..n about joint i's world axis
 /// line (ẑ_i its direction in `frames`), link k's moments from `link(k)` for k = 1..n
@@ -272,7 +310,9 @@ trait Accumulator: Copy {
     /// What the pass writes per joint.
     type Out;
     const ZERO: Self;
-    fn mass(&self) -> f64;
+    /// Whether a shift changes the set: its mass or its first moment is not zero (a
+    /// massless set with a first moment — a signed weighting — still shifts).
+    fn shifts(&self) -> bool;
     /// A link's moments (in its frame, whose world rotation is `r`) in world axes about
     /// the frame's origin.
     fn of_link(r: &Matrix3<f64>, m: &Moments) -> Self;
@@ -326,7 +366,7 @@ fn backward_visit_rotated<A: Accumulator>(
     for index in (0..n).rev() {
         let axis = &axes[index];
         let p = axis.point;
-        if acc.mass() != 0.0 {
+        if acc.shifts() {
             acc.shift(&(at - p));
         }
         if let Some(mut l) = link(index + 1, &rotations[index]) {
@@ -350,8 +390,8 @@ impl Accumulator for OutboardMass {
     const ZERO: OutboardMass = OutboardMass::ZERO;
 
     #[inline(always)]
-    fn mass(&self) -> f64 {
-        self.mass
+    fn shifts(&self) -> bool {
+        self.mass != 0.0 || self.first_moment != Vector3::zeros()
     }
 
     #[inline(always)]
@@ -459,13 +499,12 @@ impl Sym {
         Sym { mass: o.mass, h: o.first_moment, i: upper_triangle(&o.inertia) }
     }
 
-    /// The second moment about the line through the reference point along unit `z`,
-    /// z·I z from the six entries (the value of [`Outboard::about_axis`] to rounding).
+    /// The second moment about the line through the reference point along unit `z`:
+    /// z·(I z) in [`Outboard::about_axis`]'s order, so the values alone equal those a
+    /// gradient call returns for the same pass, bit for bit.
     #[inline(always)]
     fn about_axis(&self, z: &Vector3<f64>) -> f64 {
-        let [xx, yy, zz, xy, xz, yz] = self.i;
-        let (x, y, w) = (z.x, z.y, z.z);
-        x * (xx * x + 2.0 * (xy * y + xz * w)) + y * (yy * y + 2.0 * yz * w) + zz * w * w
+        z.dot(&(self.inertia() * z))
     }
 
     /// The inertia as a full symmetric 3×3 matrix.
@@ -477,7 +516,7 @@ impl Sym {
 
     /// The same set seen from a point `d` = a − b away (reference moved from a to b):
     /// I += (2 d·h + m|d|²)E − d hᵀ − h dᵀ − m d dᵀ, h += m d — [`Outboard::shifted`].
-    /// With g = h + (m/2) d the inertia's change is 2(d·g)E − d gᵀ − g dᵀ: 46 flops, not 61.
+    /// With g = h + (m/2) d the inertia's change is 2(d·g)E − d gᵀ − g dᵀ: 43 flops, not 58.
     #[inline(always)]
     pub(crate) fn shift(&mut self, d: &Vector3<f64>) {
         let (m, h) = (self.mass, self.h);
@@ -522,8 +561,8 @@ impl Accumulator for Sym {
     const ZERO: Sym = Sym::ZERO;
 
     #[inline(always)]
-    fn mass(&self) -> f64 {
-        self.mass
+    fn shifts(&self) -> bool {
+        self.mass != 0.0 || self.h != Vector3::zeros()
     }
 
     #[inline(always)]

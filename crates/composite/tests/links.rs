@@ -127,3 +127,22 @@ fn link_moments_keep_their_split() {
     assert_eq!(Links::split(&moments[..]), None);
     assert_eq!(Links::split(&moments), None);
 }
+
+/// What does not split is refused, not split wrong: an inertia whose eigensolve overflows
+/// (entries near f64::MAX: NaN eigenvalues), one asymmetric beyond rounding; and then
+/// `LinkMoments` keeps no split at all, so every pass rotates I itself.
+#[test]
+fn what_does_not_split_is_refused() {
+    let huge = Moments {
+        m: 1.0,
+        h: Vector3::zeros(),
+        inertia: Matrix3::from_diagonal(&Vector3::new(1e308, 1.0, 1.0)),
+    };
+    let mut skew = bob(1.0);
+    skew.inertia[(0, 1)] += 1e-3;
+    for m in [huge, skew] {
+        assert_eq!(SplitMoments::of(&m), None, "{m:?}");
+        let links = LinkMoments::new(vec![bob(1.0), m]).unwrap();
+        assert_eq!(links.split(), None);
+    }
+}

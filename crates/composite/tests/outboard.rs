@@ -6,8 +6,8 @@ mod common;
 use common::with_base;
 use faultline_composite::{
     outboard_axial_moments_in_frames, outboard_axial_moments_split, outboard_mass_moments, outboard_moments,
-    outboard_moments_each, outboard_moments_of, AxialMoments, Input, InputError, LinkMoments, Outboard,
-    OutboardMass,
+    outboard_moments_each, outboard_moments_each_split, outboard_moments_of, outboard_moments_split,
+    AxialMoments, Input, InputError, LinkMoments, Outboard, OutboardMass,
 };
 use faultline_kinematics::Frames;
 use faultline_moments::Moments;
@@ -230,4 +230,76 @@ fn split_pass_refuses_wrong_lengths() {
         Err(InputError::WrongLength { input: Input::Outboard, expected: 2, got: 1 })
     ));
     assert!(outboard_axial_moments_split(&frames, split, &mut out).is_ok());
+}
+
+/// Regression: the backward pass skipped the accumulator's shift whenever its mass was 0,
+/// so a massless link with a first moment (a signed weighting: m = 0, h ≠ 0) was seen from
+/// the wrong point by every inboard joint (joint 1 read 1.2 instead of 2.121 here). Every
+/// pass against the direct sum.
+#[test]
+fn a_massless_link_with_a_first_moment_is_shifted() {
+    use faultline_kinematics::{dh_chain, DhLink};
+    let chain = dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
+    let frames = Frames::at(&chain, &[0.3, 0.4]).unwrap();
+    let odd = Moments {
+        m: 0.0,
+        h: Vector3::new(0.5, 0.0, 0.0),
+        inertia: Matrix3::from_diagonal(&Vector3::new(0.0, 0.2, 0.2)),
+    };
+    let moments = vec![Moments::default(), Moments::default(), odd];
+    let links = LinkMoments::new(moments.clone()).unwrap();
+    let mut world = vec![Outboard::ZERO; 2];
+    outboard_moments(&frames, &moments, &mut world).unwrap();
+    let (mut plain, mut split) = (vec![AxialMoments::ZERO; 2], vec![AxialMoments::ZERO; 2]);
+    outboard_axial_moments_in_frames(&frames, |k| moments.get(k), &mut plain).unwrap();
+    outboard_axial_moments_split(&frames, links.split().unwrap(), &mut split).unwrap();
+    let mut mass = vec![OutboardMass::ZERO; 2];
+    outboard_mass_moments(&frames, &moments, &mut mass).unwrap();
+    for i in 0..2 {
+        let (p, z) = (frames.axes[i].point.coords, frames.axes[i].direction.into_inner());
+        let w = odd.transformed(&frames.link_poses[2]);
+        let (about, h, polar) =
+            (z.dot(&(w.inertia_about(&p) * z)), w.h - p * w.m, 0.5 * w.inertia_about(&p).trace());
+        for got in [world[i].about_axis(&z), plain[i].about_axis, split[i].about_axis] {
+            assert!((got - about).abs() < 1e-12, "joint {}: {got} vs {about}", i + 1);
+        }
+        assert!((world[i].first_moment - h).norm() < 1e-12 && (mass[i].first_moment - h).norm() < 1e-12);
+        assert!((mass[i].polar - polar).abs() < 1e-12, "joint {}: polar {} vs {polar}", i + 1, mass[i].polar);
+    }
+}
+
+proptest! {
+    /// The full pass over split link moments: each joint's U, h* and I* equal the direct
+    /// sums as the plain pass does (`outboard_equals_direct_sums`), and the visiting form
+    /// hands each joint what the slice form writes, bit for bit, joint n first.
+    #[test]
+    fn split_pass_equals_direct_sums(
+        (chain, q) in faultline_kinematics::strategies::chain_and_q(1, 10),
+        inertials in proptest::collection::vec(faultline_moments::strategies::inertial(), 10),
+    ) {
+        let n = chain.dof();
+        let frames = Frames::at(&chain, &q).unwrap();
+        let moments = with_base(&inertials[..n]);
+        let links = LinkMoments::new(moments.clone()).unwrap();
+        let split = links.split().unwrap();
+        let mut out = vec![Outboard::ZERO; n];
+        outboard_moments_split(&frames, split, &mut out).unwrap();
+        for i in 0..n {
+            let p = frames.axes[i].point.coords;
+            let (mut mass, mut h, mut inertia) = (0.0, Vector3::zeros(), Matrix3::zeros());
+            for (k, mk) in moments.iter().enumerate().skip(i + 1) {
+                let w = mk.transformed(&frames.link_poses[k]);
+                mass += w.m;
+                h += w.h - p * w.m;
+                inertia += w.inertia_about(&p);
+            }
+            prop_assert!((out[i].mass - mass).abs() < 1e-12 * mass.max(1.0));
+            prop_assert!((out[i].first_moment - h).norm() < 1e-10 * (1.0 + h.norm()));
+            prop_assert!((out[i].inertia - inertia).norm() < 1e-10 * (1.0 + inertia.norm()));
+        }
+        let mut seen = Vec::new();
+        outboard_moments_each_split(&frames, split, |i, o| seen.push((i, *o))).unwrap();
+        let expected: Vec<(usize, Outboard)> = out.iter().copied().enumerate().rev().collect();
+        prop_assert_eq!(seen, expected);
+    }
 }

@@ -4,8 +4,8 @@
 use faultline_composite::check::{self, Input, InputError, Quantity};
 use faultline_composite::{
     outboard_axial_moments, outboard_axial_moments_in_frames, outboard_axial_moments_split,
-    outboard_moments_each, outboard_moments_of, AxialMoments, JointErrors, LinkMoments, Links, LocalChain,
-    Outboard, SplitMoments,
+    outboard_moments_each, outboard_moments_each_split, outboard_moments_of, outboard_moments_split,
+    AxialMoments, JointErrors, LinkMoments, Links, LocalChain, Outboard, SplitMoments,
 };
 use faultline_kinematics::{Frames, JointKind};
 use faultline_moments::Moments;
@@ -411,8 +411,8 @@ pub fn measure(
     evaluate(frames, objects, objects.split(), phi, errors, ws, out, with_gradients)
 }
 
-/// [`measure`] for objects already checked; the values alone read `split` (the same
-/// objects split for rotation, [`LinkMoments::split`]) where there is one.
+/// [`measure`] for objects already checked; every pass reads `split` (the same objects
+/// split for rotation, [`LinkMoments::split`]) where there is one.
 #[allow(clippy::too_many_arguments)]
 fn evaluate(
     frames: &Frames,
@@ -436,12 +436,16 @@ fn evaluate(
         let PhiValues { value, derivative, input } = &mut ws.phi;
         phi.values_and_derivatives(revolute_errors(&frames.kinds, &errors.value, input), value, derivative);
         if n >= PARALLEL_FROM && gradient_threads() > 1 {
-            outboard_moments_of(frames, |k| objects.of_link(k), &mut ws.outboard)?;
+            match split {
+                Some(split) => outboard_moments_split(frames, split, &mut ws.outboard)?,
+                None => outboard_moments_of(frames, |k| objects.of_link(k), &mut ws.outboard)?,
+            }
             gradients_from_outboard(frames, &ws.phi, errors, &ws.outboard, &mut ws.terms, last, out)
         } else {
             gradients_in_the_pass(
                 frames,
                 &objects,
+                split,
                 &ws.phi,
                 errors,
                 &mut ws.outboard,
@@ -541,7 +545,7 @@ pub fn multi_object_gradients<L: Links + ?Sized>(
     out: &mut Measures,
 ) -> Result<()> {
     moments.check(frames.dof())?;
-    evaluate(frames, Objects::AllLinks(moments.moments()), None, phi, errors, ws, out, true)
+    evaluate(frames, Objects::AllLinks(moments.moments()), moments.split(), phi, errors, ws, out, true)
 }
 
 /// Values from each joint's U_i and ẑ_i·I*_i ẑ_i: (26) and (31).
@@ -628,6 +632,7 @@ fn gradients_from_outboard(
 fn gradients_in_the_pass(
     frames: &Frames,
     objects: &Objects<'_>,
+    split: Option<&[SplitMoments]>,
     phi: &PhiValues,
     errors: &JointErrors,
     outboard: &mut [Outboard],
@@ -648,25 +653,25 @@ fn gradients_in_the_pass(
     let (value, gradient) = (&mut out.value[..n], &mut out.gradient[..n * n]);
     let outboard = &mut outboard[..n];
     let prismatic = frames.kinds.contains(&JointKind::Prismatic);
-    outboard_moments_each(
-        frames,
-        |k| objects.of_link(k),
-        |i, ob| {
-            // only a prismatic joint's pair term reads another joint's set
-            if prismatic {
-                outboard[i] = *ob;
-            }
-            if i >= 1 && i < last {
-                terms.fill_joint(frames, ob, i);
-            }
-            let pass = RowPass { frames, outboard, terms, last };
-            let (row, dq) = (&mut gradient[i * n..(i + 1) * n], &error_gradient[i * n..(i + 1) * n]);
-            if !pass.row(i, ob, error[i], (phi_value[i], phi_derivative[i]), dq, row, &mut value[i]) {
-                // joint n first: the last one found is the first joint
-                bad = Some(i);
-            }
-        },
-    )?;
+    let visit = |i: usize, ob: &Outboard| {
+        // only a prismatic joint's pair term reads another joint's set
+        if prismatic {
+            outboard[i] = *ob;
+        }
+        if i >= 1 && i < last {
+            terms.fill_joint(frames, ob, i);
+        }
+        let pass = RowPass { frames, outboard, terms, last };
+        let (row, dq) = (&mut gradient[i * n..(i + 1) * n], &error_gradient[i * n..(i + 1) * n]);
+        if !pass.row(i, ob, error[i], (phi_value[i], phi_derivative[i]), dq, row, &mut value[i]) {
+            // joint n first: the last one found is the first joint
+            bad = Some(i);
+        }
+    };
+    match split {
+        Some(split) => outboard_moments_each_split(frames, split, visit)?,
+        None => outboard_moments_each(frames, |k| objects.of_link(k), visit)?,
+    }
     Ok(bad)
 }
 
@@ -706,8 +711,10 @@ pub fn multi_object_gradient_row<L: Links + ?Sized>(
     check::finite(Quantity::JointError, &[error], None)?;
     ws.check(n)?;
     moments.check(n)?;
-    let moments = moments.moments();
-    outboard_moments_of(frames, |k| moments.get(k), &mut ws.outboard)?;
+    match moments.split() {
+        Some(split) => outboard_moments_split(frames, split, &mut ws.outboard)?,
+        None => outboard_moments_of(frames, |k| moments.moments().get(k), &mut ws.outboard)?,
+    }
     ws.terms.fill(frames, &ws.outboard, index + 1, n);
     let pass = RowPass { frames, outboard: &ws.outboard, terms: &ws.terms, last: n };
     let mut value = 0.0;

@@ -439,36 +439,46 @@ fn parallel_rows_equal_serial_rows() {
 }
 
 proptest! {
-    /// The moments checked once ([`LinkMoments`], [`Objects::Checked`]) give every value and
-    /// gradient that the slice checked per call gives, bit for bit: frames given, straight
-    /// from q, one row, and through [`measure`] — except the values alone with frames given,
-    /// which rotate each link's split inertia ([`SplitMoments`]): those agree to rounding,
-    /// and the two routes to them (`multi_object_measures`, `measure` without gradients)
-    /// bit for bit.
+    /// The moments checked once ([`LinkMoments`], [`Objects::Checked`]) rotate each link's
+    /// split inertia (`SplitMoments`) in every frames-given pass: their values and gradients
+    /// agree with the slice's to rounding, and every route to them agrees bit for bit —
+    /// `multi_object_gradients` and `measure`, the values alone and the values of a
+    /// gradient call (for the slice too), one row and the all-joint row. Straight from q
+    /// (no rotation of link moments) the two are bit for bit the same.
     #[test]
     fn checked_moments_equal_the_slice((chain, q, clouds, bounds) in scene(1, 12)) {
         let n = q.len();
         let frames = Frames::at(&chain, &q).unwrap();
         let moments = chain_moments(&clouds);
         let links = LinkMoments::new(moments.clone()).unwrap();
+        prop_assert!(links.split().is_some(), "the split path is the one under test");
         let errors = synthetic_errors(&bounds, &q);
         let local = LocalChain::new(&chain);
+        let close = |x: &[f64], y: &[f64], what: &str| -> Result<(), TestCaseError> {
+            let largest = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            for (k, (u, v)) in x.iter().zip(y).enumerate() {
+                prop_assert!((u - v).abs() <= 1e-12 * largest, "{} [{}]: {} vs {} (largest {})", what, k, u, v, largest);
+            }
+            Ok(())
+        };
         for phi in [&EuclideanDistance as &dyn Phi, &PathLength as &dyn Phi] {
             let ws = || Workspace::new(n);
-            let (mut a, mut b, mut c, mut d) = (Measures::new(n), Measures::new(n), Measures::new(n), Measures::new(n));
-            multi_object_gradients(&frames, &moments, phi, &errors, &mut ws(), &mut a).unwrap();
-            multi_object_gradients(&frames, &links, phi, &errors, &mut ws(), &mut b).unwrap();
-            measure(&frames, Objects::Checked(&links), phi, &errors, &mut ws(), &mut c, true).unwrap();
-            prop_assert_eq!(&a, &b);
-            prop_assert_eq!(&a, &c);
-            multi_object_measures(&frames, &moments, phi, &errors, &mut ws(), &mut a).unwrap();
-            multi_object_measures(&frames, &links, phi, &errors, &mut ws(), &mut b).unwrap();
-            measure(&frames, Objects::Checked(&links), phi, &errors, &mut ws(), &mut c, false).unwrap();
-            prop_assert_eq!(&b.value, &c.value);
-            let largest = a.value.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            for (x, y) in a.value.iter().zip(&b.value) {
-                prop_assert!((x - y).abs() <= 1e-13 * largest, "{} vs {} (largest {})", x, y, largest);
-            }
+            let m = || Measures::new(n);
+            let (mut slice, mut checked, mut through) = (m(), m(), m());
+            multi_object_gradients(&frames, &moments, phi, &errors, &mut ws(), &mut slice).unwrap();
+            multi_object_gradients(&frames, &links, phi, &errors, &mut ws(), &mut checked).unwrap();
+            measure(&frames, Objects::Checked(&links), phi, &errors, &mut ws(), &mut through, true).unwrap();
+            prop_assert_eq!(&checked, &through);
+            close(&slice.value, &checked.value, "gradient call's values")?;
+            close(&slice.gradient, &checked.gradient, "gradients")?;
+            let (mut slice_values, mut checked_values, mut through_values) = (m(), m(), m());
+            multi_object_measures(&frames, &moments, phi, &errors, &mut ws(), &mut slice_values).unwrap();
+            multi_object_measures(&frames, &links, phi, &errors, &mut ws(), &mut checked_values).unwrap();
+            measure(&frames, Objects::Checked(&links), phi, &errors, &mut ws(), &mut through_values, false).unwrap();
+            prop_assert_eq!(&checked_values.value, &through_values.value);
+            prop_assert_eq!(&slice_values.value, &slice.value);
+            prop_assert_eq!(&checked_values.value, &checked.value);
+            let (mut a, mut d) = (m(), m());
             multi_object_measures_at(&local, &q, &moments, phi, &errors, &mut ws(), &mut a).unwrap();
             multi_object_measures_at(&local, &q, &links, phi, &errors, &mut ws(), &mut d).unwrap();
             prop_assert_eq!(&a.value, &d.value);
@@ -476,7 +486,8 @@ proptest! {
             let i = n - 1;
             let v1 = multi_object_gradient_row(&frames, &moments, phi, i, errors.value[i], errors.gradient_row(i), &mut ws(), &mut r1).unwrap();
             let v2 = multi_object_gradient_row(&frames, &links, phi, i, errors.value[i], errors.gradient_row(i), &mut ws(), &mut r2).unwrap();
-            prop_assert_eq!((v1, r1), (v2, r2));
+            prop_assert_eq!((v1, &r1[..]), (slice.value[i], slice.gradient_row(i)));
+            prop_assert_eq!((v2, &r2[..]), (checked.value[i], checked.gradient_row(i)));
         }
     }
 }

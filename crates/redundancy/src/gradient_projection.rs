@@ -104,9 +104,8 @@ pub struct GpOptions {
     pub singular_tolerance: f64,
     /// Damping of the Newton re-projection and of J⁺ẋ.
     pub damping: DampingSchedule,
-    /// At most this many reduced-Newton steps after the first-order iterations end without
-    /// a saturated joint (0: none), ending once the projected gradient is within the
-    /// tolerances above. Each uses the criterion's Hessian (n gradient evaluations by default) and
+    /// Reduced-Newton steps after the first-order iterations end without a saturated joint
+    /// (0: none). Each uses the criterion's Hessian (n gradient evaluations by default) and
     /// pseudo-inverts the reduced Hessian NᵀHN over its well-conditioned eigen-directions
     /// (|μ| > 1e-8 max|μ|), so it also converges onto degenerate optima such as the
     /// paper's Sec. VII, where first-order steps crawl.
@@ -557,12 +556,10 @@ fn iterate(
     let mut stop = stop;
     let mut polish_steps = 0;
     if options.newton_polish > 0 && !ws.frozen.iter().any(|&f| f) && stop != Stop::Singular {
-        let (f, pnorm, gnorm, steps) =
-            newton_polish(chain, task, criterion, options, popt, ws, &mut q, cur.f, absolute_tolerance)?;
+        let (f, pnorm, steps) = newton_polish(chain, task, criterion, options, popt, ws, &mut q, cur.f)?;
         polish_steps = steps;
         cur.f = f;
         cur.pnorm = pnorm;
-        cur.gnorm = gnorm;
         let tol = absolute_tolerance.max(options.relative_gradient_tolerance * cur.gnorm);
         if pnorm <= tol {
             stop = Stop::Converged;
@@ -589,12 +586,8 @@ fn iterate(
 /// Reduced-Newton refinement at a fixed task (see [`GpOptions::newton_polish`]): with N an
 /// orthonormal null-space basis of J, g_r = Nᵀ∇f, H_r = NᵀHN = Σ μ_k v_k v_kᵀ, the step is
 /// Δq = −sign · N Σ_{|μ_k| > 1e-8 max|μ|} (v_k·g_r / |μ_k|) v_k, halved until sign·f does not
-/// rise (beyond rounding), then re-projected onto the task. The polish ends when ‖g_r‖ is
-/// within the first-order phase's tolerance (`absolute_tolerance`, or
-/// [`GpOptions::relative_gradient_tolerance`] of ‖∇f‖) — steps below it only wander along
-/// the rounding floor of a degenerate optimum — or when no step is accepted; a step that
-/// would leave the limits is not. Returns f, ‖g_r‖ and ‖∇f‖ at the final q, and the steps
-/// accepted.
+/// rise (beyond rounding), then re-projected onto the task. A step that would leave the
+/// limits ends the polish. Returns f and ‖N g_r‖ at the final q, and the steps accepted.
 #[allow(clippy::too_many_arguments)]
 fn newton_polish(
     chain: &Chain,
@@ -605,8 +598,7 @@ fn newton_polish(
     ws: &mut GpWorkspace,
     q: &mut Vec<f64>,
     f_start: f64,
-    absolute_tolerance: f64,
-) -> Result<(f64, f64, f64, usize)> {
+) -> Result<(f64, f64, usize)> {
     use crate::extended::task_rows;
     use crate::linalg::null_basis;
     use nalgebra::{DMatrix, DVector, SymmetricEigen};
@@ -622,10 +614,6 @@ fn newton_polish(
         let nb = null_basis(&j, r);
         checked_gradient(criterion, &ws.frames, q, &mut ws.grad)?;
         let gr = nb.transpose() * DVector::from_column_slice(&ws.grad);
-        let gnorm = ws.grad.iter().map(|g| g * g).sum::<f64>().sqrt();
-        if gr.norm() <= absolute_tolerance.max(options.relative_gradient_tolerance * gnorm) {
-            break;
-        }
         criterion.hessian(chain, q, &mut hess)?;
         let hr = nb.transpose() * &hess * &nb;
         let eig = SymmetricEigen::new(hr);
@@ -671,6 +659,5 @@ fn newton_polish(
     let nb = null_basis(&j, r);
     let fv = checked_gradient(criterion, &ws.frames, q, &mut ws.grad)?;
     let gr = nb.transpose() * DVector::from_column_slice(&ws.grad);
-    let gnorm = ws.grad.iter().map(|g| g * g).sum::<f64>().sqrt();
-    Ok((fv, gr.norm(), gnorm, steps))
+    Ok((fv, gr.norm(), steps))
 }

@@ -87,9 +87,9 @@ fn sec7_o6_global_minimum_leaves_two_degrees_of_freedom() {
     // First-order gradient projection crawls along this degenerate minimum (35k iterations
     // to 4e-9 relative); the reduced-Newton polish converges.
     assert_eq!(best.stop, Stop::Converged, "{best:?}");
-    // The polish ends by converging (‖g_r‖ within tolerance), not at its cap of 50: this
-    // minimum needs 15-23 steps depending on rounding, and a cap of 20 once ended the CLI's
-    // run at `max-iterations` with joint 6's axis 5e-8 m off the line (`tests/paper.rs`).
+    // The polish ends before its cap of 50, when no step lowers o_6 any more: this minimum
+    // needs 15–23 steps depending on rounding, and a cap of 20 once ended the CLI's run at
+    // `max-iterations` with joint 6's axis 5e-8 m off the line (`tests/paper.rs` checks it).
     assert!(best.polish_steps < 50, "the polish ran to its cap: {best:?}");
     let rel = (best.value - global) / global;
     println!(

@@ -21,8 +21,9 @@ use faultline_measures::{
 use faultline_peers::{configurations, panda_urdf, Faultline, LongChain, BASE, TIP};
 use nalgebra::{Matrix6xX, Point3};
 
-/// The cases: the Panda's in the order `callgrind.sh` counts them by default, then
-/// `delta_gradients_100` (asked for by name).
+/// The cases: the Panda's in the order `callgrind.sh` counts them by default, then the
+/// long chains' `delta_gradients_100`, `delta_values_1000` and `delta_values_at_1000`
+/// (asked for by name).
 const CASES: [&str; 9] = [
     "fk",
     "fk_jacobian",
