@@ -15,7 +15,9 @@ use nalgebra::{Matrix3, Vector3};
 use proptest::prelude::*;
 
 proptest! {
-    /// The outboard pass equals summing each link's shifted moments directly.
+    /// The outboard pass equals summing each link's shifted moments directly — over the
+    /// link moments as they are and over their split ([`LinkMoments::split`]), whose
+    /// visiting form hands each joint what its slice form writes, bit for bit, joint n first.
     #[test]
     fn outboard_equals_direct_sums(
         (chain, q) in faultline_kinematics::strategies::chain_and_q(1, 10),
@@ -24,9 +26,15 @@ proptest! {
         let n = chain.dof();
         let frames = Frames::at(&chain, &q).unwrap();
         let moments = with_base(&inertials[..n]);
-        let mut out = vec![Outboard::ZERO; n];
-        outboard_moments(&frames, &moments, &mut out).unwrap();
-        for i in 0..n {
+        let (mut plain, mut split) = (vec![Outboard::ZERO; n], vec![Outboard::ZERO; n]);
+        outboard_moments(&frames, &moments, &mut plain).unwrap();
+        let links = LinkMoments::new(moments.clone()).unwrap();
+        outboard_moments_split(&frames, links.split().unwrap(), &mut split).unwrap();
+        let mut seen = Vec::new();
+        outboard_moments_each_split(&frames, links.split().unwrap(), |i, o| seen.push((i, *o))).unwrap();
+        let expected: Vec<(usize, Outboard)> = split.iter().copied().enumerate().rev().collect();
+        prop_assert_eq!(seen, expected);
+        for (i, out) in (0..n).flat_map(|i| [(i, &plain), (i, &split)]) {
             let p = frames.axes[i].point.coords;
             let mut mass = 0.0;
             let mut h = Vector3::zeros();
@@ -265,41 +273,5 @@ fn a_massless_link_with_a_first_moment_is_shifted() {
         }
         assert!((world[i].first_moment - h).norm() < 1e-12 && (mass[i].first_moment - h).norm() < 1e-12);
         assert!((mass[i].polar - polar).abs() < 1e-12, "joint {}: polar {} vs {polar}", i + 1, mass[i].polar);
-    }
-}
-
-proptest! {
-    /// The full pass over split link moments: each joint's U, h* and I* equal the direct
-    /// sums as the plain pass does (`outboard_equals_direct_sums`), and the visiting form
-    /// hands each joint what the slice form writes, bit for bit, joint n first.
-    #[test]
-    fn split_pass_equals_direct_sums(
-        (chain, q) in faultline_kinematics::strategies::chain_and_q(1, 10),
-        inertials in proptest::collection::vec(faultline_moments::strategies::inertial(), 10),
-    ) {
-        let n = chain.dof();
-        let frames = Frames::at(&chain, &q).unwrap();
-        let moments = with_base(&inertials[..n]);
-        let links = LinkMoments::new(moments.clone()).unwrap();
-        let split = links.split().unwrap();
-        let mut out = vec![Outboard::ZERO; n];
-        outboard_moments_split(&frames, split, &mut out).unwrap();
-        for i in 0..n {
-            let p = frames.axes[i].point.coords;
-            let (mut mass, mut h, mut inertia) = (0.0, Vector3::zeros(), Matrix3::zeros());
-            for (k, mk) in moments.iter().enumerate().skip(i + 1) {
-                let w = mk.transformed(&frames.link_poses[k]);
-                mass += w.m;
-                h += w.h - p * w.m;
-                inertia += w.inertia_about(&p);
-            }
-            prop_assert!((out[i].mass - mass).abs() < 1e-12 * mass.max(1.0));
-            prop_assert!((out[i].first_moment - h).norm() < 1e-10 * (1.0 + h.norm()));
-            prop_assert!((out[i].inertia - inertia).norm() < 1e-10 * (1.0 + inertia.norm()));
-        }
-        let mut seen = Vec::new();
-        outboard_moments_each_split(&frames, split, |i, o| seen.push((i, *o))).unwrap();
-        let expected: Vec<(usize, Outboard)> = out.iter().copied().enumerate().rev().collect();
-        prop_assert_eq!(seen, expected);
     }
 }
