@@ -2,7 +2,7 @@
 //! scanned for finiteness on every call (209 of the ~2 780 instructions of the Panda's δ̂
 //! straight from q), [`LinkMoments`] once when it is made — what a control loop that keeps
 //! its robot's moments hands the passes. `LinkMoments` also keeps each link split for
-//! rotation ([`SplitMoments`]), which the world-axes values pass reads.
+//! rotation ([`SplitMoments`]), which every world-axes pass reads when handed one.
 
 use std::ops::Deref;
 

@@ -80,7 +80,8 @@ impl Outboard {
 /// Fills `out[i-1]` with the outboard quantities of links i..n about joint i's axis point,
 /// for every joint i in O(n) (25)-(30). `moments` has n + 1 entries, link k's at `[k]` in
 /// link frame k (the base's at `[0]`, which no joint moves, is not read): a slice, checked
-/// here, or [`LinkMoments`](crate::LinkMoments), checked once when made.
+/// here, or [`LinkMoments`](crate::LinkMoments), checked once when made and rotated in its
+/// split form ([`outboard_moments_split`]; the same sets to rounding).
 ///
 /// ```
 /// use faultline_composite::{outboard_moments, Outboard};
@@ -98,8 +99,10 @@ impl Outboard {
 pub fn outboard_moments<L: Links + ?Sized>(frames: &Frames, moments: &L, out: &mut [Outboard]) -> Result<()> {
     check::frames(frames)?;
     moments.check(frames.dof())?;
-    let moments = moments.moments();
-    outboard_moments_of(frames, |k| moments.get(k), out)
+    match moments.split() {
+        Some(split) => outboard_moments_split(frames, split, out),
+        None => outboard_moments_of(frames, |k| moments.moments().get(k), out),
+    }
 }
 
 /// The same backward pass with link k's moments given by `link(k)` for k = 1..n (`None`

@@ -19,8 +19,9 @@ pub enum FailuresError {
         /// The chain's degrees of freedom.
         n: usize,
     },
-    /// A link's physical moments are not finite or its mass is negative.
-    #[error("link {link}: physical moments are not finite or the mass is negative")]
+    /// A link's physical moments are not finite, its mass is negative, or it is massless
+    /// with a first moment.
+    #[error("link {link}: physical moments are not finite, the mass is negative, or a massless link has a first moment")]
     BadMoments {
         /// The link, 0 (base) ..= n.
         link: usize,

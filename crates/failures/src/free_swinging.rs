@@ -148,7 +148,9 @@ impl FreeSwinging {
             let finite = m.m.is_finite()
                 && m.h.iter().all(|v| v.is_finite())
                 && m.inertia.iter().all(|v| v.is_finite());
-            if !finite || m.m < 0.0 {
+            // a massless link has no first moment: m = 0 with h ≠ 0 would pull with gravity
+            // and still be taken for an empty link (Neutral::NoMass)
+            if !finite || m.m < 0.0 || (m.m == 0.0 && m.h != Vector3::zeros()) {
                 return Err(FailuresError::BadMoments { link: k });
             }
         }

@@ -394,6 +394,14 @@ fn bad_input_is_a_typed_error() {
         FreeSwinging::new(&robot.chain, bad.clone(), robot.gravity),
         Err(FailuresError::BadMoments { link: 3 })
     ));
+    // regression: massless with a first moment was taken for an empty link (`NoMass`)
+    // although gravity pulls on it (z·(h × g) ≠ 0)
+    bad[3].m = 0.0;
+    bad[3].h = Vector3::new(0.5, 0.0, 0.0);
+    assert!(matches!(
+        FreeSwinging::new(&robot.chain, bad.clone(), robot.gravity),
+        Err(FailuresError::BadMoments { link: 3 })
+    ));
     bad[3].m = 1.0;
     bad[2].h.x = f64::INFINITY;
     assert!(matches!(

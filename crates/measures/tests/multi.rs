@@ -3,7 +3,7 @@
 mod common;
 
 use common::{brute_e2, chain_moments, close, cloud, scene, Cloud};
-use faultline_composite::{JointErrors, LinkMoments, LocalChain};
+use faultline_composite::{JointErrors, LinkMoments, Links, LocalChain};
 use faultline_kinematics::{dh_chain, Chain, DhLink, Frames, JointKind};
 use faultline_measures::{
     measure, multi_object_gradient_row, multi_object_gradients, multi_object_measures,
@@ -400,10 +400,26 @@ proptest! {
 }
 
 /// Above `PARALLEL_FROM` joints the rows run on rayon's threads: the same numbers as the
-/// serial one-row pass, row for row, bit for bit (n = 2·PARALLEL_FROM, random chain).
+/// serial one-row pass, row for row, bit for bit (n = 2·PARALLEL_FROM, random chain) — for
+/// link moments as a slice and as a `LinkMoments`, whose split both paths rotate.
 #[test]
 fn parallel_rows_equal_serial_rows() {
     use faultline_kinematics::{dh_chain, DhLink};
+    fn check<L: Links + ?Sized>(frames: &Frames, moments: &L, errors: &JointErrors) -> Measures {
+        let n = frames.dof();
+        let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+        multi_object_gradients(frames, moments, &EuclideanDistance, errors, &mut ws, &mut out).unwrap();
+        let mut row = vec![0.0; n];
+        for i in [0, 1, n / 2, n - 2, n - 1] {
+            let (e, de) = (errors.value[i], errors.gradient_row(i));
+            let v =
+                multi_object_gradient_row(frames, moments, &EuclideanDistance, i, e, de, &mut ws, &mut row)
+                    .unwrap();
+            assert_eq!(v, out.value[i]);
+            assert_eq!(&row[..], out.gradient_row(i), "row {i}");
+        }
+        out
+    }
     let n = 2 * PARALLEL_FROM;
     let links: Vec<DhLink> = (0..n)
         .map(|i| DhLink::revolute(0.1 + 0.01 * (i % 7) as f64, 0.05 * (i % 3) as f64, 0.3 * i as f64))
@@ -414,28 +430,15 @@ fn parallel_rows_equal_serial_rows() {
     let bob = Moments::from_inertial(
         1.0,
         nalgebra::Vector3::new(0.01, 0.02, 0.0),
-        nalgebra::Matrix3::identity() * 0.01,
+        nalgebra::Matrix3::new(0.01, 0.001, 0.0, 0.001, 0.02, 0.002, 0.0, 0.002, 0.03),
     );
     let moments = vec![bob; n + 1];
     let errors = synthetic_errors(&vec![0.1; n], &q);
-    let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
-    multi_object_gradients(&frames, &moments, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
-    let mut row = vec![0.0; n];
-    for i in [0, 1, n / 2, n - 2, n - 1] {
-        let v = multi_object_gradient_row(
-            &frames,
-            &moments,
-            &EuclideanDistance,
-            i,
-            errors.value[i],
-            errors.gradient_row(i),
-            &mut ws,
-            &mut row,
-        )
-        .unwrap();
-        assert_eq!(v, out.value[i]);
-        assert_eq!(&row[..], out.gradient_row(i), "row {i}");
-    }
+    let plain = check(&frames, &moments, &errors);
+    let checked = LinkMoments::new(moments.clone()).unwrap();
+    assert!(checked.split().is_some());
+    let split = check(&frames, &checked, &errors);
+    assert_ne!(plain, split, "the split path is the one under test");
 }
 
 proptest! {

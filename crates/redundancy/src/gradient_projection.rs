@@ -586,8 +586,9 @@ fn iterate(
 /// Reduced-Newton refinement at a fixed task (see [`GpOptions::newton_polish`]): with N an
 /// orthonormal null-space basis of J, g_r = Nᵀ∇f, H_r = NᵀHN = Σ μ_k v_k v_kᵀ, the step is
 /// Δq = −sign · N Σ_{|μ_k| > 1e-8 max|μ|} (v_k·g_r / |μ_k|) v_k, halved until sign·f does not
-/// rise (beyond rounding), then re-projected onto the task. A step that would leave the
-/// limits ends the polish. Returns f and ‖N g_r‖ at the final q, and the steps accepted.
+/// rise (beyond rounding) and stays within the limits, then re-projected onto the task. The
+/// polish ends when 12 halvings find no such step, or after [`GpOptions::newton_polish`]
+/// steps. Returns f and ‖N g_r‖ at the final q, and the steps accepted.
 #[allow(clippy::too_many_arguments)]
 fn newton_polish(
     chain: &Chain,
