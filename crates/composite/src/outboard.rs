@@ -211,9 +211,7 @@ pub fn outboard_axial_moments_in_frames<'a>(
 ) -> Result<()> {
     check::frames(frames)?;
     check::length(Input::Outboard, frames.dof(), out.len())?;
-    backward_visit::<Sym>(frames, link, |index, axis, acc| {
-        out[index] = AxialMoments { mass: acc.mass, about_axis: acc.about_axis(&axis.direction) }
-    });
+    backward_visit::<Sym>(frames, link, write_axial(out));
     Ok(())
 }
 
@@ -244,10 +242,16 @@ pub fn outboard_axial_moments_split(
     check::length(Input::LinkMoments, frames.dof() + 1, split.len())?;
     check::length(Input::Outboard, frames.dof(), out.len())?;
     let link = |k: usize, r: &Matrix3<f64>| Some(Sym::of_split(r, &split[k]));
-    backward_visit_rotated::<Sym>(frames, link, |index, axis, acc| {
-        out[index] = AxialMoments { mass: acc.mass, about_axis: acc.about_axis(&axis.direction) }
-    });
+    backward_visit_rotated::<Sym>(frames, link, write_axial(out));
     Ok(())
+}
+
+/// The values-only passes' visitor: joint i's U_i and ẑ_i·I*_i ẑ_i into `out[i-1]`.
+#[inline(always)]
+fn write_axial(out: &mut [AxialMoments]) -> impl FnMut(usize, &Axis, &Sym) + '_ {
+    |index, axis, acc| {
+        out[index] = AxialMoments { mass: acc.mass, about_axis: acc.about_axis(&axis.direction) }
+    }
 }
 
 /// The links i..n's mass, first moment and polar second moment about joint i's axis point

@@ -3,7 +3,7 @@
 
 use faultline_composite::check::{self, Input, InputError, Quantity};
 use faultline_composite::{
-    outboard_axial_moments, outboard_axial_moments_in_frames, outboard_axial_moments_split,
+    outboard_axial_moments, outboard_axial_moments_in_frames, outboard_axial_moments_split, outboard_moments,
     outboard_moments_each, outboard_moments_each_split, outboard_moments_of, outboard_moments_split,
     AxialMoments, JointErrors, LinkMoments, Links, LocalChain, Outboard, SplitMoments,
 };
@@ -710,11 +710,8 @@ pub fn multi_object_gradient_row<L: Links + ?Sized>(
     check::length(Input::MeasureGradients, n, row.len())?;
     check::finite(Quantity::JointError, &[error], None)?;
     ws.check(n)?;
-    moments.check(n)?;
-    match moments.split() {
-        Some(split) => outboard_moments_split(frames, split, &mut ws.outboard)?,
-        None => outboard_moments_of(frames, |k| moments.moments().get(k), &mut ws.outboard)?,
-    }
+    // checks the moments, and rotates a LinkMoments' split as the all-joint pass does
+    outboard_moments(frames, moments, &mut ws.outboard)?;
     ws.terms.fill(frames, &ws.outboard, index + 1, n);
     let pass = RowPass { frames, outboard: &ws.outboard, terms: &ws.terms, last: n };
     let mut value = 0.0;

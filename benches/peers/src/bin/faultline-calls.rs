@@ -105,7 +105,7 @@ fn long_chain(case: &str, n: usize, calls: usize) -> Result<(), Box<dyn std::err
     let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
     let local = LocalChain::new(&long.chain);
     for k in 0..calls {
-        let (q, given) = (black_box(&long.configurations[k % 16]), black_box(&all[k % all.len()]));
+        let (q, given) = (black_box(&long.configurations[k % all.len()]), black_box(&all[k % all.len()]));
         let (links, phi) = (&long.links, &EuclideanDistance);
         if case.starts_with("delta_gradients") {
             multi_object_gradients(given, links, phi, &calibration, &mut ws, &mut out)?;
