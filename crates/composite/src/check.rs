@@ -198,12 +198,28 @@ pub fn all_finite(values: &[f64]) -> bool {
     values.iter().fold(0u64, |bits, v| bits | (v * 0.0).to_bits()) & EXPONENT != EXPONENT
 }
 
+/// The index of the first value that is ±∞ or NaN, tested on its exponent bits in integer
+/// registers: what `position(|v| !v.is_finite())` finds, without a float compare per value
+/// (the float units are what the Panda's δ̂ waits on; `docs/performance.md`).
+///
+/// ```
+/// use faultline_composite::check::first_non_finite;
+/// assert_eq!(first_non_finite(&[1.0, -0.0, f64::MAX, f64::MIN_POSITIVE / 2.0]), None);
+/// assert_eq!(first_non_finite(&[1.0, f64::NAN, f64::INFINITY]), Some(1));
+/// assert_eq!(first_non_finite(&[f64::NEG_INFINITY]), Some(0));
+/// ```
+#[inline]
+pub fn first_non_finite(values: &[f64]) -> Option<usize> {
+    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+    values.iter().position(|v| v.to_bits() & EXPONENT == EXPONENT)
+}
+
 /// Every value finite, or [`InputError::NonFinite`] naming the first bad one's joint
 /// (`values[i-1]` is joint i's; with `row_len = Some(n)` the values are an n × n
 /// row-major matrix and the joint is the row).
 #[inline]
 pub fn finite(quantity: Quantity, values: &[f64], row_len: Option<usize>) -> Result<()> {
-    match values.iter().position(|v| !v.is_finite()) {
+    match first_non_finite(values) {
         None => Ok(()),
         Some(idx) => Err(InputError::NonFinite {
             quantity,

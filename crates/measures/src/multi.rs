@@ -1,7 +1,7 @@
 //! The multi-object measure δ̂_i = Σ_{k≥i} o_i(Ω_k) (22) for every joint in O(n) (26), (31),
 //! and every gradient ∇δ̂_i in O(n²) (32)-(36).
 
-use faultline_composite::check::{self, Input, InputError, Quantity};
+use faultline_composite::check::{self, first_non_finite, Input, InputError, Quantity};
 use faultline_composite::{
     outboard_axial_moments, outboard_axial_moments_in_frames, outboard_axial_moments_split, outboard_moments,
     outboard_moments_each, outboard_moments_each_split, outboard_moments_of, outboard_moments_split,
@@ -462,7 +462,7 @@ fn evaluate(
         let PhiValues { value, input, .. } = &mut ws.phi;
         phi.values(revolute_errors(&frames.kinds, &errors.value, input), value);
         values_from_axial(&frames.kinds, &ws.phi.value, errors, &ws.axial, &mut out.value);
-        out.value.iter().position(|v| !v.is_finite())
+        first_non_finite(&out.value)
     };
     match bad {
         None => Ok(()),
@@ -528,7 +528,7 @@ pub fn multi_object_measures_at<L: Links + ?Sized>(
     let PhiValues { value, input, .. } = &mut ws.phi;
     phi.values(revolute_errors(chain.kinds(), &errors.value, input), value);
     values_from_axial(chain.kinds(), &ws.phi.value, errors, &ws.axial, &mut out.value);
-    match out.value.iter().position(|v| !v.is_finite()) {
+    match first_non_finite(&out.value) {
         None => Ok(()),
         Some(i) => Err(MeasuresError::NonFiniteResult { joint: i + 1 }),
     }
