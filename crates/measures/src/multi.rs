@@ -30,7 +30,8 @@ pub struct Workspace {
 }
 
 /// φ and φ′ at every joint's error, from one [`Phi::values`] or
-/// [`Phi::values_and_derivatives`] call (several joints per instruction).
+/// [`Phi::values_and_derivatives`] call (several joints per instruction), kept for the
+/// next call: a φ with a [`Phi::memo_key`] is not evaluated again at the same errors.
 #[derive(Debug, Clone, PartialEq)]
 struct PhiValues {
     /// φ(q̃_i) at `[i-1]`.
@@ -39,6 +40,20 @@ struct PhiValues {
     derivative: Vec<f64>,
     /// The errors φ was evaluated at, when some joint is prismatic (its entry 0).
     input: Vec<f64>,
+    /// What `value` (and `derivative`) hold: φ's key and whether φ′ was evaluated too, at
+    /// the errors `seen`; `None` when they are not to be reused.
+    memo: Option<PhiMemo>,
+    /// The errors (as φ took them) of the evaluation `memo` describes.
+    seen: Vec<f64>,
+}
+
+/// Which φ a [`PhiValues`] holds and how much of it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct PhiMemo {
+    /// [`Phi::memo_key`] of the φ evaluated.
+    key: u64,
+    /// Whether φ′ was evaluated too.
+    derivatives: bool,
 }
 
 /// The joint errors φ is evaluated at: `errors` as they are when every joint is revolute,
@@ -54,6 +69,37 @@ fn revolute_errors<'a>(kinds: &[JointKind], errors: &'a [f64], scratch: &'a mut 
 }
 
 impl PhiValues {
+    /// n joints' worth, holding nothing.
+    fn new(n: usize) -> PhiValues {
+        let zeros = || vec![0.0; n];
+        PhiValues { value: zeros(), derivative: zeros(), input: zeros(), memo: None, seen: zeros() }
+    }
+
+    /// φ(q̃_i) (and φ′(q̃_i) if `derivatives`) for every joint, q̃_i = `errors[i-1]` for a
+    /// revolute joint and 0 for a prismatic one; the last call's numbers when φ has a memo
+    /// key, the key and the errors' bits are the same (compared in integer registers, so
+    /// a calibration model's constant errors cost no trigonometry after the first call).
+    fn evaluate(&mut self, phi: &dyn Phi, kinds: &[JointKind], errors: &[f64], derivatives: bool) {
+        let PhiValues { value, derivative, input, memo, seen } = self;
+        let q = revolute_errors(kinds, errors, input);
+        let key = phi.memo_key();
+        if let (Some(key), Some(held)) = (key, *memo) {
+            let same = q.iter().zip(seen.iter()).all(|(a, b)| a.to_bits() == b.to_bits());
+            if held.key == key && (held.derivatives || !derivatives) && same {
+                return;
+            }
+        }
+        if derivatives {
+            phi.values_and_derivatives(q, value, derivative);
+        } else {
+            phi.values(q, value);
+        }
+        *memo = key.map(|key| PhiMemo { key, derivatives });
+        if memo.is_some() {
+            seen.copy_from_slice(q);
+        }
+    }
+
     /// Joint `i`'s (0-based) φ and φ′.
     #[inline(always)]
     fn at(&self, i: usize) -> (f64, f64) {
@@ -271,7 +317,7 @@ impl Workspace {
             outboard: vec![Outboard::ZERO; n],
             terms: JointTerms::new(n),
             axial: vec![AxialMoments::ZERO; n],
-            phi: PhiValues { value: vec![0.0; n], derivative: vec![0.0; n], input: vec![0.0; n] },
+            phi: PhiValues::new(n),
         }
     }
 
@@ -283,6 +329,7 @@ impl Workspace {
         check::length(Input::Workspace, n, self.phi.value.len())?;
         check::length(Input::Workspace, n, self.phi.derivative.len())?;
         check::length(Input::Workspace, n, self.phi.input.len())?;
+        check::length(Input::Workspace, n, self.phi.seen.len())?;
         Ok(check::length(Input::Workspace, n, self.outboard.len())?)
     }
 }
@@ -433,8 +480,7 @@ fn evaluate(
     out.check(n)?;
     let bad = if with_gradients {
         let last = objects.last_moved(n);
-        let PhiValues { value, derivative, input } = &mut ws.phi;
-        phi.values_and_derivatives(revolute_errors(&frames.kinds, &errors.value, input), value, derivative);
+        ws.phi.evaluate(phi, &frames.kinds, &errors.value, true);
         if n >= PARALLEL_FROM && gradient_threads() > 1 {
             match split {
                 Some(split) => outboard_moments_split(frames, split, &mut ws.outboard)?,
@@ -459,8 +505,7 @@ fn evaluate(
             Some(split) => outboard_axial_moments_split(frames, split, &mut ws.axial)?,
             None => outboard_axial_moments_in_frames(frames, |k| objects.of_link(k), &mut ws.axial)?,
         }
-        let PhiValues { value, input, .. } = &mut ws.phi;
-        phi.values(revolute_errors(&frames.kinds, &errors.value, input), value);
+        ws.phi.evaluate(phi, &frames.kinds, &errors.value, false);
         values_from_axial(&frames.kinds, &ws.phi.value, errors, &ws.axial, &mut out.value);
         first_non_finite(&out.value)
     };
@@ -525,8 +570,7 @@ pub fn multi_object_measures_at<L: Links + ?Sized>(
     ws.check(n)?;
     out.check(n)?;
     outboard_axial_moments(chain, q, moments, &mut ws.axial)?;
-    let PhiValues { value, input, .. } = &mut ws.phi;
-    phi.values(revolute_errors(chain.kinds(), &errors.value, input), value);
+    ws.phi.evaluate(phi, chain.kinds(), &errors.value, false);
     values_from_axial(chain.kinds(), &ws.phi.value, errors, &ws.axial, &mut out.value);
     match first_non_finite(&out.value) {
         None => Ok(()),

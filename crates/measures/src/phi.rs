@@ -32,6 +32,14 @@ pub trait Phi: Sync {
     }
     /// The name used in output (`path-length`, `euclidean`, ...).
     fn name(&self) -> &str;
+    /// A key naming this φ as a function of q̃ alone (no state, no parameters the key does
+    /// not encode), under which a measure [`Workspace`](crate::Workspace) may keep φ(q̃)
+    /// and φ′(q̃) from one call to the next while the errors' bits do not change (a
+    /// calibration model's bounds). Two φ with the same key must give the same numbers.
+    /// `None`, the default: evaluated on every call.
+    fn memo_key(&self) -> Option<u64> {
+        None
+    }
 }
 
 /// Path length with healthy joints stationary, φ = q̃² (2).
@@ -111,6 +119,11 @@ impl Phi for EuclideanDistance {
     }
     fn name(&self) -> &str {
         "euclidean"
+    }
+    /// Seven joints' trigonometry is ~10 % of the Panda's δ̂; comparing their bits is
+    /// not (q̃² for [`PathLength`] is cheaper than the comparison, so it has no key).
+    fn memo_key(&self) -> Option<u64> {
+        Some(0xe0c1_1d3a)
     }
 }
 

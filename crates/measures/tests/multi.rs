@@ -571,3 +571,124 @@ fn phi_sees_no_prismatic_error() {
     // the prismatic joint's value is q̃²·U, with U its outboard mass (1 kg)
     assert!((out.value[1] - 25.0).abs() < 1e-12, "{}", out.value[1]);
 }
+
+/// 3q̃²: a φ of its own memo key, whose numbers differ from every built-in φ's.
+struct ThreeSquares;
+
+impl Phi for ThreeSquares {
+    fn value(&self, q: f64) -> f64 {
+        3.0 * q * q
+    }
+    fn derivative(&self, q: f64) -> f64 {
+        6.0 * q
+    }
+    fn name(&self) -> &str {
+        "three-squares"
+    }
+    fn memo_key(&self) -> Option<u64> {
+        Some(3)
+    }
+}
+
+proptest! {
+    /// A workspace keeps φ(q̃) from one call to the next (`Phi::memo_key`): whatever came
+    /// before — other errors, another φ, the values alone (no φ′), another route — each
+    /// call on a reused workspace gives a fresh workspace's numbers, bit for bit.
+    #[test]
+    fn a_reused_workspace_gives_a_fresh_ones_numbers(
+        (chain, q, clouds, bounds) in scene(1, 9),
+        steps in proptest::collection::vec((0..3usize, 0..3usize, 0..3usize), 1..12),
+    ) {
+        let n = q.len();
+        let frames = Frames::at(&chain, &q).unwrap();
+        let local = LocalChain::new(&chain);
+        let links = LinkMoments::new(chain_moments(&clouds)).unwrap();
+        let first = synthetic_errors(&bounds, &q);
+        let mut second = first.clone();
+        second.value[n - 1] *= 0.5; // one joint's error changed, the rest bit for bit the same
+        let third = JointErrors::new(bounds.iter().map(|b| -b).collect(), vec![0.0; n * n]).unwrap();
+        let phis: [&dyn Phi; 3] = [&EuclideanDistance, &PathLength, &ThreeSquares];
+        let mut reused = Workspace::new(n);
+        for (route, phi, errors) in steps {
+            let (phi, errors) = (phis[phi], [&first, &second, &third][errors]);
+            let run = |ws: &mut Workspace| {
+                let mut out = Measures::new(n);
+                match route {
+                    0 => multi_object_measures(&frames, &links, phi, errors, ws, &mut out).unwrap(),
+                    1 => multi_object_measures_at(&local, &q, &links, phi, errors, ws, &mut out).unwrap(),
+                    _ => multi_object_gradients(&frames, &links, phi, errors, ws, &mut out).unwrap(),
+                }
+                out
+            };
+            let got = run(&mut reused);
+            let fresh = run(&mut Workspace::new(n));
+            prop_assert_eq!(got, fresh, "route {} φ {}", route, phi.name());
+        }
+    }
+}
+
+/// The memo does skip φ: a keyed φ is evaluated once for repeated errors, again when an
+/// error changes or φ′ is wanted too; a φ without a key is evaluated on every call.
+#[test]
+fn a_keyed_phi_is_evaluated_once_per_errors() {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    struct Counting {
+        key: Option<u64>,
+        values: AtomicUsize,
+        with_derivatives: AtomicUsize,
+    }
+    impl Phi for Counting {
+        fn value(&self, q: f64) -> f64 {
+            q * q
+        }
+        fn derivative(&self, q: f64) -> f64 {
+            2.0 * q
+        }
+        fn values(&self, q: &[f64], value: &mut [f64]) {
+            self.values.fetch_add(1, Ordering::Relaxed);
+            for (v, q) in value.iter_mut().zip(q) {
+                *v = q * q;
+            }
+        }
+        fn values_and_derivatives(&self, q: &[f64], value: &mut [f64], derivative: &mut [f64]) {
+            self.with_derivatives.fetch_add(1, Ordering::Relaxed);
+            for ((v, d), q) in value.iter_mut().zip(derivative.iter_mut()).zip(q) {
+                (*v, *d) = (q * q, 2.0 * q);
+            }
+        }
+        fn name(&self) -> &str {
+            "counting"
+        }
+        fn memo_key(&self) -> Option<u64> {
+            self.key
+        }
+    }
+    let chain = dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
+    let frames = Frames::at(&chain, &[0.3, -0.2]).unwrap();
+    let bob = Moments::from_inertial(1.0, nalgebra::Vector3::zeros(), nalgebra::Matrix3::zeros());
+    let links = LinkMoments::new(vec![Moments::default(), bob, bob]).unwrap();
+    let mut errors = JointErrors::new(vec![0.1, 0.2], vec![0.0; 4]).unwrap();
+    let (mut ws, mut out) = (Workspace::new(2), Measures::new(2));
+    let keyed =
+        Counting { key: Some(11), values: AtomicUsize::new(0), with_derivatives: AtomicUsize::new(0) };
+    let counts =
+        |phi: &Counting| (phi.values.load(Ordering::Relaxed), phi.with_derivatives.load(Ordering::Relaxed));
+    for _ in 0..3 {
+        multi_object_measures(&frames, &links, &keyed, &errors, &mut ws, &mut out).unwrap();
+    }
+    assert_eq!(counts(&keyed), (1, 0), "the same errors: evaluated once");
+    errors.value[1] = 0.25;
+    multi_object_measures(&frames, &links, &keyed, &errors, &mut ws, &mut out).unwrap();
+    assert_eq!(counts(&keyed), (2, 0), "one error changed in place: evaluated again");
+    multi_object_gradients(&frames, &links, &keyed, &errors, &mut ws, &mut out).unwrap();
+    multi_object_gradients(&frames, &links, &keyed, &errors, &mut ws, &mut out).unwrap();
+    multi_object_measures(&frames, &links, &keyed, &errors, &mut ws, &mut out).unwrap();
+    assert_eq!(counts(&keyed), (2, 1), "φ′ wanted: evaluated once more, and it serves the values");
+    let unkeyed = Counting { key: None, values: AtomicUsize::new(0), with_derivatives: AtomicUsize::new(0) };
+    for _ in 0..3 {
+        multi_object_measures(&frames, &links, &unkeyed, &errors, &mut ws, &mut out).unwrap();
+    }
+    assert_eq!(counts(&unkeyed), (3, 0), "no key: evaluated every call");
+    multi_object_measures(&frames, &links, &keyed, &errors, &mut ws, &mut out).unwrap();
+    assert_eq!(counts(&keyed), (3, 1), "another φ came between: evaluated again");
+}
