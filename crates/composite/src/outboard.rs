@@ -15,9 +15,6 @@ use crate::axial::AxialMoments;
 use crate::check::{self, Input, Result};
 use crate::links::{Links, SplitMoments};
 
-mod pairs;
-use pairs::PairSym;
-
 /// The links i..n taken together, seen from joint i's axis point p_i (world axes).
 ///
 /// With physical moments (ρ = mass density) these are the outboard mass, first moment and
@@ -214,8 +211,7 @@ pub fn outboard_axial_moments_in_frames<'a>(
 ) -> Result<()> {
     check::frames(frames)?;
     check::length(Input::Outboard, frames.dof(), out.len())?;
-    let link = |k: usize, r: &Matrix3<f64>| link(k).map(|m| PairSym::from(Sym::of_link(r, m)));
-    backward_visit_rotated::<PairSym>(frames, link, write_axial(out));
+    backward_visit::<Sym>(frames, link, write_axial(out));
     Ok(())
 }
 
@@ -245,17 +241,17 @@ pub fn outboard_axial_moments_split(
     check::frames(frames)?;
     check::length(Input::LinkMoments, frames.dof() + 1, split.len())?;
     check::length(Input::Outboard, frames.dof(), out.len())?;
-    let link = |k: usize, r: &Matrix3<f64>| Some(PairSym::of_split(r, &split[k]));
-    backward_visit_rotated::<PairSym>(frames, link, |index, axis, acc| {
-        out[index] = acc.axial(&axis.direction)
-    });
+    let link = |k: usize, r: &Matrix3<f64>| Some(Sym::of_split(r, &split[k]));
+    backward_visit_rotated::<Sym>(frames, link, write_axial(out));
     Ok(())
 }
 
 /// The values-only passes' visitor: joint i's U_i and ẑ_i·I*_i ẑ_i into `out[i-1]`.
 #[inline(always)]
-fn write_axial(out: &mut [AxialMoments]) -> impl FnMut(usize, &Axis, &PairSym) + '_ {
-    |index, axis, acc| out[index] = acc.axial(&axis.direction)
+fn write_axial(out: &mut [AxialMoments]) -> impl FnMut(usize, &Axis, &Sym) + '_ {
+    |index, axis, acc| {
+        out[index] = AxialMoments { mass: acc.mass, about_axis: acc.about_axis(&axis.direction) }
+    }
 }
 
 /// The links i..n's mass, first moment and polar second moment about joint i's axis point
@@ -318,30 +314,25 @@ pub fn outboard_mass_moments_of<'a>(
 
 /// A set of link moments as the backward pass accumulates it (world axes, about a point).
 trait Accumulator: Copy {
+    /// What the pass writes per joint.
+    type Out;
     const ZERO: Self;
     /// Whether a shift changes the set: its mass or its first moment is not zero (a
     /// massless set with a first moment — a signed weighting — still shifts).
     fn shifts(&self) -> bool;
-    /// The same set seen from a point `d` = a − b away (reference moved from a to b).
-    fn shift(&mut self, d: &Vector3<f64>);
-    fn add(&mut self, other: &Self);
-}
-
-/// An [`Accumulator`] that makes itself from a link's [`Moments`] and writes one record
-/// per joint: what [`backward_pass`] runs.
-trait LinkAccumulator: Accumulator {
-    /// What the pass writes per joint.
-    type Out;
     /// A link's moments (in its frame, whose world rotation is `r`) in world axes about
     /// the frame's origin.
     fn of_link(r: &Matrix3<f64>, m: &Moments) -> Self;
+    /// The same set seen from a point `d` = a − b away (reference moved from a to b).
+    fn shift(&mut self, d: &Vector3<f64>);
+    fn add(&mut self, other: &Self);
     fn out(&self) -> Self::Out;
 }
 
 /// The backward pass (25)-(30), child into parent: `out[i-1]` = links i..n about joint i's
 /// axis point, link k's moments from `link(k)`; checks the frames and `out`'s length.
 #[inline(always)]
-fn backward_pass<'a, A: LinkAccumulator>(
+fn backward_pass<'a, A: Accumulator>(
     frames: &Frames,
     link: impl Fn(usize) -> Option<&'a Moments>,
     out: &mut [A::Out],
@@ -355,7 +346,7 @@ fn backward_pass<'a, A: LinkAccumulator>(
 /// The backward pass itself, for consistent frames (checked by the caller): `visit(i - 1,
 /// joint i's axis, links i..n about p_i)` for joint i = n down to 1.
 #[inline(always)]
-fn backward_visit<'a, A: LinkAccumulator>(
+fn backward_visit<'a, A: Accumulator>(
     frames: &Frames,
     link: impl Fn(usize) -> Option<&'a Moments>,
     visit: impl FnMut(usize, &Axis, &A),
@@ -387,14 +378,8 @@ fn backward_visit_rotated<A: Accumulator>(
         }
         if let Some(mut l) = link(index + 1, &rotations[index]) {
             let o = Point3::from(poses[index].translation.vector);
-            // A URDF joint's axis point is its link's origin: no shift. Compared as bits,
-            // in integer registers, which the float units (the pass's bottleneck) never
-            // see; a pair that differs only in a zero's sign is shifted by d = 0, which
-            // changes nothing, and the same NaN is no point to shift from. (The same test
-            // in an `#[inline(always)]` fn compiled to ~100 more instructions per call.)
-            let bits = |v: &Point3<f64>| [v.x.to_bits(), v.y.to_bits(), v.z.to_bits()];
-            let (bo, bp) = (bits(&o), bits(&p));
-            if ((bo[0] ^ bp[0]) | (bo[1] ^ bp[1]) | (bo[2] ^ bp[2])) != 0 {
+            // a URDF joint's axis point is its link's origin: no shift
+            if o != p {
                 l.shift(&(o - p));
             }
             acc.add(&l);
@@ -408,11 +393,23 @@ fn backward_visit_rotated<A: Accumulator>(
 /// the full pass's); the polar moment J shifts as J_b = J_a + 2 d·h_a + m|d|², d = a − b,
 /// and a link's is ½ tr of its inertia, which the rotation keeps.
 impl Accumulator for OutboardMass {
+    type Out = OutboardMass;
     const ZERO: OutboardMass = OutboardMass::ZERO;
 
     #[inline(always)]
     fn shifts(&self) -> bool {
         self.mass != 0.0 || self.first_moment != Vector3::zeros()
+    }
+
+    #[inline(always)]
+    fn of_link(r: &Matrix3<f64>, m: &Moments) -> OutboardMass {
+        let h = &m.h;
+        let rh = |b: usize| r[(b, 0)] * h.x + r[(b, 1)] * h.y + r[(b, 2)] * h.z;
+        OutboardMass {
+            mass: m.m,
+            first_moment: Vector3::new(rh(0), rh(1), rh(2)),
+            polar: 0.5 * m.inertia.trace(),
+        }
     }
 
     #[inline(always)]
@@ -427,21 +424,6 @@ impl Accumulator for OutboardMass {
         self.mass += o.mass;
         self.first_moment += o.first_moment;
         self.polar += o.polar;
-    }
-}
-
-impl LinkAccumulator for OutboardMass {
-    type Out = OutboardMass;
-
-    #[inline(always)]
-    fn of_link(r: &Matrix3<f64>, m: &Moments) -> OutboardMass {
-        let h = &m.h;
-        let rh = |b: usize| r[(b, 0)] * h.x + r[(b, 1)] * h.y + r[(b, 2)] * h.z;
-        OutboardMass {
-            mass: m.m,
-            first_moment: Vector3::new(rh(0), rh(1), rh(2)),
-            polar: 0.5 * m.inertia.trace(),
-        }
     }
 
     #[inline(always)]
@@ -524,6 +506,14 @@ impl Sym {
         Sym { mass: o.mass, h: o.first_moment, i: upper_triangle(&o.inertia) }
     }
 
+    /// The second moment about the line through the reference point along unit `z`:
+    /// z·(I z) in [`Outboard::about_axis`]'s order, so the values alone equal those a
+    /// gradient call returns for the same pass, bit for bit.
+    #[inline(always)]
+    fn about_axis(&self, z: &Vector3<f64>) -> f64 {
+        z.dot(&(self.inertia() * z))
+    }
+
     /// The inertia as a full symmetric 3×3 matrix.
     #[inline(always)]
     pub(crate) fn inertia(&self) -> Matrix3<f64> {
@@ -574,11 +564,17 @@ fn upper_triangle(i: &Matrix3<f64>) -> [f64; 6] {
 
 /// The full pass's accumulator: the inherent methods above.
 impl Accumulator for Sym {
+    type Out = Outboard;
     const ZERO: Sym = Sym::ZERO;
 
     #[inline(always)]
     fn shifts(&self) -> bool {
         self.mass != 0.0 || self.h != Vector3::zeros()
+    }
+
+    #[inline(always)]
+    fn of_link(r: &Matrix3<f64>, m: &Moments) -> Sym {
+        Sym::of_link(r, m)
     }
 
     #[inline(always)]
@@ -589,15 +585,6 @@ impl Accumulator for Sym {
     #[inline(always)]
     fn add(&mut self, other: &Sym) {
         Sym::add(self, other)
-    }
-}
-
-impl LinkAccumulator for Sym {
-    type Out = Outboard;
-
-    #[inline(always)]
-    fn of_link(r: &Matrix3<f64>, m: &Moments) -> Sym {
-        Sym::of_link(r, m)
     }
 
     #[inline(always)]

@@ -40,8 +40,10 @@ struct PhiValues {
     derivative: Vec<f64>,
     /// The errors φ was evaluated at, when some joint is prismatic (its entry 0).
     input: Vec<f64>,
-    /// What `value` (and `derivative`) hold: φ's key and whether φ′ was evaluated too, at
-    /// the errors `seen`; `None` when they are not to be reused.
+    /// What `value` (and `derivative`) hold: φ's key and whether they came from
+    /// [`Phi::values_and_derivatives`] (else [`Phi::values`]), at the errors `seen`; `None`
+    /// when they are not to be reused. (So two workspaces holding the same numbers can
+    /// compare unequal.)
     memo: Option<PhiMemo>,
     /// The errors (as φ took them) of the evaluation `memo` describes.
     seen: Vec<f64>,
@@ -52,7 +54,8 @@ struct PhiValues {
 struct PhiMemo {
     /// [`Phi::memo_key`] of the φ evaluated.
     key: u64,
-    /// Whether φ′ was evaluated too.
+    /// Whether they came from `values_and_derivatives` (a values-only call does not reuse
+    /// those: a user's φ need not round its two methods' values alike).
     derivatives: bool,
 }
 
@@ -77,18 +80,21 @@ impl PhiValues {
 
     /// φ(q̃_i) (and φ′(q̃_i) if `derivatives`) for every joint, q̃_i = `errors[i-1]` for a
     /// revolute joint and 0 for a prismatic one; the last call's numbers when φ has a memo
-    /// key, the key and the errors' bits are the same (compared in integer registers, so
-    /// a calibration model's constant errors cost no trigonometry after the first call).
+    /// key and the key, the method (values alone, or with φ′) and the errors' bits are the
+    /// same (compared in integer registers, so a calibration model's constant errors cost
+    /// no trigonometry after the first call).
     fn evaluate(&mut self, phi: &dyn Phi, kinds: &[JointKind], errors: &[f64], derivatives: bool) {
         let PhiValues { value, derivative, input, memo, seen } = self;
         let q = revolute_errors(kinds, errors, input);
         let key = phi.memo_key();
         if let (Some(key), Some(held)) = (key, *memo) {
             let same = q.iter().zip(seen.iter()).all(|(a, b)| a.to_bits() == b.to_bits());
-            if held.key == key && (held.derivatives || !derivatives) && same {
+            if held.key == key && held.derivatives == derivatives && same {
                 return;
             }
         }
+        // nothing is held while φ writes (a φ that panics part-way leaves no memo behind)
+        *memo = None;
         if derivatives {
             phi.values_and_derivatives(q, value, derivative);
         } else {
@@ -522,7 +528,7 @@ fn evaluate(
 /// δ̂_i for all joints i in O(n): φ(q̃_i)·ẑ·I*ẑ for revolute i (26), q̃_i²·U_i for
 /// prismatic i (31). `moments` has n + 1 entries, link k's at `[k]` in link frame k (the
 /// base's at `[0]` is checked but moves with no joint): a slice, checked on every call, or
-/// a [`LinkMoments`](faultline_composite::LinkMoments), checked once when made and kept
+/// a [`LinkMoments`], checked once when made and kept
 /// split for rotation (~⅔ of the rotation arithmetic; the same values to rounding). Fills
 /// `out.value`.
 pub fn multi_object_measures<L: Links + ?Sized>(

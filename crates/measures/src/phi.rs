@@ -13,7 +13,7 @@ pub trait Phi: Sync {
     fn value_and_derivative(&self, q: f64) -> (f64, f64) {
         (self.value(q), self.derivative(q))
     }
-    /// φ(q[i]) into `value[i]` for every i (the shorter length): what the all-joint values
+    /// φ(`q[i]`) into `value[i]` for every i (the shorter length): what the all-joint values
     /// read of φ, in one call so that a φ with trigonometry can evaluate several joints per
     /// instruction; by default `value` per joint, and it must give the same numbers. The
     /// measures pass every revolute joint's error, and 0 for a prismatic joint's (metres).
@@ -22,7 +22,7 @@ pub trait Phi: Sync {
             *v = self.value(*qi);
         }
     }
-    /// φ(q[i]) into `value[i]` and φ′(q[i]) into `derivative[i]` for every i (the shortest
+    /// φ(`q[i]`) into `value[i]` and φ′(`q[i]`) into `derivative[i]` for every i (the shortest
     /// length): [`Phi::values`] for the all-joint gradients; by default
     /// `value_and_derivative` per joint, and it must give the same numbers.
     fn values_and_derivatives(&self, q: &[f64], value: &mut [f64], derivative: &mut [f64]) {
@@ -32,11 +32,16 @@ pub trait Phi: Sync {
     }
     /// The name used in output (`path-length`, `euclidean`, ...).
     fn name(&self) -> &str;
-    /// A key naming this φ as a function of q̃ alone (no state, no parameters the key does
-    /// not encode), under which a measure [`Workspace`](crate::Workspace) may keep φ(q̃)
-    /// and φ′(q̃) from one call to the next while the errors' bits do not change (a
-    /// calibration model's bounds). Two φ with the same key must give the same numbers.
-    /// `None`, the default: evaluated on every call.
+    /// A key under which a measure [`Workspace`](crate::Workspace) may keep what
+    /// [`Phi::values`] (or [`Phi::values_and_derivatives`]) wrote, and hand it to the next
+    /// call of the same method while the errors' bits do not change — a calibration
+    /// model's constant bounds then cost no φ after the first call. `None`, the default:
+    /// φ is evaluated on every call. A key promises that the numbers are a function of q̃
+    /// alone, bit for bit: every parameter that changes them (including any changed
+    /// through interior mutability) is part of the key, and no other φ in the process uses
+    /// it — so a wrapper that changes φ's numbers must not forward the inner key. Keys are
+    /// shared with the built-in φ ([`EuclideanDistance::MEMO_KEY`]); a random 64-bit
+    /// constant is a good one.
     fn memo_key(&self) -> Option<u64> {
         None
     }
@@ -73,6 +78,11 @@ const POLYNOMIAL_UP_TO: f64 = trig::POLYNOMIAL_UP_TO;
 #[inline(always)]
 fn all_small(q: &[f64]) -> bool {
     q.iter().fold(true, |ok, v| ok & ((0.5 * v).abs() <= POLYNOMIAL_UP_TO))
+}
+
+impl EuclideanDistance {
+    /// Its [`Phi::memo_key`].
+    pub const MEMO_KEY: u64 = 0x8f3c_51d2_e0c1_1d3a;
 }
 
 impl Phi for EuclideanDistance {
@@ -120,10 +130,11 @@ impl Phi for EuclideanDistance {
     fn name(&self) -> &str {
         "euclidean"
     }
-    /// Seven joints' trigonometry is ~10 % of the Panda's δ̂; comparing their bits is
-    /// not (q̃² for [`PathLength`] is cheaper than the comparison, so it has no key).
+    /// [`EuclideanDistance::MEMO_KEY`]: the φ of every joint is worth keeping (seven
+    /// joints' trigonometry was ~9 % of the Panda's δ̂; [`PathLength`]'s q̃² costs less
+    /// than comparing the errors, so it has no key).
     fn memo_key(&self) -> Option<u64> {
-        Some(0xe0c1_1d3a)
+        Some(EuclideanDistance::MEMO_KEY)
     }
 }
 

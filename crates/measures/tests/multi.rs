@@ -11,6 +11,7 @@ use faultline_measures::{
     Workspace, PARALLEL_FROM,
 };
 use faultline_moments::Moments;
+use nalgebra::Point3;
 use proptest::prelude::*;
 
 fn values(frames: &Frames, moments: &[Moments], phi: &dyn Phi, errors: &JointErrors) -> Vec<f64> {
@@ -682,13 +683,149 @@ fn a_keyed_phi_is_evaluated_once_per_errors() {
     assert_eq!(counts(&keyed), (2, 0), "one error changed in place: evaluated again");
     multi_object_gradients(&frames, &links, &keyed, &errors, &mut ws, &mut out).unwrap();
     multi_object_gradients(&frames, &links, &keyed, &errors, &mut ws, &mut out).unwrap();
+    assert_eq!(counts(&keyed), (2, 1), "φ′ wanted: evaluated once more, then kept");
     multi_object_measures(&frames, &links, &keyed, &errors, &mut ws, &mut out).unwrap();
-    assert_eq!(counts(&keyed), (2, 1), "φ′ wanted: evaluated once more, and it serves the values");
+    assert_eq!(counts(&keyed), (3, 1), "the values alone come from `values`, not φ′'s call");
     let unkeyed = Counting { key: None, values: AtomicUsize::new(0), with_derivatives: AtomicUsize::new(0) };
     for _ in 0..3 {
         multi_object_measures(&frames, &links, &unkeyed, &errors, &mut ws, &mut out).unwrap();
     }
     assert_eq!(counts(&unkeyed), (3, 0), "no key: evaluated every call");
     multi_object_measures(&frames, &links, &keyed, &errors, &mut ws, &mut out).unwrap();
-    assert_eq!(counts(&keyed), (3, 1), "another φ came between: evaluated again");
+    assert_eq!(counts(&keyed), (4, 1), "another φ came between: evaluated again");
+}
+
+/// Regression (review of the φ memo): a keyed φ that panicked part-way through a call left
+/// the memo describing the errors before it, over φ values the aborted call had partly
+/// overwritten; the next call at those errors returned them (δ̂₁ 1.24 for 0.0496).
+#[test]
+fn a_phi_that_panics_leaves_no_memo_behind() {
+    struct BelowOne;
+    impl Phi for BelowOne {
+        fn value(&self, q: f64) -> f64 {
+            assert!(q < 1.0, "φ given {q}");
+            q * q
+        }
+        fn derivative(&self, q: f64) -> f64 {
+            2.0 * q
+        }
+        fn name(&self) -> &str {
+            "below-one"
+        }
+        fn memo_key(&self) -> Option<u64> {
+            Some(0x5eed)
+        }
+    }
+    let chain = dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
+    let frames = Frames::at(&chain, &[0.3, -0.2]).unwrap();
+    let bob = Moments::from_inertial(1.0, nalgebra::Vector3::zeros(), nalgebra::Matrix3::zeros());
+    let links = LinkMoments::new(vec![Moments::default(), bob, bob]).unwrap();
+    let good = JointErrors::new(vec![0.1, 0.2], vec![0.0; 4]).unwrap();
+    let bad = JointErrors::new(vec![0.5, 2.0], vec![0.0; 4]).unwrap();
+    let (mut ws, mut out) = (Workspace::new(2), Measures::new(2));
+    multi_object_measures(&frames, &links, &BelowOne, &good, &mut ws, &mut out).unwrap();
+    let first = out.value.clone();
+    let aborted = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        multi_object_measures(&frames, &links, &BelowOne, &bad, &mut ws, &mut Measures::new(2))
+    }));
+    assert!(aborted.is_err(), "φ panics at 2.0");
+    multi_object_measures(&frames, &links, &BelowOne, &good, &mut ws, &mut out).unwrap();
+    assert_eq!(out.value, first);
+}
+
+/// Regression (review of the φ memo): after a gradient call, the values alone at the same
+/// errors were served from `values_and_derivatives`, which a user's φ may round otherwise
+/// than `values`; the values then depended on what the workspace had done before.
+#[test]
+fn the_values_alone_come_from_phi_values() {
+    struct TwoRoundings;
+    impl Phi for TwoRoundings {
+        fn value(&self, q: f64) -> f64 {
+            2.0 * (1.0 - q.cos())
+        }
+        fn derivative(&self, q: f64) -> f64 {
+            2.0 * q.sin()
+        }
+        fn value_and_derivative(&self, q: f64) -> (f64, f64) {
+            let s = (0.5 * q).sin();
+            (4.0 * s * s, 2.0 * q.sin())
+        }
+        fn name(&self) -> &str {
+            "two-roundings"
+        }
+        fn memo_key(&self) -> Option<u64> {
+            Some(0x2f0d)
+        }
+    }
+    let chain = dh_chain("three", &[DhLink::revolute(0.7, 0.3, 0.0); 3]).unwrap();
+    let frames = Frames::at(&chain, &[0.3, -0.2, 0.9]).unwrap();
+    let bob = Moments::from_inertial(1.3, nalgebra::Vector3::new(0.1, 0.0, 0.0), nalgebra::Matrix3::zeros());
+    let links = LinkMoments::new(vec![bob; 4]).unwrap();
+    let errors = JointErrors::new(vec![0.1, 0.2, 0.3], vec![0.0; 9]).unwrap();
+    let fresh = |gradients_first: bool| {
+        let (mut ws, mut out) = (Workspace::new(3), Measures::new(3));
+        if gradients_first {
+            multi_object_gradients(&frames, &links, &TwoRoundings, &errors, &mut ws, &mut out).unwrap();
+        }
+        multi_object_measures(&frames, &links, &TwoRoundings, &errors, &mut ws, &mut out).unwrap();
+        out.value.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+    };
+    let (alone, after_gradients) = (fresh(false), fresh(true));
+    assert_eq!(alone, after_gradients);
+    let rounded_otherwise = (0..3).any(|i| {
+        let q = errors.value[i];
+        TwoRoundings.value(q).to_bits() != TwoRoundings.value_and_derivative(q).0.to_bits()
+    });
+    assert!(rounded_otherwise, "the test's φ rounds its two methods otherwise");
+}
+
+/// Regression guard: a NaN axis point at the innermost joint, which is also its link's
+/// origin, is an error in every frames-given pass — it must reach the result, not be
+/// skipped as "no shift needed" (a bit-pattern test for the skip, tried in session 13,
+/// returned a finite δ̂ here).
+#[test]
+fn a_nan_axis_point_at_the_link_origin_is_an_error() {
+    let chain = dh_chain("one", &[DhLink::revolute(0.5, 0.0, 0.0)]).unwrap();
+    let mut frames = Frames::at(&chain, &[0.3]).unwrap();
+    frames.link_poses[1].translation.x = f64::NAN;
+    frames.axes[0].point = Point3::from(frames.link_poses[1].translation.vector);
+    let bob = Moments::from_inertial(1.0, nalgebra::Vector3::new(0.05, 0.0, 0.0), nalgebra::Matrix3::zeros());
+    let moments = [Moments::default(), bob];
+    let links = LinkMoments::new(moments.to_vec()).unwrap();
+    let errors = JointErrors::new(vec![0.1], vec![0.0]).unwrap();
+    let (mut ws, mut out) = (Workspace::new(1), Measures::new(1));
+    assert!(multi_object_measures(&frames, &moments[..], &PathLength, &errors, &mut ws, &mut out).is_err());
+    assert!(multi_object_measures(&frames, &links, &PathLength, &errors, &mut ws, &mut out).is_err());
+    assert!(multi_object_gradients(&frames, &links, &PathLength, &errors, &mut ws, &mut out).is_err());
+    assert!(multi_object_gradients(&frames, &moments[..], &PathLength, &errors, &mut ws, &mut out).is_err());
+}
+
+proptest! {
+    /// The values alone equal a gradient call's values bit for bit (`to_bits`, so a zero's
+    /// sign counts too), with frames given, for D-H chains (each link shifted to its
+    /// joint's axis point) and chains of the general joint form, both φ, slices and
+    /// checked moments.
+    #[test]
+    fn the_values_alone_are_a_gradient_calls_bit_for_bit(
+        (dh_chain, dh_q, dh_clouds, dh_bounds) in scene(1, 10),
+        (chain, q, clouds, bounds) in general_scene(1, 10),
+    ) {
+        for (chain, q, clouds, bounds) in [(dh_chain, dh_q, dh_clouds, dh_bounds), (chain, q, clouds, bounds)] {
+            let n = q.len();
+            let frames = Frames::at(&chain, &q).unwrap();
+            let moments = chain_moments(&clouds);
+            let links = LinkMoments::new(moments.clone()).unwrap();
+            let errors = synthetic_errors(&bounds, &q);
+            let bits = |m: &Measures| m.value.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+            for phi in [&EuclideanDistance as &dyn Phi, &PathLength as &dyn Phi] {
+                let (mut alone, mut with) = (Measures::new(n), Measures::new(n));
+                multi_object_measures(&frames, &moments[..], phi, &errors, &mut Workspace::new(n), &mut alone).unwrap();
+                multi_object_gradients(&frames, &moments[..], phi, &errors, &mut Workspace::new(n), &mut with).unwrap();
+                prop_assert_eq!(bits(&alone), bits(&with), "slice, φ {}", phi.name());
+                multi_object_measures(&frames, &links, phi, &errors, &mut Workspace::new(n), &mut alone).unwrap();
+                multi_object_gradients(&frames, &links, phi, &errors, &mut Workspace::new(n), &mut with).unwrap();
+                prop_assert_eq!(bits(&alone), bits(&with), "checked, φ {}", phi.name());
+            }
+        }
+    }
 }
