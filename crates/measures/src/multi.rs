@@ -528,9 +528,8 @@ fn evaluate(
 /// δ̂_i for all joints i in O(n): φ(q̃_i)·ẑ·I*ẑ for revolute i (26), q̃_i²·U_i for
 /// prismatic i (31). `moments` has n + 1 entries, link k's at `[k]` in link frame k (the
 /// base's at `[0]` is checked but moves with no joint): a slice, checked on every call, or
-/// a [`LinkMoments`], checked once when made and kept
-/// split for rotation (~⅔ of the rotation arithmetic; the same values to rounding). Fills
-/// `out.value`.
+/// a [`LinkMoments`], checked once when made and kept split for rotation (~⅔ of the
+/// rotation arithmetic; the same values to rounding). Fills `out.value`.
 pub fn multi_object_measures<L: Links + ?Sized>(
     frames: &Frames,
     moments: &L,

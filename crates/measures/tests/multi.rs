@@ -807,10 +807,10 @@ proptest! {
     /// checked moments.
     #[test]
     fn the_values_alone_are_a_gradient_calls_bit_for_bit(
-        (dh_chain, dh_q, dh_clouds, dh_bounds) in scene(1, 10),
-        (chain, q, clouds, bounds) in general_scene(1, 10),
+        dh in scene(1, 10),
+        general in general_scene(1, 10),
     ) {
-        for (chain, q, clouds, bounds) in [(dh_chain, dh_q, dh_clouds, dh_bounds), (chain, q, clouds, bounds)] {
+        for (chain, q, clouds, bounds) in [dh, general] {
             let n = q.len();
             let frames = Frames::at(&chain, &q).unwrap();
             let moments = chain_moments(&clouds);
