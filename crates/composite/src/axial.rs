@@ -10,6 +10,7 @@
 //! ≈ 75 for a world rotation R I Rᵀ), and a URDF's constant joint placements, whose `rpy`
 //! are nearly always multiples of 90°, are signed permutations: no arithmetic at all.
 
+use faultline_kinematics::vector::vectorized;
 use faultline_kinematics::{Chain, JointKind};
 use faultline_moments::Moments;
 use nalgebra::{Isometry3, Matrix3, Quaternion, UnitQuaternion, Vector3};
@@ -315,6 +316,22 @@ pub fn outboard_axial_moments_of<'a>(
     let n = chain.dof();
     check::length(Input::Configuration, n, q.len())?;
     check::length(Input::Outboard, n, out.len())?;
+    // compiled for the CPU's widest vector instructions, `link` with it
+    vectorized(
+        #[inline(always)]
+        || local_pass(chain, q, link, out),
+    );
+    Ok(())
+}
+
+/// [`outboard_axial_moments_of`]'s loop, for lengths checked.
+#[inline(always)]
+fn local_pass<'a>(
+    chain: &LocalChain,
+    q: &[f64],
+    link: impl Fn(usize) -> Option<&'a Moments>,
+    out: &mut [AxialMoments],
+) {
     // at the top of each step (joint i + 1, 0-based i): the links after it, in its link's
     // frame F_{i+1}, about that frame's origin
     let mut acc = Sym::ZERO;
@@ -339,7 +356,6 @@ pub fn outboard_axial_moments_of<'a>(
             joint.to_link.apply(&mut acc);
         }
     }
-    Ok(())
 }
 
 #[cfg(test)]

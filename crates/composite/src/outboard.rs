@@ -7,6 +7,7 @@
 //! free-swinging failure model (physical masses), and by the redundancy resolvers through
 //! both; so they live here, below all three.
 
+use faultline_kinematics::vector::vectorized;
 use faultline_kinematics::{Axis, Frames};
 use faultline_moments::Moments;
 use nalgebra::{Matrix3, Point3, Vector3};
@@ -141,7 +142,12 @@ pub fn outboard_moments_each<'a>(
     mut visit: impl FnMut(usize, &Outboard),
 ) -> Result<()> {
     check::frames(frames)?;
-    backward_visit::<Sym>(frames, link, |index, _, acc| visit(index, &acc.outboard()));
+    backward_visit::<Sym>(
+        frames,
+        link,
+        #[inline(always)]
+        |index, _, acc| visit(index, &acc.outboard()),
+    );
     Ok(())
 }
 
@@ -178,8 +184,13 @@ pub fn outboard_moments_each_split(
 ) -> Result<()> {
     check::frames(frames)?;
     check::length(Input::LinkMoments, frames.dof() + 1, split.len())?;
-    let link = |k: usize, r: &Matrix3<f64>| Some(Sym::of_split(r, &split[k]));
-    backward_visit_rotated::<Sym>(frames, link, |index, _, acc| visit(index, &acc.outboard()));
+    backward_visit_rotated::<Sym>(
+        frames,
+        #[inline(always)]
+        |k, r| Some(Sym::of_split(r, &split[k])),
+        #[inline(always)]
+        |index, _, acc| visit(index, &acc.outboard()),
+    );
     Ok(())
 }
 
@@ -241,14 +252,19 @@ pub fn outboard_axial_moments_split(
     check::frames(frames)?;
     check::length(Input::LinkMoments, frames.dof() + 1, split.len())?;
     check::length(Input::Outboard, frames.dof(), out.len())?;
-    let link = |k: usize, r: &Matrix3<f64>| Some(Sym::of_split(r, &split[k]));
-    backward_visit_rotated::<Sym>(frames, link, write_axial(out));
+    backward_visit_rotated::<Sym>(
+        frames,
+        #[inline(always)]
+        |k, r| Some(Sym::of_split(r, &split[k])),
+        write_axial(out),
+    );
     Ok(())
 }
 
 /// The values-only passes' visitor: joint i's U_i and ẑ_i·I*_i ẑ_i into `out[i-1]`.
 #[inline(always)]
 fn write_axial(out: &mut [AxialMoments]) -> impl FnMut(usize, &Axis, &Sym) + '_ {
+    #[inline(always)]
     |index, axis, acc| {
         out[index] = AxialMoments { mass: acc.mass, about_axis: acc.about_axis(&axis.direction) }
     }
@@ -339,7 +355,12 @@ fn backward_pass<'a, A: Accumulator>(
 ) -> Result<()> {
     check::frames(frames)?;
     check::length(Input::Outboard, frames.dof(), out.len())?;
-    backward_visit::<A>(frames, link, |index, _, acc| out[index] = acc.out());
+    backward_visit::<A>(
+        frames,
+        link,
+        #[inline(always)]
+        |index, _, acc| out[index] = acc.out(),
+    );
     Ok(())
 }
 
@@ -351,13 +372,32 @@ fn backward_visit<'a, A: Accumulator>(
     link: impl Fn(usize) -> Option<&'a Moments>,
     visit: impl FnMut(usize, &Axis, &A),
 ) {
-    backward_visit_rotated(frames, |k, r| link(k).map(|m| A::of_link(r, m)), visit)
+    backward_visit_rotated(
+        frames,
+        #[inline(always)]
+        |k, r| link(k).map(|m| A::of_link(r, m)),
+        visit,
+    )
 }
 
 /// [`backward_visit`] with link k's moments in world axes about its frame origin given by
 /// `link(k, R_k)` (R_k its frame's world rotation).
 #[inline(always)]
 fn backward_visit_rotated<A: Accumulator>(
+    frames: &Frames,
+    link: impl Fn(usize, &Matrix3<f64>) -> Option<A>,
+    visit: impl FnMut(usize, &Axis, &A),
+) {
+    // compiled for the CPU's widest vector instructions, `link` and `visit` with it
+    vectorized(
+        #[inline(always)]
+        || backward_loop(frames, link, visit),
+    )
+}
+
+/// [`backward_visit_rotated`]'s loop.
+#[inline(always)]
+fn backward_loop<A: Accumulator>(
     frames: &Frames,
     link: impl Fn(usize, &Matrix3<f64>) -> Option<A>,
     mut visit: impl FnMut(usize, &Axis, &A),

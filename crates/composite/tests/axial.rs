@@ -180,3 +180,33 @@ fn axial_pass_rejects_bad_input() {
         Err(InputError::WrongLength { input: Input::Outboard, expected: 2, got: 1 })
     );
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// The pass in the joints' own frames, compiled for the CPU's wide vector instructions
+    /// (AVX2 where it has them), gives the baseline build's numbers bit for bit, on D-H and
+    /// general chains (signed-permutation and general placements, both joint kinds).
+    #[test]
+    fn the_local_pass_is_the_same_bits_with_wide_vectors(
+        (chain, q) in prop_oneof![
+            faultline_kinematics::strategies::chain_and_q(1, 16),
+            faultline_kinematics::strategies::joint_chain_of(1, 16).prop_flat_map(|c| {
+                let n = c.dof();
+                (Just(c), proptest::collection::vec(-3.1..3.1f64, n))
+            }),
+        ],
+        inertials in proptest::collection::vec(faultline_moments::strategies::inertial(), 16),
+    ) {
+        let n = chain.dof();
+        let moments = with_base(&inertials[..n]);
+        let local = LocalChain::new(&chain);
+        let pass = || {
+            let mut out = vec![AxialMoments::ZERO; n];
+            outboard_axial_moments(&local, &q, &moments, &mut out).unwrap();
+            out.iter().flat_map(|a| [a.mass.to_bits(), a.about_axis.to_bits()]).collect::<Vec<u64>>()
+        };
+        let wide = pass();
+        prop_assert_eq!(wide, faultline_kinematics::vector::scalar(pass));
+    }
+}

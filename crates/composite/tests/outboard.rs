@@ -275,3 +275,63 @@ fn a_massless_link_with_a_first_moment_is_shifted() {
         assert!((mass[i].polar - polar).abs() < 1e-12, "joint {}: polar {} vs {polar}", i + 1, mass[i].polar);
     }
 }
+
+/// Every number of an outboard set, as bits.
+fn outboard_bits(sets: &[Outboard]) -> Vec<u64> {
+    let entries = |o: &Outboard| {
+        let mut v = vec![o.mass];
+        v.extend(o.first_moment.iter().chain(o.inertia.iter()));
+        v
+    };
+    sets.iter().flat_map(entries).map(f64::to_bits).collect()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// Each world-axes pass compiled for the CPU's wide vector instructions (AVX2 where it
+    /// has them) gives the baseline build's numbers bit for bit: the full pass over a slice
+    /// and over split moments, its visiting form, the axial values and the mass pass — on
+    /// D-H chains (every link shifted to its joint's axis point) and general ones.
+    #[test]
+    fn every_pass_is_the_same_bits_with_wide_vectors(
+        (chain, q) in prop_oneof![
+            faultline_kinematics::strategies::chain_and_q(1, 16),
+            faultline_kinematics::strategies::joint_chain_of(1, 16).prop_flat_map(|c| {
+                let n = c.dof();
+                (Just(c), proptest::collection::vec(-3.1..3.1f64, n))
+            }),
+        ],
+        inertials in proptest::collection::vec(faultline_moments::strategies::inertial(), 16),
+    ) {
+        let n = chain.dof();
+        let frames = Frames::at(&chain, &q).unwrap();
+        let moments = with_base(&inertials[..n]);
+        let links = LinkMoments::new(moments.clone()).unwrap();
+        let passes = || {
+            let (mut plain, mut split) = (vec![Outboard::ZERO; n], vec![Outboard::ZERO; n]);
+            outboard_moments(&frames, &moments, &mut plain).unwrap();
+            outboard_moments_split(&frames, links.split().unwrap(), &mut split).unwrap();
+            let mut seen = Vec::new();
+            outboard_moments_each(&frames, |k| moments.get(k), |_, o| seen.push(*o)).unwrap();
+            let (mut axial, mut axial_split) = (vec![AxialMoments::ZERO; n], vec![AxialMoments::ZERO; n]);
+            outboard_axial_moments_in_frames(&frames, |k| moments.get(k), &mut axial).unwrap();
+            outboard_axial_moments_split(&frames, links.split().unwrap(), &mut axial_split).unwrap();
+            let mut mass = vec![OutboardMass::ZERO; n];
+            outboard_mass_moments(&frames, &moments, &mut mass).unwrap();
+            let mut bits = outboard_bits(&plain);
+            bits.extend(outboard_bits(&split));
+            bits.extend(outboard_bits(&seen));
+            for a in axial.iter().chain(&axial_split) {
+                bits.extend([a.mass.to_bits(), a.about_axis.to_bits()]);
+            }
+            for m in &mass {
+                bits.extend([m.mass, m.first_moment.x, m.first_moment.y, m.first_moment.z, m.polar].map(f64::to_bits));
+            }
+            bits
+        };
+        let wide = passes();
+        let baseline = faultline_kinematics::vector::scalar(passes);
+        prop_assert_eq!(wide, baseline);
+    }
+}

@@ -32,6 +32,8 @@ fn every_case_on_every_robot_with_ordered_positive_times() {
         assert!(keys(&v).contains(&key), "no {key} in {:?}", keys(&v));
     }
     assert_eq!(v["quick"], true);
+    let set = v["machine"]["instruction_set"].as_str().unwrap();
+    assert_eq!(set, faultline_kinematics::vector::instruction_set(), "the set the library chose");
     assert!(v["skipped"].as_array().unwrap().is_empty(), "{}", v["skipped"]);
     let cases = v["cases"].as_array().unwrap();
     assert_eq!(cases.len(), CASES.len() * ROBOTS.len());

@@ -7,6 +7,7 @@ use crate::chain::joint_motion;
 use crate::chain::{Chain, JointKind};
 use crate::error::{KinematicsError, Result};
 use crate::trig::{half_angle_block, BLOCK};
+use crate::vector::vectorized;
 
 /// Whether `t` is exactly the identity (a D-H `before` or a URDF `after`).
 #[inline(always)]
@@ -153,7 +154,16 @@ impl Frames {
         Ok(())
     }
 
+    /// Every frame for `self.q`, compiled for the CPU's widest vector instructions.
     fn fill(&mut self, chain: &Chain) {
+        vectorized(
+            #[inline(always)]
+            || self.fill_frames(chain),
+        )
+    }
+
+    #[inline(always)]
+    fn fill_frames(&mut self, chain: &Chain) {
         let mut t = chain.base;
         let mut r = t.rotation.to_rotation_matrix().into_inner();
         self.link_poses[0] = t;
@@ -248,21 +258,26 @@ impl Frames {
         // column-major storage: column j is entries 6j..6j+6; each written once, in a zip
         // over the joints (no bounds checks; 780 → ~330 instructions for the Panda's 7)
         let columns = jacobian.as_mut_slice().chunks_exact_mut(6);
-        for (j, (col, (ax, kind))) in columns.zip(self.axes.iter().zip(&self.kinds)).enumerate() {
-            let z = ax.direction.into_inner();
-            let entries = if j >= link {
-                [0.0; 6]
-            } else {
-                match kind {
-                    JointKind::Revolute => {
-                        let lin = z.cross(&(world_point - ax.point));
-                        [lin.x, lin.y, lin.z, z.x, z.y, z.z]
-                    }
-                    JointKind::Prismatic => [z.x, z.y, z.z, 0.0, 0.0, 0.0],
+        vectorized(
+            #[inline(always)]
+            || {
+                for (j, (col, (ax, kind))) in columns.zip(self.axes.iter().zip(&self.kinds)).enumerate() {
+                    let z = ax.direction.into_inner();
+                    let entries = if j >= link {
+                        [0.0; 6]
+                    } else {
+                        match kind {
+                            JointKind::Revolute => {
+                                let lin = z.cross(&(world_point - ax.point));
+                                [lin.x, lin.y, lin.z, z.x, z.y, z.z]
+                            }
+                            JointKind::Prismatic => [z.x, z.y, z.z, 0.0, 0.0, 0.0],
+                        }
+                    };
+                    col.copy_from_slice(&entries);
                 }
-            };
-            col.copy_from_slice(&entries);
-        }
+            },
+        );
         Ok(())
     }
 

@@ -31,6 +31,7 @@ pub mod strategies;
 pub mod trig;
 #[cfg(feature = "urdf")]
 pub mod urdf;
+pub mod vector;
 
 pub use chain::{joint_motion, Chain, Geometry, Inertial, Joint, JointKind, Limits, LinkBody, Shape};
 pub use description::{LoadOptions, RobotDescription, Settings};

@@ -12,6 +12,7 @@
 //! cycles before its first result cost more there than the instructions saved (δ̂ from q
 //! 177 → 180 ns with the block, 160 ns without, in interleaved runs).
 
+use crate::vector::vectorized;
 use std::f64::consts::FRAC_PI_4;
 
 /// The largest |x| (rad) at which [`small_sin`] and [`small_cos`] are accurate: π/4.
@@ -142,6 +143,15 @@ pub const BLOCK: usize = 8;
 /// ```
 #[inline(never)]
 pub fn half_angle_block(q: &[f64], from: usize) -> ([f64; BLOCK], [f64; BLOCK]) {
+    vectorized(
+        #[inline(always)]
+        || half_angles(q, from),
+    )
+}
+
+/// [`half_angle_block`]'s body, compiled for whichever instruction set calls it.
+#[inline(always)]
+fn half_angles(q: &[f64], from: usize) -> ([f64; BLOCK], [f64; BLOCK]) {
     // built in registers, not stored lane by lane and loaded two at a time (which stalls
     // the loads: a store cannot forward to a wider load)
     let at = |k: usize| from.checked_add(k).and_then(|i| q.get(i)).copied().unwrap_or(0.0);

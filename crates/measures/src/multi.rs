@@ -7,6 +7,7 @@ use faultline_composite::{
     outboard_moments_each, outboard_moments_each_split, outboard_moments_of, outboard_moments_split,
     AxialMoments, JointErrors, LinkMoments, Links, LocalChain, Outboard, SplitMoments,
 };
+use faultline_kinematics::vector::vectorized;
 use faultline_kinematics::{Frames, JointKind};
 use faultline_moments::Moments;
 use nalgebra::Vector3;
@@ -656,20 +657,32 @@ fn gradients_from_outboard(
             .zip(out.value.par_iter_mut())
             .enumerate()
             .filter_map(|(i, (row, value))| {
-                (!pass.row(i, &outboard[i], errors.value[i], phi.at(i), errors.gradient_row(i), row, value))
-                    .then_some(i)
+                let (e, dq) = (errors.value[i], errors.gradient_row(i));
+                // each row compiled for the CPU's widest vector instructions
+                let ok = vectorized(
+                    #[inline(always)]
+                    || pass.row(i, &outboard[i], e, phi.at(i), dq, row, value),
+                );
+                (!ok).then_some(i)
             })
             .min();
     }
-    let mut bad = None;
-    for (i, (row, value)) in out.gradient.chunks_mut(n.max(1)).zip(out.value.iter_mut()).enumerate() {
-        if !pass.row(i, &outboard[i], errors.value[i], phi.at(i), errors.gradient_row(i), row, value)
-            && bad.is_none()
-        {
-            bad = Some(i);
-        }
-    }
-    bad
+    let rows = out.gradient.chunks_mut(n.max(1)).zip(out.value.iter_mut()).enumerate();
+    // compiled for the CPU's widest vector instructions
+    vectorized(
+        #[inline(always)]
+        || {
+            let mut bad = None;
+            for (i, (row, value)) in rows {
+                if !pass.row(i, &outboard[i], errors.value[i], phi.at(i), errors.gradient_row(i), row, value)
+                    && bad.is_none()
+                {
+                    bad = Some(i);
+                }
+            }
+            bad
+        },
+    )
 }
 
 /// [`gradients_from_outboard`] one thread, each row computed as soon as the backward pass
@@ -702,19 +715,23 @@ fn gradients_in_the_pass(
     let (value, gradient) = (&mut out.value[..n], &mut out.gradient[..n * n]);
     let outboard = &mut outboard[..n];
     let prismatic = frames.kinds.contains(&JointKind::Prismatic);
-    let visit = |i: usize, ob: &Outboard| {
-        // only a prismatic joint's pair term reads another joint's set
-        if prismatic {
-            outboard[i] = *ob;
-        }
-        if i >= 1 && i < last {
-            terms.fill_joint(frames, ob, i);
-        }
-        let pass = RowPass { frames, outboard, terms, last };
-        let (row, dq) = (&mut gradient[i * n..(i + 1) * n], &error_gradient[i * n..(i + 1) * n]);
-        if !pass.row(i, ob, error[i], (phi_value[i], phi_derivative[i]), dq, row, &mut value[i]) {
-            // joint n first: the last one found is the first joint
-            bad = Some(i);
+    // inlined into the pass, and compiled for its vector instructions
+    let visit = {
+        #[inline(always)]
+        |i: usize, ob: &Outboard| {
+            // only a prismatic joint's pair term reads another joint's set
+            if prismatic {
+                outboard[i] = *ob;
+            }
+            if i >= 1 && i < last {
+                terms.fill_joint(frames, ob, i);
+            }
+            let pass = RowPass { frames, outboard, terms, last };
+            let (row, dq) = (&mut gradient[i * n..(i + 1) * n], &error_gradient[i * n..(i + 1) * n]);
+            if !pass.row(i, ob, error[i], (phi_value[i], phi_derivative[i]), dq, row, &mut value[i]) {
+                // joint n first: the last one found is the first joint
+                bad = Some(i);
+            }
         }
     };
     match split {
@@ -801,8 +818,9 @@ struct RowPass<'a> {
 impl RowPass<'_> {
     /// δ̂_i into `value` and ∇δ̂_i into `row` (n entries) for joint error q = q̃_i, with
     /// φ(q) and φ′(q) `phi_q` and gradient `dq` = ∇q̃_i, and `own` joint i's outboard set;
-    /// whether all are finite.
-    #[inline]
+    /// whether all are finite. Inlined into the pass that calls it, so that it is compiled
+    /// for the pass's vector instructions.
+    #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     fn row(
         &self,
@@ -902,9 +920,26 @@ impl RowPass<'_> {
 /// Row i's entries for revolute joints j = `from..` (as many as `row` holds, `row` and `dq`
 /// starting at joint `from`): c·∂q̃_i/∂q_j + a·b_j from the columns of `terms`, a = 2φ·a_i
 /// ([`PAIR_TERMS`]), over contiguous slices of one length (no bounds checks, two joints
-/// per SSE2 instruction, and the nine constants of a stay in registers).
+/// per SSE2 instruction or four with AVX2, and the nine constants of a stay in registers).
 #[inline(never)]
 fn revolute_pairs(
+    terms: &JointTerms,
+    from: usize,
+    a: &[f64; PAIR_TERMS],
+    c: f64,
+    dq: &[f64],
+    row: &mut [f64],
+) {
+    // compiled for the CPU's widest vector instructions (four joints per instruction with AVX2)
+    vectorized(
+        #[inline(always)]
+        || revolute_pairs_loop(terms, from, a, c, dq, row),
+    )
+}
+
+/// [`revolute_pairs`]' loop.
+#[inline(always)]
+fn revolute_pairs_loop(
     terms: &JointTerms,
     from: usize,
     a: &[f64; PAIR_TERMS],

@@ -829,3 +829,54 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    /// Every route of the multi-object measure compiled for the CPU's wide vector
+    /// instructions (AVX2 where it has them) gives the baseline build's numbers bit for bit:
+    /// the values with frames given (slice and checked moments) and from q, the all-joint
+    /// gradients in both pair layouts (D-H chains of up to 30 joints reach the column layout)
+    /// and one joint's row, for both φ. (Rows above `PARALLEL_FROM` joints run on rayon's
+    /// threads, where `scalar` does not reach; they are the same row code.)
+    #[test]
+    fn every_route_is_the_same_bits_with_wide_vectors(
+        (chain, q, clouds, bounds) in prop_oneof![scene(1, 30), general_scene(1, 12)],
+    ) {
+        let n = q.len();
+        let frames = Frames::at(&chain, &q).unwrap();
+        let moments = chain_moments(&clouds);
+        let links = LinkMoments::new(moments.clone()).unwrap();
+        let local = LocalChain::new(&chain);
+        let errors = synthetic_errors(&bounds, &q);
+        let routes = || {
+            let mut bits = Vec::new();
+            let mut keep = |v: &[f64]| bits.extend(v.iter().map(|x| x.to_bits()));
+            for phi in [&EuclideanDistance as &dyn Phi, &PathLength as &dyn Phi] {
+                let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+                multi_object_measures(&frames, &moments[..], phi, &errors, &mut ws, &mut out).unwrap();
+                keep(&out.value);
+                multi_object_measures(&frames, &links, phi, &errors, &mut ws, &mut out).unwrap();
+                keep(&out.value);
+                multi_object_measures_at(&local, &q, &links, phi, &errors, &mut ws, &mut out).unwrap();
+                keep(&out.value);
+                multi_object_gradients(&frames, &moments[..], phi, &errors, &mut ws, &mut out).unwrap();
+                keep(&out.value);
+                keep(&out.gradient);
+                multi_object_gradients(&frames, &links, phi, &errors, &mut ws, &mut out).unwrap();
+                keep(&out.value);
+                keep(&out.gradient);
+                let mut row = vec![0.0; n];
+                let i = n / 2;
+                let value = multi_object_gradient_row(
+                    &frames, &links, phi, i, errors.value[i], &errors.gradient[i * n..(i + 1) * n], &mut ws, &mut row,
+                ).unwrap();
+                keep(&[value]);
+                keep(&row);
+            }
+            bits
+        };
+        let wide = routes();
+        prop_assert_eq!(wide, faultline_kinematics::vector::scalar(routes));
+    }
+}

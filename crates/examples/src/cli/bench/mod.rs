@@ -159,6 +159,9 @@ pub struct MachineOut {
     pub cpu: Option<String>,
     /// `release` (optimised, no debug assertions) or `debug`: debug numbers mean little.
     pub build: &'static str,
+    /// The vector instructions the hot loops ran with, chosen at run time
+    /// (`faultline_kinematics::vector::instruction_set`): `x86-64-v3` (AVX2) or `baseline`.
+    pub instruction_set: &'static str,
 }
 
 /// The JSON of `faultline bench --json` (a contract: add fields, never rename).
@@ -437,6 +440,7 @@ fn machine() -> MachineOut {
         cores: std::thread::available_parallelism().map_or(1, |c| c.get()),
         cpu,
         build: if cfg!(debug_assertions) { "debug" } else { "release" },
+        instruction_set: faultline_kinematics::vector::instruction_set(),
     }
 }
 
@@ -526,9 +530,10 @@ pub fn table(r: &BenchOut) -> Result<String, std::fmt::Error> {
     let m = &r.machine;
     writeln!(
         s,
-        "faultline bench{} — {} build, {} threads, {} {}{} — {:.1} s",
+        "faultline bench{} — {} build ({}), {} threads, {} {}{} — {:.1} s",
         if r.quick { " --quick" } else { "" },
         m.build,
+        m.instruction_set,
         m.cores,
         m.os,
         m.arch,
