@@ -62,6 +62,7 @@
 
 use faultline_composite::check::{self, Input};
 use faultline_composite::{outboard_mass_moments_of, JointErrors, OutboardMass};
+use faultline_kinematics::vector::vectorized;
 use faultline_kinematics::{Axis, Chain, Frames, JointKind, Limits, Robot};
 use faultline_moments::{link_moments, MeshPolicy, Moments, Weighting};
 use nalgebra::Vector3;
@@ -468,9 +469,27 @@ impl FreeSwinging {
 
     /// [`FreeSwinging::settled_row`] from every joint's [`turns_g`] and [`moves_h`], computed once
     /// for all rows into `columns`: the same numbers, bit for bit, each entry one dot product
-    /// over contiguous columns (two joints per SSE2 instruction).
+    /// over contiguous columns (two joints per SSE2 instruction, four with AVX2: compiled for
+    /// the CPU's widest vector instructions).
     #[inline(never)]
     fn settled_row_from(
+        &self,
+        frames: &Frames,
+        outboard: &[OutboardMass],
+        columns: &SettledColumns,
+        i: usize,
+        sk: (f64, f64),
+        row: &mut [f64],
+    ) {
+        vectorized(
+            #[inline(always)]
+            || self.settled_row_loop(frames, outboard, columns, i, sk, row),
+        )
+    }
+
+    /// [`FreeSwinging::settled_row_from`]'s loops.
+    #[inline(always)]
+    fn settled_row_loop(
         &self,
         frames: &Frames,
         outboard: &[OutboardMass],
@@ -604,6 +623,31 @@ impl FailureModel for FreeSwinging {
         self.prepare(frames, ws)?; // checks the frames and the workspace
         check_joint_errors(n, out)?;
         out.gradient.fill(0.0);
+        // compiled for the CPU's widest vector instructions, the swings and rows with it
+        vectorized(
+            #[inline(always)]
+            || self.errors_and_rows(frames, ws, out),
+        )?;
+        if faultline_composite::check::all_finite(&out.gradient) {
+            return Ok(());
+        }
+        if let Some((idx, &v)) = out.gradient.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(FailuresError::NonFiniteResult {
+                joint: idx / n.max(1) + 1,
+                gradient: true,
+                value: v,
+            });
+        }
+        Ok(())
+    }
+}
+
+impl FreeSwinging {
+    /// [`FailureModel::evaluate`]'s loop over the joints, for a prepared workspace and
+    /// checked lengths: each joint's q̃_i, status and gravity load, and its gradient row.
+    #[inline(always)]
+    fn errors_and_rows(&self, frames: &Frames, ws: &mut Workspace, out: &mut JointErrors) -> Result<()> {
+        let n = self.dof();
         // long chains: each joint's part of the settled rows once, for all rows
         let columns = n >= SETTLED_COLUMNS_FROM;
         if columns {
@@ -641,16 +685,6 @@ impl FailureModel for FreeSwinging {
                     self.settled_row(frames, &ws.outboard, i, swing.sk, row);
                 }
             }
-        }
-        if faultline_composite::check::all_finite(&out.gradient) {
-            return Ok(());
-        }
-        if let Some((idx, &v)) = out.gradient.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-            return Err(FailuresError::NonFiniteResult {
-                joint: idx / n.max(1) + 1,
-                gradient: true,
-                value: v,
-            });
         }
         Ok(())
     }

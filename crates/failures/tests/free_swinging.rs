@@ -731,3 +731,21 @@ proptest! {
         prop_assert_eq!(ws.gravity_load[i], ws_all.gravity_load[i]);
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    /// q̃, the statuses, the gravity loads and ∇q̃ compiled for the CPU's wide vector
+    /// instructions (AVX2 where it has them) are the baseline build's bit for bit, on short
+    /// chains and on chains long enough for the settled rows' column form.
+    #[test]
+    fn the_errors_are_the_same_bits_with_wide_vectors((chain, q, g) in prop_oneof![scene(1, 7), scene(12, 20)]) {
+        let run = || {
+            let (e, ws) = evaluate(&chain, &q, &g);
+            let bits: Vec<u64> = e.value.iter().chain(&e.gradient).chain(&ws.gravity_load).map(|v| v.to_bits()).collect();
+            (bits, ws.status.clone())
+        };
+        let wide = run();
+        prop_assert_eq!(wide, faultline_kinematics::vector::scalar(run));
+    }
+}
