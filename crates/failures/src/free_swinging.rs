@@ -443,7 +443,9 @@ impl FreeSwinging {
     }
 
     /// Row i (0-based) of the gradient for a settled revolute joint; (s, k) with unit
-    /// gravity, as the row (homogeneous of degree 0 in g) also uses.
+    /// gravity, as the row (homogeneous of degree 0 in g) also uses. Inlined into the
+    /// joints' loop, so that it is compiled for its vector instructions.
+    #[inline(always)]
     fn settled_row(
         &self,
         frames: &Frames,

@@ -1,10 +1,13 @@
-//! The vector instructions the hot loops are compiled for, chosen at run time: every
-//! forward-kinematics and backward pass runs inside [`vectorized`], which hands it to the
-//! widest instruction set this CPU has (pulp's dispatch: AVX2 on an x86-64 that has it,
+//! The vector instructions the hot loops are compiled for, chosen at run time: forward
+//! kinematics, every backward pass, the gradient rows and the free-swinging model's rows run
+//! inside [`vectorized`], which hands them to the widest instruction set this CPU has
+//! (pulp's dispatch, detected once, at first use: AVX2 and FMA on an x86-64 that has them,
 //! else the build's baseline, SSE2). The arithmetic is the same IEEE operations in the same
-//! order either way — Rust never fuses a multiply and an add on its own — so the numbers are
-//! the same to the last bit on every machine; only the registers are wider (the Panda's
-//! forward kinematics 154 → 139 ns, its all-joint δ̂ 147 → 126 ns on an AMD EPYC guest).
+//! order either way — Rust never fuses a multiply and an add on its own, and what is
+//! correctly rounded (sqrt, fma) is so in both — so the numbers are the same to the last
+//! bit on every machine; only the registers are wider. On an AMD EPYC guest the Panda's
+//! all-joint δ̂ with frames given took 127–132 ns against 147–152 ns for the baseline build
+//! (fastest samples of alternated `faultline bench` runs; docs/performance.md).
 
 use std::cell::Cell;
 use std::sync::OnceLock;
@@ -24,7 +27,8 @@ fn best() -> Arch {
 
 /// The instruction set [`vectorized`] compiles for on this thread now: `"x86-64-v3"` (AVX2
 /// and FMA, on an x86-64 that has them), `"baseline"` (the build's own: SSE2 on x86-64, or
-/// inside [`scalar`]) or, on other architectures, `"simd"` (pulp's choice there).
+/// inside [`scalar`]) or, on other architectures (32-bit x86 included), `"simd"` (pulp's
+/// choice there).
 ///
 /// ```
 /// use faultline_kinematics::vector::{instruction_set, scalar};
@@ -35,7 +39,7 @@ pub fn instruction_set() -> &'static str {
     match arch() {
         Arch::Scalar => "baseline",
         #[allow(unreachable_patterns)]
-        _ if cfg!(any(target_arch = "x86_64", target_arch = "x86")) => "x86-64-v3",
+        _ if cfg!(target_arch = "x86_64") => "x86-64-v3",
         #[allow(unreachable_patterns)]
         _ => "simd",
     }
@@ -66,7 +70,9 @@ pub fn vectorized<R>(f: impl FnOnce() -> R) -> R {
 }
 
 /// Runs `f` with every [`vectorized`] call on this thread inside it compiled for the
-/// build's baseline instruction set: to compare the two, or to rule the wide one out.
+/// build's baseline instruction set: to compare the two, or to rule the wide one out. The
+/// flag is this thread's: work `f` hands to other threads (the gradient rows of a chain of
+/// `PARALLEL_FROM` joints or more, on rayon's pool) still runs wide.
 ///
 /// ```
 /// use faultline_kinematics::vector::{scalar, vectorized};
@@ -103,22 +109,28 @@ mod tests {
         assert!(!SCALAR.with(Cell::get), "a panic inside scalar left the flag set");
     }
 
-    /// On an x86-64 with AVX2 and FMA the wide set is the one chosen (pulp's x86-64-v3 also
-    /// asks for BMI1/2, LZCNT and the SSE levels, which every AVX2 CPU has).
+    /// On an x86-64 with every feature of pulp's x86-64-v3 (AVX2, FMA, BMI1/2, LZCNT and the
+    /// SSE levels) the wide set is the one chosen, and the baseline one otherwise.
     #[test]
     #[cfg(target_arch = "x86_64")]
     fn an_avx2_cpu_gets_the_wide_instructions() {
-        let wide = ["avx2", "fma", "bmi1", "bmi2", "lzcnt", "popcnt", "sse4.2"];
-        let has = |f: &str| match f {
-            "avx2" => std::arch::is_x86_feature_detected!("avx2"),
-            "fma" => std::arch::is_x86_feature_detected!("fma"),
-            "bmi1" => std::arch::is_x86_feature_detected!("bmi1"),
-            "bmi2" => std::arch::is_x86_feature_detected!("bmi2"),
-            "lzcnt" => std::arch::is_x86_feature_detected!("lzcnt"),
-            "popcnt" => std::arch::is_x86_feature_detected!("popcnt"),
-            _ => std::arch::is_x86_feature_detected!("sse4.2"),
-        };
-        let expected = if wide.iter().all(|f| has(f)) { "x86-64-v3" } else { "baseline" };
+        use std::arch::is_x86_feature_detected as has;
+        // pulp 0.21's V3: every feature it asks for
+        let wide = [
+            has!("sse3"),
+            has!("ssse3"),
+            has!("sse4.1"),
+            has!("sse4.2"),
+            has!("popcnt"),
+            has!("fxsr"),
+            has!("avx"),
+            has!("avx2"),
+            has!("bmi1"),
+            has!("bmi2"),
+            has!("fma"),
+            has!("lzcnt"),
+        ];
+        let expected = if wide.iter().all(|&f| f) { "x86-64-v3" } else { "baseline" };
         eprintln!("instruction set: {}", instruction_set());
         assert_eq!(instruction_set(), expected);
     }

@@ -45,9 +45,10 @@ proptest! {
     /// FK and the tool Jacobian, baseline against wide, bit for bit.
     #[test]
     fn frames_are_the_same_bits_either_way((chain, q) in chain_and_wide_q()) {
-        let wide = Frames::at(&chain, &q).unwrap();
-        let baseline = scalar(|| Frames::at(&chain, &q).unwrap());
-        prop_assert_eq!(bits(&wide), bits(&baseline));
+        let wide = bits(&Frames::at(&chain, &q).unwrap());
+        // the Jacobian inside `bits` is computed in each mode too
+        let baseline = scalar(|| bits(&Frames::at(&chain, &q).unwrap()));
+        prop_assert_eq!(wide, baseline);
     }
 
     /// The half-angle block (the branch-free polynomials and libm's fallback) either way.

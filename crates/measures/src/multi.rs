@@ -120,7 +120,7 @@ impl PhiValues {
 /// [`PAIR_TERMS`]) as columns (`cols`, one entry per joint) when every joint 2..=last is
 /// revolute and there are [`COLUMNS_FROM`] of them or more (13 joints or more when every row
 /// pairs with the chain's end), so that the pair loop runs over contiguous memory and the
-/// compiler takes two joints per instruction.
+/// compiler takes two joints per instruction (four with AVX2).
 #[derive(Debug, Clone, PartialEq)]
 struct JointTerms {
     /// Joint j's S_j and w_j at `[j]` (short or mixed chains).
@@ -782,7 +782,13 @@ pub fn multi_object_gradient_row<L: Links + ?Sized>(
     let pass = RowPass { frames, outboard: &ws.outboard, terms: &ws.terms, last: n };
     let mut value = 0.0;
     let own = &ws.outboard[index];
-    if !pass.row(index, own, error, phi.value_and_derivative(error), error_gradient, row, &mut value) {
+    let phi_q = phi.value_and_derivative(error);
+    // compiled for the CPU's widest vector instructions
+    let ok = vectorized(
+        #[inline(always)]
+        || pass.row(index, own, error, phi_q, error_gradient, row, &mut value),
+    );
+    if !ok {
         check::finite(Quantity::JointErrorGradient, error_gradient, None)?;
         return Err(MeasuresError::NonFiniteResult { joint: index + 1 });
     }

@@ -836,12 +836,12 @@ proptest! {
     /// Every route of the multi-object measure compiled for the CPU's wide vector
     /// instructions (AVX2 where it has them) gives the baseline build's numbers bit for bit:
     /// the values with frames given (slice and checked moments) and from q, the all-joint
-    /// gradients in both pair layouts (D-H chains of up to 30 joints reach the column layout)
-    /// and one joint's row, for both φ. (Rows above `PARALLEL_FROM` joints run on rayon's
+    /// gradients in both pair layouts (the all-revolute chains of 13 to 30 joints take the
+    /// column layout, the others the records) and one joint's row, for both φ. (Rows above `PARALLEL_FROM` joints run on rayon's
     /// threads, where `scalar` does not reach; they are the same row code.)
     #[test]
     fn every_route_is_the_same_bits_with_wide_vectors(
-        (chain, q, clouds, bounds) in prop_oneof![scene(1, 30), general_scene(1, 12)],
+        (chain, q, clouds, bounds) in prop_oneof![scene(1, 12), revolute_scene(13, 30), general_scene(1, 12)],
     ) {
         let n = q.len();
         let frames = Frames::at(&chain, &q).unwrap();

@@ -160,7 +160,8 @@ pub struct MachineOut {
     /// `release` (optimised, no debug assertions) or `debug`: debug numbers mean little.
     pub build: &'static str,
     /// The vector instructions the hot loops ran with, chosen at run time
-    /// (`faultline_kinematics::vector::instruction_set`): `x86-64-v3` (AVX2) or `baseline`.
+    /// (`faultline_kinematics::vector::instruction_set`): `x86-64-v3` (AVX2), `baseline`, or
+    /// `simd` on other architectures.
     pub instruction_set: &'static str,
 }
 
