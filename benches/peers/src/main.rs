@@ -81,7 +81,11 @@ fn machine() -> String {
         .ok()
         .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
         .unwrap_or_default();
-    format!("{model}, {cores} cores available, {}; {rustc}", std::env::consts::ARCH)
+    format!(
+        "{model}, {cores} cores available, {}; {rustc}; faultline's hot loops: {} (k and Pinocchio: as built)",
+        std::env::consts::ARCH,
+        faultline_kinematics::vector::instruction_set()
+    )
 }
 
 /// The 1-, 5- and 15-minute load averages (other work on a shared machine).
