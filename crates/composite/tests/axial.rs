@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{with_base, Inertial};
+use common::{any_chain_and_q, with_base, Inertial};
 use faultline_composite::{
     outboard_axial_moments, outboard_axial_moments_of, outboard_moments, AxialMoments, Input, InputError,
     LocalChain, Outboard, Quantity,
@@ -189,13 +189,7 @@ proptest! {
     /// general chains (signed-permutation and general placements, both joint kinds).
     #[test]
     fn the_local_pass_is_the_same_bits_with_wide_vectors(
-        (chain, q) in prop_oneof![
-            faultline_kinematics::strategies::chain_and_q(1, 16),
-            faultline_kinematics::strategies::joint_chain_of(1, 16).prop_flat_map(|c| {
-                let n = c.dof();
-                (Just(c), proptest::collection::vec(-3.1..3.1f64, n))
-            }),
-        ],
+        (chain, q) in any_chain_and_q(1, 16),
         inertials in proptest::collection::vec(faultline_moments::strategies::inertial(), 16),
     ) {
         let n = chain.dof();

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::with_base;
+use common::{any_chain_and_q, with_base};
 use faultline_composite::{
     outboard_axial_moments_in_frames, outboard_axial_moments_split, outboard_mass_moments, outboard_moments,
     outboard_moments_each, outboard_moments_each_split, outboard_moments_of, outboard_moments_split,
@@ -295,13 +295,7 @@ proptest! {
     /// D-H chains (every link shifted to its joint's axis point) and general ones.
     #[test]
     fn every_pass_is_the_same_bits_with_wide_vectors(
-        (chain, q) in prop_oneof![
-            faultline_kinematics::strategies::chain_and_q(1, 16),
-            faultline_kinematics::strategies::joint_chain_of(1, 16).prop_flat_map(|c| {
-                let n = c.dof();
-                (Just(c), proptest::collection::vec(-3.1..3.1f64, n))
-            }),
-        ],
+        (chain, q) in any_chain_and_q(1, 16),
         inertials in proptest::collection::vec(faultline_moments::strategies::inertial(), 16),
     ) {
         let n = chain.dof();

@@ -480,23 +480,6 @@ impl FreeSwinging {
         outboard: &[OutboardMass],
         columns: &SettledColumns,
         i: usize,
-        sk: (f64, f64),
-        row: &mut [f64],
-    ) {
-        vectorized(
-            #[inline(always)]
-            || self.settled_row_loop(frames, outboard, columns, i, sk, row),
-        )
-    }
-
-    /// [`FreeSwinging::settled_row_from`]'s loops.
-    #[inline(always)]
-    fn settled_row_loop(
-        &self,
-        frames: &Frames,
-        outboard: &[OutboardMass],
-        columns: &SettledColumns,
-        i: usize,
         (s, k): (f64, f64),
         row: &mut [f64],
     ) {
@@ -505,18 +488,24 @@ impl FreeSwinging {
         let [vx, vy, vz] = &columns.moves_h;
         let n = row.len().min(ux.len());
         let (head, tail) = row[..n].split_at_mut(i.min(n));
-        let columns = ux[..head.len()].iter().zip(&uy[..head.len()]).zip(&uz[..head.len()]);
-        for (d, ((x, y), z)) in head.iter_mut().zip(columns) {
-            *d = dot(&Vector3::new(*x, *y, *z), &before);
-        }
-        if let Some((own, later)) = tail.split_first_mut() {
-            *own = -1.0;
-            let from = i + 1;
-            let columns = vx[from..n].iter().zip(&vy[from..n]).zip(&vz[from..n]);
-            for (d, ((x, y), z)) in later.iter_mut().zip(columns) {
-                *d = dot(&Vector3::new(*x, *y, *z), &after);
-            }
-        }
+        // compiled for the CPU's widest vector instructions
+        vectorized(
+            #[inline(always)]
+            || {
+                let columns = ux[..head.len()].iter().zip(&uy[..head.len()]).zip(&uz[..head.len()]);
+                for (d, ((x, y), z)) in head.iter_mut().zip(columns) {
+                    *d = dot(&Vector3::new(*x, *y, *z), &before);
+                }
+                if let Some((own, later)) = tail.split_first_mut() {
+                    *own = -1.0;
+                    let from = i + 1;
+                    let columns = vx[from..n].iter().zip(&vy[from..n]).zip(&vz[from..n]);
+                    for (d, ((x, y), z)) in later.iter_mut().zip(columns) {
+                        *d = dot(&Vector3::new(*x, *y, *z), &after);
+                    }
+                }
+            },
+        )
     }
 }
 

@@ -936,33 +936,22 @@ fn revolute_pairs(
     dq: &[f64],
     row: &mut [f64],
 ) {
-    // compiled for the CPU's widest vector instructions (four joints per instruction with AVX2)
-    vectorized(
-        #[inline(always)]
-        || revolute_pairs_loop(terms, from, a, c, dq, row),
-    )
-}
-
-/// [`revolute_pairs`]' loop.
-#[inline(always)]
-fn revolute_pairs_loop(
-    terms: &JointTerms,
-    from: usize,
-    a: &[f64; PAIR_TERMS],
-    c: f64,
-    dq: &[f64],
-    row: &mut [f64],
-) {
     let m = row.len().min(dq.len()).min(terms.n.saturating_sub(from));
     let (n, base) = (terms.n, &terms.cols[from..]);
     let col = |k: usize| &base[k * n..k * n + m];
     let (b0, b1, b2, b3, b4) = (col(0), col(1), col(2), col(3), col(4));
     let (b5, b6, b7, b8) = (col(5), col(6), col(7), col(8));
     let (row, dq) = (&mut row[..m], &dq[..m]);
-    for k in 0..m {
-        let pair = pair_product(a, [b0[k], b1[k], b2[k], b3[k], b4[k], b5[k], b6[k], b7[k], b8[k]]);
-        row[k] = c * dq[k] + pair;
-    }
+    // compiled for the CPU's widest vector instructions (four joints per instruction with AVX2)
+    vectorized(
+        #[inline(always)]
+        || {
+            for k in 0..m {
+                let pair = pair_product(a, [b0[k], b1[k], b2[k], b3[k], b4[k], b5[k], b6[k], b7[k], b8[k]]);
+                row[k] = c * dq[k] + pair;
+            }
+        },
+    )
 }
 
 #[cfg(test)]

@@ -1,7 +1,9 @@
 //! Helpers shared by the composite crate's tests.
 
+use faultline_kinematics::Chain;
 use faultline_moments::Moments;
 use nalgebra::{Matrix3, Vector3};
+use proptest::prelude::*;
 
 /// A rigid-body inertial: mass (kg), centre of mass (m) and inertia about it (kg·m²).
 pub type Inertial = (f64, Vector3<f64>, Matrix3<f64>);
@@ -13,4 +15,17 @@ pub fn with_base(inertials: &[Inertial]) -> Vec<Moments> {
     std::iter::once(base)
         .chain(inertials.iter().map(|(m, c, i)| Moments::from_inertial(*m, *c, *i)))
         .collect()
+}
+
+/// A random chain of `min..=max` joints, D-H (each link shifted to its joint's axis point)
+/// or of the general joint form (URDF-like and arbitrary placements, both joint kinds),
+/// and a configuration for it (q in [−3.1, 3.1] rad or m).
+pub fn any_chain_and_q(min: usize, max: usize) -> impl Strategy<Value = (Chain, Vec<f64>)> {
+    prop_oneof![
+        faultline_kinematics::strategies::chain_and_q(min, max),
+        faultline_kinematics::strategies::joint_chain_of(min, max).prop_flat_map(|c| {
+            let n = c.dof();
+            (Just(c), proptest::collection::vec(-3.1..3.1f64, n))
+        }),
+    ]
 }
