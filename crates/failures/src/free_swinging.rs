@@ -622,11 +622,11 @@ impl FailureModel for FreeSwinging {
         if faultline_composite::check::all_finite(&out.gradient) {
             return Ok(());
         }
-        if let Some((idx, &v)) = out.gradient.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+        if let Some(idx) = faultline_composite::check::first_non_finite(&out.gradient) {
             return Err(FailuresError::NonFiniteResult {
                 joint: idx / n.max(1) + 1,
                 gradient: true,
-                value: v,
+                value: out.gradient[idx],
             });
         }
         Ok(())

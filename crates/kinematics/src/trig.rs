@@ -5,15 +5,16 @@
 //! angle of a joint within ±4.7 rad: every joint of the Panda's range; the K-1207i's ±2π
 //! joints beyond it take the per-joint fallback) [`sin_cos`] reduces x by k·π/2, k ∈ {−1,
 //! 0, 1}, with plain arithmetic and no branch, and [`half_angle_block`] evaluates eight
-//! joints at a time, two per SSE2 instruction (four with AVX2, [`crate::vector`]). Beyond (a joint turned further, NaN) libm is
-//! used. Both sin(±0) give +0 (libm keeps the sign).
+//! joints at a time, two per SSE2 instruction (four with AVX2, [`crate::vector`]). Beyond
+//! (a joint turned further, NaN) libm is used. Both sin(±0) give +0 (libm keeps the sign).
 //!
 //! The axial pass keeps libm: it needs its last joint's angle first, and a block's ~90
 //! cycles before its first result cost more there than the instructions saved (δ̂ from q
 //! 177 → 180 ns with the block, 160 ns without, in interleaved runs).
 
-use crate::vector::vectorized;
 use std::f64::consts::FRAC_PI_4;
+
+use crate::vector::vectorized;
 
 /// The largest |x| (rad) at which [`small_sin`] and [`small_cos`] are accurate: π/4.
 pub const POLYNOMIAL_UP_TO: f64 = FRAC_PI_4;
@@ -130,9 +131,9 @@ pub const BLOCK: usize = 8;
 /// sin and cos of half of each joint angle `q[from..from + 8]` (rad; an angle past the end
 /// of `q` is 0), the same numbers as [`sin_cos`] of each half angle. With all eight within
 /// ±4.7 rad (half angles within [`REDUCED_UP_TO`]) the reduction and polynomials run with no
-/// branch, two joints per instruction (four with AVX2); else each joint goes through [`sin_cos`]. Not
-/// inlined, so that the loop over the joints that calls it once per eight keeps its
-/// registers.
+/// branch, two joints per instruction (four with AVX2); else each joint goes through
+/// [`sin_cos`]. Not inlined, so that the loop over the joints that calls it once per eight
+/// keeps its registers.
 ///
 /// ```
 /// use faultline_kinematics::trig::{half_angle_block, sin_cos};
