@@ -197,8 +197,9 @@ fn threads(k: usize) -> String {
 fn machine_line(r: &ScalingOut) -> String {
     let m = &r.machine;
     format!(
-        "{} build, {} threads, {} {}{}{}",
+        "{} build ({}), {} threads, {} {}{}{}",
         m.build,
+        m.instruction_set,
         m.cores,
         m.os,
         m.arch,
