@@ -1,3 +1,3 @@
 #![no_main]
-//! Fuzz target `configuration`: see `faultline_fuzz::configuration` (src/targets.rs).
-libfuzzer_sys::fuzz_target!(|data: &[u8]| faultline_fuzz::configuration(data));
+//! Fuzz target `configuration`: see `faultline_fuzz_targets::configuration` (crates/fuzz-targets/src/lib.rs).
+libfuzzer_sys::fuzz_target!(|data: &[u8]| faultline_fuzz_targets::configuration(data));

@@ -1,3 +1,3 @@
 #![no_main]
-//! Fuzz target `dae`: see `faultline_fuzz::dae` (src/targets.rs).
-libfuzzer_sys::fuzz_target!(|data: &[u8]| faultline_fuzz::dae(data));
+//! Fuzz target `dae`: see `faultline_fuzz_targets::dae` (crates/fuzz-targets/src/lib.rs).
+libfuzzer_sys::fuzz_target!(|data: &[u8]| faultline_fuzz_targets::dae(data));

@@ -1,3 +1,3 @@
 #![no_main]
-//! Fuzz target `obj`: see `faultline_fuzz::obj` (src/targets.rs).
-libfuzzer_sys::fuzz_target!(|data: &[u8]| faultline_fuzz::obj(data));
+//! Fuzz target `obj`: see `faultline_fuzz_targets::obj` (crates/fuzz-targets/src/lib.rs).
+libfuzzer_sys::fuzz_target!(|data: &[u8]| faultline_fuzz_targets::obj(data));

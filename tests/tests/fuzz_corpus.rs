@@ -1,13 +1,11 @@
 //! Replays the fuzz corpora and regressions (`fuzz/corpus/<target>/`, `fuzz/regressions/<target>/`,
-//! `fuzz/seeds/<target>/`) through the fuzz targets' own bodies (`fuzz/src/targets.rs`,
-//! included here), so that `cargo test --workspace` checks every saved input without
+//! `fuzz/seeds/<target>/`) through the fuzz targets' own bodies (the crate
+//! `faultline-fuzz-targets`, which the cargo-fuzz crate calls too), so that `cargo test --workspace` checks every saved input without
 //! libFuzzer or nightly: no input may panic (errors are fine). See fuzz/README.md.
 
 use std::path::{Path, PathBuf};
 
-#[allow(dead_code)]
-#[path = "../../fuzz/src/targets.rs"]
-mod targets;
+use faultline_fuzz_targets as targets;
 
 /// The fuzz crate's folder.
 fn fuzz_dir() -> PathBuf {

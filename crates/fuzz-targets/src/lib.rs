@@ -1,10 +1,10 @@
 //! The bodies of the fuzz targets, one function per target, each taking the fuzzer's bytes
 //! and calling the library's public API on them. None asserts anything but "no panic":
-//! every error is an acceptable outcome. `fuzz_targets/*.rs` call these under libFuzzer;
-//! `tests/tests/fuzz_corpus.rs` includes this file (`#[path]`) and replays the committed
-//! corpora and regressions through the same functions in `cargo test --workspace`.
+//! every error is an acceptable outcome. The cargo-fuzz crate's `fuzz/fuzz_targets/*.rs` call
+//! these under libFuzzer; `tests/tests/fuzz_corpus.rs` replays the committed corpora and
+//! regressions through the same functions in `cargo test --workspace`.
 //!
-//! Only the faultline crates and nalgebra are used here, so that the file compiles in both
+//! Only the faultline crates and nalgebra are used here, so that the crate builds in both
 //! places without libFuzzer.
 
 use std::path::Path;
@@ -46,13 +46,13 @@ fn fixture(cell: &'static OnceLock<Robot>, text: &str, name: &str) -> &'static R
 /// The paper's planar three-link arm (fixtures/robots/planar3.toml).
 fn planar3() -> &'static Robot {
     static CELL: OnceLock<Robot> = OnceLock::new();
-    fixture(&CELL, include_str!("../../fixtures/robots/planar3.toml"), "planar3.toml")
+    fixture(&CELL, include_str!("../../../fixtures/robots/planar3.toml"), "planar3.toml")
 }
 
 /// The K-1207i (fixtures/robots/k1207i.toml).
 fn k1207i() -> &'static Robot {
     static CELL: OnceLock<Robot> = OnceLock::new();
-    fixture(&CELL, include_str!("../../fixtures/robots/k1207i.toml"), "k1207i.toml")
+    fixture(&CELL, include_str!("../../../fixtures/robots/k1207i.toml"), "k1207i.toml")
 }
 
 /// A D-H robot file's text: parsed, and made a [`Robot`] (adds `home`) when it parses.
