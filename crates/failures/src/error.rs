@@ -69,6 +69,17 @@ pub enum FailuresError {
         /// What is wrong with it.
         problem: SpecProblem,
     },
+    /// A failure spec's per-joint list (`calibration:B1,...,Bn`, `locked:V1,...,Vn`) has
+    /// a different number of entries than the robot has joints.
+    #[error("failure spec '{spec}': expected {expected} values (one per joint), got {got}")]
+    SpecLength {
+        /// The spec as given.
+        spec: String,
+        /// The robot's joints.
+        expected: usize,
+        /// The entries in the spec's list.
+        got: usize,
+    },
     /// An error from the kinematics crate (loading, forward kinematics).
     #[error(transparent)]
     Kinematics(#[from] KinematicsError),

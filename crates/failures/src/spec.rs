@@ -16,7 +16,6 @@
 
 use std::str::FromStr;
 
-use faultline_composite::check::{self, Input};
 use faultline_kinematics::Robot;
 
 use crate::calibration::Calibration;
@@ -115,10 +114,14 @@ impl FailureSpec {
     /// ```
     pub fn build(&self, robot: &Robot) -> Result<Box<dyn FailureModel>> {
         let n = robot.chain.dof();
+        let length = |got: usize| match got == n {
+            true => Ok(()),
+            false => Err(FailuresError::SpecLength { spec: self.to_string(), expected: n, got }),
+        };
         Ok(match self {
             FailureSpec::CalibrationUniform(b) => Box::new(Calibration::uniform(n, *b)?),
             FailureSpec::Calibration(bounds) => {
-                check::length(Input::JointValues, n, bounds.len())?;
+                length(bounds.len())?;
                 Box::new(Calibration::new(bounds.clone())?)
             }
             FailureSpec::LockedJoints(pairs) => {
@@ -129,7 +132,7 @@ impl FailureSpec {
                 Box::new(Locked::new(locked)?)
             }
             FailureSpec::Locked(values) => {
-                check::length(Input::JointValues, n, values.len())?;
+                length(values.len())?;
                 Box::new(Locked::new(values.clone())?)
             }
             FailureSpec::FreeSwinging(joint) => {
@@ -140,6 +143,33 @@ impl FailureSpec {
                 })
             }
         })
+    }
+}
+
+/// The spec in the syntax [`FailureSpec::parse`] reads (numbers as Rust prints them).
+///
+/// ```
+/// use faultline_failures::FailureSpec;
+/// assert_eq!(FailureSpec::Locked(vec![None, Some(0.5)]).to_string(), "locked:-,0.5");
+/// ```
+impl std::fmt::Display for FailureSpec {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let list = |items: Vec<String>| items.join(",");
+        match self {
+            FailureSpec::CalibrationUniform(b) => write!(f, "calibration:{b}"),
+            FailureSpec::Calibration(bounds) => {
+                write!(f, "calibration:{}", list(bounds.iter().map(f64::to_string).collect()))
+            }
+            FailureSpec::LockedJoints(pairs) => {
+                write!(f, "locked:{}", list(pairs.iter().map(|(j, v)| format!("{j}={v}")).collect()))
+            }
+            FailureSpec::Locked(values) => {
+                let entry = |v: &Option<f64>| v.map_or("-".to_string(), |v| v.to_string());
+                write!(f, "locked:{}", list(values.iter().map(entry).collect()))
+            }
+            FailureSpec::FreeSwinging(None) => write!(f, "free-swinging"),
+            FailureSpec::FreeSwinging(Some(j)) => write!(f, "free-swinging:{j}"),
+        }
     }
 }
 
@@ -161,7 +191,13 @@ impl FromStr for FailureSpec {
 /// assert_eq!(model.name(), "locked");
 /// ```
 pub fn parse_failure(spec: &str, robot: &Robot) -> Result<Box<dyn FailureModel>> {
-    FailureSpec::parse(spec)?.build(robot)
+    FailureSpec::parse(spec)?.build(robot).map_err(|e| match e {
+        // the spec as the user wrote it, not as it prints
+        FailuresError::SpecLength { expected, got, .. } => {
+            FailuresError::SpecLength { spec: spec.trim().to_string(), expected, got }
+        }
+        e => e,
+    })
 }
 
 /// A finite decimal number, or the problem with `text`.

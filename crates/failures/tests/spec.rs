@@ -3,7 +3,7 @@
 mod common;
 
 use common::fixture;
-use faultline_composite::{Input, InputError, Quantity};
+use faultline_composite::{InputError, Quantity};
 use faultline_failures::{parse_failure, FailureSpec, FailuresError, SpecProblem, Status};
 use faultline_kinematics::strategies::{mutated, run_counted};
 use faultline_kinematics::Frames;
@@ -95,14 +95,50 @@ fn builds_against_the_robot() {
     for (spec, expected, got) in wrong {
         let err = parse_failure(spec, &robot).unwrap_err();
         assert!(
-            matches!(err, FailuresError::Input(InputError::WrongLength { input: Input::JointValues, expected: e, got: g })
-                if e == expected && g == got),
+            matches!(&err, FailuresError::SpecLength { spec: s, expected: e, got: g }
+                if s == spec && *e == expected && *g == got),
             "{spec}: {err}"
         );
     }
     for spec in ["locked:4=0.1", "free-swinging:4"] {
         let err = parse_failure(spec, &robot).unwrap_err();
         assert!(matches!(err, FailuresError::NoSuchJoint { joint: 4, n: 3 }), "{spec}: {err}");
+    }
+}
+
+/// Regression: a per-joint list of the wrong length inside a failure spec was reported as
+/// "per-joint values has 2 entries but the chain needs 7", naming no spec; the line now
+/// quotes the spec as written and gives both counts.
+#[test]
+fn a_per_joint_list_of_the_wrong_length_names_the_spec() {
+    let robot = fixture("k1207i.toml");
+    assert_eq!(robot.chain.dof(), 7);
+    let err = parse_failure("calibration:0.1,0.2", &robot).unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "failure spec 'calibration:0.1,0.2': expected 7 values (one per joint), got 2"
+    );
+    let err = parse_failure(" locked:0.1, -,0.3 ", &robot).unwrap_err();
+    assert_eq!(err.to_string(), "failure spec 'locked:0.1, -,0.3': expected 7 values (one per joint), got 3");
+    // built from a parsed spec (no text kept), the spec is printed back in the same syntax
+    let err = FailureSpec::Locked(vec![Some(0.5), None]).build(&robot).unwrap_err();
+    assert_eq!(err.to_string(), "failure spec 'locked:0.5,-': expected 7 values (one per joint), got 2");
+}
+
+/// Every spec prints back as text that parses to the same spec.
+#[test]
+fn a_spec_prints_as_it_parses() {
+    for text in [
+        "calibration:0.1",
+        "calibration:0.1,0.2,0",
+        "locked:2=0.5,1=-0.25",
+        "locked:-,0.3,-",
+        "free-swinging",
+        "free-swinging:2",
+    ] {
+        let spec = FailureSpec::parse(text).unwrap();
+        assert_eq!(spec.to_string(), text);
+        assert_eq!(FailureSpec::parse(&spec.to_string()).unwrap(), spec);
     }
 }
 

@@ -32,7 +32,7 @@ pub enum MomentsError {
     /// A triangle refers to a vertex that does not exist.
     #[error("{}: triangle {triangle} refers to vertex {index}, but there are only {len} vertices", .path.display())]
     IndexOutOfRange {
-        /// The mesh (file path, or `<memory>`).
+        /// The mesh (file path, or what an in-memory mesh is, e.g. `` `triangles` object ``).
         path: PathBuf,
         /// Index of the triangle.
         triangle: usize,

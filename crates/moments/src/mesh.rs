@@ -3,7 +3,7 @@
 //! bounds a solid.
 
 use std::collections::HashMap;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use nalgebra::{Isometry3, Point3, Vector3};
 
@@ -41,7 +41,8 @@ impl Topology {
 
 impl TriangleMesh {
     /// A mesh from vertices (m) and triangles, checking every index is in range and every
-    /// coordinate finite (errors name `<memory>`; see [`TriangleMesh::named`]).
+    /// coordinate finite (errors name it [`TriangleMesh::UNNAMED`]; see [`TriangleMesh::named`]
+    /// to name it by its file or by what it is).
     ///
     /// ```
     /// use faultline_moments::TriangleMesh;
@@ -53,10 +54,14 @@ impl TriangleMesh {
     /// assert_eq!(tri.triangles().len(), 1);
     /// ```
     pub fn new(vertices: Vec<Point3<f64>>, triangles: Vec<[usize; 3]>) -> Result<Self> {
-        Self::named(vertices, triangles, Path::new("<memory>"))
+        Self::named(vertices, triangles, Path::new(Self::UNNAMED))
     }
 
-    /// As [`TriangleMesh::new`], with errors naming `path`.
+    /// What errors and notices call a mesh given as vertices and triangles without a name.
+    pub const UNNAMED: &'static str = "mesh given as vertices and triangles";
+
+    /// As [`TriangleMesh::new`], with errors naming `path`: the mesh's file, or a description
+    /// of an in-memory mesh (`` `triangles` object ``) that the error's context completes.
     ///
     /// ```
     /// use faultline_moments::TriangleMesh;
@@ -274,10 +279,5 @@ impl TriangleMesh {
             }
             None => true,
         }
-    }
-
-    /// A path to name this mesh by in messages when it has no file.
-    pub(crate) fn memory_path() -> PathBuf {
-        PathBuf::from("<memory>")
     }
 }

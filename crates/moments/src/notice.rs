@@ -28,7 +28,7 @@ pub enum Notice {
     Mesh {
         /// The link whose object the mesh is, when known.
         link: Option<String>,
-        /// The mesh file (or `<memory>`).
+        /// The mesh file (or what an in-memory mesh is, e.g. `` `triangles` object ``).
         path: PathBuf,
         /// What happened.
         kind: MeshNotice,

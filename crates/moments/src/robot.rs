@@ -3,7 +3,7 @@
 //! the link's own frame.
 
 use std::collections::HashMap;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use faultline_kinematics::{Chain, Geometry, LinkBody, Shape};
 
@@ -166,7 +166,9 @@ pub fn shape_moments(
         Geometry::Capsule { radius, length } => Capsule::new(*radius, *length)?.moments(rho),
         Geometry::Polyline { points } => Curve::polyline(points)?.moments(rho),
         Geometry::Triangles { vertices, triangles } => {
-            Surface::new(TriangleMesh::new(vertices.clone(), triangles.clone())?).moments(rho)
+            // named by the object's type in the robot file; the caller adds the link
+            let name = Path::new("`triangles` object");
+            Surface::new(TriangleMesh::named(vertices.clone(), triangles.clone(), name)?).moments(rho)
         }
         Geometry::Points { points, weights } => Points::new(points.clone(), weights.clone())?.moments(rho),
     };

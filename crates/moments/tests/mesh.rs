@@ -57,3 +57,34 @@ fn scaling_and_flatness() {
     let m = cube.scaled(&Vector3::new(-1.0, 1.0, 1.0));
     assert!(faultline_moments::Solid::from_mesh(&m, "m".as_ref()).unwrap().1.is_empty());
 }
+
+/// Regression: a mesh built in memory was called `<memory>` in errors, as if it were a
+/// file of that name. Unnamed it is described as what it is; a robot file's `triangles`
+/// object is named as that object (the link is added by the caller).
+#[test]
+fn an_in_memory_mesh_is_not_called_memory_in_errors() {
+    let e = TriangleMesh::new(vec![Point3::origin()], vec![[0, 1, 2]]).unwrap_err().to_string();
+    assert_eq!(
+        e,
+        "mesh given as vertices and triangles: triangle 0 refers to vertex 1, but there are only 1 vertices"
+    );
+    let cube = Cuboid::new(Vector3::repeat(1.0)).unwrap().mesh();
+    let open = TriangleMesh::new(cube.vertices().to_vec(), cube.triangles()[1..].to_vec()).unwrap();
+    let e = faultline_moments::Solid::new(&open).unwrap_err().to_string();
+    assert!(e.starts_with(TriangleMesh::UNNAMED) && !e.contains("<memory>"), "{e}");
+    let shape = faultline_kinematics::Shape {
+        pose: nalgebra::Isometry3::identity(),
+        geometry: faultline_kinematics::Geometry::Triangles {
+            vertices: vec![Point3::origin()],
+            triangles: vec![[0, 0, 3]],
+        },
+        density: None,
+    };
+    let mut cache = faultline_moments::MeshCache::default();
+    let policy = faultline_moments::MeshPolicy::Hull;
+    let e = faultline_moments::shape_moments(&shape, policy, &mut cache, &mut Vec::new()).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "`triangles` object: triangle 0 refers to vertex 3, but there are only 1 vertices"
+    );
+}

@@ -25,7 +25,8 @@ pub struct Solid {
 
 impl Solid {
     /// The solid bounded by `mesh` (welded first); fails unless it is closed, oriented and
-    /// manifold with non-zero volume. Errors name `<memory>`; see [`Solid::from_mesh`].
+    /// manifold with non-zero volume. Errors name it [`TriangleMesh::UNNAMED`]; see
+    /// [`Solid::from_mesh`] to name it.
     ///
     /// ```
     /// use faultline_moments::{Cuboid, Solid, Source};
@@ -34,7 +35,7 @@ impl Solid {
     /// assert!((solid.volume() - 6.0).abs() < 1e-12);
     /// ```
     pub fn new(mesh: &TriangleMesh) -> Result<Self> {
-        Self::from_mesh(mesh, &TriangleMesh::memory_path()).map(|(s, _)| s)
+        Self::from_mesh(mesh, TriangleMesh::UNNAMED.as_ref()).map(|(s, _)| s)
     }
 
     /// As [`Solid::new`], naming `path` in errors and notices. A shell inside no other is a
