@@ -8,6 +8,7 @@ use faultline_composite::JointErrors;
 use faultline_failures::{
     Calibration, FailureModel, FailuresError, FreeSwinging, Status, Workspace as FsWorkspace,
 };
+use faultline_kinematics::rng::{random_dh_links, SeededRng};
 use faultline_kinematics::{
     chain::MAX_LENGTH, dh_chain, solve_ik, Chain, DhLink, Frames, IkOptions, JointKind, KinematicsError,
     Limits,
@@ -24,40 +25,24 @@ use faultline_redundancy::{
 use nalgebra::{Matrix3, Vector3};
 use proptest::prelude::*;
 
-/// A deterministic generator of uniforms in [−1, 1) (xorshift).
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    }
-}
-
-/// A seeded random chain of n joints (every fifth prismatic unless `revolute_only`), its
-/// links' physical moments and a configuration, every length and position scaled by `s`.
+/// The workspace's random D-H links ([`random_dh_links`], a and d in ±`s` m) seeded `seed`,
+/// every fifth joint prismatic unless `revolute_only`, then per joint a configuration value
+/// and the link's physical moments, every length and position scaled by `s`.
 fn random_arm(n: usize, seed: u64, s: f64, revolute_only: bool) -> (Chain, Vec<Moments>, Vec<f64>) {
-    let mut r = Rng(seed | 1);
-    let mut links = Vec::with_capacity(n);
+    let mut rng = SeededRng::xorshift(seed | 1);
+    let mut links = random_dh_links(&mut rng, n, s);
     let mut q = Vec::with_capacity(n);
     let mut moments = vec![Moments::default()];
-    for i in 0..n {
+    for (i, link) in links.iter_mut().enumerate() {
         let prismatic = !revolute_only && i % 5 == 4;
-        let (a, d, alpha, theta) = (r.next(), r.next(), 3.0 * r.next(), 3.0 * r.next());
-        links.push(DhLink {
-            a: s * a,
-            d: s * d,
-            alpha,
-            theta,
-            kind: if prismatic { JointKind::Prismatic } else { JointKind::Revolute },
-        });
-        let qi = 3.0 * r.next();
+        if prismatic {
+            link.kind = JointKind::Prismatic;
+        }
+        let qi = 3.0 * rng.signed();
         q.push(if prismatic { s * qi } else { qi });
-        let c = Vector3::new(r.next(), r.next(), r.next()) * 0.3;
+        let c = Vector3::new(rng.signed(), rng.signed(), rng.signed()) * 0.3;
         let i_com = Matrix3::from_diagonal(&Vector3::new(0.2, 0.3, 0.4));
-        moments.push(Moments::from_inertial(1.0 + r.next().abs(), s * c, s * s * i_com));
+        moments.push(Moments::from_inertial(1.0 + rng.signed().abs(), s * c, s * s * i_com));
     }
     (dh_chain("random", &links).unwrap(), moments, q)
 }

@@ -1,6 +1,7 @@
 //! Identity 6 (paper facts): with the hand fixed at pose (37), o_1 and o_n of an object in
 //! the K-1207i's last frame do not change along the self-motion, while o_5 does.
 
+use faultline_kinematics::rng::SeededRng;
 use faultline_kinematics::{solve_ik, Frames, IkOptions, LoadOptions, Robot};
 use faultline_measures::{object_gradients, EuclideanDistance, Measures, Workspace};
 use faultline_moments::{link_moments, MeshPolicy, Weighting};
@@ -36,18 +37,9 @@ fn interior_solution(robot: &Robot) -> Vec<f64> {
             .map(|(v, j)| j.limits.map_or(f64::INFINITY, |l| (v - l.lower).min(l.upper - v)))
             .fold(f64::INFINITY, f64::min)
     };
-    let mut s = 12345u64;
+    let mut rng = SeededRng::xorshift(12345);
     for _ in 0..200 {
-        let start: Vec<f64> = chain
-            .joints
-            .iter()
-            .map(|j| {
-                s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-                let u = (s >> 11) as f64 / (1u64 << 53) as f64;
-                let l = j.limits.unwrap();
-                l.lower + u * (l.upper - l.lower)
-            })
-            .collect();
+        let start = rng.q_inside(chain);
         if let Ok(sol) = solve_ik(chain, &pose37(), &start, &IkOptions::default()) {
             if margin(&sol.q) > 0.3 {
                 return sol.q;

@@ -5,6 +5,7 @@ use nalgebra::{Isometry3, Matrix6, Matrix6xX, Vector6};
 use crate::chain::Chain;
 use crate::error::{IkProblem, KinematicsError, Result};
 use crate::frames::Frames;
+use crate::rng::{SeededRng, GOLDEN};
 
 /// Settings of [`solve_ik`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -195,15 +196,7 @@ pub fn solve_ik_restarts(
         Err(e @ KinematicsError::Unreachable { .. }) => e,
         Err(e) => return Err(e),
     };
-    let mut state = seed ^ 0x9e37_79b9_7f4a_7c15;
-    let mut uniform = move || {
-        // splitmix64
-        state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = SeededRng::splitmix(seed ^ GOLDEN);
     let score = |e: &KinematicsError| match e {
         KinematicsError::Unreachable { position_residual, orientation_residual, .. } => {
             position_residual + orientation_residual
@@ -222,7 +215,7 @@ pub fn solve_ik_restarts(
                     }
                     (None, crate::chain::JointKind::Prismatic) => (-1.0, 1.0),
                 };
-                lo + uniform() * (hi - lo)
+                lo + rng.uniform() * (hi - lo)
             })
             .collect();
         match solve_ik(chain, target, &q, options) {

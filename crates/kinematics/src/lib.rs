@@ -25,6 +25,9 @@ pub mod joint_kind;
 pub mod notice;
 pub mod package;
 pub mod read;
+/// The seeded generator and random chain of the random starts, tests and benches (internal).
+#[doc(hidden)]
+pub mod rng;
 pub mod robot;
 #[cfg(feature = "proptest")]
 pub mod strategies;

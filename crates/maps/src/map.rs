@@ -5,6 +5,7 @@
 
 use std::ops::Range;
 
+use faultline_kinematics::rng::{mix64, SeededRng, GOLDEN};
 use faultline_kinematics::{solve_ik_restarts, Chain, Frames, IkOptions, KinematicsError};
 use faultline_redundancy::{
     find_loops, optimize, self_motion_extrema, Criterion, Direction, ExtremaOptions, GpOptions,
@@ -120,10 +121,7 @@ pub struct MapRow {
 /// The random-start seed of grid point `index` in a map seeded `seed` (splitmix64 of both):
 /// independent of shard, thread and order.
 pub fn point_seed(seed: u64, index: usize) -> u64 {
-    let mut z = seed ^ (index as u64).wrapping_add(1).wrapping_mul(0x9e37_79b9_7f4a_7c15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    z ^ (z >> 31)
+    mix64(seed ^ (index as u64).wrapping_add(1).wrapping_mul(GOLDEN))
 }
 
 /// The target tool pose of grid index `index`: the grid position with `rotation`.
@@ -259,29 +257,6 @@ fn empty_row(chain: &Chain, grid: &Grid, task_kind: TaskKind, index: usize) -> M
     }
 }
 
-/// A uniform generator in [0, 1) (xorshift64*), for the IK starts.
-struct Uniform(u64);
-
-impl Uniform {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn start(&mut self, chain: &Chain) -> Vec<f64> {
-        chain
-            .joints
-            .iter()
-            .map(|j| match j.limits {
-                Some(l) => l.lower + self.next() * (l.upper - l.lower),
-                None => (2.0 * self.next() - 1.0) * std::f64::consts::PI,
-            })
-            .collect()
-    }
-}
-
 /// The IK target and options of a task: the full pose, or the position alone.
 fn ik_problem(task: &Task) -> (Isometry3<f64>, IkOptions) {
     let target = match task.kind {
@@ -357,9 +332,9 @@ pub fn map_point(
     let task = Task::new(task_kind, target_pose(grid, rotation, index));
     let (target, ik) = ik_problem(&task);
     let seed = point_seed(options.seed, index);
-    let mut uniform = Uniform(seed | 1);
+    let mut rng = SeededRng::xorshift(seed | 1);
     let mut solve = |s: usize| -> std::result::Result<Option<Vec<f64>>, KinematicsError> {
-        let start = uniform.start(chain);
+        let start = rng.q_inside(chain);
         match solve_ik_restarts(chain, &target, &start, &ik, options.ik_restarts, seed.wrapping_add(s as u64))
         {
             Ok(sol) => Ok(Some(sol.q)),

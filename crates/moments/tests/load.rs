@@ -424,9 +424,10 @@ proptest! {
 /// Each format's box file (ASCII and binary STL, OBJ, COLLADA) with one to three bytes
 /// flipped, inserted or deleted (a seeded generator, 100 files per format) never panics
 /// the loader or the mesh objects built from it; a file that loads goes on through every
-/// mesh policy. The mutations that still load are counted (14, 30, 23 and 8 of 100 with
-/// this seed; mesh-loader's own COLLADA panics are caught as errors) and at least half
-/// that many must, so the code past the first syntax check is reached.
+/// mesh policy. The mutations that still load are counted (11, 24, 17 and 11 of 100 with
+/// this seed; mesh-loader's own COLLADA panics are caught as errors) and at least 7, 15,
+/// 11 and 4 must (half of what an earlier generator's mutations loaded), so the code past
+/// the first syntax check is reached.
 #[test]
 fn mutated_box_files_never_panic() {
     let b = test_box();
@@ -438,12 +439,9 @@ fn mutated_box_files_never_panic() {
         ("c.obj", obj(&mesh).into_bytes(), 11),
         ("d.dae", dae(&mesh, 1.0).into_bytes(), 4),
     ];
-    // A 64-bit linear congruential generator (Knuth's MMIX constants), seeded per format.
-    let mut state = 0x2545_f491_4f6c_dd1d_u64;
-    let mut next = |bound: usize| {
-        state = state.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
-        ((state >> 33) as usize) % bound.max(1)
-    };
+    // The workspace's seeded generator; an index below `bound` from its top bits.
+    let mut rng = faultline_kinematics::rng::SeededRng::splitmix(0x2545_f491_4f6c_dd1d);
+    let mut next = |bound: usize| ((rng.next_u64() >> 33) as usize) % bound.max(1);
     for (name, good, min) in files {
         let mut loaded = 0;
         for _ in 0..100 {

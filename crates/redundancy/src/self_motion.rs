@@ -10,6 +10,7 @@
 
 use std::f64::consts::TAU;
 
+use faultline_kinematics::rng::SeededRng;
 use faultline_kinematics::{solve_ik_restarts, Chain, Frames, IkOptions, JointKind};
 use nalgebra::{Isometry3, Matrix6xX, Translation3};
 
@@ -789,22 +790,9 @@ pub fn find_loops(
         orientation_tolerance: 1e-10,
         ..IkOptions::default()
     };
-    let mut state = search.seed.wrapping_mul(0x2545_f491_4f6c_dd1d) | 1;
-    let mut uniform = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = SeededRng::xorshift(search.seed.wrapping_mul(0x2545_f491_4f6c_dd1d) | 1);
     for s in 0..search.starts {
-        let q: Vec<f64> = chain
-            .joints
-            .iter()
-            .map(|j| match j.limits {
-                Some(l) => l.lower + uniform() * (l.upper - l.lower),
-                None => (2.0 * uniform() - 1.0) * std::f64::consts::PI,
-            })
-            .collect();
+        let q = rng.q_inside(chain);
         if let Ok(sol) =
             solve_ik_restarts(chain, &target, &q, &ik, search.ik_restarts, search.seed.wrapping_add(s as u64))
         {

@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{fd_gradient, robot, ObjectError, Rng};
+use common::{fd_gradient, q_inside, robot, ObjectError, SeededRng};
 use faultline_failures::{Calibration, FailureModel, FreeSwinging, Locked};
 use faultline_kinematics::{Chain, Frames};
 use faultline_measures::PhiKind;
@@ -60,7 +60,7 @@ fn object_cost_equals_the_independent_object_error() {
 /// skipped, and at least 60% of the points must be checked.
 #[test]
 fn gradients_match_central_differences() {
-    let mut rng = Rng(7);
+    let mut rng = SeededRng::splitmix(7);
     let (mut checked, mut total) = (0, 0);
     for file in ["planar3.toml", "k1207i.toml"] {
         let r = robot(&format!("fixtures/robots/{file}"), None);
@@ -80,7 +80,7 @@ fn gradients_match_central_differences() {
                     let cost = FailureCost::sum(make(), phi, geometry(chain), measure).unwrap();
                     for _ in 0..6 {
                         total += 1;
-                        let q = rng.q_inside(chain, 0.05);
+                        let q = q_inside(&mut rng, chain, 0.05);
                         let h = 1e-6;
                         let statuses = |x: &[f64]| cost.measures(&Frames::at(chain, x).unwrap()).unwrap().1;
                         let s0 = statuses(&q);

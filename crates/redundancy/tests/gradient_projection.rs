@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{cases, panda, planar3, Rng};
+use common::{cases, panda, planar3, q_inside, SeededRng};
 use faultline_kinematics::strategies::{chain_and_q, run_counted};
 use faultline_kinematics::{Frames, Limits};
 use faultline_redundancy::{
@@ -197,11 +197,11 @@ fn panda_random_starts_stop_reasons() {
             g[2] = q[2] + 0.4;
             (q[0] - 1.0).powi(2) + 0.5 * (q[2] + 0.4).powi(2)
         });
-    let mut rng = Rng(7);
+    let mut rng = SeededRng::splitmix(7);
     let mut counts = std::collections::BTreeMap::new();
     let runs = 50;
     for _ in 0..runs {
-        let q = rng.q_inside(&chain, 0.05);
+        let q = q_inside(&mut rng, &chain, 0.05);
         let task = Task::at(TaskKind::Pose, &chain, &q).unwrap();
         let r = optimize(&chain, &task, &c, &q, &GpOptions::default()).unwrap();
         assert!(chain.within_limits(&r.q));
@@ -265,20 +265,18 @@ fn panda_secondary_criterion_moves_the_arm() {
 /// run keeps its task and its limits, none returns NaN, and most end at an optimum.
 #[test]
 fn random_chain_stop_reasons() {
-    use faultline_kinematics::{dh_chain, DhLink, JointKind};
-    let mut rng = Rng(2026);
+    use faultline_kinematics::rng::random_dh_links;
+    use faultline_kinematics::{dh_chain, JointKind};
+    let mut rng = SeededRng::splitmix(2026);
     let mut counts = std::collections::BTreeMap::new();
     let mut checked = 0;
     for k in 0..100 {
-        let links: Vec<DhLink> = (0..7)
-            .map(|_| DhLink {
-                a: 2.0 * rng.uniform() - 1.0,
-                d: 2.0 * rng.uniform() - 1.0,
-                alpha: 6.2 * rng.uniform() - 3.1,
-                theta: 6.2 * rng.uniform() - 3.1,
-                kind: if rng.uniform() < 0.2 { JointKind::Prismatic } else { JointKind::Revolute },
-            })
-            .collect();
+        let mut links = random_dh_links(&mut rng, 7, 1.0);
+        for link in &mut links {
+            if rng.uniform() < 0.2 {
+                link.kind = JointKind::Prismatic;
+            }
+        }
         let mut chain = dh_chain("random", &links).unwrap();
         let q: Vec<f64> = (0..7).map(|_| 4.0 * rng.uniform() - 2.0).collect();
         for (j, &v) in chain.joints.iter_mut().zip(&q) {

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::Rng;
+use common::SeededRng;
 use faultline_redundancy::linalg::{
     cofactor_null_vector, null_basis, null_dimension_by_gap, project_null, singular_values, DampingSchedule,
     RowSpace, FAER_MIN_COLUMNS,
@@ -12,7 +12,7 @@ use faultline_redundancy::linalg::{
 use faultline_redundancy::TaskKind;
 use nalgebra::{DMatrix, Matrix6xX};
 
-fn random_jacobian(rng: &mut Rng, n: usize, kind: TaskKind) -> Matrix6xX<f64> {
+fn random_jacobian(rng: &mut SeededRng, n: usize, kind: TaskKind) -> Matrix6xX<f64> {
     let mask = kind.mask();
     Matrix6xX::from_fn(n, |r, _| if mask[r] != 0.0 { 2.0 * rng.uniform() - 1.0 } else { 0.0 })
 }
@@ -25,7 +25,7 @@ fn task_block(j: &Matrix6xX<f64>, kind: TaskKind) -> DMatrix<f64> {
 
 #[test]
 fn row_space_singular_values_and_projection_match_nalgebra_svd() {
-    let mut rng = Rng(3);
+    let mut rng = SeededRng::splitmix(3);
     let mut checked = 0;
     for kind in [TaskKind::Plane, TaskKind::Position, TaskKind::Pose] {
         for n in [kind.rows() + 1, 9, 40] {
@@ -52,7 +52,7 @@ fn row_space_singular_values_and_projection_match_nalgebra_svd() {
 
 #[test]
 fn cofactor_vector_is_the_null_direction_with_norm_the_product_of_singular_values() {
-    let mut rng = Rng(11);
+    let mut rng = SeededRng::splitmix(11);
     for kind in [TaskKind::Plane, TaskKind::Position, TaskKind::Pose] {
         let n = kind.rows() + 1;
         let j = random_jacobian(&mut rng, n, kind);
@@ -89,7 +89,7 @@ fn null_dimension_from_the_largest_gap() {
 
 #[test]
 fn faer_and_nalgebra_agree_on_a_matrix_of_known_rank() {
-    let mut rng = Rng(5);
+    let mut rng = SeededRng::splitmix(5);
     let n = FAER_MIN_COLUMNS + 6;
     let rank = n - 10;
     let b = DMatrix::from_fn(n + 6, rank, |_, _| rng.uniform() - 0.5);

@@ -46,33 +46,23 @@ pub fn fd_gradient(chain: &Chain, c: &dyn Criterion, q: &[f64], h: f64) -> Vec<f
         .collect()
 }
 
-/// A deterministic generator of uniforms in [0, 1) (splitmix64).
-pub struct Rng(pub u64);
+/// The workspace's seeded generator (these tests draw from its splitmix64 stream).
+pub use faultline_kinematics::rng::SeededRng;
 
-impl Rng {
-    /// The next uniform in [0, 1).
-    pub fn uniform(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    /// A configuration drawn inside `chain`'s limits (±π / ±1 where unlimited), `margin` in from each limit.
-    pub fn q_inside(&mut self, chain: &Chain, margin: f64) -> Vec<f64> {
-        chain
-            .joints
-            .iter()
-            .map(|j| {
-                let (lo, hi) = match j.limits {
-                    Some(l) => (l.lower + margin, l.upper - margin),
-                    None => (-std::f64::consts::PI, std::f64::consts::PI),
-                };
-                lo + self.uniform() * (hi - lo)
-            })
-            .collect()
-    }
+/// A configuration drawn by `rng` inside `chain`'s limits (±π / ±1 where unlimited),
+/// `margin` in from each limit.
+pub fn q_inside(rng: &mut SeededRng, chain: &Chain, margin: f64) -> Vec<f64> {
+    chain
+        .joints
+        .iter()
+        .map(|j| {
+            let (lo, hi) = match j.limits {
+                Some(l) => (l.lower + margin, l.upper - margin),
+                None => (-std::f64::consts::PI, std::f64::consts::PI),
+            };
+            lo + rng.uniform() * (hi - lo)
+        })
+        .collect()
 }
 
 /// The PROPTEST_CASES override or `default`.

@@ -4,7 +4,8 @@
 use std::path::{Path, PathBuf};
 
 use faultline_failures::FreeSwinging;
-use faultline_kinematics::{dh_chain, Chain, DhLink, Inertial, JointKind, Limits, LoadOptions, Robot};
+use faultline_kinematics::rng::{random_chain, SeededRng};
+use faultline_kinematics::{Chain, Inertial, LoadOptions, Robot};
 use faultline_moments::{link_moments, MeshPolicy, Moments, Weighting};
 use nalgebra::{Isometry3, Matrix3, Vector3};
 
@@ -112,34 +113,16 @@ fn free_swinging(
 /// about 4/n m so the arm stays ~2 m long at any n), each link with a unit-ish mass, at a
 /// q inside the limits; its interest moments are its inertials.
 pub fn random(n: usize) -> CliResult<BenchRobot> {
-    let mut s = 0x2545_f491_4f6c_dd1du64;
-    let mut next = move || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    };
+    let mut rng = SeededRng::xorshift(0x2545_f491_4f6c_dd1d);
     let scale = 4.0 / n as f64;
-    let links: Vec<DhLink> = (0..n)
-        .map(|_| DhLink {
-            a: next() * scale,
-            d: next() * scale,
-            alpha: 3.0 * next(),
-            theta: 3.0 * next(),
-            kind: JointKind::Revolute,
-        })
-        .collect();
-    let mut chain = dh_chain(&format!("random-{n}"), &links)?;
-    for j in &mut chain.joints {
-        j.limits = Some(Limits { lower: -3.0, upper: 3.0 });
-    }
+    let mut chain = random_chain(&mut rng, &format!("random-{n}"), n, scale)?;
     for body in chain.bodies.iter_mut().skip(1) {
-        let mass = 1.0 + next().abs();
-        let com = Vector3::new(next(), next(), next()) * 0.5 * scale;
+        let mass = 1.0 + rng.signed().abs();
+        let com = Vector3::new(rng.signed(), rng.signed(), rng.signed()) * 0.5 * scale;
         let inertia = Matrix3::from_diagonal(&Vector3::new(0.2, 0.3, 0.4)) * mass * scale * scale;
         body.inertials.push((Isometry3::identity(), Inertial { mass, com, inertia_com: inertia }));
     }
-    let q: Vec<f64> = (0..n).map(|_| 2.5 * next()).collect();
+    let q: Vec<f64> = (0..n).map(|_| 2.5 * rng.signed()).collect();
     let (moments, _) = link_moments(&chain, Weighting::Inertial, MeshPolicy::Hull)?;
     let model = FreeSwinging::from_chain(&chain, Vector3::new(0.0, 0.0, -9.81));
     let free_swinging = free_swinging(&chain, model);
