@@ -1,13 +1,12 @@
 """The map on a Dask cluster (a LocalCluster of 2 worker processes on this machine) is the
 single-process map, bit for bit."""
 
+import dask.distributed as distributed  # .ci/run installs dask[distributed]: missing is a failure
 import pytest
 
 import faultline
 from conftest import PANDA
-
-distributed = pytest.importorskip("dask.distributed")
-from faultline.distributed import map_workspace  # noqa: E402
+from faultline.distributed import map_workspace
 
 GRID = "0.3:0.6:3,-0.2:0.2:2,0.35:0.55:2"
 OPTIONS = dict(failure="free-swinging", rpy=[3.14159, 0.0, 0.0], starts=6)

@@ -4,11 +4,10 @@ joint-space inertia matrix's diagonal. Oracle: Pinocchio's crba from the `pin` w
 the vendored Panda with the finger joints locked at 0 (the 7-joint chain to panda_hand)."""
 
 import numpy as np
+import pinocchio as pin  # the `pin` wheel: .ci/run installs it, so a missing one is a failure
 import pytest
 
 from conftest import PANDA, PANDA_Q
-
-pin = pytest.importorskip("pinocchio")
 
 
 @pytest.fixture(scope="module")

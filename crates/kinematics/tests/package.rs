@@ -150,7 +150,7 @@ fn environment_variables_are_searched() {
     std::fs::create_dir_all(dir.join("ros_env/ros_pkg")).unwrap();
     std::fs::create_dir_all(dir.join("ros_env/env_pkg")).unwrap();
     let out = std::process::Command::new(std::env::current_exe().unwrap())
-        .args(["--exact", "env_child", "--nocapture", "--test-threads=1"])
+        .args(["--exact", "env_child", "--ignored", "--nocapture", "--test-threads=1"])
         .env("FAULTLINE_PACKAGE_TEST_ROOT", &dir)
         .env("FAULTLINE_PACKAGE_PATH", format!("/nonexistent/a::{}", dir.join("faultline_env").display()))
         .env("ROS_PACKAGE_PATH", dir.join("ros_env"))
@@ -162,11 +162,14 @@ fn environment_variables_are_searched() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// The child of [`environment_variables_are_searched`]: ignored in a plain run (it needs the
+/// variables the parent sets) and a failure when run without them, never a silent pass.
 #[test]
+#[ignore = "run in a child process by environment_variables_are_searched, which sets its variables"]
 fn env_child() {
-    let Some(root) = std::env::var_os("FAULTLINE_PACKAGE_TEST_ROOT").map(PathBuf::from) else {
-        return; // only meaningful when run by environment_variables_are_searched
-    };
+    let root = std::env::var_os("FAULTLINE_PACKAGE_TEST_ROOT").map(PathBuf::from).expect(
+        "FAULTLINE_PACKAGE_TEST_ROOT unset: env_child is run by environment_variables_are_searched, not alone",
+    );
     let r = PackageResolver::new(Path::new("/nonexistent/r.urdf"), &[root.join("explicit")]);
     // FAULTLINE_PACKAGE_PATH comes before ROS_PACKAGE_PATH; empty entries are skipped.
     assert_eq!(r.resolve("package://env_pkg/m.stl").unwrap(), root.join("faultline_env/env_pkg/m.stl"));
