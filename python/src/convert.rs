@@ -3,10 +3,11 @@
 //! Results move into numpy without a copy: a `Vec<f64>` becomes the array's buffer and an
 //! n×n gradient is that buffer reshaped (a view, row-major, row i for joint i+1).
 
+use faultline::{MeasureSpec, Orientation, TaskSpec};
 use faultline_kinematics::Robot;
 use faultline_measures::PhiKind;
 use faultline_moments::{MeshPolicy, Weighting};
-use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion};
+use nalgebra::{Isometry3, UnitQuaternion};
 use numpy::{PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyString;
@@ -54,20 +55,25 @@ pub fn pose(
     rpy: Option<&Bound<'_, PyAny>>,
     rotation: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Isometry3<f64>> {
-    let p = fixed(xyz, "xyz", 3)?;
-    Ok(Isometry3::from_parts(Translation3::new(p[0], p[1], p[2]), orientation(rpy, rotation)?))
+    Ok(faultline::task::pose(position(xyz)?, &orientation_of(rpy, rotation)?).map_err(Error::from)?)
 }
 
-/// An orientation from `rpy` or `rotation` (see [`pose`]); identity when neither is given.
-pub fn orientation(
+/// A position (m, base frame): 3 finite floats.
+fn position(xyz: &Bound<'_, PyAny>) -> PyResult<[f64; 3]> {
+    let p = fixed(xyz, "xyz", 3)?;
+    Ok([p[0], p[1], p[2]])
+}
+
+/// The orientation of `rpy` or `rotation` (see [`pose`]), not yet checked as a rotation.
+fn orientation_of(
     rpy: Option<&Bound<'_, PyAny>>,
     rotation: Option<&Bound<'_, PyAny>>,
-) -> PyResult<UnitQuaternion<f64>> {
+) -> PyResult<Orientation> {
     match (rpy, rotation) {
         (Some(_), Some(_)) => Err(Error::invalid("give rpy or rotation, not both").into()),
         (Some(r), None) => {
             let r = fixed(r, "rpy", 3)?;
-            Ok(UnitQuaternion::from_euler_angles(r[0], r[1], r[2]))
+            Ok(Orientation::Rpy([r[0], r[1], r[2]]))
         }
         (None, Some(m)) => {
             let flat = match m.extract::<numpy::PyReadonlyArray2<'_, f64>>() {
@@ -77,22 +83,63 @@ pub fn orientation(
                     Err(_) => vector(m, "rotation")?,
                 },
             };
-            if flat.len() != 9 || flat.iter().any(|x| !x.is_finite()) {
-                return Err(
-                    Error::invalid("rotation takes a 3×3 matrix (or 9 finite values, row-major)").into()
-                );
+            match <[f64; 9]>::try_from(flat.as_slice()) {
+                Ok(values) if values.iter().all(|x| x.is_finite()) => Ok(Orientation::Matrix(values)),
+                _ => {
+                    Err(Error::invalid("rotation takes a 3×3 matrix (or 9 finite values, row-major)").into())
+                }
             }
-            let m = Matrix3::from_row_slice(&flat);
-            if (m.transpose() * m - Matrix3::identity()).norm() > 1e-6 || m.determinant() < 0.0 {
-                return Err(Error::invalid(
-                    "rotation is not a rotation matrix (orthonormal, determinant +1)",
-                )
-                .into());
-            }
-            Ok(UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(m)))
         }
-        (None, None) => Ok(UnitQuaternion::identity()),
+        (None, None) => Ok(Orientation::Free),
     }
+}
+
+/// An orientation from `rpy` or `rotation` (see [`pose`]); identity when neither is given.
+pub fn orientation(
+    rpy: Option<&Bound<'_, PyAny>>,
+    rotation: Option<&Bound<'_, PyAny>>,
+) -> PyResult<UnitQuaternion<f64>> {
+    Ok(orientation_of(rpy, rotation)?.rotation().map_err(Error::from)?)
+}
+
+/// The task of `task` (`pose`, `position`, `plane`) at `xyz` with `rpy`/`rotation`, or where
+/// the start puts the tool when `xyz` is None.
+pub fn task_spec(
+    task: &str,
+    xyz: Option<&Bound<'_, PyAny>>,
+    rpy: Option<&Bound<'_, PyAny>>,
+    rotation: Option<&Bound<'_, PyAny>>,
+) -> PyResult<TaskSpec> {
+    let kind = faultline::task::task_kind(task).map_err(Error::from)?;
+    let position = xyz.map(position).transpose()?;
+    let spec = TaskSpec { kind, position, orientation: orientation_of(rpy, rotation)? };
+    match spec.target() {
+        Err(faultline::Error::OrientationWithoutPosition) => {
+            Err(Error::invalid("rpy or rotation given without xyz: give the target position too").into())
+        }
+        Err(faultline::Error::PoseTaskNeedsOrientation) => {
+            Err(Error::invalid("a pose task holds the orientation too: give rpy or rotation").into())
+        }
+        Err(e) => Err(Error::from(e).into()),
+        Ok(_) => Ok(spec),
+    }
+}
+
+/// The measures named by the keyword arguments (see [`faultline::MeasureSpec`]).
+pub fn measure_spec(
+    failure: &str,
+    phi_name: &str,
+    weighting_name: &str,
+    mesh_policy_name: &str,
+    link: Option<usize>,
+) -> Result<MeasureSpec> {
+    Ok(MeasureSpec {
+        failure: failure.to_string(),
+        phi: phi(phi_name)?,
+        weighting: weighting(weighting_name)?,
+        mesh_policy: mesh_policy(mesh_policy_name)?,
+        link,
+    })
 }
 
 /// φ from its name (`euclidean`, eq. 3, or `path-length`, eq. 2).

@@ -7,6 +7,7 @@
 use faultline_composite::InputError;
 use faultline_failures::FailuresError;
 use faultline_kinematics::KinematicsError;
+use faultline_maps::MapError as MapsError;
 use faultline_measures::MeasuresError;
 use faultline_moments::MomentsError;
 use faultline_redundancy::RedundancyError;
@@ -185,6 +186,30 @@ pub fn of_redundancy(e: &RedundancyError) -> Class {
     }
 }
 
+/// The class of a maps error (a redundancy error inside keeps its own class).
+pub fn of_maps(e: &MapsError) -> Class {
+    match e {
+        MapsError::Redundancy(r) => of_redundancy(r),
+        _ => Class::Map,
+    }
+}
+
+/// The class of an application-layer error: a layer's error keeps its class, a bad value
+/// given to the layer is invalid input.
+pub fn of_facade(e: &faultline::Error) -> Class {
+    use faultline::Error as E;
+    match e {
+        E::Kinematics(k) => of_kinematics(k),
+        E::Moments(m) => of_moments(m),
+        E::Input(i) => of_input(i),
+        E::Failures(f) => of_failures(f),
+        E::Measures(m) => of_measures(m),
+        E::Redundancy(r) => of_redundancy(r),
+        E::Maps(m) => of_maps(m),
+        _ => Class::InvalidInput,
+    }
+}
+
 /// The Python exception of `class` with `message`.
 pub fn raise(class: Class, message: String) -> PyErr {
     Python::attach(|py| {
@@ -244,6 +269,8 @@ from_error! {
     FailuresError => of_failures,
     MeasuresError => of_measures,
     RedundancyError => of_redundancy,
+    MapsError => of_maps,
+    faultline::Error => of_facade,
 }
 
 /// The result type of the Rust side of a binding (converted to a Python exception at the edge).

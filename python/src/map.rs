@@ -7,28 +7,14 @@
 
 use std::path::PathBuf;
 
-use faultline_maps::{
-    merge, read_csv_from, read_map as read_map_file, write_csv, write_map, Grid, MapError as RustMapError,
-    MapTable,
-};
-use faultline_redundancy::TaskKind;
+use faultline::mapping;
+use faultline_maps::{write_csv, write_map, Grid, MapTable};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 
 use crate::convert::{array1, array2};
-use crate::errors::{Class, Error};
-use crate::robot::CostSpec;
-
-impl From<RustMapError> for Error {
-    fn from(e: RustMapError) -> Self {
-        let class = match &e {
-            RustMapError::Redundancy(r) => crate::errors::of_redundancy(r),
-            _ => Class::Map,
-        };
-        Error { class, message: e.to_string() }
-    }
-}
+use crate::errors::Error;
 
 /// A workspace map: for every grid position (with one tool orientation), whether the pose
 /// is reachable inside the limits and the best and worst failure cost over every
@@ -38,41 +24,6 @@ impl From<RustMapError> for Error {
 pub struct Map {
     /// The table.
     pub table: MapTable,
-}
-
-/// The text `faultline map` records as a map's cost (shards merge only when it agrees).
-pub fn cost_text(spec: &CostSpec<'_>) -> Result<String, Error> {
-    let describe = match (spec.joint, spec.link) {
-        (None, None) => "Σ_i δ̂_i".to_string(),
-        (Some(j), None) => format!("δ̂_{j}"),
-        (None, Some(k)) => format!("Σ_i o_i(Ω_{k})"),
-        (Some(j), Some(k)) => format!("o_{j}(Ω_{k})"),
-    };
-    // The CLI prints its clap enums' names; these are the same words.
-    let capital = |s: &str| {
-        let mut c = s.chars();
-        c.next().map(|f| f.to_uppercase().collect::<String>() + c.as_str()).unwrap_or_default()
-    };
-    let phi = crate::convert::phi(spec.phi)?;
-    let weighting = crate::convert::weighting(spec.weighting)?;
-    let policy = crate::convert::mesh_policy(spec.mesh_policy)?;
-    Ok(format!(
-        "{describe} failure={} phi={} weighting={} mesh-policy={}",
-        spec.failure,
-        phi.as_str(),
-        capital(weighting.as_str()),
-        capital(policy.as_str())
-    ))
-}
-
-/// The task kind of its name.
-pub fn task_kind(task: &str) -> Result<TaskKind, Error> {
-    match task {
-        "pose" => Ok(TaskKind::Pose),
-        "position" => Ok(TaskKind::Position),
-        "plane" => Ok(TaskKind::Plane),
-        other => Err(Error::invalid(format!("task '{other}': expected pose, position or plane"))),
-    }
 }
 
 /// A table's columns as numpy arrays (NaN where a row has no value).
@@ -155,7 +106,7 @@ impl Map {
     /// A map from its CSV text (`to_csv`).
     #[staticmethod]
     fn from_csv(text: &str) -> PyResult<Map> {
-        let table = read_csv_from(text.as_bytes(), "the CSV text").map_err(Error::from)?;
+        let table = mapping::read_csv(text, "the CSV text").map_err(Error::from)?;
         Ok(Map { table })
     }
 
@@ -185,7 +136,7 @@ impl Map {
 /// `faultline map-merge` or `Map.write`.
 #[pyfunction]
 fn read_map(py: Python<'_>, path: PathBuf) -> PyResult<Map> {
-    let table = py.detach(|| read_map_file(&path)).map_err(Error::from)?;
+    let table = py.detach(|| mapping::read(&path)).map_err(Error::from)?;
     Ok(Map { table })
 }
 
@@ -195,7 +146,7 @@ fn read_map(py: Python<'_>, path: PathBuf) -> PyResult<Map> {
 fn merge_maps(shards: Vec<PyRef<'_, Map>>) -> PyResult<Map> {
     let named: Vec<(String, MapTable)> =
         shards.iter().map(|m| (format!("shard {}", m.table.meta.shard), m.table.clone())).collect();
-    Ok(Map { table: merge(&named).map_err(Error::from)? })
+    Ok(Map { table: mapping::merge(named).map_err(Error::from)? })
 }
 
 /// The number of points of a grid text (`X0:X1:NX,Y0:Y1:NY,Z0:Z1:NZ`).

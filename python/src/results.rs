@@ -1,7 +1,13 @@
-//! The result objects: read-only attributes holding numpy arrays (base frame, SI units).
+//! The result objects: read-only attributes holding numpy arrays (base frame, SI units),
+//! each made from the application layer's value of the same name.
 
+use faultline::resolve::{sorted_arcs, Optimized};
+use faultline::LinkObjects;
+use faultline_redundancy::LoopPoint as RustLoopPoint;
 use numpy::{PyArray1, PyArray2, PyArray3};
 use pyo3::prelude::*;
+
+use crate::convert::{array1, array2, array3, homogeneous};
 
 /// Forward kinematics at q (base frame; m, rad).
 #[pyclass(module = "faultline", frozen, get_all)]
@@ -18,6 +24,28 @@ pub struct Frames {
     pub tool_pose: Py<PyArray2<f64>>,
     /// The tool Jacobian (6×n): rows linear velocity (m/s) then angular (rad/s) per q̇.
     pub jacobian: Py<PyArray2<f64>>,
+}
+
+impl Frames {
+    /// The arrays of `f`, forward kinematics at `q`.
+    pub fn new(py: Python<'_>, q: Vec<f64>, f: &faultline_kinematics::Frames) -> PyResult<Frames> {
+        let n = f.axes.len();
+        let links = f.link_poses.len();
+        let poses: Vec<f64> = f.link_poses.iter().flat_map(homogeneous).collect();
+        let jac = f.tool_jacobian();
+        let jac: Vec<f64> =
+            (0..6).flat_map(|r| (0..n).map(move |c| (r, c))).map(|(r, c)| jac[(r, c)]).collect();
+        let points = f.axes.iter().flat_map(|a| [a.point.x, a.point.y, a.point.z]).collect();
+        let directions = f.axes.iter().flat_map(|a| [a.direction.x, a.direction.y, a.direction.z]).collect();
+        Ok(Frames {
+            q: array1(py, q),
+            axis_points: array2(py, points, n, 3)?,
+            axis_directions: array2(py, directions, n, 3)?,
+            link_poses: array3(py, poses, links, 4, 4)?,
+            tool_pose: array2(py, homogeneous(&f.tool_pose).to_vec(), 4, 4)?,
+            jacobian: array2(py, jac, 6, n)?,
+        })
+    }
 }
 
 #[pymethods]
@@ -40,6 +68,23 @@ pub struct Moments {
     pub weighting: &'static str,
     /// What the loader decided (hulls of open meshes, shapes used), as sentences.
     pub notes: Vec<String>,
+}
+
+impl Moments {
+    /// The arrays of `objects`, made with `weighting`.
+    pub fn new(py: Python<'_>, objects: &LinkObjects, weighting: &'static str) -> PyResult<Moments> {
+        let m = &objects.moments;
+        let count = m.len();
+        let inertia =
+            m.iter().flat_map(|x| (0..3).flat_map(move |r| (0..3).map(move |c| x.inertia[(r, c)]))).collect();
+        Ok(Moments {
+            mass: array1(py, m.iter().map(|x| x.m).collect()),
+            first: array2(py, m.iter().flat_map(|x| [x.h.x, x.h.y, x.h.z]).collect(), count, 3)?,
+            inertia: array3(py, inertia, count, 3, 3)?,
+            weighting,
+            notes: objects.notices.iter().map(ToString::to_string).collect(),
+        })
+    }
 }
 
 #[pymethods]
@@ -126,6 +171,33 @@ pub struct Optimum {
     pub extended_outcome: Option<&'static str>,
 }
 
+impl Optimum {
+    /// The attributes of `o`, found in `direction` with `method` for a `task` task.
+    pub fn new(
+        py: Python<'_>,
+        direction: &'static str,
+        method: &'static str,
+        task: &'static str,
+        o: Optimized,
+    ) -> Self {
+        Optimum {
+            direction,
+            method: method.to_string(),
+            task,
+            start_q: array1(py, o.start_q),
+            q: array1(py, o.q),
+            start_cost: o.start_cost,
+            cost: o.cost,
+            task_error: o.task_error,
+            projected_gradient_norm: o.projected_gradient_norm,
+            iterations: o.iterations,
+            stop: o.stop,
+            active_limits: o.active_limits,
+            extended_outcome: o.extended_outcome,
+        }
+    }
+}
+
 #[pymethods]
 impl Optimum {
     fn __repr__(&self) -> String {
@@ -149,6 +221,20 @@ pub struct LoopPoint {
     pub at_limit: bool,
     /// Its arc-length position along the loop (rad).
     pub arc: f64,
+}
+
+impl LoopPoint {
+    /// The point `p` as a Python object.
+    pub fn new(py: Python<'_>, p: &RustLoopPoint) -> PyResult<Py<LoopPoint>> {
+        let point = LoopPoint {
+            q: array1(py, p.q.clone()),
+            cost: p.value,
+            loop_index: p.loop_index,
+            at_limit: p.at_limit,
+            arc: p.arc,
+        };
+        Py::new(py, point)
+    }
 }
 
 #[pymethods]
@@ -202,6 +288,43 @@ pub struct SelfMotion {
     pub local_maxima: Vec<Py<LoopPoint>>,
     /// The cost at the start projected onto the task.
     pub start_cost: f64,
+}
+
+impl SelfMotion {
+    /// The loops and extrema of `s` for an `n`-joint chain.
+    pub fn new(py: Python<'_>, s: &faultline::resolve::SelfMotion, n: usize) -> PyResult<SelfMotion> {
+        let analyses = &s.extrema.loops;
+        let point = |p: &RustLoopPoint| LoopPoint::new(py, p);
+        let mut loops = Vec::with_capacity(analyses.len());
+        for a in analyses {
+            let arcs = sorted_arcs(a);
+            let count = a.trace.points.len();
+            let l = Loop {
+                closed: a.trace.closed,
+                length: a.trace.length,
+                feasible_fraction: a.feasible_fraction,
+                points: array2(py, a.trace.points.concat(), count, n)?,
+                arc_positions: array1(py, a.trace.arc.clone()),
+                arcs: array2(py, arcs.concat(), arcs.len(), 2)?,
+                winding: a.trace.winding.clone(),
+            };
+            loops.push(Py::new(py, l)?);
+        }
+        Ok(SelfMotion {
+            loops,
+            worst: s.extrema.worst.as_ref().map(point).transpose()?,
+            best: s.extrema.best.as_ref().map(point).transpose()?,
+            local_minima: analyses
+                .iter()
+                .flat_map(|a| a.local_minima.iter().map(point))
+                .collect::<PyResult<_>>()?,
+            local_maxima: analyses
+                .iter()
+                .flat_map(|a| a.local_maxima.iter().map(point))
+                .collect::<PyResult<_>>()?,
+            start_cost: s.start_cost,
+        })
+    }
 }
 
 #[pymethods]

@@ -3,7 +3,9 @@
 //! free-swinging joint comes to rest.
 
 use faultline_composite::JointErrors;
-use faultline_failures::{joint_index, FreeSwinging, Status, Workspace as FailureWorkspace};
+use faultline_failures::{
+    joint_index, FreeSwinging, FreeSwingingScratch, Status, Workspace as FailureWorkspace,
+};
 use faultline_kinematics::{Frames, Robot};
 use faultline_measures::{multi_object_gradients, object_gradients, Measures, Workspace};
 use faultline_moments::Notice;
@@ -102,5 +104,6 @@ pub fn settle(robot: &Robot, q: &[f64], joint: usize) -> Result<Settled> {
     let status = ws.status_of(index)?;
     let mut settled_q = q.to_vec();
     settled_q[index] += joint_error;
-    Ok(Settled { joint, joint_error, gradient, status, gravity_load: ws.gravity_load[index], settled_q })
+    let gravity_load = FreeSwingingScratch::of(&ws).map_or(0.0, |s| s.gravity_load[index]);
+    Ok(Settled { joint, joint_error, gradient, status, gravity_load, settled_q })
 }

@@ -66,25 +66,44 @@ pub enum Error {
     },
     /// A kinematics error (robot file, configuration, IK).
     #[error(transparent)]
-    Kinematics(#[from] KinematicsError),
+    Kinematics(Box<KinematicsError>),
     /// A moments error (meshes, primitives, names of weightings and policies).
     #[error(transparent)]
-    Moments(#[from] MomentsError),
+    Moments(Box<MomentsError>),
     /// Inputs of the wrong shape handed to a layer.
     #[error(transparent)]
     Input(#[from] InputError),
     /// A failures error (failure specs, models).
     #[error(transparent)]
-    Failures(#[from] FailuresError),
+    Failures(Box<FailuresError>),
     /// A measures error (φ names, non-finite results).
     #[error(transparent)]
     Measures(#[from] MeasuresError),
     /// A redundancy error (tasks, resolvers, self-motion).
     #[error(transparent)]
-    Redundancy(#[from] RedundancyError),
+    Redundancy(Box<RedundancyError>),
     /// A maps error (grids, shards, map files, merges).
     #[error(transparent)]
-    Maps(#[from] MapError),
+    Maps(Box<MapError>),
+}
+
+/// The layers' errors are boxed (each is over 100 bytes; a `Result` stays small).
+macro_rules! boxed_from {
+    ($($t:ty => $v:ident),* $(,)?) => {$(
+        impl From<$t> for Error {
+            fn from(e: $t) -> Self {
+                Error::$v(Box::new(e))
+            }
+        }
+    )*};
+}
+
+boxed_from! {
+    KinematicsError => Kinematics,
+    MomentsError => Moments,
+    FailuresError => Failures,
+    RedundancyError => Redundancy,
+    MapError => Maps,
 }
 
 /// The application layer's result type.

@@ -44,8 +44,16 @@ impl MapSpec {
         // One cost per worker; the link moments are computed once (the model's cache).
         let make_cost = || self.cost.build(model).map_err(|e| MapError::Cost { message: e.to_string() });
         let indices = self.shard.indices(self.grid.len());
-        let rows =
-            map_points(model.chain(), &self.grid, &self.rotation, self.task, make_cost, indices, &self.options, progress)?;
+        let rows = map_points(
+            model.chain(),
+            &self.grid,
+            &self.rotation,
+            self.task,
+            make_cost,
+            indices,
+            &self.options,
+            progress,
+        )?;
         Ok(MapTable { meta: self.meta(model), rows })
     }
 }
@@ -72,4 +80,3 @@ pub fn merge(shards: Vec<(String, MapTable)>) -> Result<MapTable> {
     let shards: Vec<(String, MapTable)> = shards.into_iter().map(|(name, t)| (name, upgrade(t))).collect();
     Ok(faultline_maps::merge(&shards)?)
 }
-

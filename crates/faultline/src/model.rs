@@ -22,7 +22,11 @@ pub struct LinkObjects {
 impl LinkObjects {
     /// The notices about the links a measure reads: link `link` alone, or links 1..n (the
     /// base, never moved, does not enter a measure).
-    pub fn notices_of<'a>(&'a self, chain: &'a Chain, link: Option<usize>) -> impl Iterator<Item = &'a Notice> {
+    pub fn notices_of<'a>(
+        &'a self,
+        chain: &'a Chain,
+        link: Option<usize>,
+    ) -> impl Iterator<Item = &'a Notice> {
         let measured: Vec<&str> = match link {
             Some(k) => chain.bodies.get(k).map(|b| b.name.as_str()).into_iter().collect(),
             None => chain.bodies.iter().skip(1).map(|b| b.name.as_str()).collect(),

@@ -19,7 +19,9 @@ pub fn direction(name: &str) -> Result<Direction> {
     match name {
         "best" => Ok(Direction::Best),
         "worst" => Ok(Direction::Worst),
-        other => Err(Error::UnknownName { what: "direction", name: other.to_string(), expected: "best or worst" }),
+        other => {
+            Err(Error::UnknownName { what: "direction", name: other.to_string(), expected: "best or worst" })
+        }
     }
 }
 
@@ -96,7 +98,8 @@ pub fn optimize(
     direction: Direction,
     method: OptimizeMethod,
 ) -> Result<Optimized> {
-    let opt = gradient_projection(chain, task, cost, start, &GpOptions { direction, ..GpOptions::default() })?;
+    let opt =
+        gradient_projection(chain, task, cost, start, &GpOptions { direction, ..GpOptions::default() })?;
     let (q, cost_value, iterations, stop, pnorm, extended_outcome) = match method {
         OptimizeMethod::ExtendedJacobian => {
             let p = polish_extended(chain, task, cost, &opt, &NewtonOptions::default())?;
@@ -144,7 +147,8 @@ pub fn self_motion(
     all_loops: bool,
 ) -> Result<SelfMotion> {
     let trace = TraceOptions::default();
-    let (projected, loops) = loops_from(chain, task, start, all_loops, &trace, &LoopSearchOptions::default())?;
+    let (projected, loops) =
+        loops_from(chain, task, start, all_loops, &trace, &LoopSearchOptions::default())?;
     let start_cost = cost.checked_value(&Frames::at(chain, &projected)?)?;
     let options = ExtremaOptions { trace, ..ExtremaOptions::default() };
     let mut extrema = self_motion_extrema(chain, loops, cost, &options)?;

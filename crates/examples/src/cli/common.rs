@@ -2,10 +2,11 @@
 
 use std::path::PathBuf;
 
+use faultline::{Model, Orientation};
 use faultline_kinematics::{LoadOptions, Robot};
 use faultline_measures::PhiKind;
 use faultline_moments::{MeshPolicy, Weighting};
-use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion};
+use nalgebra::Isometry3;
 
 /// The error type of the commands: any library error, shown as one line.
 pub type CliResult<T> = Result<T, Box<dyn std::error::Error>>;
@@ -196,6 +197,15 @@ pub struct PoseArgs {
 }
 
 impl PoseArgs {
+    /// The orientation of `--rpy` or `--rotation` (free when neither is given).
+    pub fn orientation(&self) -> CliResult<Orientation> {
+        Ok(match (&self.rpy, &self.rotation) {
+            (Some(rpy), _) => Orientation::Rpy(fixed("rpy", rpy)?),
+            (None, Some(m)) => Orientation::Matrix(fixed("rotation", m)?),
+            (None, None) => Orientation::Free,
+        })
+    }
+
     /// The target pose (identity rotation with `--position-only`), or `None` when no
     /// `--xyz` was given; a bad list, a non-rotation or a missing orientation is a
     /// [`CliError`].
@@ -203,24 +213,37 @@ impl PoseArgs {
         let Some(xyz) = &self.xyz else {
             return Ok(None);
         };
-        let p = numbers("xyz", xyz, 3)?;
-        let rotation = match (&self.rpy, &self.rotation) {
-            (Some(rpy), _) => {
-                let r = numbers("rpy", rpy, 3)?;
-                UnitQuaternion::from_euler_angles(r[0], r[1], r[2])
-            }
-            (None, Some(m)) => {
-                let m = Matrix3::from_row_slice(&numbers("rotation", m, 9)?);
-                if (m.transpose() * m - Matrix3::identity()).norm() > 1e-6 || m.determinant() < 0.0 {
-                    return Err(CliError::NotARotation.into());
-                }
-                UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(m))
-            }
-            (None, None) if self.position_only => UnitQuaternion::identity(),
-            (None, None) => return Err(CliError::NoOrientation.into()),
-        };
-        Ok(Some(Isometry3::from_parts(Translation3::new(p[0], p[1], p[2]), rotation)))
+        let p = fixed("xyz", xyz)?;
+        let orientation = self.orientation()?;
+        if !orientation.is_given() && !self.position_only {
+            return Err(CliError::NoOrientation.into());
+        }
+        Ok(Some(faultline::task::pose(p, &orientation).map_err(flagged)?))
     }
+}
+
+/// A facade error as the command line says it: a link, joint or target value names its flag.
+pub fn flagged(e: faultline::Error) -> Box<dyn std::error::Error> {
+    use faultline::Error as E;
+    match e {
+        E::NoSuchLink { link, n } => CliError::NoSuchLink { link, n }.into(),
+        E::NoSuchJoint { joint, n } => CliError::NoSuchJoint { joint, n }.into(),
+        E::NotARotation => CliError::NotARotation.into(),
+        E::PoseTaskNeedsOrientation => CliError::NoOrientation.into(),
+        E::OrientationWithoutPosition => CliError::NoTarget.into(),
+        E::NotFinite { what, value } => {
+            CliError::NotFinite { flag: if what == "position" { "xyz" } else { what }, value }.into()
+        }
+        other => other.into(),
+    }
+}
+
+/// `N` finite comma-separated numbers from `--flag`'s text.
+pub fn fixed<const N: usize>(flag: &'static str, text: &str) -> CliResult<[f64; N]> {
+    let v = numbers(flag, text, N)?;
+    let mut out = [0.0; N];
+    out.copy_from_slice(&v);
+    Ok(out)
 }
 
 /// `n` finite comma-separated numbers from `--flag`'s text.
@@ -266,6 +289,11 @@ impl RobotArgs {
             package_paths: self.package_path.clone(),
         };
         Ok(Robot::load(&self.robot, &options)?)
+    }
+
+    /// Loads the robot as a [`Model`] (its link objects computed when first asked for).
+    pub fn model(&self) -> CliResult<Model> {
+        Ok(Model::new(self.load()?))
     }
 }
 

@@ -1,13 +1,11 @@
 //! Arguments shared by the redundancy commands (`optimize`, `self-motion`, `track`): the
 //! task the hand keeps and the failure cost the self-motion moves.
 
-use faultline_failures::parse_failure;
+use faultline::{CostSpec, MeasureSpec, Model, TaskSpec};
 use faultline_kinematics::Robot;
-use faultline_moments::{link_moments, Moments};
-use faultline_redundancy::{CostMeasure, FailureCost, Task, TaskKind};
-use nalgebra::{Isometry3, Translation3, UnitQuaternion};
+use faultline_redundancy::{FailureCost, Task, TaskKind};
 
-use super::common::{numbers, CliError, CliResult, MeshPolicyArg, PhiArg, PoseArgs, WeightingArg};
+use super::common::{fixed, flagged, CliError, CliResult, MeshPolicyArg, PhiArg, PoseArgs, WeightingArg};
 
 /// What the hand keeps, as the command line names it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
@@ -49,24 +47,12 @@ impl TaskArgs {
     pub fn task(&self, robot: &Robot, q: &[f64]) -> CliResult<Task> {
         let kind = self.task.kind();
         let t = &self.target;
-        if t.xyz.is_none() {
-            if t.rpy.is_some() || t.rotation.is_some() {
-                return Err(CliError::NoTarget.into());
-            }
-            return Ok(Task::at(kind, &robot.chain, q)?);
+        if t.xyz.is_some() && kind == TaskKind::Pose && t.position_only {
+            return Err(CliError::PoseTaskNeedsOrientation.into());
         }
-        let target = match kind {
-            TaskKind::Pose if t.position_only => return Err(CliError::PoseTaskNeedsOrientation.into()),
-            TaskKind::Pose => t.pose()?.ok_or(CliError::NoTarget)?,
-            TaskKind::Position | TaskKind::Plane => match (&t.rpy, &t.rotation) {
-                (None, None) => {
-                    let p = numbers("xyz", t.xyz.as_deref().unwrap_or_default(), 3)?;
-                    Isometry3::from_parts(Translation3::new(p[0], p[1], p[2]), UnitQuaternion::identity())
-                }
-                _ => t.pose()?.ok_or(CliError::NoTarget)?,
-            },
-        };
-        Ok(Task::new(kind, target))
+        let position = t.xyz.as_deref().map(|xyz| fixed("xyz", xyz)).transpose()?;
+        let spec = TaskSpec { kind, position, orientation: t.orientation()? };
+        spec.task(&robot.chain, q).map_err(flagged)
     }
 }
 
@@ -95,45 +81,27 @@ pub struct CostArgs {
 }
 
 impl CostArgs {
-    /// The cost criterion for `robot`, or a typed error (bad spec, link or joint number).
-    pub fn cost(&self, robot: &Robot) -> CliResult<FailureCost> {
-        let moments = self.moments(robot)?;
-        self.cost_with(robot, moments)
+    /// The cost these arguments name.
+    pub fn spec(&self) -> CostSpec {
+        CostSpec {
+            measure: MeasureSpec {
+                failure: self.failure.clone(),
+                phi: self.phi.kind(),
+                weighting: self.weighting.weighting(),
+                mesh_policy: self.mesh_policy.policy(),
+                link: self.link,
+            },
+            joint: self.joint,
+        }
     }
 
-    /// The link objects' moments the cost uses (the slow part of [`CostArgs::cost`]: meshes
-    /// are read and integrated), to build many costs with [`CostArgs::cost_with`].
-    pub fn moments(&self, robot: &Robot) -> CliResult<Vec<Moments>> {
-        let (moments, _notices) =
-            link_moments(&robot.chain, self.weighting.weighting(), self.mesh_policy.policy())?;
-        Ok(moments)
-    }
-
-    /// [`CostArgs::cost`] with the moments given ([`CostArgs::moments`]).
-    pub fn cost_with(&self, robot: &Robot, moments: Vec<Moments>) -> CliResult<FailureCost> {
-        let chain = &robot.chain;
-        let n = chain.dof();
-        let measure = match self.link {
-            None => CostMeasure::AllLinks,
-            Some(k) if (1..=n).contains(&k) => CostMeasure::Object { link: k },
-            Some(link) => return Err(CliError::NoSuchLink { link, n }.into()),
-        };
-        let model = parse_failure(&self.failure, robot)?;
-        let phi = self.phi.kind();
-        Ok(match self.joint {
-            None => FailureCost::sum(model, phi, moments, measure)?,
-            Some(j) if (1..=n).contains(&j) => FailureCost::single(model, phi, moments, measure, j - 1)?,
-            Some(joint) => return Err(CliError::NoSuchJoint { joint, n }.into()),
-        })
+    /// The cost criterion for `model`, or a typed error (bad spec, link or joint number).
+    pub fn cost(&self, model: &Model) -> CliResult<FailureCost> {
+        self.spec().build(model).map_err(flagged)
     }
 
     /// The cost in words, for tables: `Σ_i δ̂_i`, `δ̂_5`, `Σ_i o_i(Ω_7)`, `o_5(Ω_7)`.
     pub fn describe(&self) -> String {
-        match (self.joint, self.link) {
-            (None, None) => "Σ_i δ̂_i".into(),
-            (Some(j), None) => format!("δ̂_{j}"),
-            (None, Some(k)) => format!("Σ_i o_i(Ω_{k})"),
-            (Some(j), Some(k)) => format!("o_{j}(Ω_{k})"),
-        }
+        self.spec().describe()
     }
 }

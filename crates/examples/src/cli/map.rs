@@ -7,15 +7,14 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::time::Instant;
 
-use faultline_maps::{
-    map_points, merge, read_map, write_map, Grid, MapError, MapMeta, MapOptions, MapTable, Shard,
-};
+use faultline::mapping::{self, MapSpec};
+use faultline_maps::{write_map, Grid, MapOptions, Shard};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use nalgebra::UnitQuaternion;
 use plotters::prelude::*;
 use serde::Serialize;
 
-use super::common::{CliError, CliResult, PoseArgs, RobotArgs};
+use super::common::{flagged, CliError, CliResult, PoseArgs, RobotArgs};
 use super::cost::{CostArgs, TaskArg};
 
 /// Arguments of `faultline map`.
@@ -88,31 +87,13 @@ fn plot_error(path: &str, problem: String) -> CliError {
 }
 
 fn rotation_of(args: &MapArgs) -> CliResult<UnitQuaternion<f64>> {
-    if args.rpy.is_none() && args.rotation.is_none() {
-        return match args.task {
-            TaskArg::Pose => Err(CliError::NoOrientation.into()),
-            _ => Ok(UnitQuaternion::identity()),
-        };
+    let pose =
+        PoseArgs { xyz: None, rpy: args.rpy.clone(), rotation: args.rotation.clone(), position_only: false };
+    let orientation = pose.orientation()?;
+    if !orientation.is_given() && args.task == TaskArg::Pose {
+        return Err(CliError::NoOrientation.into());
     }
-    let pose = PoseArgs {
-        xyz: Some("0,0,0".into()),
-        rpy: args.rpy.clone(),
-        rotation: args.rotation.clone(),
-        position_only: false,
-    };
-    Ok(pose.pose()?.ok_or(CliError::NoOrientation)?.rotation)
-}
-
-/// The cost's description in a map's settings (shards of different costs do not merge).
-fn cost_text(c: &CostArgs) -> String {
-    format!(
-        "{} failure={} phi={} weighting={:?} mesh-policy={:?}",
-        c.describe(),
-        c.failure,
-        c.phi.kind().as_str(),
-        c.weighting,
-        c.mesh_policy
-    )
+    orientation.rotation().map_err(flagged)
 }
 
 /// Computes `faultline map` and writes its file; `progress` draws a bar on stderr.
@@ -124,18 +105,14 @@ pub fn compute(args: &MapArgs, progress: bool) -> CliResult<MapOut> {
     };
     faultline_maps::Format::of(&args.out)?;
     let rotation = rotation_of(args)?;
-    let robot = args.robot.load()?;
-    let chain = &robot.chain;
-    let moments = args.cost.moments(&robot)?;
-    let make_cost = || {
-        args.cost.cost_with(&robot, moments.clone()).map_err(|e| MapError::Cost { message: e.to_string() })
-    };
+    let model = args.robot.model()?;
     let options = MapOptions {
         starts: args.starts,
         ik_restarts: args.ik_restarts,
         seed: args.seed,
         ..MapOptions::default()
     };
+    let spec = MapSpec { grid, rotation, task: args.task.kind(), cost: args.cost.spec(), shard, options };
     let indices = shard.indices(grid.len());
     let bar = if progress {
         ProgressBar::with_draw_target(Some(indices.len() as u64), ProgressDrawTarget::stderr())
@@ -145,14 +122,10 @@ pub fn compute(args: &MapArgs, progress: bool) -> CliResult<MapOut> {
     if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} points  {elapsed} (eta {eta})") {
         bar.set_style(style);
     }
-    let kind = args.task.kind();
     let started = Instant::now();
-    let tick = || bar.inc(1);
-    let rows = map_points(chain, &grid, &rotation, kind, make_cost, indices.clone(), &options, &tick)?;
+    let table = spec.compute(&model, &|| bar.inc(1)).map_err(flagged)?;
     let seconds = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
-    let meta = MapMeta::new(chain, &grid, &rotation, kind, &cost_text(&args.cost), &options, shard);
-    let table = MapTable { meta, rows };
     write_map(&table, &args.out)?;
     let points = table.rows.len();
     Ok(MapOut {
@@ -236,12 +209,13 @@ pub fn run_merge(args: &MapMergeArgs) -> CliResult<String> {
     faultline_maps::Format::of(&args.out)?;
     let mut tables = Vec::with_capacity(args.shards.len());
     for p in &args.shards {
-        tables.push((p.display().to_string(), read_map(p)?));
+        tables.push((p.display().to_string(), mapping::read(p)?));
     }
-    let merged = merge(&tables)?;
+    let shards = tables.len();
+    let merged = mapping::merge(tables)?;
     write_map(&merged, &args.out)?;
     let out = MergeOut {
-        shards: tables.len(),
+        shards,
         points: merged.rows.len(),
         reachable: merged.rows.iter().filter(|r| r.reachable).count(),
         out: args.out.display().to_string(),
@@ -294,7 +268,7 @@ pub fn run_plot(args: &MapPlotArgs) -> CliResult<String> {
     if !args.z.is_finite() {
         return Err(CliError::NotFinite { flag: "z", value: args.z }.into());
     }
-    let table = read_map(&args.map)?;
+    let table = mapping::read(&args.map)?;
     let g = table.meta.grid;
     let iz = (0..g.z.count)
         .min_by(|&a, &b| (g.z.value(a) - args.z).abs().total_cmp(&(g.z.value(b) - args.z).abs()))

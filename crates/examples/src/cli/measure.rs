@@ -3,14 +3,10 @@
 
 use std::fmt::Write;
 
-use faultline_composite::JointErrors;
-use faultline_failures::{parse_failure, Workspace as FailureWorkspace};
-use faultline_kinematics::Frames;
-use faultline_measures::{multi_object_gradients, object_gradients, Measures, Workspace};
-use faultline_moments::link_moments;
+use faultline::{analysis, MeasureSpec};
 use serde::Serialize;
 
-use super::common::{CliError, CliResult, MeshPolicyArg, PhiArg, RobotArgs, WeightingArg};
+use super::common::{flagged, CliResult, MeshPolicyArg, PhiArg, RobotArgs, WeightingArg};
 use super::format;
 
 /// Arguments of `faultline measure`.
@@ -84,54 +80,32 @@ pub struct MeasureOut {
 
 /// Computes `faultline measure`'s report.
 pub fn compute(args: &MeasureArgs) -> CliResult<MeasureOut> {
-    let robot = args.robot.load()?;
-    let chain = &robot.chain;
-    let n = chain.dof();
-    let q = robot.parse_q(&args.q)?;
-    let weighting = args.weighting.weighting();
-    let (moments, notices) = link_moments(chain, weighting, args.mesh_policy.policy())?;
-    let model = parse_failure(&args.failure, &robot)?;
-    let frames = Frames::at(chain, &q)?;
-    let mut failure_ws = FailureWorkspace::new(n);
-    let mut errors = JointErrors::zeros(n);
-    model.evaluate(&frames, &mut failure_ws, &mut errors)?;
-    let mut ws = Workspace::new(n);
-    let mut out = Measures::new(n);
-    let phi = args.phi.kind().phi();
-    match args.link {
-        None => multi_object_gradients(&frames, &moments, phi, &errors, &mut ws, &mut out)?,
-        Some(k) if (1..=n).contains(&k) => {
-            object_gradients(&frames, k, &moments[k], phi, &errors, &mut ws, &mut out)?
-        }
-        Some(link) => return Err(CliError::NoSuchLink { link, n }.into()),
-    }
+    let model = args.robot.model()?;
+    let chain = model.chain();
+    let q = model.robot.parse_q(&args.q)?;
+    let spec = MeasureSpec {
+        failure: args.failure.clone(),
+        phi: args.phi.kind(),
+        weighting: args.weighting.weighting(),
+        mesh_policy: args.mesh_policy.policy(),
+        link: args.link,
+    };
+    let r = analysis::measure(&model, &q, &spec).map_err(flagged)?;
     // Only the notices of the links measured: the base (never moved) and, with --link K,
     // the other links do not enter the numbers.
-    let measured: Vec<&str> = match args.link {
-        Some(k) => vec![chain.bodies[k].name.as_str()],
-        None => chain.bodies[1..].iter().map(|b| b.name.as_str()).collect(),
-    };
-    let notes = chain
-        .notices
-        .iter()
-        .map(ToString::to_string)
-        .chain(
-            notices
-                .iter()
-                .filter(|n| n.link().is_some_and(|l| measured.contains(&l)))
-                .map(ToString::to_string),
-        )
-        .collect();
+    let notes =
+        chain.notices.iter().map(ToString::to_string).chain(r.notices.iter().map(ToString::to_string));
+    let (errors, out) = (&r.failure.errors, &r.measures);
     Ok(MeasureOut {
         robot: chain.name.clone(),
-        phi: args.phi.kind().as_str(),
+        phi: spec.phi.as_str(),
         failure: args.failure.clone(),
-        weighting: weighting.as_str(),
+        weighting: spec.weighting.as_str(),
         link: args.link,
-        joints: (0..n)
+        joints: (0..chain.dof())
             .map(|i| JointOut {
                 joint: i + 1,
-                status: failure_ws.status[i].as_str(),
+                status: r.failure.statuses[i].as_str(),
                 joint_error: errors.value[i],
                 measure: out.value[i],
                 gradient: out.gradient_row(i).to_vec(),
@@ -139,7 +113,7 @@ pub fn compute(args: &MeasureArgs) -> CliResult<MeasureOut> {
             .collect(),
         total: out.value.iter().sum(),
         q,
-        notes,
+        notes: notes.collect(),
     })
 }
 

@@ -6,10 +6,8 @@ use std::fmt::Write;
 use std::io::IsTerminal;
 use std::time::Duration;
 
-use faultline_kinematics::Frames;
-use faultline_redundancy::{
-    loops_from, self_motion_extrema, ExtremaOptions, LoopPoint, LoopSearchOptions, TraceOptions,
-};
+use faultline::resolve::{self, SelfMotion};
+use faultline_redundancy::LoopPoint;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
 
@@ -126,26 +124,20 @@ fn spinner(enabled: bool) -> ProgressBar {
 
 /// Computes `faultline self-motion`'s report; `progress` shows a spinner on stderr after a second.
 pub fn compute(args: &SelfMotionArgs, progress: bool) -> CliResult<SelfMotionOut> {
-    let robot = args.robot.load()?;
-    let chain = &robot.chain;
-    let start = robot.parse_q(&args.q)?;
-    let task = args.task.task(&robot, &start)?;
-    let cost = args.cost.cost(&robot)?;
+    let model = args.robot.model()?;
+    let chain = model.chain();
+    let start = model.robot.parse_q(&args.q)?;
+    let task = args.task.task(&model.robot, &start)?;
+    let cost = args.cost.cost(&model)?;
     let bar = spinner(progress);
-    let trace = TraceOptions::default();
     bar.set_message(if args.all_loops {
         "searching every loop (multi-start IK) and analysing them"
     } else {
         "tracing and analysing the loop through START"
     });
-    let (projected, loops) =
-        loops_from(chain, &task, &start, args.all_loops, &trace, &LoopSearchOptions::default())?;
-    let start_cost = cost.checked_value(&Frames::at(chain, &projected)?)?;
-    let options = ExtremaOptions { trace, ..ExtremaOptions::default() };
-    let mut extrema = self_motion_extrema(chain, loops, &cost, &options)?;
+    let SelfMotion { extrema, start_cost, .. } =
+        resolve::self_motion(chain, &task, &cost, &start, args.all_loops)?;
     bar.finish_and_clear();
-    // START is on its loop and inside the limits: a candidate too
-    extrema.include(&LoopPoint::start(projected.clone(), start_cost));
     let analyses = &extrema.loops;
     let worst = extrema.worst.as_ref().map(PointOut::from);
     let best = extrema.best.as_ref().map(PointOut::from);
@@ -160,11 +152,7 @@ pub fn compute(args: &SelfMotionArgs, progress: bool) -> CliResult<SelfMotionOut
                 length: a.trace.length,
                 feasible_fraction: a.feasible_fraction,
                 points: a.trace.points.len(),
-                arcs: {
-                    let mut arcs: Vec<[f64; 2]> = a.arcs.iter().map(|r| [r.start, r.end]).collect();
-                    arcs.sort_by(|x, y| x[0].total_cmp(&y[0]));
-                    arcs
-                },
+                arcs: resolve::sorted_arcs(a),
                 winding: a.trace.winding.clone(),
             })
             .collect(),

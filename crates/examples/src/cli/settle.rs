@@ -2,8 +2,9 @@
 
 use std::fmt::Write;
 
-use faultline_failures::{joint_index, FreeSwinging, Status, Stop, Workspace};
-use faultline_kinematics::{Frames, JointKind};
+use faultline::analysis;
+use faultline_failures::{Status, Stop};
+use faultline_kinematics::JointKind;
 use serde::Serialize;
 
 use super::common::{CliResult, RobotArgs};
@@ -73,35 +74,25 @@ pub fn compute(args: &SettleArgs) -> CliResult<SettleOut> {
     let robot = args.robot.load()?;
     let chain = &robot.chain;
     let q = robot.parse_q(&args.q)?;
-    let i = args.joint;
-    let index = joint_index(i, chain.dof())?;
-    let model = FreeSwinging::from_robot(&robot)?.only(index)?;
-    let frames = Frames::at(chain, &q)?;
-    // One joint's row only: O(n) memory on any chain length.
-    let mut ws = Workspace::new(chain.dof());
-    let mut gradient = vec![0.0; chain.dof()];
-    let joint_error = model.settle_one(&frames, &mut ws, index, &mut gradient)?;
-    let status = ws.status_of(index)?;
-    let mut settled_q = q.clone();
-    settled_q[index] += joint_error;
-    let out = SettleOut {
+    let s = analysis::settle(&robot, &q, args.joint)?;
+    let index = s.joint - 1;
+    Ok(SettleOut {
         robot: chain.name.clone(),
-        joint: i,
-        joint_error,
-        gradient,
-        hit_stop: status.hit_stop(),
-        neutral: status.is_neutral(),
-        settled_q,
+        joint: s.joint,
+        joint_error: s.joint_error,
+        gradient: s.gradient,
+        hit_stop: s.status.hit_stop(),
+        neutral: s.status.is_neutral(),
+        settled_q: s.settled_q,
         detail: SettleDetail {
             name: chain.joints[index].name.clone(),
             kind: chain.joints[index].kind,
-            status,
+            status: s.status,
             gravity: [robot.gravity.x, robot.gravity.y, robot.gravity.z],
-            gravity_load: ws.gravity_load[index],
+            gravity_load: s.gravity_load,
             q,
         },
-    };
-    Ok(out)
+    })
 }
 
 /// The text of a report.

@@ -172,12 +172,12 @@ pub fn read_path(path: &Path, kind: TaskKind) -> CliResult<(Vec<f64>, Vec<Isomet
 
 /// Computes `faultline track`'s report.
 pub fn compute(args: &TrackArgs) -> CliResult<TrackOut> {
-    let robot = args.robot.load()?;
-    let chain = &robot.chain;
-    let start = robot.parse_q(&args.q)?;
+    let model = args.robot.model()?;
+    let chain = model.chain();
+    let start = model.robot.parse_q(&args.q)?;
     let kind = args.task.kind();
     let (times, poses) = read_path(&args.path, kind)?;
-    let cost = args.cost.cost(&robot)?;
+    let cost = args.cost.cost(&model)?;
     let direction = if args.worst { Direction::Worst } else { Direction::Best };
     let options = TrackOptions {
         method: args.method.method(),
