@@ -7,7 +7,8 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use faultline_composite::{JointErrors, LinkMoments};
-use faultline_kinematics::{dh_chain, Chain, DhLink, Frames, LoadOptions, Robot};
+use faultline_kinematics::rng::{random_chain, SeededRng};
+use faultline_kinematics::{Chain, Frames, LoadOptions, Robot};
 use faultline_measures::{multi_object_measures, Measures, Phi, Workspace};
 use faultline_moments::{link_moments, MeshPolicy, Moments, Weighting};
 use nalgebra::{Matrix3, Vector3};
@@ -80,29 +81,16 @@ pub fn k_arm(urdf: &Path) -> Result<k::SerialChain<f64>, Box<dyn std::error::Err
     Ok(arm)
 }
 
-/// `count` deterministic configurations inside the chain's joint limits (xorshift64,
-/// uniform in [lower, upper] per joint), the first one the Panda's home pose.
+/// `count` deterministic configurations inside the chain's joint limits (the workspace's
+/// `SeededRng`, xorshift64, uniform in [lower, upper] per joint), the first one the Panda's
+/// home pose.
 pub fn configurations(chain: &Chain, count: usize) -> Vec<Vec<f64>> {
-    let mut s = 0x9e37_79b9_7f4a_7c15u64;
-    let mut next = move || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 53) as f64
-    };
+    assert!(chain.joints.iter().all(|j| j.limits.is_some()), "the Panda's joints all have limits");
+    let mut rng = SeededRng::xorshift(0x9e37_79b9_7f4a_7c15);
     let home = vec![0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785];
     let mut out = vec![home];
     while out.len() < count {
-        out.push(
-            chain
-                .joints
-                .iter()
-                .map(|j| {
-                    let l = j.limits.expect("the Panda's joints all have limits");
-                    l.lower + (l.upper - l.lower) * next()
-                })
-                .collect(),
-        );
+        out.push(rng.q_inside(chain));
     }
     out.truncate(count);
     out
@@ -280,7 +268,8 @@ impl Ratios {
 }
 
 /// A seeded random revolute chain for the long-chain cases (`faultline-calls
-/// delta_gradients_100`, `parallel-rows`): n D-H links of about 4/n m, one unit-ish bob per
+/// delta_gradients_100`, `parallel-rows`): the workspace's random chain (`rng::random_chain`,
+/// n D-H links of about 4/n m, limits ±3 rad), one unit-ish bob per
 /// link off its joint axis, and `count` configurations in (−2.5, 2.5) rad.
 pub struct LongChain {
     /// The chain.
@@ -294,26 +283,18 @@ pub struct LongChain {
 impl LongChain {
     /// The chain of n joints (the same for a given n in every tool).
     pub fn new(n: usize, count: usize) -> Result<Self, Box<dyn std::error::Error>> {
-        let mut s = 0x9e37_79b9_7f4a_7c15u64 ^ n as u64;
-        let mut next = move || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
+        let mut rng = SeededRng::xorshift(0x9e37_79b9_7f4a_7c15 ^ n as u64);
         let scale = 4.0 / n.max(1) as f64;
-        let links: Vec<DhLink> =
-            (0..n).map(|_| DhLink::revolute(next() * scale, next() * scale, 3.0 * next())).collect();
-        let chain = dh_chain("random", &links)?;
+        let chain = random_chain(&mut rng, "random", n, scale)?;
         let inertia = Matrix3::from_diagonal(&Vector3::new(0.2, 0.3, 0.4)) * scale * scale;
         let moments: Vec<Moments> = (0..=n)
             .map(|_| {
-                let com = Vector3::new(next(), next(), next()) * scale;
-                Moments::from_inertial(1.0 + next().abs(), com, inertia)
+                let com = Vector3::new(rng.signed(), rng.signed(), rng.signed()) * scale;
+                Moments::from_inertial(1.0 + rng.signed().abs(), com, inertia)
             })
             .collect();
         let links = LinkMoments::new(moments)?;
-        let configurations = (0..count).map(|_| (0..n).map(|_| 2.5 * next()).collect()).collect();
+        let configurations = (0..count).map(|_| (0..n).map(|_| 2.5 * rng.signed()).collect()).collect();
         Ok(LongChain { chain, links, configurations })
     }
 }

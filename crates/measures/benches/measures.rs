@@ -19,7 +19,8 @@ use std::path::Path;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use faultline_composite::JointErrors;
-use faultline_kinematics::{dh_chain, load_dh_file, Chain, DhLink, Frames, JointKind};
+use faultline_kinematics::rng::{self, SeededRng};
+use faultline_kinematics::{dh_chain, load_dh_file, Chain, Frames, JointKind};
 use faultline_measures::{
     multi_object_gradients, multi_object_measures, EuclideanDistance, Measures, Phi,
     Result as MeasuresResult, Workspace,
@@ -27,31 +28,20 @@ use faultline_measures::{
 use faultline_moments::Moments;
 use nalgebra::{Matrix3, Vector3};
 
-/// A deterministic pseudo-random chain of n joints (one in five prismatic) with moments.
+/// The workspace's random D-H links (a, d in ±1 m), one in five prismatic, with moments.
 fn random_chain(n: usize) -> (Chain, Vec<f64>, Vec<Moments>) {
-    let mut s = 0x2545_f491_4f6c_dd1du64;
-    let mut next = move || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    };
-    let links: Vec<DhLink> = (0..n)
-        .map(|i| DhLink {
-            a: next(),
-            d: next(),
-            alpha: 3.0 * next(),
-            theta: 3.0 * next(),
-            kind: if i % 5 == 4 { JointKind::Prismatic } else { JointKind::Revolute },
-        })
-        .collect();
+    let mut rng = SeededRng::xorshift(0x2545_f491_4f6c_dd1d);
+    let mut links = rng::random_dh_links(&mut rng, n, 1.0);
+    for link in links.iter_mut().skip(4).step_by(5) {
+        link.kind = JointKind::Prismatic;
+    }
     let chain = dh_chain("random", &links).unwrap();
-    let q = (0..n).map(|_| 3.0 * next()).collect();
+    let q = (0..n).map(|_| 3.0 * rng.signed()).collect();
     let moments = std::iter::once(Moments::default()) // the base: moved by no joint
         .chain((0..n).map(|_| {
-            let c = Vector3::new(next(), next(), next()) * 0.3;
+            let c = Vector3::new(rng.signed(), rng.signed(), rng.signed()) * 0.3;
             Moments::from_inertial(
-                1.0 + next().abs(),
+                1.0 + rng.signed().abs(),
                 c,
                 Matrix3::from_diagonal(&Vector3::new(0.2, 0.3, 0.4)),
             )

@@ -40,7 +40,8 @@ use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use faultline_failures::FreeSwinging;
-use faultline_kinematics::{dh_chain, Chain, DhLink, Frames, JointKind, Limits, LoadOptions, Robot};
+use faultline_kinematics::rng::{self, SeededRng};
+use faultline_kinematics::{Chain, Frames, LoadOptions, Robot};
 use faultline_measures::PhiKind;
 use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use faultline_redundancy::linalg::{project_null, RowSpace};
@@ -50,29 +51,12 @@ use faultline_redundancy::{
 };
 use nalgebra::{DMatrix, DVector, Matrix6xX, Vector6};
 
-/// A deterministic pseudo-random revolute chain of n joints with limits, and a q inside them.
+/// The workspace's random revolute chain of n joints (limits ±3 rad, links of about 4/n m),
+/// and a q inside its limits.
 fn random_chain(n: usize) -> (Chain, Vec<f64>) {
-    let mut s = 0x2545_f491_4f6c_dd1du64;
-    let mut next = move || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    };
-    let links: Vec<DhLink> = (0..n)
-        .map(|_| DhLink {
-            a: next() / n as f64 * 4.0,
-            d: next() / n as f64 * 4.0,
-            alpha: 3.0 * next(),
-            theta: 3.0 * next(),
-            kind: JointKind::Revolute,
-        })
-        .collect();
-    let mut chain = dh_chain("random", &links).unwrap();
-    for j in &mut chain.joints {
-        j.limits = Some(Limits { lower: -3.0, upper: 3.0 });
-    }
-    let q = (0..n).map(|_| 2.5 * next()).collect();
+    let mut rng = SeededRng::xorshift(0x2545_f491_4f6c_dd1d);
+    let chain = rng::random_chain(&mut rng, "random", n, 4.0 / n as f64).unwrap();
+    let q = (0..n).map(|_| 2.5 * rng.signed()).collect();
     (chain, q)
 }
 
