@@ -4,7 +4,7 @@
 //! (this test binary only).
 
 use faultline_composite::JointErrors;
-use faultline_failures::{parse_failure, Workspace as FailureWorkspace};
+use faultline_failures::parse_failure;
 use faultline_kinematics::{Frames, LoadOptions, Robot};
 use faultline_measures::{
     multi_object_gradients, object_gradients, EuclideanDistance, Measures, PathLength, Workspace,
@@ -30,7 +30,8 @@ fn control_loop_tick_does_not_allocate() {
     ];
     let mut frames = Frames::new(chain);
     let mut jac = Matrix6xX::zeros(n);
-    let mut fws = FailureWorkspace::new(n);
+    // made by the free-swinging model, so that its scratch exists before the first tick
+    let mut fws = models[0].workspace();
     let mut errors = JointErrors::zeros(n);
     let mut ws = Workspace::new(n);
     let mut out = Measures::new(n);

@@ -5,7 +5,9 @@ use faultline_composite::JointErrors;
 use faultline_kinematics::Frames;
 
 use crate::error::Result;
-use crate::model::{check_inputs, FailureModel, Status, Workspace};
+use crate::model::{check_inputs, FailureModel};
+use crate::status::Status;
+use crate::workspace::Workspace;
 
 /// q̃_i = B_i, a fixed non-negative bound per joint (rad or m), with ∇q̃_i = 0: the one
 /// calibration model of the workspace.

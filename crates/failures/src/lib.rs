@@ -3,10 +3,12 @@
 //!
 //! | module | what |
 //! |---|---|
-//! | [`model`] | the [`FailureModel`] trait, its reusable [`Workspace`], per-joint [`Status`] ([`Stop`], [`Neutral`]), [`failed_configuration`] |
+//! | [`model`] | the [`FailureModel`] trait, [`failed_configuration`] |
+//! | [`status`] | per-joint [`Status`] ([`Stop`], [`Neutral`]) |
+//! | [`workspace`] | the reusable [`Workspace`]: the statuses every model writes, and a slot for one model's own [`ModelScratch`] |
 //! | [`calibration`] | [`Calibration`]: a fixed bound per joint, zero gradient (Sec. VI-A) |
 //! | [`locked`] | [`Locked`]: q̃_i = locked − q_i, ∂q̃_i/∂q_j = −δ_ij |
-//! | [`free_swinging`] | [`FreeSwinging`]: gravity settles the outboard centre of mass at its lowest point, or a stop comes first (Sec. VI-B); values O(n), gradients O(n²) |
+//! | [`free_swinging`] | [`FreeSwinging`]: gravity settles the outboard centre of mass at its lowest point, or a stop comes first (Sec. VI-B); values O(n), gradients O(n²); its scratch [`FreeSwingingScratch`] |
 //! | [`spec`] | [`FailureSpec`], [`parse_failure`]: `calibration:B`, `locked:J=V`, `free-swinging`, ... |
 //! | [`error`] | [`FailuresError`] |
 //!
@@ -22,10 +24,14 @@ pub mod free_swinging;
 pub mod locked;
 pub mod model;
 pub mod spec;
+pub mod status;
+pub mod workspace;
 
 pub use calibration::Calibration;
 pub use error::{FailuresError, Result, SpecProblem};
-pub use free_swinging::{FreeSwinging, DEFAULT_TOLERANCE};
+pub use free_swinging::{FreeSwinging, FreeSwingingScratch, DEFAULT_TOLERANCE};
 pub use locked::Locked;
-pub use model::{failed_configuration, FailureModel, Neutral, Status, Stop, Workspace};
+pub use model::{failed_configuration, FailureModel};
 pub use spec::{joint_index, parse_failure, FailureSpec};
+pub use status::{Neutral, Status, Stop};
+pub use workspace::{ModelScratch, Workspace};

@@ -5,7 +5,9 @@ use faultline_composite::JointErrors;
 use faultline_kinematics::Frames;
 
 use crate::error::Result;
-use crate::model::{check_inputs, FailureModel, Status, Workspace};
+use crate::model::{check_inputs, FailureModel};
+use crate::status::Status;
+use crate::workspace::Workspace;
 
 /// Some joints locked at fixed values: q̃_i = locked_i − q_i (rad or m, no wrapping) and
 /// ∂q̃_i/∂q_j = −δ_ij for a locked joint i; q̃_i = 0 and ∇q̃_i = 0 for a free one.

@@ -7,7 +7,8 @@ mod common;
 use std::f64::consts::{FRAC_PI_2, PI};
 
 use common::{
-    cases, close, evaluate, fd4, fd_row, fixture, scene, simulate_revolute, spread, with_point_masses, Masses,
+    cases, close, evaluate, fd4, fd_row, fixture, loads, outboard, scene, simulate_revolute, spread,
+    with_point_masses, Masses,
 };
 use faultline_composite::JointErrors;
 use faultline_composite::{Input, InputError, Quantity};
@@ -49,7 +50,7 @@ fn planar3_stretched_swings_down_a_quarter_turn() {
     }
     // Outboard masses 1 kg each: U = 3, 2, 1; the gravity load is U·|c|·g.
     for (i, (u, c)) in [(3.0, 1.5), (2.0, 1.0), (1.0, 0.5)].iter().enumerate() {
-        assert!((ws.gravity_load[i] - u * c * 9.81).abs() < 1e-9);
+        assert!((loads(&ws)[i] - u * c * 9.81).abs() < 1e-9);
     }
 }
 
@@ -219,7 +220,7 @@ fn near_neutral_is_exact_with_a_large_gradient() {
         assert_eq!(ws.status[1], Status::Settled);
         // The centroid is on +x of link 2 (angle 0.4 from +x): rest at −π/2 − 0.4.
         assert!((e.value[1] - (-FRAC_PI_2 - 0.4)).abs() < 1e-9);
-        assert!(ws.gravity_load[1] < 1e-4);
+        assert!(loads(&ws)[1] < 1e-4);
         // ∂q̃_2/∂q_1 is −1 still (rigid); the gradient stays finite.
         assert!(e.gradient_row(1).iter().all(|v| v.is_finite()));
         assert!((e.gradient_row(1)[0] + 1.0).abs() < 1e-9);
@@ -239,7 +240,7 @@ fn prismatic_slides_to_the_stop() {
     assert_eq!(ws.status[0], Status::Stop(Stop::Lower));
     assert!((e.value[0] + 0.6).abs() < 1e-15);
     assert_eq!(e.gradient, vec![-1.0]);
-    assert!((ws.gravity_load[0] - 2.0 * 9.81).abs() < 1e-12);
+    assert!((loads(&ws)[0] - 2.0 * 9.81).abs() < 1e-12);
     let (e, ws) = evaluate(&chain, &[0.1], &Vector3::new(0.0, 0.3, 9.81));
     assert_eq!(ws.status[0], Status::Stop(Stop::Upper));
     assert!((e.value[0] - 0.6).abs() < 1e-15);
@@ -312,8 +313,8 @@ fn extreme_gravity_magnitudes_are_not_misread_as_neutral() {
             assert!((a - b).abs() < 1e-12, "|g| = {scale}: {a} vs {b}");
         }
         for i in 0..3 {
-            let expected = want_ws.gravity_load[i] * scale / 9.81;
-            assert!((ws.gravity_load[i] - expected).abs() <= 1e-12 * expected, "|g| = {scale}");
+            let expected = loads(&want_ws)[i] * scale / 9.81;
+            assert!((loads(&ws)[i] - expected).abs() <= 1e-12 * expected, "|g| = {scale}");
         }
     }
     // Finite components whose length is not representable: a typed error, not a guess.
@@ -443,7 +444,7 @@ fn k1207i_at_the_paper_pose() {
             i + 1,
             e.value[i],
             ws.status[i].as_str(),
-            ws.gravity_load[i]
+            loads(&ws)[i]
         );
         assert!(e.value[i].is_finite());
         if ws.status[i] == Status::Settled {
@@ -539,7 +540,7 @@ fn check_delta_hat(
 /// Whether joint i (0-based) of a scene is well away from the neutral and upside-down
 /// cases, so that the pendulum simulation and finite differences are well conditioned.
 fn well_conditioned(e: &JointErrors, ws: &Workspace, g: &Vector3<f64>, i: usize) -> bool {
-    ws.gravity_load[i] > 0.05 * spread(ws, i) * g.norm() && e.value[i].abs() < PI - 0.05
+    loads(ws)[i] > 0.05 * spread(ws, i) * g.norm() && e.value[i].abs() < PI - 0.05
 }
 
 /// The proptest configuration of this file: `PROPTEST_CASES` (default 32) cases.
@@ -632,7 +633,7 @@ fn settled_centroid_points_down() {
             qa[i] += e.value[i];
             let (_, after) = evaluate(&chain, &qa, &g);
             let z = Frames::at(&chain, &qa).unwrap().axes[i].direction.into_inner();
-            let h = after.outboard[i].first_moment;
+            let h = outboard(&after)[i].first_moment;
             let hp = h - z * h.dot(&z);
             let gp = g - z * g.dot(&z);
             let cos = hp.dot(&gp) / (hp.norm() * gp.norm());
@@ -728,7 +729,7 @@ proptest! {
         prop_assert_eq!(value, all.value[i]);
         prop_assert_eq!(&row[..], all.gradient_row(i));
         prop_assert_eq!(ws.status[i], ws_all.status[i]);
-        prop_assert_eq!(ws.gravity_load[i], ws_all.gravity_load[i]);
+        prop_assert_eq!(loads(&ws)[i], loads(&ws_all)[i]);
     }
 }
 
@@ -742,7 +743,7 @@ proptest! {
     fn the_errors_are_the_same_bits_with_wide_vectors((chain, q, g) in prop_oneof![scene(1, 7), scene(12, 20)]) {
         let run = || {
             let (e, ws) = evaluate(&chain, &q, &g);
-            let bits: Vec<u64> = e.value.iter().chain(&e.gradient).chain(&ws.gravity_load).map(|v| v.to_bits()).collect();
+            let bits: Vec<u64> = e.value.iter().chain(&e.gradient).chain(loads(&ws)).map(|v| v.to_bits()).collect();
             (bits, ws.status.clone())
         };
         let wide = run();

@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 
 use faultline_composite::JointErrors;
-use faultline_failures::{FailureModel, FreeSwinging, Status, Workspace};
+use faultline_failures::{FailureModel, FreeSwinging, FreeSwingingScratch, Status, Workspace};
 use faultline_kinematics::{Chain, Frames, Inertial, JointKind, Limits, LoadOptions, Robot};
 use nalgebra::{Isometry3, Matrix3, Point3, UnitQuaternion, Vector3};
 use proptest::prelude::*;
@@ -110,7 +110,7 @@ pub fn cases(default: u32) -> u32 {
 /// The outboard links' "spread" about joint i's axis point, √(U·½ tr I*) (kg·m): the
 /// largest |h*| their masses could give; the neutral test's scale.
 pub fn spread(ws: &Workspace, i: usize) -> f64 {
-    let ob = &ws.outboard[i];
+    let ob = &outboard(ws)[i];
     (ob.mass * ob.polar).max(0.0).sqrt()
 }
 
@@ -201,4 +201,14 @@ pub fn close(a: f64, b: f64, rel: f64, scale: f64) -> bool {
 /// Whether a status is a settled swing.
 pub fn settled(s: Status) -> bool {
     s == Status::Settled
+}
+
+/// The gravity loads a free-swinging evaluation left in `ws` (its model scratch).
+pub fn loads(ws: &Workspace) -> &[f64] {
+    &FreeSwingingScratch::of(ws).expect("a free-swinging model evaluated with this workspace").gravity_load
+}
+
+/// The outboard sums a free-swinging evaluation left in `ws` (its model scratch).
+pub fn outboard(ws: &Workspace) -> &[faultline_composite::OutboardMass] {
+    &FreeSwingingScratch::of(ws).expect("a free-swinging model evaluated with this workspace").outboard
 }
