@@ -19,6 +19,7 @@ use nalgebra::{DMatrix, DVector, Matrix6xX};
 use crate::criterion::{checked_gradient, Criterion};
 use crate::error::{check_finite, RedundancyError, Result};
 use crate::linalg::{null_basis, null_dimension_by_gap, singular_values};
+use crate::optimum::{Optimum, Stop};
 use crate::task::Task;
 
 /// The m task rows of J as a dense m × n matrix.
@@ -411,7 +412,7 @@ pub struct Polished {
     /// Gradient-projection steps plus the Newton steps kept.
     pub iterations: usize,
     /// Why it stopped (`Converged` when Newton's critical point was kept).
-    pub stop: crate::gradient_projection::Stop,
+    pub stop: Stop,
     /// ‖(I − J⁺J)∇f‖ at q.
     pub projected_gradient_norm: f64,
     /// `solved`, another [`NewtonOutcome::as_str`], or `skipped` (the optimum sat at a joint
@@ -428,10 +429,9 @@ pub fn polish_extended(
     chain: &Chain,
     task: &Task,
     criterion: &dyn Criterion,
-    opt: &crate::gradient_projection::Optimum,
+    opt: &Optimum,
     newton: &NewtonOptions,
 ) -> Result<Polished> {
-    use crate::gradient_projection::Stop;
     let mut out = Polished {
         q: opt.q.clone(),
         value: opt.value,

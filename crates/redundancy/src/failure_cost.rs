@@ -139,7 +139,7 @@ impl FailureCost {
         let name = format!("Σ w·{what} ({}, {})", model.name(), phi.as_str());
         let moments = LinkMoments::new(moments)?;
         let scratch = Scratch {
-            failure: FailureWorkspace::new(n),
+            failure: model.workspace(),
             errors: JointErrors::zeros(n),
             measures: MeasureWorkspace::new(n),
             out: Measures::new(n),

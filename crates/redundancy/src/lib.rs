@@ -10,8 +10,11 @@
 //! - [`linalg`]: damped least squares with its damping schedule, null-space projection,
 //!   cofactor null vectors, the singular-value gap.
 //! - [`projection`]: Newton re-projection onto the task inside the joint limits.
+//! - [`optimum`]: what an optimisation at a fixed task seeks and ends with — [`Direction`],
+//!   [`Stop`], [`Optimum`] — read by gradient projection, the extended-Jacobian polish and
+//!   path tracking.
 //! - [`gradient_projection`]: Liégeois's q̇ = J⁺ẋ + (I − J⁺J)(∓k∇f) and configuration
-//!   optimisation at a fixed task, with stop reasons.
+//!   optimisation at a fixed task (saturation at the limits, line search, Newton polish).
 //! - [`self_motion`]: self-motion loops (one degree of redundancy), their arcs inside the
 //!   limits and the global extrema of a criterion over them.
 //! - [`extended`]: the extended Jacobian (Baillieul), the augmented Jacobian and the
@@ -40,6 +43,7 @@ pub mod extended;
 pub mod failure_cost;
 pub mod gradient_projection;
 pub mod linalg;
+pub mod optimum;
 pub mod path;
 pub mod projection;
 pub mod self_motion;
