@@ -1,5 +1,6 @@
 //! The maps crate's error type: bad input (grid, shard, rotation text; files that are not
-//! maps) and merge refusals, each naming the flag, file or value.
+//! maps) and merge refusals, each naming the value, file or setting (a command line adds
+//! the flag that carried the value).
 
 use faultline_redundancy::RedundancyError;
 
@@ -7,8 +8,8 @@ use faultline_redundancy::RedundancyError;
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum MapError {
-    /// One axis of `--grid` is malformed.
-    #[error("--grid axis {axis} '{text}': {problem} (write START:END:COUNT, e.g. 0.2:0.7:25)")]
+    /// One axis of a grid is malformed.
+    #[error("grid axis {axis} '{text}': {problem} (write START:END:COUNT, e.g. 0.2:0.7:25)")]
     BadAxis {
         /// `x`, `y` or `z`.
         axis: char,
@@ -17,16 +18,16 @@ pub enum MapError {
         /// What is wrong with it.
         problem: String,
     },
-    /// `--grid` does not have three comma-separated axes, or has too many points.
-    #[error("--grid '{text}': {problem}")]
+    /// A grid does not have three comma-separated axes, or has too many points.
+    #[error("grid '{text}': {problem}")]
     BadGrid {
         /// The grid text as given.
         text: String,
         /// What is wrong with it.
         problem: String,
     },
-    /// `--shard` is malformed or out of range.
-    #[error("--shard '{text}': {problem} (write K/N with 1 <= K <= N, e.g. 2/8)")]
+    /// A shard `K/N` is malformed or out of range.
+    #[error("shard '{text}': {problem} (write K/N with 1 <= K <= N, e.g. 2/8)")]
     BadShard {
         /// The shard text as given.
         text: String,

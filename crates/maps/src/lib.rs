@@ -10,8 +10,10 @@
 //!   ([`map_point`]), [`MapOptions`], the rows ([`MapRow`], [`Method`]) and the per-point
 //!   seed ([`point_seed`]) that makes every split give the same rows bit for bit.
 //! - [`table`]: a map with its settings ([`MapTable`], [`MapMeta`]); CSV ([`write_csv`],
-//!   [`read_csv`]), by extension ([`write_map`], [`read_map`]); [`merge`] of shards.
+//!   [`read_csv`]); [`merge`] of shards.
 //! - `parquet_io` (feature `parquet`): `write_parquet`, `read_parquet`.
+//! - [`file`]: map files by extension ([`Format`], [`write_map`], [`read_map`]), over the
+//!   CSV and Parquet modules.
 //! - [`error`]: the error type, [`MapError`].
 //!
 //! Per point: the target is the tool pose at the grid position with the given rotation
@@ -47,6 +49,7 @@
 #![forbid(unsafe_code)]
 
 pub mod error;
+pub mod file;
 pub mod grid;
 pub mod map;
 #[cfg(feature = "parquet")]
@@ -54,11 +57,9 @@ pub mod parquet_io;
 pub mod table;
 
 pub use error::{MapError, Result};
+pub use file::{read_map, write_map, Format};
 pub use grid::{Axis, Grid, Shard, MAX_POINTS};
 pub use map::{map_point, map_points, point_seed, target_pose, MapOptions, MapRow, Method};
 #[cfg(feature = "parquet")]
 pub use parquet_io::{read_parquet, write_parquet};
-pub use table::{
-    csv_header, merge, read_csv, read_csv_from, read_map, robot_id, write_csv, write_map, Format, MapMeta,
-    MapTable, FORMAT,
-};
+pub use table::{csv_header, merge, read_csv, read_csv_from, robot_id, write_csv, MapMeta, MapTable, FORMAT};

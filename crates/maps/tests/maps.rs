@@ -110,13 +110,13 @@ fn axes_grids_and_shards_parse_and_refuse_bad_input() {
         let e = Grid::parse(text).unwrap_err();
         assert!(matches!(e, MapError::BadAxis { .. } | MapError::BadGrid { .. }), "{text}: {e:?}");
         assert!(e.to_string().contains(needle), "{text}: {e}");
-        assert!(e.to_string().contains("--grid"), "{e}");
+        assert!(e.to_string().starts_with("grid") && !e.to_string().contains("--"), "{e}");
     }
     assert_eq!(Shard::parse("3/3").unwrap(), Shard { index: 3, count: 3 });
     for text in ["0/3", "4/3", "1/0", "3", "a/3", "1/b", "-1/3", ""] {
         let e = Shard::parse(text).unwrap_err();
         assert!(matches!(e, MapError::BadShard { .. }), "{text}: {e:?}");
-        assert!(e.to_string().contains("--shard"), "{e}");
+        assert!(e.to_string().starts_with("shard") && !e.to_string().contains("--"), "{e}");
     }
     // The shards tile every length exactly once, in order, balanced within one point.
     for total in [0usize, 1, 2, 5, 10, 97, 1000] {

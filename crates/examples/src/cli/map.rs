@@ -98,9 +98,10 @@ fn rotation_of(args: &MapArgs) -> CliResult<UnitQuaternion<f64>> {
 
 /// Computes `faultline map` and writes its file; `progress` draws a bar on stderr.
 pub fn compute(args: &MapArgs, progress: bool) -> CliResult<MapOut> {
-    let grid = Grid::parse(&args.grid)?;
+    // the library's error names the value; the flag that carried it is the command line's
+    let grid = Grid::parse(&args.grid).map_err(|e| format!("--grid: {e}"))?;
     let shard = match &args.shard {
-        Some(s) => Shard::parse(s)?,
+        Some(s) => Shard::parse(s).map_err(|e| format!("--shard: {e}"))?,
         None => Shard::whole(),
     };
     faultline_maps::Format::of(&args.out)?;
