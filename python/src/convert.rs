@@ -3,7 +3,7 @@
 //! Results move into numpy without a copy: a `Vec<f64>` becomes the array's buffer and an
 //! n×n gradient is that buffer reshaped (a view, row-major, row i for joint i+1).
 
-use faultline::{MeasureSpec, Orientation, TaskSpec};
+use faultline::{CostSpec, MeasureSpec, Orientation, TaskSpec};
 use faultline_kinematics::Robot;
 use faultline_measures::PhiKind;
 use faultline_moments::{MeshPolicy, Weighting};
@@ -140,6 +140,18 @@ pub fn measure_spec(
         mesh_policy: mesh_policy(mesh_policy_name)?,
         link,
     })
+}
+
+/// The failure cost of the keyword arguments every cost-taking method shares.
+pub fn cost_spec(
+    failure: &str,
+    phi: &str,
+    weighting: &str,
+    mesh_policy: &str,
+    link: Option<usize>,
+    joint: Option<usize>,
+) -> Result<CostSpec> {
+    Ok(CostSpec { measure: measure_spec(failure, phi, weighting, mesh_policy, link)?, joint })
 }
 
 /// φ from its name (`euclidean`, eq. 3, or `path-length`, eq. 2).

@@ -2,20 +2,20 @@
 //!
 //! Each method parses its arguments while holding the GIL, then releases it for the
 //! application layer's work (`Python::detach`), so Python threads (and Dask's threaded
-//! workers) run in parallel. The results are made in `results`; the map in `map`.
+//! workers) run in parallel. The result objects are made in `results`, the `Map` class is `map`'s.
 
 use std::collections::HashMap;
 use std::path::PathBuf;
 
 use faultline::mapping::MapSpec;
 use faultline::resolve::{self, OptimizeMethod};
-use faultline::{analysis, CostSpec, Model};
+use faultline::{analysis, Model};
 use faultline_kinematics::{solve_ik_restarts, Frames, IkOptions, JointKind, LoadOptions};
 use faultline_maps::{Grid, MapOptions, Shard};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 
-use crate::convert::{self, array1, array2, configuration, measure_spec, orientation, task_spec};
+use crate::convert::{self, array1, array2, configuration, cost_spec, measure_spec, orientation, task_spec};
 use crate::errors::{Error, Result};
 use crate::map::Map;
 use crate::results::{Frames as PyFrames, IkSolution, Moments as PyMoments, Optimum, SelfMotion, Settle};
@@ -34,18 +34,6 @@ type JointErrorsOut = (Py<PyArray1<f64>>, Py<PyArray2<f64>>, Vec<&'static str>);
 pub struct Robot {
     /// The loaded robot and the link objects computed for it so far.
     pub model: Model,
-}
-
-/// The failure cost of the keyword arguments every cost-taking method shares.
-fn cost_spec(
-    failure: &str,
-    phi: &str,
-    weighting: &str,
-    mesh_policy: &str,
-    link: Option<usize>,
-    joint: Option<usize>,
-) -> Result<CostSpec> {
-    Ok(CostSpec { measure: measure_spec(failure, phi, weighting, mesh_policy, link)?, joint })
 }
 
 #[pymethods]
