@@ -14,8 +14,10 @@ use serde::Serialize;
 
 use super::super::common::{CliError, CliResult};
 use super::super::paper::figure::{write_svg, AFTER, BEFORE, GUIDE, OBJECT};
+use super::cases::{run_case, BenchError, Outcome, CALIBRATION_BOUND};
+use super::report::{machine, MachineOut};
+use super::robots;
 use super::timing::{human, Plan};
-use super::{machine, robots, run_case, BenchError, MachineOut, Outcome, CALIBRATION_BOUND};
 
 /// The chain sizes of a run; `--quick` stops at 1000.
 pub const SIZES: [usize; 8] = [10, 20, 50, 100, 200, 500, 1000, 2000];
