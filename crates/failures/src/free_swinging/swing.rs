@@ -104,7 +104,8 @@ impl FreeSwinging {
                 let s = z.dot(&h.cross(&g));
                 let k = h_perp.dot(&g_perp);
                 let load = h_perp.norm() * g_perp.norm() * g_norm;
-                // libm's atan2: a third faster than glibc's on the bench machine, both < 1 ulp
+                // libm's atan2 (pure Rust) rather than the platform's: both within 1 ulp, libm's the
+                // cheaper of the two and the same bits on every platform (docs/performance.md)
                 let mut rest = libm::atan2(s, k);
                 if rest <= -std::f64::consts::PI {
                     rest += 2.0 * std::f64::consts::PI;
