@@ -7,6 +7,10 @@
 //! - [`errors`]: the exception classes and the mapping from every crate's error.
 //! - [`convert`]: numpy in and out without copying results, argument parsing.
 //!
+//! The work goes through the `faultline` crate's application layer (specs, costs, tasks,
+//! measures, resolvers, maps and their cost keys), the one the command line uses too: the
+//! modules here convert arguments and results and map errors onto exception classes.
+//!
 //! Equation numbers are those of English & Maciejewski (2000).
 #![forbid(unsafe_code)]
 
