@@ -12,7 +12,7 @@
 //! - [`table`]: a map with its settings ([`MapTable`], [`MapMeta`]); CSV ([`write_csv`],
 //!   [`read_csv`]); [`merge`] of shards.
 //! - `parquet_io` (feature `parquet`): `write_parquet`, `read_parquet`.
-//! - [`file`]: map files by extension ([`Format`], [`write_map`], [`read_map`]), over the
+//! - [`file`](mod@file): map files by extension ([`Format`], [`write_map`], [`read_map`]), over the
 //!   CSV and Parquet modules.
 //! - [`error`]: the error type, [`MapError`].
 //!

@@ -78,7 +78,7 @@ pub struct Optimum {
     pub projected_gradient_norm: f64,
     /// First-order iterations taken (at most `max_iterations`).
     pub iterations: usize,
-    /// Reduced-Newton polish steps accepted after them (0 without [`GpOptions::newton_polish`]).
+    /// Reduced-Newton polish steps accepted after them (0 without [`GpOptions::newton_polish`](crate::GpOptions::newton_polish)).
     pub polish_steps: usize,
     /// Why it stopped (after the polish, if any: `Converged` when the polish met the tolerance).
     pub stop: Stop,

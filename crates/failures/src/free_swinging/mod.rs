@@ -16,7 +16,7 @@
 //!   `q̃ = atan2(z·(h* × g), h*_⊥·g_⊥)` in (−π, π] (exactly upside down gives +π).
 //!   If q_i + q̃ lies beyond a limit, the joint stops there on the way: q̃ = limit − q_i.
 //! - **Prismatic i**: the outboard set slides along z in the sense of g·z, to the stop on
-//!   that side (q̃ = limit − q_i); no stop there is [`FailuresError::Unbounded`].
+//!   that side (q̃ = limit − q_i); no stop there is [`FailuresError::Unbounded`](crate::FailuresError::Unbounded).
 //!
 //! Values take one O(n) outboard pass and O(1) per joint.
 //!
@@ -40,11 +40,11 @@
 //!
 //! # Neutral, near-neutral and edge cases
 //!
-//! - **Neutral** ([`Neutral`]): no gravity; U_i = 0; axis parallel to gravity
+//! - **Neutral** ([`Neutral`](crate::Neutral)): no gravity; U_i = 0; axis parallel to gravity
 //!   (|g_⊥| ≤ tol·|g|); outboard centre of mass on the axis
 //!   (|h*_⊥| ≤ tol·√(U_i·tr(I*_i)/2), i.e. |c_⊥| ≤ tol × the outboard links' RMS distance
 //!   from p_i); prismatic axis horizontal (|g·z| ≤ tol·|g|). Then q̃_i = 0 and ∇q̃_i = 0
-//!   ([`Status::Neutral`]): every value is an equilibrium and the rest value is not a
+//!   ([`Status::Neutral`](crate::Status::Neutral)): every value is an equilibrium and the rest value is not a
 //!   function of q there, so no gradient exists; "it stays" invents no direction.
 //!   `tol` is [`FreeSwinging::tolerance`], default [`DEFAULT_TOLERANCE`].
 //! - **Near-neutral** (just above the tolerance): q̃_i is the exact rest angle, which

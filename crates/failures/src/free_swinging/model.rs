@@ -109,7 +109,7 @@ impl FreeSwinging {
     }
 
     /// The same model failing only the joint at `index` (0..n, joint index+1); the others report
-    /// [`Status::Healthy`] with q̃ = 0 and ∇q̃ = 0.
+    /// [`Status::Healthy`](crate::Status::Healthy) with q̃ = 0 and ∇q̃ = 0.
     ///
     /// ```
     /// use faultline_failures::FreeSwinging;

@@ -22,7 +22,7 @@
 //!     the identity;
 //!   - links above the base (when the base is not the root) are ignored, with a notice.
 //! * Inertials: each `<inertial>` becomes the pair `(pose, Inertial)` where `pose` is its
-//!   `<origin>` frame (xyz and rpy) in the chain link frame, and the [`Inertial`] is
+//!   `<origin>` frame (xyz and rpy) in the chain link frame, and the [`Inertial`](crate::Inertial) is
 //!   expressed in that frame: `com` is zero and `inertia_com` is the URDF tensor as
 //!   written (in the inertial frame's axes; the pose carries the rotation). A link
 //!   without `<inertial>` (or with mass 0 and a zero tensor) contributes none.

@@ -29,7 +29,7 @@ pub struct GpWorkspace {
     /// Joints frozen at a limit.
     pub frozen: Vec<bool>,
     /// The decomposition of JJᵀ of the full task Jacobian (no joint frozen), from the last
-    /// [`saturated_projection`](crate::gradient_projection::saturated_projection).
+    /// [`saturated_projection`].
     pub row_space: RowSpace,
     /// A scratch n-vector.
     pub tmp: Vec<f64>,

@@ -40,7 +40,7 @@ pub struct LoopPoint {
 
 impl LoopPoint {
     /// START as a loop point: the first point (arc 0) of loop 0, the loop through it, with
-    /// f = `value`; `q` projected onto the task inside the limits ([`loops_from`]).
+    /// f = `value`; `q` projected onto the task inside the limits ([`loops_from`](crate::loops_from)).
     pub fn start(q: Vec<f64>, value: f64) -> LoopPoint {
         LoopPoint { q, value, loop_index: 0, arc: 0.0, at_limit: false }
     }

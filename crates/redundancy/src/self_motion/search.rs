@@ -134,7 +134,7 @@ pub fn find_loops(
 /// The self-motion of START's task value: START projected onto the task (Newton
 /// re-projection inside the limits) and the loop through it, or with `all_loops` every
 /// loop of that task value that [`find_loops`] finds (the one through START first).
-/// Returns the projected START with the loops; [`self_motion_extrema`] analyses them.
+/// Returns the projected START with the loops; [`self_motion_extrema`](crate::self_motion_extrema) analyses them.
 pub fn loops_from(
     chain: &Chain,
     task: &Task,

@@ -11,7 +11,7 @@ use super::timing::human;
 /// One timed case of `faultline bench --json` (a contract: add fields, never rename).
 #[derive(Debug, Clone, Serialize)]
 pub struct CaseOut {
-    /// The case (one of [`CASES`]).
+    /// The case (one of [`CASES`](super::cases::CASES)).
     pub name: &'static str,
     /// The robot's name.
     pub robot: String,
@@ -93,7 +93,7 @@ pub struct MachineOut {
 /// The JSON of `faultline bench --json` (a contract: add fields, never rename).
 #[derive(Debug, Clone, Serialize)]
 pub struct BenchOut {
-    /// Every case timed, robot by robot in [`CASES`] order.
+    /// Every case timed, robot by robot in [`CASES`](super::cases::CASES) order.
     pub cases: Vec<CaseOut>,
     /// Every case not run, with the reason.
     pub skipped: Vec<SkippedOut>,
