@@ -5,7 +5,7 @@
 //! makes ([`crate::FreeSwingingScratch`]), not in fields every model carries.
 
 use std::any::Any;
-use std::fmt::Debug;
+use std::fmt::{self, Debug};
 
 use faultline_composite::check::{self, Input};
 
@@ -15,12 +15,48 @@ use crate::status::Status;
 /// Scratch memory a failure model keeps between calls in a [`Workspace`]'s slot: made by
 /// the model ([`crate::FailureModel::workspace`]), found again by its type
 /// ([`Workspace::scratch`], [`Workspace::parts`]).
-pub trait ModelScratch: Any + Debug + Send + Sync {
+pub trait ModelScratch: Any + Clone + Debug + Send + Sync {
     /// The number of joints the scratch was made for.
     fn dof(&self) -> usize;
+}
 
-    /// A boxed copy (so that a [`Workspace`] can be cloned).
-    fn boxed_clone(&self) -> Box<dyn ModelScratch>;
+/// The erased form of a model's scratch in the slot.
+type Erased = dyn Any + Send + Sync;
+
+/// A model's scratch, its type erased, with what a [`Workspace`] needs to copy and show it.
+struct Slot {
+    scratch: Box<Erased>,
+    copy: fn(&Erased) -> Option<Box<Erased>>,
+    show: fn(&Erased, &mut fmt::Formatter<'_>) -> fmt::Result,
+}
+
+impl Slot {
+    fn new<T: ModelScratch>(scratch: T) -> Slot {
+        Slot { scratch: Box::new(scratch), copy: copy::<T>, show: show::<T> }
+    }
+
+    fn try_clone(&self) -> Option<Slot> {
+        (self.copy)(&*self.scratch).map(|scratch| Slot { scratch, copy: self.copy, show: self.show })
+    }
+}
+
+impl Debug for Slot {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        (self.show)(&*self.scratch, f)
+    }
+}
+
+/// A copy of a `T` behind `scratch`.
+fn copy<T: ModelScratch>(scratch: &Erased) -> Option<Box<Erased>> {
+    scratch.downcast_ref::<T>().map(|t| Box::new(t.clone()) as Box<Erased>)
+}
+
+/// The `Debug` form of a `T` behind `scratch`.
+fn show<T: ModelScratch>(scratch: &Erased, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+    match scratch.downcast_ref::<T>() {
+        Some(t) => t.fmt(f),
+        None => f.write_str("?"),
+    }
 }
 
 /// Reusable memory and per-joint reports of a failure model for one n-joint chain; made
@@ -31,12 +67,12 @@ pub struct Workspace {
     /// What the model found for each joint, `status[i-1]` for joint i.
     pub status: Vec<Status>,
     /// The scratch of the model that last needed one, if any.
-    scratch: Option<Box<dyn ModelScratch>>,
+    scratch: Option<Slot>,
 }
 
 impl Clone for Workspace {
     fn clone(&self) -> Self {
-        Workspace { status: self.status.clone(), scratch: self.scratch.as_ref().map(|s| s.boxed_clone()) }
+        Workspace { status: self.status.clone(), scratch: self.scratch.as_ref().and_then(Slot::try_clone) }
     }
 }
 
@@ -55,7 +91,7 @@ impl Workspace {
 
     /// Memory for an n-joint chain holding a model's `scratch` (made for n joints).
     pub fn with_scratch(n: usize, scratch: impl ModelScratch) -> Self {
-        Workspace { status: vec![Status::Healthy; n], scratch: Some(Box::new(scratch)) }
+        Workspace { status: vec![Status::Healthy; n], scratch: Some(Slot::new(scratch)) }
     }
 
     /// Number of joints n this workspace serves.
@@ -84,8 +120,7 @@ impl Workspace {
 
     /// The model scratch of type `T` in this workspace, if the slot holds one.
     pub fn scratch<T: ModelScratch>(&self) -> Option<&T> {
-        let any: &dyn Any = self.scratch.as_deref()?;
-        any.downcast_ref()
+        self.scratch.as_ref()?.scratch.downcast_ref()
     }
 
     /// The per-joint reports and the model scratch of type `T`, borrowed together (a model
@@ -95,10 +130,9 @@ impl Workspace {
     pub fn parts<T: ModelScratch>(&mut self, make: impl FnOnce() -> T) -> (&mut [Status], &mut T) {
         let n = self.status.len();
         if self.scratch::<T>().is_none_or(|s| s.dof() != n) {
-            self.scratch = Some(Box::new(make()));
+            self.scratch = Some(Slot::new(make()));
         }
-        let slot: Option<&mut dyn Any> = self.scratch.as_deref_mut().map(|s| s as &mut dyn Any);
-        match slot.and_then(|s| s.downcast_mut::<T>()) {
+        match self.scratch.as_mut().and_then(|s| s.scratch.downcast_mut::<T>()) {
             Some(s) => (&mut self.status, s),
             None => unreachable!("the scratch slot was just filled with a T"),
         }
@@ -107,5 +141,37 @@ impl Workspace {
     /// Every joint [`Status::Healthy`] again (each model's first step).
     pub(crate) fn reset(&mut self) {
         self.status.fill(Status::Healthy);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[derive(Debug, Clone, PartialEq)]
+    struct Counts(Vec<u32>);
+
+    impl ModelScratch for Counts {
+        fn dof(&self) -> usize {
+            self.0.len()
+        }
+    }
+
+    #[test]
+    fn the_slot_is_made_once_found_by_type_and_cloned_with_the_workspace() {
+        let mut ws = Workspace::new(2);
+        assert!(ws.scratch::<Counts>().is_none());
+        let (status, counts) = ws.parts(|| Counts(vec![0; 2]));
+        assert_eq!(status.len(), 2);
+        counts.0[1] = 7;
+        // found again, not remade
+        let (_, counts) = ws.parts(|| Counts(vec![0; 2]));
+        assert_eq!(counts.0, [0, 7]);
+        let copy = ws.clone();
+        assert_eq!(copy.scratch::<Counts>(), Some(&Counts(vec![0, 7])));
+        // a scratch for another joint count is remade
+        let mut other = Workspace::with_scratch(3, Counts(vec![1; 2]));
+        assert_eq!(other.parts(|| Counts(vec![0; 3])).1 .0, [0, 0, 0]);
+        assert!(format!("{copy:?}").contains("Counts([0, 7])"));
     }
 }

@@ -72,8 +72,4 @@ impl ModelScratch for FreeSwingingScratch {
     fn dof(&self) -> usize {
         self.gravity_load.len()
     }
-
-    fn boxed_clone(&self) -> Box<dyn ModelScratch> {
-        Box::new(self.clone())
-    }
 }
