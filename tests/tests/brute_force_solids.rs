@@ -4,7 +4,9 @@
 //! hand pose (37), for both φ.
 
 use faultline_kinematics::{Frames, Geometry, LoadOptions, Robot};
-use faultline_measures::{object_measures, EuclideanDistance, Measures, PathLength, Phi, Workspace};
+use faultline_measures::{
+    multi_object_measures, EuclideanDistance, Measures, Object, PathLength, Phi, Workspace,
+};
 use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use faultline_tests::fixture;
 use nalgebra::{Point3, UnitQuaternion, Vector3};
@@ -33,15 +35,23 @@ fn l_object_measure_equals_monte_carlo_over_its_volume() {
                     let u = Vector3::new(a as f64, b as f64, c as f64).add_scalar(0.5) / cells as f64
                         - Vector3::repeat(0.5);
                     let local = shape.pose * Point3::from(u.component_mul(&size));
-                    samples.push((frames.link_poses[7] * local, dv));
+                    samples.push((frames.link_poses()[7] * local, dv));
                 }
             }
         }
     }
     for (phi, euclid) in [(&EuclideanDistance as &dyn Phi, true), (&PathLength as &dyn Phi, false)] {
-        object_measures(&frames, 7, &moments[7], phi, &errors, &mut ws, &mut out).unwrap();
+        multi_object_measures(
+            &frames,
+            &Object { link: 7, moments: &moments[7] },
+            phi,
+            &errors,
+            &mut ws,
+            &mut out,
+        )
+        .unwrap();
         for i in 0..7 {
-            let ax = frames.axes[i];
+            let ax = frames.axes()[i];
             let rot = UnitQuaternion::from_axis_angle(&ax.direction, bounds[i]);
             let brute: f64 = samples
                 .iter()

@@ -7,7 +7,7 @@ use faultline_composite::JointErrors;
 use faultline_failures::{parse_failure, Workspace as FailureWorkspace};
 use faultline_kinematics::{Frames, LoadOptions, Robot};
 use faultline_measures::{
-    multi_object_gradients, object_gradients, EuclideanDistance, Measures, PathLength, Workspace,
+    multi_object_gradients, EuclideanDistance, Measures, Object, PathLength, Workspace,
 };
 use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use faultline_tests::panda_urdf;
@@ -40,13 +40,20 @@ fn control_loop_tick_does_not_allocate() {
     let before = dhat::HeapStats::get();
     for q in &qs {
         frames.update(chain, q).unwrap();
-        let p = Point3::from(frames.tool_pose.translation.vector);
+        let p = Point3::from(frames.tool_pose().translation.vector);
         frames.jacobian_into(n, &p, &mut jac).unwrap();
         for model in &models {
             model.evaluate(&frames, &mut fws, &mut errors).unwrap();
             multi_object_gradients(&frames, &moments, &PathLength, &errors, &mut ws, &mut out).unwrap();
-            object_gradients(&frames, n, &moments[n], &EuclideanDistance, &errors, &mut ws, &mut out)
-                .unwrap();
+            multi_object_gradients(
+                &frames,
+                &Object { link: n, moments: &moments[n] },
+                &EuclideanDistance,
+                &errors,
+                &mut ws,
+                &mut out,
+            )
+            .unwrap();
         }
     }
     let after = dhat::HeapStats::get();

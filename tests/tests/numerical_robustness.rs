@@ -174,7 +174,7 @@ fn regression_absolute_tolerances_failed_at_large_and_tiny_scales() {
     for s in [1e-6, 1e-3, 1.0, 1e3, 1e5, 1e6] {
         let chain = planar(s);
         let floor = chain.position_resolution();
-        let goal = Frames::at(&chain, &q).unwrap().tool_pose;
+        let goal = *Frames::at(&chain, &q).unwrap().tool_pose();
         let opts = IkOptions { position_only: true, ..IkOptions::default() };
         let sol = solve_ik(&chain, &goal, &[0.1, -0.5, 0.7], &opts)
             .unwrap_or_else(|e| panic!("scale {s}: ik failed: {e}"));

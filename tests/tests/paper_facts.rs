@@ -2,7 +2,7 @@
 //! the K-1207i's last frame do not change along the self-motion, while o_5 does.
 
 use faultline_kinematics::{solve_ik, Frames, IkOptions, LoadOptions, Robot};
-use faultline_measures::{object_gradients, EuclideanDistance, Measures, Workspace};
+use faultline_measures::{multi_object_gradients, EuclideanDistance, Measures, Object, Workspace};
 use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use faultline_tests::{fixture, pose37};
 use nalgebra::DVector;
@@ -69,7 +69,15 @@ fn first_and_last_joint_measures_are_constant_along_self_motion() {
     let mut out = Measures::new(7);
     let mut q = interior_solution(&robot);
     let frames = Frames::at(chain, &q).unwrap();
-    object_gradients(&frames, 7, &l, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
+    multi_object_gradients(
+        &frames,
+        &Object { link: 7, moments: &l },
+        &EuclideanDistance,
+        &errors,
+        &mut ws,
+        &mut out,
+    )
+    .unwrap();
     let start = out.value.clone();
     // The gradients of o_1 and o_7 are orthogonal to the self-motion; o_5's is not.
     let v = null_direction(&frames);
@@ -92,7 +100,15 @@ fn first_and_last_joint_measures_are_constant_along_self_motion() {
         let trial: Vec<f64> = q.iter().zip(v.iter()).map(|(a, b)| a + 0.05 * b).collect();
         q = solve_ik(chain, &pose37(), &trial, &IkOptions::default()).unwrap().q;
         let f = Frames::at(chain, &q).unwrap();
-        object_gradients(&f, 7, &l, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
+        multi_object_gradients(
+            &f,
+            &Object { link: 7, moments: &l },
+            &EuclideanDistance,
+            &errors,
+            &mut ws,
+            &mut out,
+        )
+        .unwrap();
         assert!((out.value[0] - start[0]).abs() < 1e-9 * start[0], "o_1 {} vs {}", out.value[0], start[0]);
         assert!((out.value[6] - start[6]).abs() < 1e-9 * start[6], "o_7 {} vs {}", out.value[6], start[6]);
         moved_o5 |= (out.value[4] - start[4]).abs() > 1e-3 * start[4];

@@ -1,11 +1,13 @@
 //! Identity 5: with ρ the links' mass density (URDF `<inertial>`), φ = path length and a
 //! 1 rad bound, δ̂_i equals M_ii of Pinocchio's CRBA for the vendored Franka Panda
 //! (`fixtures/reference/panda_pinocchio.json`, made by `fixtures/reference/pinocchio_reference.py`),
-//! both from the frames and straight from q ([`multi_object_measures_at`]).
+//! both from the frames and straight from q ([`multi_object_measures_from_q`]).
 
 use faultline_composite::LocalChain;
 use faultline_kinematics::{Frames, LoadOptions, Robot};
-use faultline_measures::{multi_object_measures, multi_object_measures_at, Measures, PathLength, Workspace};
+use faultline_measures::{
+    multi_object_measures, multi_object_measures_from_q, Measures, PathLength, Workspace,
+};
 use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use faultline_tests::{floats, panda_urdf, reference_json};
 
@@ -30,7 +32,8 @@ fn panda_delta_hat_equals_crba_diagonal() {
         let q = floats(&config["q"]);
         let frames = Frames::at(&robot.chain, &q).unwrap();
         multi_object_measures(&frames, &moments, &PathLength, &errors, &mut ws, &mut out).unwrap();
-        multi_object_measures_at(&local, &q, &moments, &PathLength, &errors, &mut ws, &mut fused).unwrap();
+        multi_object_measures_from_q(&local, &q, &moments, &PathLength, &errors, &mut ws, &mut fused)
+            .unwrap();
         let mass = config["mass_matrix"].as_array().unwrap();
         for i in 0..n {
             let mii = mass[i].as_array().unwrap()[i].as_f64().unwrap();

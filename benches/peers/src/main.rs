@@ -16,7 +16,8 @@ use std::process::Command;
 use faultline_composite::{JointErrors, LocalChain};
 use faultline_kinematics::{Chain, Frames};
 use faultline_measures::{
-    multi_object_measures, multi_object_measures_at, EuclideanDistance, Measures, PathLength, Phi, Workspace,
+    multi_object_measures, multi_object_measures_from_q, EuclideanDistance, Measures, PathLength, Phi,
+    Workspace,
 };
 use faultline_peers::{
     configurations, k_arm, panda_urdf, repo, time_case, time_pair, Faultline, Ratios, Stats, Timing,
@@ -146,7 +147,7 @@ fn main() -> Res<()> {
     let (mut k_dp, mut k_dj) = (0.0f64, 0.0f64);
     for q in &qs {
         frames.update(&fl.chain, q)?;
-        let p = Point3::from(frames.tool_pose.translation.vector);
+        let p = Point3::from(frames.tool_pose().translation.vector);
         frames.jacobian_into(n, &p, &mut jac)?;
         arm.set_joint_positions(q)?;
         let kp = arm.end_transform().translation.vector;
@@ -195,7 +196,7 @@ fn main() -> Res<()> {
             "faultline.delta_values_at",
             time_case(
                 |k| {
-                    multi_object_measures_at(
+                    multi_object_measures_from_q(
                         &local,
                         black_box(&qs[k]),
                         &fl.links,
@@ -409,13 +410,13 @@ fn main() -> Res<()> {
 /// faultline's FK at q: the hand pose (the case `faultline.fk`).
 fn faultline_fk(frames: &mut Frames, chain: &Chain, q: &[f64]) {
     frames.update(chain, black_box(q)).unwrap();
-    black_box(frames.tool_pose.translation.x);
+    black_box(frames.tool_pose().translation.x);
 }
 
 /// faultline's FK and 6×n hand Jacobian at q (the case `faultline.fk_jacobian`).
 fn faultline_fk_jacobian(frames: &mut Frames, chain: &Chain, q: &[f64], jac: &mut Matrix6xX<f64>) {
     frames.update(chain, black_box(q)).unwrap();
-    let p = Point3::from(frames.tool_pose.translation.vector);
+    let p = Point3::from(frames.tool_pose().translation.vector);
     frames.jacobian_into(chain.dof(), &p, jac).unwrap();
     black_box(jac[(0, 0)]);
 }

@@ -312,21 +312,21 @@ pub fn link_moments(moments: &[Moments], n: usize) -> Result<()> {
 }
 
 /// A [`Frames`] value is consistent with itself (n axes, kinds and q values, n + 1 link
-/// poses and rotation matrices): the check at the door of every routine that reads frames, so a hand-edited
-/// `Frames` cannot index out of bounds. O(1); q's values are checked by
-/// [`frames_and_q`] for the routines that read q.
+/// poses and rotation matrices): the check at the door of every routine that reads frames.
+/// `Frames` keeps this itself (its constructors check it); O(1), a guard that the indexing
+/// below can rely on. q's values are checked by [`frames_and_q`] for the routines that read q.
 #[inline]
 pub fn frames(frames: &Frames) -> Result<()> {
     let n = frames.dof();
-    length(Input::FramesQ, n, frames.q.len())?;
-    length(Input::FramesKinds, n, frames.kinds.len())?;
-    length(Input::FramesPoses, n + 1, frames.link_poses.len())?;
-    length(Input::FramesPoses, n + 1, frames.link_rotations.len())
+    length(Input::FramesQ, n, frames.q().len())?;
+    length(Input::FramesKinds, n, frames.kinds().len())?;
+    length(Input::FramesPoses, n + 1, frames.link_poses().len())?;
+    length(Input::FramesPoses, n + 1, frames.link_rotations().len())
 }
 
 /// [`frames`], and q finite (for routines that read q itself, such as failure models;
-/// `Frames::update` refuses a non-finite q already, this catches a hand-edited one).
+/// `Frames`' constructors refuse a non-finite q already).
 pub fn frames_and_q(frames: &Frames) -> Result<()> {
     self::frames(frames)?;
-    finite(Quantity::JointValue, &frames.q, None)
+    finite(Quantity::JointValue, frames.q(), None)
 }

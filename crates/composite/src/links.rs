@@ -1,8 +1,8 @@
 //! The link moments a backward pass reads, checked per call or once: a plain slice is
-//! scanned for finiteness on every call (209 of the ~2 780 instructions of the Panda's δ̂
-//! straight from q), [`LinkMoments`] once when it is made — what a control loop that keeps
-//! its robot's moments hands the passes. `LinkMoments` also keeps each link split for
-//! rotation ([`SplitMoments`]), which every world-axes pass reads when handed one.
+//! scanned for finiteness on every call, [`LinkMoments`] once when it is made — what a
+//! control loop that keeps its robot's moments hands the passes. `LinkMoments` also keeps
+//! each link split for rotation ([`SplitMoments`]), which every world-axes pass reads when
+//! handed one.
 
 use std::ops::Deref;
 
@@ -132,12 +132,14 @@ impl Deref for LinkMoments {
     }
 }
 
-/// Link moments as the passes take them: n + 1 entries, link k's at `[k]` in link frame k,
-/// and the check for an n-joint chain that they still need (a slice, `Vec` or array: length
-/// and finiteness on every call; [`LinkMoments`]: the length alone).
+/// Link moments as the passes take them: link k's moments in link frame k for k = 0..=n
+/// (the base's, k = 0, moves with no joint), and the check for an n-joint chain that they
+/// still need. A slice, `Vec` or array of n + 1 [`Moments`] is checked (length and
+/// finiteness) on every call; a [`LinkMoments`] was checked once when made and is rotated in
+/// its split form. Implement it for another source of moments (one object on one link, say).
 pub trait Links {
-    /// The moments, link k's at `[k]`.
-    fn moments(&self) -> &[Moments];
+    /// Link k's moments in link frame k, or `None` for a link that carries nothing.
+    fn link(&self, k: usize) -> Option<&Moments>;
     /// Checks them for an n-joint chain.
     fn check(&self, n: usize) -> Result<()>;
     /// The same moments split for rotation, link k's at `[k]`, if kept ([`LinkMoments`]
@@ -145,11 +147,17 @@ pub trait Links {
     fn split(&self) -> Option<&[SplitMoments]> {
         None
     }
+    /// The outermost link carrying moments, of an n-joint chain (n unless fewer): the
+    /// joints beyond it move nothing.
+    fn last_link(&self, n: usize) -> usize {
+        n
+    }
 }
 
 impl Links for [Moments] {
-    fn moments(&self) -> &[Moments] {
-        self
+    #[inline(always)]
+    fn link(&self, k: usize) -> Option<&Moments> {
+        self.get(k)
     }
     #[inline]
     fn check(&self, n: usize) -> Result<()> {
@@ -158,8 +166,9 @@ impl Links for [Moments] {
 }
 
 impl Links for Vec<Moments> {
-    fn moments(&self) -> &[Moments] {
-        self
+    #[inline(always)]
+    fn link(&self, k: usize) -> Option<&Moments> {
+        self.get(k)
     }
     #[inline]
     fn check(&self, n: usize) -> Result<()> {
@@ -168,8 +177,9 @@ impl Links for Vec<Moments> {
 }
 
 impl<const N: usize> Links for [Moments; N] {
-    fn moments(&self) -> &[Moments] {
-        self
+    #[inline(always)]
+    fn link(&self, k: usize) -> Option<&Moments> {
+        self.get(k)
     }
     #[inline]
     fn check(&self, n: usize) -> Result<()> {
@@ -179,8 +189,9 @@ impl<const N: usize> Links for [Moments; N] {
 
 /// Through a reference or a smart pointer, as the pointee.
 impl<T: Links + ?Sized> Links for &T {
-    fn moments(&self) -> &[Moments] {
-        (**self).moments()
+    #[inline(always)]
+    fn link(&self, k: usize) -> Option<&Moments> {
+        (**self).link(k)
     }
     #[inline]
     fn check(&self, n: usize) -> Result<()> {
@@ -188,12 +199,16 @@ impl<T: Links + ?Sized> Links for &T {
     }
     fn split(&self) -> Option<&[SplitMoments]> {
         (**self).split()
+    }
+    fn last_link(&self, n: usize) -> usize {
+        (**self).last_link(n)
     }
 }
 
 impl<T: Links + ?Sized> Links for Box<T> {
-    fn moments(&self) -> &[Moments] {
-        (**self).moments()
+    #[inline(always)]
+    fn link(&self, k: usize) -> Option<&Moments> {
+        (**self).link(k)
     }
     #[inline]
     fn check(&self, n: usize) -> Result<()> {
@@ -201,12 +216,16 @@ impl<T: Links + ?Sized> Links for Box<T> {
     }
     fn split(&self) -> Option<&[SplitMoments]> {
         (**self).split()
+    }
+    fn last_link(&self, n: usize) -> usize {
+        (**self).last_link(n)
     }
 }
 
 impl<T: Links + ?Sized> Links for std::sync::Arc<T> {
-    fn moments(&self) -> &[Moments] {
-        (**self).moments()
+    #[inline(always)]
+    fn link(&self, k: usize) -> Option<&Moments> {
+        (**self).link(k)
     }
     #[inline]
     fn check(&self, n: usize) -> Result<()> {
@@ -215,11 +234,15 @@ impl<T: Links + ?Sized> Links for std::sync::Arc<T> {
     fn split(&self) -> Option<&[SplitMoments]> {
         (**self).split()
     }
+    fn last_link(&self, n: usize) -> usize {
+        (**self).last_link(n)
+    }
 }
 
 impl Links for LinkMoments {
-    fn moments(&self) -> &[Moments] {
-        &self.moments
+    #[inline(always)]
+    fn link(&self, k: usize) -> Option<&Moments> {
+        self.moments.get(k)
     }
     #[inline]
     fn check(&self, n: usize) -> Result<()> {

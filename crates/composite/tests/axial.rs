@@ -4,10 +4,10 @@
 
 mod common;
 
-use common::{any_chain_and_q, with_base, Inertial};
+use common::{any_chain_and_q, links_from, with_base, Inertial};
 use faultline_composite::{
-    outboard_axial_moments, outboard_axial_moments_of, outboard_moments, AxialMoments, Input, InputError,
-    LocalChain, Outboard, Quantity,
+    outboard_axial_moments_from_q, outboard_moments, AxialMoments, Input, InputError, LocalChain, Outboard,
+    Quantity,
 };
 use faultline_kinematics::{dh_chain, Chain, DhLink, Frames};
 use faultline_moments::Moments;
@@ -23,14 +23,14 @@ fn compare(chain: &Chain, q: &[f64], moments: &[Moments]) -> usize {
     let mut world = vec![Outboard::ZERO; n];
     outboard_moments(&frames, moments, &mut world).unwrap();
     let mut axial = vec![AxialMoments::ZERO; n];
-    outboard_axial_moments(&LocalChain::new(chain), q, moments, &mut axial).unwrap();
+    outboard_axial_moments_from_q(&LocalChain::new(chain), q, moments, &mut axial).unwrap();
     for i in 0..n {
-        let axis = &frames.axes[i];
+        let axis = &frames.axes()[i];
         let expected = world[i].about_axis(&axis.direction);
         let scale: f64 = (i + 1..=n)
             .map(|k| {
                 let m = &moments[k];
-                let d = frames.link_poses[k].translation.vector - axis.point.coords;
+                let d = frames.link_poses()[k].translation.vector - axis.point.coords;
                 m.inertia.trace() + m.m * d.norm_squared() + 2.0 * m.h.norm() * d.norm()
             })
             .sum();
@@ -84,8 +84,8 @@ proptest! {
             (0..=n).map(|k| if keep[k] { objects[k] } else { Moments::default() }).collect();
         compare(&chain, q, &moments);
         let (mut full, mut some) = (vec![AxialMoments::ZERO; n], vec![AxialMoments::ZERO; n]);
-        outboard_axial_moments(&local, q, &moments, &mut full).unwrap();
-        outboard_axial_moments_of(&local, q, |k| keep[k].then(|| &objects[k]), &mut some).unwrap();
+        outboard_axial_moments_from_q(&local, q, &moments, &mut full).unwrap();
+        outboard_axial_moments_from_q(&local, q, &links_from(|k| keep[k].then(|| &objects[k])), &mut some).unwrap();
         for i in 0..n {
             prop_assert!((full[i].about_axis - some[i].about_axis).abs() <= 1e-12 * (1.0 + full[i].about_axis.abs()));
             prop_assert_eq!(full[i].mass, some[i].mass);
@@ -158,25 +158,25 @@ fn axial_pass_rejects_bad_input() {
     let good = vec![Moments::from_inertial(1.0, Vector3::zeros(), Matrix3::zeros()); 3];
     let mut out = [AxialMoments::ZERO; 2];
     assert_eq!(
-        outboard_axial_moments(&chain, &[0.0], &good, &mut out),
+        outboard_axial_moments_from_q(&chain, &[0.0], &good, &mut out),
         Err(InputError::WrongLength { input: Input::Configuration, expected: 2, got: 1 })
     );
     assert!(matches!(
-        outboard_axial_moments(&chain, &[0.0, f64::NAN], &good, &mut out),
+        outboard_axial_moments_from_q(&chain, &[0.0, f64::NAN], &good, &mut out),
         Err(InputError::NonFinite { quantity: Quantity::JointValue, joint: 2, .. })
     ));
     assert!(matches!(
-        outboard_axial_moments(&chain, &[2e6, 0.0], &good, &mut out),
+        outboard_axial_moments_from_q(&chain, &[2e6, 0.0], &good, &mut out),
         Err(InputError::TooLarge { quantity: Quantity::JointValue, joint: 1, .. })
     ));
     let mut bad = good.clone();
     bad[2].h.y = f64::INFINITY;
     assert_eq!(
-        outboard_axial_moments(&chain, &[0.0, 0.0], &bad, &mut out),
+        outboard_axial_moments_from_q(&chain, &[0.0, 0.0], &bad, &mut out),
         Err(InputError::NonFiniteMoments { link: 2 })
     );
     assert_eq!(
-        outboard_axial_moments(&chain, &[0.0, 0.0], &good, &mut out[..1]),
+        outboard_axial_moments_from_q(&chain, &[0.0, 0.0], &good, &mut out[..1]),
         Err(InputError::WrongLength { input: Input::Outboard, expected: 2, got: 1 })
     );
 }
@@ -197,7 +197,7 @@ proptest! {
         let local = LocalChain::new(&chain);
         let pass = || {
             let mut out = vec![AxialMoments::ZERO; n];
-            outboard_axial_moments(&local, &q, &moments, &mut out).unwrap();
+            outboard_axial_moments_from_q(&local, &q, &moments, &mut out).unwrap();
             out.iter().flat_map(|a| [a.mass.to_bits(), a.about_axis.to_bits()]).collect::<Vec<u64>>()
         };
         let wide = pass();

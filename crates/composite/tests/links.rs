@@ -30,7 +30,7 @@ fn checked_moments_are_checked_for_length_alone() {
     assert_eq!(links.dof(), 2);
     assert!(links.check(2).is_ok());
     assert!(matches!(links.check(3), Err(InputError::WrongLength { expected: 4, got: 3, .. })));
-    assert_eq!(links.moments(), links.as_slice());
+    assert_eq!(links.link(1), links.as_slice().get(1));
     assert_eq!(links[1].m, 2.0);
     assert_eq!(links.into_inner().len(), 3);
 }

@@ -3,11 +3,10 @@
 
 mod common;
 
-use common::{any_chain_and_q, with_base};
+use common::{any_chain_and_q, links_from, with_base, WithSplit};
 use faultline_composite::{
-    outboard_axial_moments_in_frames, outboard_axial_moments_split, outboard_mass_moments, outboard_moments,
-    outboard_moments_each, outboard_moments_each_split, outboard_moments_of, outboard_moments_split,
-    AxialMoments, Input, InputError, LinkMoments, Outboard, OutboardMass,
+    outboard_axial_moments, outboard_mass_moments, outboard_moments, outboard_moments_each, AxialMoments,
+    Input, InputError, LinkMoments, Outboard, OutboardMass,
 };
 use faultline_kinematics::Frames;
 use faultline_moments::Moments;
@@ -29,18 +28,18 @@ proptest! {
         let (mut plain, mut split) = (vec![Outboard::ZERO; n], vec![Outboard::ZERO; n]);
         outboard_moments(&frames, &moments, &mut plain).unwrap();
         let links = LinkMoments::new(moments.clone()).unwrap();
-        outboard_moments_split(&frames, links.split().unwrap(), &mut split).unwrap();
+        outboard_moments(&frames, &links, &mut split).unwrap();
         let mut seen = Vec::new();
-        outboard_moments_each_split(&frames, links.split().unwrap(), |i, o| seen.push((i, *o))).unwrap();
+        outboard_moments_each(&frames, &links, |i, o| seen.push((i, *o))).unwrap();
         let expected: Vec<(usize, Outboard)> = split.iter().copied().enumerate().rev().collect();
         prop_assert_eq!(seen, expected);
         for (i, out) in (0..n).flat_map(|i| [(i, &plain), (i, &split)]) {
-            let p = frames.axes[i].point.coords;
+            let p = frames.axes()[i].point.coords;
             let mut mass = 0.0;
             let mut h = Vector3::zeros();
             let mut inertia = Matrix3::zeros();
             for (k, mk) in moments.iter().enumerate().skip(i + 1) {
-                let w = mk.transformed(&frames.link_poses[k]);
+                let w = mk.transformed(&frames.link_poses()[k]);
                 mass += w.m;
                 h += w.h - p * w.m;
                 inertia += w.inertia_about(&p);
@@ -68,9 +67,9 @@ proptest! {
         for i in 0..n {
             prop_assert_eq!(light[i].mass, full[i].mass);
             prop_assert_eq!(light[i].first_moment, full[i].first_moment);
-            let p = frames.axes[i].point.coords;
+            let p = frames.axes()[i].point.coords;
             let polar: f64 = moments.iter().enumerate().skip(i + 1)
-                .map(|(k, mk)| 0.5 * mk.transformed(&frames.link_poses[k]).inertia_about(&p).trace())
+                .map(|(k, mk)| 0.5 * mk.transformed(&frames.link_poses()[k]).inertia_about(&p).trace())
                 .sum();
             prop_assert!((light[i].polar - polar).abs() < 1e-10 * (1.0 + polar), "{} vs {}", light[i].polar, polar);
         }
@@ -89,13 +88,13 @@ proptest! {
         let frames = Frames::at(&chain, &q).unwrap();
         let mk = Moments::from_inertial(m, c, i);
         let mut out = vec![Outboard::ZERO; n];
-        outboard_moments_of(&frames, |l| (l == k).then_some(&mk), &mut out).unwrap();
+        outboard_moments(&frames, &links_from(|l| (l == k).then_some(&mk)), &mut out).unwrap();
         for j in 0..n {
             if j + 1 > k {
                 prop_assert_eq!(out[j], Outboard::ZERO);
             } else {
-                let p = frames.axes[j].point.coords;
-                let w = mk.transformed(&frames.link_poses[k]);
+                let p = frames.axes()[j].point.coords;
+                let w = mk.transformed(&frames.link_poses()[k]);
                 prop_assert!((out[j].mass - m).abs() < 1e-12 * m);
                 prop_assert!((out[j].first_moment - (w.h - p * w.m)).norm() < 1e-10 * (1.0 + w.h.norm()));
             }
@@ -132,21 +131,10 @@ fn bad_shapes_are_typed_errors() {
         outboard_mass_moments(&frames, &[m; 3], &mut light[..1]),
         Err(InputError::WrongLength { input: Input::Outboard, expected: 2, got: 1 })
     );
-    // q itself is not read by the pass (only the poses and axes it produced), so a
-    // hand-edited NaN in q is refused by the routines that read q (frames_and_q), while
-    // frames out of shape are refused by every routine.
-    let mut broken = frames.clone();
-    broken.q[0] = f64::NAN;
-    assert!(outboard_moments(&broken, &[m; 3], &mut out).is_ok());
-    assert!(matches!(
-        faultline_composite::check::frames_and_q(&broken),
-        Err(InputError::NonFinite { joint: 1, .. })
-    ));
-    broken.link_poses.pop();
-    assert_eq!(
-        outboard_moments(&broken, &[m; 3], &mut out),
-        Err(InputError::WrongLength { input: Input::FramesPoses, expected: 3, got: 2 })
-    );
+    // frames cannot be edited out of shape or given a NaN q by hand: `Frames`' constructors
+    // refuse both, so what the passes check at the door always holds
+    assert!(faultline_composite::check::frames_and_q(&frames).is_ok());
+    assert!(Frames::at(&chain, &[f64::NAN, 0.0]).is_err());
 }
 
 proptest! {
@@ -163,7 +151,7 @@ proptest! {
         let mut out = vec![Outboard::ZERO; n];
         outboard_moments(&frames, &moments, &mut out).unwrap();
         let mut seen = Vec::new();
-        outboard_moments_each(&frames, |k| moments.get(k), |i, o| seen.push((i, *o))).unwrap();
+        outboard_moments_each(&frames, &links_from(|k| moments.get(k)), |i, o| seen.push((i, *o))).unwrap();
         let expected: Vec<(usize, Outboard)> = out.iter().copied().enumerate().rev().collect();
         prop_assert_eq!(seen, expected);
     }
@@ -193,16 +181,16 @@ proptest! {
             let frames = Frames::at(chain, q).unwrap();
             let links = LinkMoments::new(moments.clone()).unwrap();
             let (mut plain, mut split) = (vec![AxialMoments::ZERO; n], vec![AxialMoments::ZERO; n]);
-            outboard_axial_moments_in_frames(&frames, |k| moments.get(k), &mut plain).unwrap();
-            outboard_axial_moments_split(&frames, links.split().unwrap(), &mut split).unwrap();
+            outboard_axial_moments(&frames, &links_from(|k| moments.get(k)), &mut plain).unwrap();
+            outboard_axial_moments(&frames, &links, &mut split).unwrap();
             for i in 0..n {
-                let (p, z) = (frames.axes[i].point, frames.axes[i].direction);
+                let (p, z) = (frames.axes()[i].point, frames.axes()[i].direction);
                 let (mut mass, mut about, mut scale) = (0.0, 0.0, 0.0);
                 for (k, mk) in moments.iter().enumerate().skip(i + 1) {
-                    let w = mk.transformed(&frames.link_poses[k]);
+                    let w = mk.transformed(&frames.link_poses()[k]);
                     mass += w.m;
                     about += z.dot(&(w.inertia_about(&p.coords) * z.into_inner()));
-                    let d = (frames.link_poses[k].translation.vector - p.coords).norm();
+                    let d = (frames.link_poses()[k].translation.vector - p.coords).norm();
                     scale += mk.inertia.trace() + mk.m * d * d + 2.0 * mk.h.norm() * d;
                 }
                 for (name, got) in [("plain", &plain[i]), ("split", &split[i])] {
@@ -226,18 +214,18 @@ fn split_pass_refuses_wrong_lengths() {
     let split = links.split().unwrap();
     let mut out = vec![AxialMoments::ZERO; 2];
     assert!(matches!(
-        outboard_axial_moments_split(&frames, &split[..2], &mut out),
+        outboard_axial_moments(&frames, &WithSplit { moments: &links, split: &split[..2] }, &mut out),
         Err(InputError::WrongLength { input: Input::LinkMoments, expected: 3, got: 2 })
     ));
     assert!(matches!(
-        outboard_axial_moments_split(&frames, split, &mut out[..1]),
+        outboard_axial_moments(&frames, &WithSplit { moments: &links, split }, &mut out[..1]),
         Err(InputError::WrongLength { input: Input::Outboard, expected: 2, got: 1 })
     ));
     assert!(matches!(
-        outboard_axial_moments_in_frames(&frames, |k| links.get(k), &mut out[..1]),
+        outboard_axial_moments(&frames, &links_from(|k| links.get(k)), &mut out[..1]),
         Err(InputError::WrongLength { input: Input::Outboard, expected: 2, got: 1 })
     ));
-    assert!(outboard_axial_moments_split(&frames, split, &mut out).is_ok());
+    assert!(outboard_axial_moments(&frames, &WithSplit { moments: &links, split }, &mut out).is_ok());
 }
 
 /// Regression: the backward pass skipped the accumulator's shift whenever its mass was 0,
@@ -259,13 +247,13 @@ fn a_massless_link_with_a_first_moment_is_shifted() {
     let mut world = vec![Outboard::ZERO; 2];
     outboard_moments(&frames, &moments, &mut world).unwrap();
     let (mut plain, mut split) = (vec![AxialMoments::ZERO; 2], vec![AxialMoments::ZERO; 2]);
-    outboard_axial_moments_in_frames(&frames, |k| moments.get(k), &mut plain).unwrap();
-    outboard_axial_moments_split(&frames, links.split().unwrap(), &mut split).unwrap();
+    outboard_axial_moments(&frames, &links_from(|k| moments.get(k)), &mut plain).unwrap();
+    outboard_axial_moments(&frames, &links, &mut split).unwrap();
     let mut mass = vec![OutboardMass::ZERO; 2];
     outboard_mass_moments(&frames, &moments, &mut mass).unwrap();
     for i in 0..2 {
-        let (p, z) = (frames.axes[i].point.coords, frames.axes[i].direction.into_inner());
-        let w = odd.transformed(&frames.link_poses[2]);
+        let (p, z) = (frames.axes()[i].point.coords, frames.axes()[i].direction.into_inner());
+        let w = odd.transformed(&frames.link_poses()[2]);
         let (about, h, polar) =
             (z.dot(&(w.inertia_about(&p) * z)), w.h - p * w.m, 0.5 * w.inertia_about(&p).trace());
         for got in [world[i].about_axis(&z), plain[i].about_axis, split[i].about_axis] {
@@ -305,12 +293,12 @@ proptest! {
         let passes = || {
             let (mut plain, mut split) = (vec![Outboard::ZERO; n], vec![Outboard::ZERO; n]);
             outboard_moments(&frames, &moments, &mut plain).unwrap();
-            outboard_moments_split(&frames, links.split().unwrap(), &mut split).unwrap();
+            outboard_moments(&frames, &links, &mut split).unwrap();
             let mut seen = Vec::new();
-            outboard_moments_each(&frames, |k| moments.get(k), |_, o| seen.push(*o)).unwrap();
+            outboard_moments_each(&frames, &links_from(|k| moments.get(k)), |_, o| seen.push(*o)).unwrap();
             let (mut axial, mut axial_split) = (vec![AxialMoments::ZERO; n], vec![AxialMoments::ZERO; n]);
-            outboard_axial_moments_in_frames(&frames, |k| moments.get(k), &mut axial).unwrap();
-            outboard_axial_moments_split(&frames, links.split().unwrap(), &mut axial_split).unwrap();
+            outboard_axial_moments(&frames, &links_from(|k| moments.get(k)), &mut axial).unwrap();
+            outboard_axial_moments(&frames, &links, &mut axial_split).unwrap();
             let mut mass = vec![OutboardMass::ZERO; n];
             outboard_mass_moments(&frames, &moments, &mut mass).unwrap();
             let mut bits = outboard_bits(&plain);

@@ -119,7 +119,7 @@ fn planar_global_extrema_match_a_brute_force_scan() {
             let q12 = dy.atan2(dx) - s3.atan2(1.0 + c3);
             let q = [q1, q12 - q1, q3];
             let fr = Frames::at(chain, &q).unwrap();
-            let t = fr.tool_pose.translation.vector;
+            let t = fr.tool_pose().translation.vector;
             assert!((t.x - x).abs() < 1e-9 && (t.y - y).abs() < 1e-9, "closed-form IK missed: {t}");
             let v = cost.checked_value(&fr).unwrap();
             hi = hi.max(v);
@@ -167,7 +167,7 @@ fn k1207i_calibration_global_bounds_gradient_projection_and_o1_o7_are_constant()
         for e in ["worst", "best"] {
             let q = vecf(&j[e]["q"]);
             assert!(r.chain.within_limits(&q));
-            let t = Frames::at(&r.chain, &q).unwrap().tool_pose;
+            let t = *Frames::at(&r.chain, &q).unwrap().tool_pose();
             let p = t.translation.vector;
             assert!((p - Vector3::new(-0.25, -0.60, 0.0)).norm() < 1e-8, "{p}");
             let m = t.rotation.to_rotation_matrix().into_inner();
@@ -234,9 +234,9 @@ fn link12_minimum_is_the_closed_form_and_the_three_configurations_share_it() {
     let mut along = Vec::new();
     for q in l["configurations"].as_array().unwrap() {
         let fr = Frames::at(&r.chain, &vecf(q)).unwrap();
-        let p = fr.tool_pose.translation.vector;
+        let p = fr.tool_pose().translation.vector;
         assert!((p - Vector3::new(-1.10, -0.60, 0.40)).norm() < 1e-8, "{p}");
-        let ax = &fr.axes[5];
+        let ax = &fr.axes()[5];
         let z = ax.direction.into_inner();
         assert!(1.0 - z.dot(&dir).abs() < 1e-8, "joint 6 axis not along the line");
         assert!((ax.point.coords - point).cross(&dir).norm() < 1e-6, "joint 6 axis off the line");

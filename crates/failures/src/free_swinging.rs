@@ -61,7 +61,7 @@
 //!   past the limit q̃_i = 0 with zero gradient (the joint is pressed against the stop).
 
 use faultline_composite::check::{self, Input};
-use faultline_composite::{outboard_mass_moments_of, JointErrors, OutboardMass};
+use faultline_composite::{outboard_mass_moments, JointErrors, LinkMoments, OutboardMass};
 use faultline_kinematics::vector::vectorized;
 use faultline_kinematics::{Axis, Chain, Frames, JointKind, Limits, Robot};
 use faultline_moments::{link_moments, MeshPolicy, Moments, Weighting};
@@ -77,7 +77,7 @@ pub const DEFAULT_TOLERANCE: f64 = 1e-9;
 /// limits and gravity (world axes), and which joints it fails.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FreeSwinging {
-    moments: Vec<Moments>,
+    moments: LinkMoments,
     limits: Vec<Option<Limits>>,
     gravity: Vector3<f64>,
     /// ĝ = g/|g| (zero when g is), computed without squaring g: the rest angle, the neutral
@@ -164,7 +164,7 @@ impl FreeSwinging {
             return Err(bad_gravity);
         }
         Ok(FreeSwinging {
-            moments,
+            moments: LinkMoments::new(moments)?,
             limits: chain.joints.iter().map(|j| j.limits).collect(),
             gravity,
             gravity_unit,
@@ -254,7 +254,7 @@ impl FreeSwinging {
 
     /// The physical moments of frames 0..=n, link k's at `[k]` in link frame k (kg, kg·m, kg·m²).
     pub fn moments(&self) -> &[Moments] {
-        &self.moments
+        self.moments.as_slice()
     }
 
     /// The indices (0..n, joint index+1) of the joints this model fails, ascending.
@@ -327,7 +327,7 @@ impl FreeSwinging {
         check_frames(self.dof(), frames, ws)?;
         ws.reset();
         // the moments were checked once, by `new` (every constructor's way in)
-        outboard_mass_moments_of(frames, |k| self.moments.get(k), &mut ws.outboard)?;
+        outboard_mass_moments(frames, &self.moments, &mut ws.outboard)?;
         Ok(())
     }
 
@@ -338,9 +338,9 @@ impl FreeSwinging {
             self.failed[i],
             self.limits[i],
             &ws.outboard[i],
-            &frames.axes[i],
-            frames.q[i],
-            frames.kinds[i],
+            &frames.axes()[i],
+            frames.q()[i],
+            frames.kinds()[i],
         )
     }
 
@@ -434,7 +434,7 @@ impl FreeSwinging {
         (s, k): (f64, f64),
     ) -> (Vector3<f64>, Vector3<f64>) {
         let g = self.gravity_unit;
-        let z: Vector3<f64> = frames.axes[i].direction.into_inner();
+        let z: Vector3<f64> = frames.axes()[i].direction.into_inner();
         let h = outboard[i].first_moment;
         let inv_r2 = 1.0 / (s * s + k * k);
         let before = (z.cross(&h) * k - (h - z * h.dot(&z)) * s) * inv_r2;
@@ -456,7 +456,7 @@ impl FreeSwinging {
     ) {
         let g = self.gravity_unit;
         let (before, after) = self.settled_row_vectors(frames, outboard, i, (s, k));
-        let joints = frames.axes.iter().zip(&frames.kinds).zip(outboard);
+        let joints = frames.axes().iter().zip(frames.kinds()).zip(outboard);
         for (j, (d, ((axis, kind), ob))) in row.iter_mut().zip(joints).enumerate() {
             let zj: Vector3<f64> = axis.direction.into_inner();
             *d = if j < i {
@@ -643,7 +643,7 @@ impl FreeSwinging {
         let columns = n >= SETTLED_COLUMNS_FROM;
         if columns {
             let g = self.gravity_unit;
-            let joints = frames.axes.iter().zip(&frames.kinds).zip(&ws.outboard).enumerate();
+            let joints = frames.axes().iter().zip(frames.kinds()).zip(&ws.outboard).enumerate();
             for (j, ((axis, kind), ob)) in joints {
                 let z = axis.direction.into_inner();
                 ws.settled.set(j, turns_g(&g, &z, *kind), moves_h(&z, *kind, ob));
@@ -654,7 +654,7 @@ impl FreeSwinging {
             .failed
             .iter()
             .zip(&self.limits)
-            .zip(ws.outboard.iter().zip(frames.axes.iter().zip(frames.q.iter().zip(&frames.kinds))));
+            .zip(ws.outboard.iter().zip(frames.axes().iter().zip(frames.q().iter().zip(frames.kinds()))));
         let outputs = out
             .value
             .iter_mut()

@@ -80,7 +80,7 @@ impl FailureModel for Locked {
         for (i, locked) in self.locked.iter().enumerate() {
             match *locked {
                 Some(v) => {
-                    out.value[i] = v - frames.q[i];
+                    out.value[i] = v - frames.q()[i];
                     out.gradient[i * n + i] = -1.0;
                     ws.status[i] = Status::Locked;
                 }

@@ -158,7 +158,7 @@ impl Workspace {
 ///
 /// Implement it to add your own model: fill `out.value[i-1]` and row i−1 of
 /// `out.gradient` (row-major n × n) and `ws.status[i-1]` for every joint i, without
-/// allocating; call [`Workspace::check`] first. The desired configuration is `frames.q`.
+/// allocating; call [`Workspace::check`] first. The desired configuration is `frames.q()`.
 pub trait FailureModel: std::fmt::Debug + Send + Sync {
     /// The model's name for output (`calibration`, `locked`, `free-swinging`, ...).
     fn name(&self) -> &str;

@@ -58,17 +58,8 @@ fn bad_bounds_and_shapes_are_typed_errors() {
         ),
         "{err}"
     );
-    let mut frames = frames;
-    frames.q[0] = f64::NAN;
-    let model = Calibration::uniform(3, 0.1).unwrap();
-    let err = model.evaluate(&frames, &mut Workspace::new(3), &mut JointErrors::zeros(3)).unwrap_err();
-    assert!(
-        matches!(
-            err,
-            FailuresError::Input(InputError::NonFinite { quantity: Quantity::JointValue, joint: 1, .. })
-        ),
-        "{err}"
-    );
+    // a NaN q cannot reach the model: no Frames holds one (their constructors refuse it)
+    assert!(Frames::at(&robot.chain, &[f64::NAN, 0.0, 0.0]).is_err());
 }
 
 proptest! {

@@ -10,7 +10,7 @@ use common::{
     cases, close, evaluate, fd4, fd_row, fixture, scene, simulate_revolute, spread, with_point_masses, Masses,
 };
 use faultline_composite::JointErrors;
-use faultline_composite::{Input, InputError, Quantity};
+use faultline_composite::{Input, InputError};
 use faultline_failures::{
     FailureModel, FailuresError, FreeSwinging, Neutral, Status, Stop, Workspace, DEFAULT_TOLERANCE,
 };
@@ -349,20 +349,12 @@ fn values_and_only_agree_with_evaluate() {
 fn bad_input_is_a_typed_error() {
     let robot = fixture("planar3.toml");
     let model = FreeSwinging::from_robot(&robot).unwrap();
-    let mut frames = Frames::at(&robot.chain, &[0.1, 0.2, 0.3]).unwrap();
+    let frames = Frames::at(&robot.chain, &[0.1, 0.2, 0.3]).unwrap();
     let mut ws = Workspace::new(3);
     let mut out = JointErrors::zeros(3);
 
-    frames.q[1] = f64::NAN;
-    let err = model.evaluate(&frames, &mut ws, &mut out).unwrap_err();
-    assert!(
-        matches!(
-            err,
-            FailuresError::Input(InputError::NonFinite { quantity: Quantity::JointValue, joint: 2, .. })
-        ),
-        "{err}"
-    );
-    frames.q[1] = 0.2;
+    // a NaN q cannot reach the model: no Frames holds one (their constructors refuse it)
+    assert!(Frames::at(&robot.chain, &[0.1, f64::NAN, 0.3]).is_err());
 
     let wrong = |e: &FailuresError, which: Input, want: usize, have: usize| {
         matches!(e, FailuresError::Input(InputError::WrongLength { input, expected, got })
@@ -631,7 +623,7 @@ fn settled_centroid_points_down() {
             let mut qa = q.clone();
             qa[i] += e.value[i];
             let (_, after) = evaluate(&chain, &qa, &g);
-            let z = Frames::at(&chain, &qa).unwrap().axes[i].direction.into_inner();
+            let z = Frames::at(&chain, &qa).unwrap().axes()[i].direction.into_inner();
             let h = after.outboard[i].first_moment;
             let hp = h - z * h.dot(&z);
             let gp = g - z * g.dot(&z);

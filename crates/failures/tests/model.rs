@@ -29,8 +29,8 @@ impl FailureModel for Wobble {
         }
         out.gradient.fill(0.0);
         for i in 0..n {
-            out.value[i] = 0.1 * frames.q[i].sin();
-            out.gradient[i * n + i] = 0.1 * frames.q[i].cos();
+            out.value[i] = 0.1 * frames.q()[i].sin();
+            out.gradient[i * n + i] = 0.1 * frames.q()[i].cos();
             ws.status[i] = Status::Bounded;
         }
         Ok(())

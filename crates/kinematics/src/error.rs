@@ -243,6 +243,12 @@ pub enum KinematicsError {
         /// The number parser's error.
         source: std::num::ParseFloatError,
     },
+    /// Frames built by hand ([`crate::Frames::from_parts`]) that do not describe a chain.
+    #[error("frames: {problem}")]
+    InvalidFrames {
+        /// What is wrong.
+        problem: FramesProblem,
+    },
     /// A link index is out of range.
     #[error("link {link} does not exist (the chain has links 0..={n})")]
     LinkOutOfRange {
@@ -714,3 +720,32 @@ pub(crate) fn one_line(s: &str) -> String {
 
 /// Shorthand for results of this crate.
 pub type Result<T> = std::result::Result<T, KinematicsError>;
+
+/// What is wrong with frames built by hand ([`crate::Frames::from_parts`]).
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum FramesProblem {
+    /// Link k's pose has a non-finite entry.
+    #[error("link {link}'s pose is not finite")]
+    LinkPose {
+        /// The link, 0..=n (0 the base).
+        link: usize,
+    },
+    /// The tool pose has a non-finite entry.
+    #[error("the tool pose is not finite")]
+    ToolPose,
+    /// Joint i's axis point, direction or value is not finite.
+    #[error("joint {joint}'s axis or value is not finite")]
+    NotFinite {
+        /// The joint, numbered 1..n.
+        joint: usize,
+    },
+    /// Joint i's axis direction is not a unit vector.
+    #[error("joint {joint}'s axis direction has length {norm}, not 1")]
+    NotUnit {
+        /// The joint, numbered 1..n.
+        joint: usize,
+        /// Its length.
+        norm: f64,
+    },
+}

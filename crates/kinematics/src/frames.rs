@@ -5,7 +5,7 @@ use nalgebra::{Isometry3, Matrix3, Matrix6xX, Point3, Quaternion, UnitQuaternion
 #[cfg(doc)]
 use crate::chain::joint_motion;
 use crate::chain::{Chain, JointKind};
-use crate::error::{KinematicsError, Result};
+use crate::error::{FramesProblem, KinematicsError, Result};
 use crate::trig::{half_angle_block, BLOCK};
 use crate::vector::vectorized;
 
@@ -92,26 +92,120 @@ pub struct Axis {
 
 /// Everything that depends on q: every link frame's pose and every joint's axis, in the
 /// base (world) frame. Made once per chain with [`Frames::new`] and refilled in place by
-/// [`Frames::update`], which does not allocate.
+/// [`Frames::update`], which does not allocate; or built from a user's own forward
+/// kinematics by [`Frames::from_parts`]. The fields are private so that the poses, their
+/// rotation matrices and the axes always agree; read them through the accessors.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Frames {
     /// The configuration these frames are for (rad or m per joint).
-    pub q: Vec<f64>,
+    q: Vec<f64>,
     /// Pose of link frames 0..=n in the world frame (`link_poses[0]` is the base).
-    pub link_poses: Vec<Isometry3<f64>>,
-    /// The rotation of each link pose as a matrix, `link_rotations[k]` =
-    /// `link_poses[k].rotation.to_rotation_matrix()` (what the outboard pass rotates
-    /// tensors with, computed once by forward kinematics; who edits a pose by hand sets both).
-    pub link_rotations: Vec<Matrix3<f64>>,
+    link_poses: Vec<Isometry3<f64>>,
+    /// `link_rotations[k]` = `link_poses[k].rotation.to_rotation_matrix()`: what the
+    /// outboard passes rotate tensors with, computed once with the poses.
+    link_rotations: Vec<Matrix3<f64>>,
     /// Axis of joints 1..=n in the world frame (`axes[i-1]` is joint i's, z_{i-1} through o_{i-1} for D-H).
-    pub axes: Vec<Axis>,
+    axes: Vec<Axis>,
     /// Joint kinds, copied from the chain so that consumers need only `Frames`.
-    pub kinds: Vec<JointKind>,
+    kinds: Vec<JointKind>,
     /// Pose of the tool (end) frame in the world frame.
-    pub tool_pose: Isometry3<f64>,
+    tool_pose: Isometry3<f64>,
 }
 
 impl Frames {
+    /// Frames from a user's own forward kinematics (all in the base frame): the configuration
+    /// `q` (n values, rad or m), the poses of link frames 0..=n (`link_poses[0]` the base),
+    /// each joint's axis (`axes[i-1]` for joint i: a point on it, m, and its unit direction,
+    /// the joint's positive sense), the joint kinds and the tool frame's pose. Checks the
+    /// lengths (n + 1 poses for n axes, kinds and values), that every number is finite and
+    /// every direction unit to 1e-9; the rotation matrices the passes read are computed here.
+    ///
+    /// ```
+    /// use faultline_kinematics::{Axis, Frames, JointKind};
+    /// use nalgebra::{Isometry3, Point3, Vector3};
+    /// // one revolute joint about the base z axis, its link frame 1 m out along x
+    /// let axes = vec![Axis { point: Point3::origin(), direction: Vector3::z_axis() }];
+    /// let poses = vec![Isometry3::identity(), Isometry3::translation(1.0, 0.0, 0.0)];
+    /// let frames = Frames::from_parts(vec![0.0], poses, axes, vec![JointKind::Revolute], Isometry3::translation(1.0, 0.0, 0.0)).unwrap();
+    /// assert_eq!(frames.dof(), 1);
+    /// assert!(Frames::from_parts(vec![0.0], vec![Isometry3::identity()], vec![], vec![], Isometry3::identity()).is_err());
+    /// ```
+    pub fn from_parts(
+        q: Vec<f64>,
+        link_poses: Vec<Isometry3<f64>>,
+        axes: Vec<Axis>,
+        kinds: Vec<JointKind>,
+        tool_pose: Isometry3<f64>,
+    ) -> Result<Frames> {
+        let n = axes.len();
+        for got in [q.len(), kinds.len(), link_poses.len().wrapping_sub(1)] {
+            if got != n {
+                return Err(KinematicsError::WrongLength { expected: n, got });
+            }
+        }
+        let finite_pose = |p: &Isometry3<f64>| {
+            p.translation.vector.iter().chain(p.rotation.coords.iter()).all(|v| v.is_finite())
+        };
+        if let Some(link) = link_poses.iter().position(|p| !finite_pose(p)) {
+            return Err(KinematicsError::InvalidFrames { problem: FramesProblem::LinkPose { link } });
+        }
+        if !finite_pose(&tool_pose) {
+            return Err(KinematicsError::InvalidFrames { problem: FramesProblem::ToolPose });
+        }
+        for (i, (axis, &value)) in axes.iter().zip(&q).enumerate() {
+            let joint = i + 1;
+            let finite = axis.point.iter().chain(axis.direction.iter()).all(|v| v.is_finite());
+            if !finite || !value.is_finite() {
+                return Err(KinematicsError::InvalidFrames { problem: FramesProblem::NotFinite { joint } });
+            }
+            let norm = axis.direction.norm();
+            if (norm - 1.0).abs() > 1e-9 {
+                return Err(KinematicsError::InvalidFrames {
+                    problem: FramesProblem::NotUnit { joint, norm },
+                });
+            }
+        }
+        let link_rotations =
+            link_poses.iter().map(|p| p.rotation.to_rotation_matrix().into_inner()).collect();
+        Ok(Frames { q, link_poses, link_rotations, axes, kinds, tool_pose })
+    }
+
+    /// The configuration these frames are for (rad or m per joint, joint i at `[i-1]`).
+    #[inline]
+    pub fn q(&self) -> &[f64] {
+        &self.q
+    }
+
+    /// Pose of link frames 0..=n in the base frame (`[0]` is the base, link k at `[k]`).
+    #[inline]
+    pub fn link_poses(&self) -> &[Isometry3<f64>] {
+        &self.link_poses
+    }
+
+    /// The rotation matrix of each link pose (`[k]` for link k), base frame.
+    #[inline]
+    pub fn link_rotations(&self) -> &[Matrix3<f64>] {
+        &self.link_rotations
+    }
+
+    /// Axis of each joint in the base frame, joint i's at `[i-1]` (z_{i-1} through o_{i-1} for D-H).
+    #[inline]
+    pub fn axes(&self) -> &[Axis] {
+        &self.axes
+    }
+
+    /// Joint kinds, joint i's at `[i-1]`.
+    #[inline]
+    pub fn kinds(&self) -> &[JointKind] {
+        &self.kinds
+    }
+
+    /// Pose of the tool (end) frame in the base frame.
+    #[inline]
+    pub fn tool_pose(&self) -> &Isometry3<f64> {
+        &self.tool_pose
+    }
+
     /// Allocates frames for `chain`, filled for q = 0.
     pub fn new(chain: &Chain) -> Self {
         let n = chain.dof();
@@ -256,7 +350,7 @@ impl Frames {
             return Err(KinematicsError::WrongLength { expected: n, got: jacobian.ncols() });
         }
         // column-major storage: column j is entries 6j..6j+6; each written once, in a zip
-        // over the joints (no bounds checks; 780 → ~330 instructions for the Panda's 7)
+        // over the joints (no bounds checks)
         let columns = jacobian.as_mut_slice().chunks_exact_mut(6);
         vectorized(
             #[inline(always)]

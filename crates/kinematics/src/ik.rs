@@ -113,7 +113,7 @@ pub fn solve_ik(
         if options.position_only { Vector6::new(1.0, 1.0, 1.0, 0.0, 0.0, 0.0) } else { Vector6::repeat(1.0) };
     let residual = |e: &Vector6<f64>| e.component_mul(&weights).norm_squared();
     frames.update(chain, &q)?;
-    let mut err = pose_error(&frames.tool_pose, target);
+    let mut err = pose_error(frames.tool_pose(), target);
     let mut cost = residual(&err);
     let mut lambda = options.damping;
     let mut iterations = 0;
@@ -125,7 +125,7 @@ pub fn solve_ik(
     };
     while !done(&err) && iterations < options.max_iterations {
         iterations += 1;
-        let p = frames.tool_pose.translation.vector.into();
+        let p = frames.tool_pose().translation.vector.into();
         frames.jacobian_into(n, &p, &mut jac)?;
         for r in 0..6 {
             jac.row_mut(r).scale_mut(weights[r]);
@@ -144,7 +144,7 @@ pub fn solve_ik(
         }
         chain.clamp_to_limits(&mut trial);
         frames.update(chain, &trial)?;
-        let trial_err = pose_error(&frames.tool_pose, target);
+        let trial_err = pose_error(frames.tool_pose(), target);
         let trial_cost = residual(&trial_err);
         if trial_cost < cost {
             q.copy_from_slice(&trial);

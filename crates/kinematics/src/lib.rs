@@ -28,9 +28,16 @@ pub mod read;
 pub mod robot;
 #[cfg(feature = "proptest")]
 pub mod strategies;
+/// Workspace-internal, not part of the API: sin and cos of joint angles for FK and the
+/// Euclidean φ of faultline-measures (public only so that crate can reach it).
+#[doc(hidden)]
 pub mod trig;
 #[cfg(feature = "urdf")]
 pub mod urdf;
+/// Workspace-internal, not part of the API: the run-time choice of vector instructions
+/// for the hot loops of faultline-composite, -measures and -failures (public only so that
+/// those crates can reach it).
+#[doc(hidden)]
 pub mod vector;
 
 pub use chain::{joint_motion, Chain, Geometry, Inertial, Joint, JointKind, Limits, LinkBody, Shape};
@@ -39,8 +46,8 @@ pub use dh::{dh_chain, DhLink};
 #[cfg(feature = "dh-file")]
 pub use dh_file::{load_dh_file, parse_dh_robot};
 pub use error::{
-    Element, IkProblem, Item, KinematicsError, LinkRole, ParameterProblem, Result, RobotFileProblem,
-    UrdfProblem,
+    Element, FramesProblem, IkProblem, Item, KinematicsError, LinkRole, ParameterProblem, Result,
+    RobotFileProblem, UrdfProblem,
 };
 pub use frames::{Axis, Frames};
 pub use ik::{pose_error, solve_ik, solve_ik_restarts, IkOptions, IkSolution};

@@ -1,16 +1,16 @@
 //! sin and cos of joint angles by polynomials, several joints per instruction: forward
 //! kinematics needs both for every joint's half angle and the Euclidean φ for every
-//! joint's error, and libm's `sincos` per joint (~70 instructions with its argument
-//! reduction and the branches that choose it) was a fifth of FK. For |x| ≤ 2.35 (a half
-//! angle of a joint within ±4.7 rad: every joint of the Panda's range; the K-1207i's ±2π
-//! joints beyond it take the per-joint fallback) [`sin_cos`] reduces x by k·π/2, k ∈ {−1,
-//! 0, 1}, with plain arithmetic and no branch, and [`half_angle_block`] evaluates eight
-//! joints at a time, two per SSE2 instruction (four with AVX2, [`crate::vector`]). Beyond
-//! (a joint turned further, NaN) libm is used. Both sin(±0) give +0 (libm keeps the sign).
+//! joint's error, and libm's `sincos` per joint, with its argument reduction and the
+//! branches that choose it, is a large share of FK. For |x| ≤ 2.35 (a half angle of a
+//! joint within ±4.7 rad: every joint of the Panda's range; the K-1207i's ±2π joints
+//! beyond it take the per-joint fallback) [`sin_cos`] reduces x by k·π/2, k ∈ {−1, 0, 1},
+//! with plain arithmetic and no branch, and [`half_angle_block`] evaluates eight joints at
+//! a time, two per SSE2 instruction (four with AVX2, [`crate::vector`]). Beyond (a joint
+//! turned further, NaN) libm is used. Both sin(±0) give +0 (libm keeps the sign).
 //!
-//! The axial pass keeps libm: it needs its last joint's angle first, and a block's ~90
-//! cycles before its first result cost more there than the instructions saved (δ̂ from q
-//! 177 → 180 ns with the block, 160 ns without, in interleaved runs).
+//! The axial pass keeps libm: it needs its last joint's angle first, and a block's latency
+//! before its first result costs more there than the instructions it saves
+//! (docs/performance.md).
 
 use std::f64::consts::FRAC_PI_4;
 

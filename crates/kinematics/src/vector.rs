@@ -5,9 +5,7 @@
 //! else the build's baseline, SSE2). The arithmetic is the same IEEE operations in the same
 //! order either way — Rust never fuses a multiply and an add on its own, and what is
 //! correctly rounded (sqrt, fma) is so in both — so the numbers are the same to the last
-//! bit on every machine; only the registers are wider. On an AMD EPYC guest the Panda's
-//! all-joint δ̂ with frames given took 127–132 ns against 147–152 ns for the baseline build
-//! (fastest samples of alternated `faultline bench` runs; docs/performance.md).
+//! bit on every machine; only the registers are wider (the speed-up: docs/performance.md).
 
 use std::cell::Cell;
 use std::sync::OnceLock;

@@ -23,13 +23,13 @@ fn planar_arm_matches_hand_computed_poses() {
         let f = Frames::at(&robot.chain, &q).unwrap();
         let (mut x, mut y, mut th) = (0.0, 0.0, 0.0);
         for k in 0..3 {
-            let axis = f.axes[k];
+            let axis = f.axes()[k];
             assert!((axis.point.coords - Vector3::new(x, y, 0.0)).norm() < 1e-12, "axis {k} point");
             assert!((axis.direction.into_inner() - Vector3::z()).norm() < 1e-12);
             th += q[k];
             x += th.cos();
             y += th.sin();
-            let pose = f.link_poses[k + 1];
+            let pose = f.link_poses()[k + 1];
             assert!((pose.translation.vector - Vector3::new(x, y, 0.0)).norm() < 1e-12, "link {k}");
             assert!(
                 (pose.rotation.angle() - th.rem_euclid(std::f64::consts::TAU)).abs() < 1e-9
@@ -39,7 +39,7 @@ fn planar_arm_matches_hand_computed_poses() {
                         < 1e-9
             );
         }
-        assert!((f.tool_pose.translation.vector - Vector3::new(x, y, 0.0)).norm() < 1e-12);
+        assert!((f.tool_pose().translation.vector - Vector3::new(x, y, 0.0)).norm() < 1e-12);
     }
 }
 
@@ -103,7 +103,7 @@ fn k1207i_zero_pose_matches_matrix_product() {
         );
     }
     let f = Frames::at(&robot.chain, &q).unwrap();
-    assert!((f.tool_pose.to_homogeneous() - t).norm() < 1e-12);
+    assert!((f.tool_pose().to_homogeneous() - t).norm() < 1e-12);
 }
 
 fn fk_point(
@@ -113,7 +113,7 @@ fn fk_point(
     local: &Point3<f64>,
 ) -> (Vector3<f64>, nalgebra::UnitQuaternion<f64>) {
     let f = Frames::at(chain, q).unwrap();
-    let pose = f.link_poses[link];
+    let pose = f.link_poses()[link];
     ((pose * local).coords, pose.rotation)
 }
 
@@ -126,7 +126,7 @@ proptest! {
         let link = 1 + pick % n;
         let local = Point3::new(lx, ly, lz);
         let f = Frames::at(&chain, &q).unwrap();
-        let world = f.link_poses[link] * local;
+        let world = f.link_poses()[link] * local;
         // NaN-filled: every entry must be written (zero for joints beyond `link`)
         let mut jac = Matrix6xX::from_element(n, f64::NAN);
         f.jacobian_into(link, &world, &mut jac).unwrap();
@@ -160,10 +160,10 @@ proptest! {
         let base = nalgebra::Isometry3::new(Vector3::from(t), Vector3::from(r));
         let f0 = Frames::at(&chain, &q).unwrap();
         let f1 = Frames::at(&chain.clone().with_base(base), &q).unwrap();
-        for (a, b) in f0.link_poses.iter().zip(&f1.link_poses) {
+        for (a, b) in f0.link_poses().iter().zip(f1.link_poses()) {
             prop_assert!(((base * a).to_homogeneous() - b.to_homogeneous()).norm() < 1e-10);
         }
-        for (a, b) in f0.axes.iter().zip(&f1.axes) {
+        for (a, b) in f0.axes().iter().zip(f1.axes()) {
             prop_assert!(((base * a.point) - b.point).norm() < 1e-10);
             prop_assert!(((base.rotation * a.direction.into_inner()) - b.direction.into_inner()).norm() < 1e-10);
         }
@@ -178,7 +178,7 @@ fn prismatic_column_is_the_axis() {
             .unwrap();
     let f = Frames::at(&chain, &[0.4, 0.3]).unwrap();
     let jac = f.tool_jacobian();
-    let z1 = f.axes[1].direction.into_inner();
+    let z1 = f.axes()[1].direction.into_inner();
     assert!((jac.fixed_view::<3, 1>(0, 1) - z1).norm() < 1e-14);
     assert!(jac.fixed_view::<3, 1>(3, 1).norm() < 1e-14);
 }
@@ -197,7 +197,7 @@ fn update_for_another_chain_uses_its_joint_kinds() {
     let mut f = Frames::new(&revolute);
     f.update(&prismatic, &q).unwrap();
     let fresh = Frames::at(&prismatic, &q).unwrap();
-    assert_eq!(f.kinds, fresh.kinds);
+    assert_eq!(f.kinds(), fresh.kinds());
     assert_eq!(f.tool_jacobian(), fresh.tool_jacobian());
 }
 

@@ -25,7 +25,7 @@ fn k1207i_reaches_pose_37_within_limits() {
     let sol = solve_ik(&robot.chain, &pose37(), &start, &IkOptions::default()).unwrap();
     assert!(robot.chain.within_limits(&sol.q));
     let f = Frames::at(&robot.chain, &sol.q).unwrap();
-    let e = faultline_kinematics::pose_error(&f.tool_pose, &pose37());
+    let e = faultline_kinematics::pose_error(f.tool_pose(), &pose37());
     assert!(e.norm() < 1e-8, "{e}");
 }
 
@@ -64,13 +64,13 @@ proptest! {
         let jp = jac.rows(0, 3).into_owned();
         let smin = jp.svd(false, false).singular_values.min();
         prop_assume!(smin > 0.05);
-        let goal = f0.tool_pose;
+        let goal = f0.tool_pose();
         let start: Vec<f64> = q.iter().zip(&dq).map(|(a, b)| a + b).collect();
         let opts = IkOptions { position_only: true, max_iterations: 2000, ..IkOptions::default() };
-        let sol = solve_ik(&chain, &goal, &start, &opts);
+        let sol = solve_ik(&chain, goal, &start, &opts);
         prop_assert!(sol.is_ok(), "{sol:?}");
         let f = Frames::at(&chain, &sol.unwrap().q).unwrap();
-        prop_assert!((f.tool_pose.translation.vector - goal.translation.vector).norm() < 1e-8);
+        prop_assert!((f.tool_pose().translation.vector - goal.translation.vector).norm() < 1e-8);
     }
 }
 
@@ -144,7 +144,7 @@ fn restarts_reach_pose_37_from_a_bad_start() {
     assert_eq!(a, b);
     assert!(robot.chain.within_limits(&a.q));
     let f = Frames::at(&robot.chain, &a.q).unwrap();
-    assert!(faultline_kinematics::pose_error(&f.tool_pose, &pose37()).norm() < 1e-8);
+    assert!(faultline_kinematics::pose_error(f.tool_pose(), &pose37()).norm() < 1e-8);
     // An unreachable pose still fails, with the best residual of all attempts.
     let far = Isometry3::translation(5.0, 0.0, 0.0);
     match faultline_kinematics::solve_ik_restarts(&robot.chain, &far, &zeros, &IkOptions::default(), 5, 7) {

@@ -123,7 +123,7 @@ fn compare(
     let fu = Frames::at(&urdf, q).map_err(|e| e.to_string())?;
     let fd = Frames::at(&dh, q).map_err(|e| e.to_string())?;
     for (i, link) in links.iter().enumerate() {
-        let (u, d) = (&fu.axes[i], &fd.axes[i]);
+        let (u, d) = (&fu.axes()[i], &fd.axes()[i]);
         let dp = (u.point - d.point).norm();
         let dz = (u.direction.into_inner() - d.direction.into_inner()).norm();
         if dp > TOL || dz > TOL {
@@ -132,14 +132,14 @@ fn compare(
         // URDF chain link k is the moving link; D-H frame k is it times the fixed origin.
         let (xyz, rpy) = fixed_origin(link);
         let dk = max_abs(
-            &(fu.link_poses[i + 1] * pose(xyz, rpy)).to_homogeneous(),
-            &fd.link_poses[i + 1].to_homogeneous(),
+            &(fu.link_poses()[i + 1] * pose(xyz, rpy)).to_homogeneous(),
+            &fd.link_poses()[i + 1].to_homogeneous(),
         );
         if dk > TOL {
             return Err(format!("frame {} differs by {dk:e}", i + 1));
         }
     }
-    let dt = max_abs(&fu.tool_pose.to_homogeneous(), &fd.tool_pose.to_homogeneous());
+    let dt = max_abs(&fu.tool_pose().to_homogeneous(), &fd.tool_pose().to_homogeneous());
     if dt > TOL {
         return Err(format!("tool pose differs by {dt:e}"));
     }
@@ -174,7 +174,7 @@ fn a_wrong_offset_is_detected() {
     let dh = dh_chain("dh", &links).unwrap();
     let q = [0.3, -1.0, 0.2, -1.1, 0.4, -0.5, 0.6];
     let (fu, fd) = (Frames::at(&urdf, &q).unwrap(), Frames::at(&dh, &q).unwrap());
-    assert!(max_abs(&fu.tool_pose.to_homogeneous(), &fd.tool_pose.to_homogeneous()) > 1e-3);
+    assert!(max_abs(&fu.tool_pose().to_homogeneous(), &fd.tool_pose().to_homogeneous()) > 1e-3);
 }
 
 fn dh_link() -> impl Strategy<Value = DhLink> {

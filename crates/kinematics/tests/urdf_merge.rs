@@ -255,13 +255,13 @@ fn forward_kinematics_matches_a_hand_composition() {
     let l1 = t(0.0, 0.0, 0.3) * rz(FRAC_PI_2) * rz(q[0]);
     let l2 = l1 * t(0.3, -0.05, 0.0) * rx(FRAC_PI_2) * ry(q[1]);
     let l3 = l2 * t(0.4 + q[2], 0.0, 0.0);
-    same("link 1", &f.link_poses[1], &l1);
-    same("link 2", &f.link_poses[2], &l2);
-    same("link 3", &f.link_poses[3], &l3);
-    same("tool", &f.tool_pose, &(l3 * t(0.0, 0.0, 0.1)));
+    same("link 1", &f.link_poses()[1], &l1);
+    same("link 2", &f.link_poses()[2], &l2);
+    same("link 3", &f.link_poses()[3], &l3);
+    same("tool", f.tool_pose(), &(l3 * t(0.0, 0.0, 0.1)));
     // The elbow axis is the elbow block's y axis.
     let y = (l1 * t(0.3, 0.0, 0.0) * rx(FRAC_PI_2)) * Vector3::y();
-    assert!((f.axes[1].direction.into_inner() - y).norm() < 1e-12);
+    assert!((f.axes()[1].direction.into_inner() - y).norm() < 1e-12);
 }
 
 #[test]

@@ -93,7 +93,7 @@ fn panda_hand_chain_matches_pinocchio() {
         assert_eq!(joints.len(), 7);
         for (i, j) in joints.iter().enumerate() {
             assert_eq!(j["joint"].as_u64(), Some(i as u64 + 1));
-            let ax = &frames.axes[i];
+            let ax = &frames.axes()[i];
             close_v(&format!("config {c} joint {} point", i + 1), &ax.point.coords, &vec3(&j["axis_point"]));
             close_v(
                 &format!("config {c} joint {} direction", i + 1),
@@ -105,7 +105,7 @@ fn panda_hand_chain_matches_pinocchio() {
         assert_eq!(links.len(), 7);
         for l in links {
             let k = l["link"].as_u64().unwrap() as usize;
-            let pose = &frames.link_poses[k];
+            let pose = &frames.link_poses()[k];
             close_v(
                 &format!("config {c} link {k} position"),
                 &pose.translation.vector,
@@ -115,10 +115,14 @@ fn panda_hand_chain_matches_pinocchio() {
         }
         close_v(
             &format!("config {c} tip position"),
-            &frames.tool_pose.translation.vector,
+            &frames.tool_pose().translation.vector,
             &vec3(&config["tip_position"]),
         );
-        close_m(&format!("config {c} tip rotation"), &rot(&frames.tool_pose), &mat3(&config["tip_rotation"]));
+        close_m(
+            &format!("config {c} tip rotation"),
+            &rot(frames.tool_pose()),
+            &mat3(&config["tip_rotation"]),
+        );
         let jac = frames.tool_jacobian();
         let rows: Vec<Vec<f64>> = serde_json::from_value(config["tip_jacobian"].clone()).unwrap();
         assert_eq!((jac.nrows(), jac.ncols()), (6, 7));

@@ -12,16 +12,16 @@ use proptest::prelude::*;
 /// Every number in `frames` and the tool Jacobian, as bits.
 fn bits(frames: &Frames) -> Vec<u64> {
     let mut out = Vec::new();
-    for pose in &frames.link_poses {
+    for pose in frames.link_poses() {
         out.extend(pose.translation.vector.iter().chain(pose.rotation.coords.iter()).map(|v| v.to_bits()));
     }
-    for r in &frames.link_rotations {
+    for r in frames.link_rotations() {
         out.extend(r.iter().map(|v| v.to_bits()));
     }
-    for axis in &frames.axes {
+    for axis in frames.axes() {
         out.extend(axis.point.coords.iter().chain(axis.direction.iter()).map(|v| v.to_bits()));
     }
-    let tool = &frames.tool_pose;
+    let tool = &frames.tool_pose();
     out.extend(tool.translation.vector.iter().chain(tool.rotation.coords.iter()).map(|v| v.to_bits()));
     let mut jacobian = Matrix6xX::zeros(frames.dof());
     let p = Point3::from(tool.translation.vector);

@@ -183,7 +183,7 @@ fn check_rows(s: &Setup, rows: &[MapRow], rot: &UnitQuaternion<f64>, kind: TaskK
                 nalgebra::Translation3::new(r.position[0], r.position[1], r.position[2]),
                 target.rotation,
             );
-            let e = pose_error(&frames.tool_pose, &target).component_mul(&kind.mask());
+            let e = pose_error(frames.tool_pose(), &target).component_mul(&kind.mask());
             assert!(e.norm() < 1e-9, "row {}: FK residual {:e}", r.index, e.norm());
             for (j, v) in chain.joints.iter().zip(q) {
                 if let Some(l) = j.limits {

@@ -83,7 +83,7 @@ fn bench_case(c: &mut Criterion, label: &str, chain: &Chain, q: &[f64], moments:
     group.bench_with_input(BenchmarkId::new("frames", label), &n, |b, _| {
         b.iter(|| {
             frames2.update(chain, black_box(q)).unwrap();
-            black_box(frames2.tool_pose.translation.x)
+            black_box(frames2.tool_pose().translation.x)
         })
     });
     group.finish();

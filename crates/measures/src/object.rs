@@ -1,41 +1,45 @@
-//! The single-object measure o_i(Ω_K) of one object rigidly attached to link K, for all
-//! joints i (7), (14), (15), and its gradients (16)-(21).
-//!
-//! o_i(Ω_K) is δ̂_i of a chain whose only object is Ω_K, so it runs the same O(n) pass and
-//! O(n²) gradients as [`crate::multi`] with every other link empty: o_i = 0 for i > K
-//! (16), and ∂o_i/∂q_j = 0 unless i < j ≤ K (18), apart from the φ′·∇q̃ term (17).
+//! One object Ω_K rigidly attached to link K, as the objects of a measure: δ̂_i over
+//! {Ω_K} is the single-object measure o_i(Ω_K) (7), (14), (15), and only joints 1..K move
+//! it (18).
 
-use faultline_composite::JointErrors;
-use faultline_kinematics::Frames;
+use faultline_composite::check;
+use faultline_composite::{InputError, Links};
 use faultline_moments::Moments;
 
-use crate::error::Result;
-use crate::multi::{measure, Measures, Objects, Workspace};
-use crate::phi::Phi;
-
-/// o_i(Ω_K) for all joints i, for the object with `moments` (in link frame `link` = K,
-/// 0..=n; an object on the base, K = 0, moves with no joint and measures 0).
-pub fn object_measures(
-    frames: &Frames,
-    link: usize,
-    moments: &Moments,
-    phi: &dyn Phi,
-    errors: &JointErrors,
-    ws: &mut Workspace,
-    out: &mut Measures,
-) -> Result<()> {
-    measure(frames, Objects::One { link, moments }, phi, errors, ws, out, false)
+/// One object on link `link` (0..=n; 0, the base, moves with no joint), its moments in that
+/// link's frame: hand it to [`multi_object_measures`](crate::multi_object_measures) or
+/// [`multi_object_gradients`](crate::multi_object_gradients) for o_i(Ω_K) and its gradient.
+///
+/// ```
+/// use faultline_measures::{Links, Moments, Object};
+/// let m = Moments::default();
+/// let object = Object { link: 3, moments: &m };
+/// assert!(object.link(3).is_some() && object.link(2).is_none());
+/// assert!(object.check(7).is_ok() && object.check(2).is_err()); // link 3 of a 2-joint chain
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Object<'a> {
+    /// The link K it is attached to (0..=n).
+    pub link: usize,
+    /// Its moments in link frame K.
+    pub moments: &'a Moments,
 }
 
-/// o_i(Ω_K) and ∂o_i/∂q_j for all i, j (16)-(21); `out.value` is filled too.
-pub fn object_gradients(
-    frames: &Frames,
-    link: usize,
-    moments: &Moments,
-    phi: &dyn Phi,
-    errors: &JointErrors,
-    ws: &mut Workspace,
-    out: &mut Measures,
-) -> Result<()> {
-    measure(frames, Objects::One { link, moments }, phi, errors, ws, out, true)
+impl Links for Object<'_> {
+    #[inline(always)]
+    fn link(&self, k: usize) -> Option<&Moments> {
+        (k == self.link).then_some(self.moments)
+    }
+
+    fn check(&self, n: usize) -> faultline_composite::Result<()> {
+        check::link(self.link, n)?;
+        if !self.moments.is_finite() {
+            return Err(InputError::NonFiniteMoments { link: self.link });
+        }
+        Ok(())
+    }
+
+    fn last_link(&self, n: usize) -> usize {
+        self.link.min(n)
+    }
 }

@@ -2,7 +2,11 @@
 
 use faultline_kinematics::trig::{self, small_cos, small_sin};
 
-/// A point-error shape φ(q̃): even, non-negative and differentiable, φ(0) = 0.
+/// A point-error shape φ(q̃): even, non-negative and differentiable, φ(0) = 0. A φ of your
+/// own implements [`Phi::value`] and [`Phi::derivative`]; the other methods have defaults
+/// (a φ with trigonometry may override the batch ones to evaluate several joints at once).
+/// A measure [`Workspace`](crate::Workspace) evaluates φ on every call unless told to keep
+/// its values ([`Workspace::memoize`](crate::Workspace::memoize)).
 pub trait Phi: Sync {
     /// φ(q̃), dimensionless; q̃ in rad.
     fn value(&self, q: f64) -> f64;
@@ -30,20 +34,9 @@ pub trait Phi: Sync {
             (*v, *d) = self.value_and_derivative(*qi);
         }
     }
-    /// The name used in output (`path-length`, `euclidean`, ...).
-    fn name(&self) -> &str;
-    /// A key under which a measure [`Workspace`](crate::Workspace) may keep what
-    /// [`Phi::values`] (or [`Phi::values_and_derivatives`]) wrote, and hand it to the next
-    /// call of the same method while the errors' bits do not change — a calibration
-    /// model's constant bounds then cost no φ after the first call. `None`, the default:
-    /// φ is evaluated on every call. A key promises that the numbers are a function of q̃
-    /// alone, bit for bit: every parameter that changes them (including any changed
-    /// through interior mutability) is part of the key, and no other φ in the process uses
-    /// it — so a wrapper that changes φ's numbers must not forward the inner key. Keys are
-    /// shared with the built-in φ ([`EuclideanDistance::MEMO_KEY`]); a random 64-bit
-    /// constant is a good one.
-    fn memo_key(&self) -> Option<u64> {
-        None
+    /// The name used in output (`path-length`, `euclidean`, ...); `custom φ` unless given.
+    fn name(&self) -> &str {
+        "custom φ"
     }
 }
 
@@ -78,11 +71,6 @@ const POLYNOMIAL_UP_TO: f64 = trig::POLYNOMIAL_UP_TO;
 #[inline(always)]
 fn all_small(q: &[f64]) -> bool {
     q.iter().fold(true, |ok, v| ok & ((0.5 * v).abs() <= POLYNOMIAL_UP_TO))
-}
-
-impl EuclideanDistance {
-    /// Its [`Phi::memo_key`].
-    pub const MEMO_KEY: u64 = 0x8f3c_51d2_e0c1_1d3a;
 }
 
 impl Phi for EuclideanDistance {
@@ -129,12 +117,6 @@ impl Phi for EuclideanDistance {
     }
     fn name(&self) -> &str {
         "euclidean"
-    }
-    /// [`EuclideanDistance::MEMO_KEY`]: the φ of every joint is worth keeping (seven
-    /// joints' trigonometry was ~9 % of the Panda's δ̂; [`PathLength`]'s q̃² costs less
-    /// than comparing the errors, so it has no key).
-    fn memo_key(&self) -> Option<u64> {
-        Some(EuclideanDistance::MEMO_KEY)
     }
 }
 

@@ -35,10 +35,10 @@ pub fn point_error_squared(
     if joint >= link {
         return Ok(0.0);
     }
-    let axis = &frames.axes[joint];
-    Ok(match frames.kinds[joint] {
+    let axis = frames.axes()[joint];
+    Ok(match frames.kinds()[joint] {
         JointKind::Revolute => {
-            let x = frames.link_poses[link] * local;
+            let x = frames.link_poses()[link] * local;
             phi.value(q) * (x - axis.point).cross(&axis.direction).norm_squared()
         }
         JointKind::Prismatic => q * q,

@@ -6,9 +6,8 @@ use common::{brute_e2, chain_moments, close, cloud, scene, Cloud};
 use faultline_composite::{JointErrors, LinkMoments, Links, LocalChain};
 use faultline_kinematics::{dh_chain, Chain, DhLink, Frames, JointKind};
 use faultline_measures::{
-    measure, multi_object_gradient_row, multi_object_gradients, multi_object_measures,
-    multi_object_measures_at, object_measures, EuclideanDistance, Measures, Objects, PathLength, Phi,
-    Workspace, PARALLEL_FROM,
+    multi_object_gradient_row, multi_object_gradients, multi_object_measures, multi_object_measures_from_q,
+    EuclideanDistance, Measures, Object, PathLength, Phi, Workspace,
 };
 use faultline_moments::Moments;
 use nalgebra::Point3;
@@ -81,7 +80,7 @@ proptest! {
                 let mut brute = 0.0;
                 for (k, cloud) in clouds.iter().enumerate().skip(i) {
                     for (p, w) in cloud {
-                        let x = frames.link_poses[k + 1] * p;
+                        let x = frames.link_poses()[k + 1] * p;
                         brute += w * brute_e2(&frames, i, bounds[i], &x, euclid);
                     }
                 }
@@ -90,7 +89,7 @@ proptest! {
         }
     }
 
-    /// Identity 1 for the values straight from q ([`multi_object_measures_at`], no frames):
+    /// Identity 1 for the values straight from q ([`multi_object_measures_from_q`], no frames):
     /// brute force over chains of every joint form (right-angle and arbitrary placements,
     /// any axis, `after` the identity or not), both φ.
     #[test]
@@ -102,12 +101,12 @@ proptest! {
         let local = LocalChain::new(&chain);
         let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
         for (phi, euclid) in [(&EuclideanDistance as &dyn Phi, true), (&PathLength as &dyn Phi, false)] {
-            multi_object_measures_at(&local, &q, &moments, phi, &errors, &mut ws, &mut out).unwrap();
+            multi_object_measures_from_q(&local, &q, &moments, phi, &errors, &mut ws, &mut out).unwrap();
             for i in 0..n {
                 let mut brute = 0.0;
                 for (k, cloud) in clouds.iter().enumerate().skip(i) {
                     for (p, w) in cloud {
-                        let x = frames.link_poses[k + 1] * p;
+                        let x = frames.link_poses()[k + 1] * p;
                         brute += w * brute_e2(&frames, i, bounds[i], &x, euclid);
                     }
                 }
@@ -128,7 +127,7 @@ proptest! {
         let mut ws = Workspace::new(n);
         let mut out = Measures::new(n);
         for (k, m) in moments.iter().enumerate() {
-            object_measures(&frames, k, m, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
+            multi_object_measures(&frames, &Object { link: k, moments: m }, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
             for i in 0..n {
                 sum[i] += out.value[i];
             }
@@ -293,7 +292,7 @@ fn bad_input_gets_typed_errors() {
         Err(MeasuresError::Input(InputError::NonFiniteMoments { link: 2 }))
     ));
     assert!(matches!(
-        object_measures(&frames, 3, &m, &PathLength, &ok, &mut ws, &mut out),
+        multi_object_measures(&frames, &Object { link: 3, moments: &m }, &PathLength, &ok, &mut ws, &mut out),
         Err(MeasuresError::Input(InputError::LinkOutOfRange { link: 3, n: 2 }))
     ));
     let mut small = Workspace::new(1);
@@ -306,31 +305,27 @@ fn bad_input_gets_typed_errors() {
         multi_object_measures(&frames, &[m; 3], &PathLength, &ok, &mut ws, &mut short),
         Input::MeasureValues
     ));
-    // Frames edited by hand out of shape are refused at the door, not indexed out of bounds.
-    let mut broken = frames.clone();
-    broken.link_poses.pop();
-    assert!(wrong(
-        multi_object_measures(&broken, &[m; 3], &PathLength, &ok, &mut ws, &mut out),
-        Input::FramesPoses
-    ));
-    // Regression: a hand-edited pose holding NaN gave NaN measures silently; now typed.
-    let mut nan_pose = frames.clone();
-    nan_pose.link_poses[2].translation.vector.x = f64::NAN;
-    for with_gradients in [false, true] {
-        let pass = if with_gradients { multi_object_gradients } else { multi_object_measures };
-        assert!(
-            matches!(
-                pass(&nan_pose, &[m; 3], &PathLength, &ok, &mut ws, &mut out),
-                Err(MeasuresError::NonFiniteResult { joint: 1 })
-            ),
-            "with gradients: {with_gradients}"
-        );
-    }
+    // Frames out of shape, or holding a NaN pose, cannot be built: `Frames::from_parts`
+    // refuses them (regression: a hand-edited pose holding NaN once gave NaN measures).
+    let parts = |poses: Vec<nalgebra::Isometry3<f64>>| {
+        Frames::from_parts(
+            frames.q().to_vec(),
+            poses,
+            frames.axes().to_vec(),
+            frames.kinds().to_vec(),
+            *frames.tool_pose(),
+        )
+    };
+    assert!(parts(frames.link_poses().to_vec()).is_ok());
+    assert!(parts(frames.link_poses()[..2].to_vec()).is_err());
+    let mut nan_pose = frames.link_poses().to_vec();
+    nan_pose[2].translation.vector.x = f64::NAN;
+    assert!(parts(nan_pose).is_err());
     // The values straight from q: the same checks at the door, and q's own.
     let local = LocalChain::new(&chain);
     let at =
         |q: &[f64], moments: &[Moments], errors: &JointErrors, ws: &mut Workspace, out: &mut Measures| {
-            multi_object_measures_at(&local, q, moments, &PathLength, errors, ws, out)
+            multi_object_measures_from_q(&local, q, moments, &PathLength, errors, ws, out)
         };
     assert!(at(&[0.1, 0.2], &[m; 3], &ok, &mut ws, &mut out).is_ok());
     assert!(wrong(at(&[0.1], &[m; 3], &ok, &mut ws, &mut out), Input::Configuration));
@@ -421,7 +416,7 @@ fn parallel_rows_equal_serial_rows() {
         }
         out
     }
-    let n = 2 * PARALLEL_FROM;
+    let n = 2 * Workspace::PARALLEL_FROM;
     let links: Vec<DhLink> = (0..n)
         .map(|i| DhLink::revolute(0.1 + 0.01 * (i % 7) as f64, 0.05 * (i % 3) as f64, 0.3 * i as f64))
         .collect();
@@ -443,10 +438,10 @@ fn parallel_rows_equal_serial_rows() {
 }
 
 proptest! {
-    /// The moments checked once ([`LinkMoments`], [`Objects::Checked`]) rotate each link's
+    /// The moments checked once ([`LinkMoments`], also through an `Arc`) rotate each link's
     /// split inertia (`SplitMoments`) in every frames-given pass: their values and gradients
     /// agree with the slice's to rounding, and every route to them agrees bit for bit —
-    /// `multi_object_gradients` and `measure`, the values alone and the values of a
+    /// `LinkMoments` and an `Arc` of it, the values alone and the values of a
     /// gradient call (for the slice too), one row and the all-joint row. Straight from q
     /// (no rotation of link moments) the two are bit for bit the same.
     #[test]
@@ -471,20 +466,22 @@ proptest! {
             let (mut slice, mut checked, mut through) = (m(), m(), m());
             multi_object_gradients(&frames, &moments, phi, &errors, &mut ws(), &mut slice).unwrap();
             multi_object_gradients(&frames, &links, phi, &errors, &mut ws(), &mut checked).unwrap();
-            measure(&frames, Objects::Checked(&links), phi, &errors, &mut ws(), &mut through, true).unwrap();
+            // through a smart pointer: the split is still found
+            let shared = std::sync::Arc::new(links.clone());
+            multi_object_gradients(&frames, &shared, phi, &errors, &mut ws(), &mut through).unwrap();
             prop_assert_eq!(&checked, &through);
             close(&slice.value, &checked.value, "gradient call's values")?;
             close(&slice.gradient, &checked.gradient, "gradients")?;
             let (mut slice_values, mut checked_values, mut through_values) = (m(), m(), m());
             multi_object_measures(&frames, &moments, phi, &errors, &mut ws(), &mut slice_values).unwrap();
             multi_object_measures(&frames, &links, phi, &errors, &mut ws(), &mut checked_values).unwrap();
-            measure(&frames, Objects::Checked(&links), phi, &errors, &mut ws(), &mut through_values, false).unwrap();
+            multi_object_measures(&frames, &shared, phi, &errors, &mut ws(), &mut through_values).unwrap();
             prop_assert_eq!(&checked_values.value, &through_values.value);
             prop_assert_eq!(&slice_values.value, &slice.value);
             prop_assert_eq!(&checked_values.value, &checked.value);
             let (mut a, mut d) = (m(), m());
-            multi_object_measures_at(&local, &q, &moments, phi, &errors, &mut ws(), &mut a).unwrap();
-            multi_object_measures_at(&local, &q, &links, phi, &errors, &mut ws(), &mut d).unwrap();
+            multi_object_measures_from_q(&local, &q, &moments, phi, &errors, &mut ws(), &mut a).unwrap();
+            multi_object_measures_from_q(&local, &q, &links, phi, &errors, &mut ws(), &mut d).unwrap();
             prop_assert_eq!(&a.value, &d.value);
             let (mut r1, mut r2) = (vec![0.0; n], vec![0.0; n]);
             let i = n - 1;
@@ -508,32 +505,29 @@ fn checked_moments_for_another_chain_are_refused() {
     let (mut ws, mut out) = (Workspace::new(2), Measures::new(2));
     let e = multi_object_measures(&frames, &links, &PathLength, &errors, &mut ws, &mut out).unwrap_err();
     assert!(e.to_string().contains("link moments"), "{e}");
-    let e = measure(&frames, Objects::Checked(&links), &PathLength, &errors, &mut ws, &mut out, false)
-        .unwrap_err();
+    let e = multi_object_gradients(&frames, &links, &PathLength, &errors, &mut ws, &mut out).unwrap_err();
     assert!(e.to_string().contains("link moments"), "{e}");
 }
 
 /// Regression: the gradient rows computed inside the backward pass chose their layout from
 /// the joint kinds before the pass had checked the frames' shape, which indexed out of
-/// bounds on a long chain (40 joints: the column layout's length test passes) whose frames
-/// were short of a kind. Such frames are refused with a typed error.
+/// bounds on a long chain whose frames were short of a kind. Such frames cannot be built
+/// now: `Frames::from_parts` refuses kinds shorter than the axes.
 #[test]
-fn frames_short_of_a_kind_are_refused_by_the_gradient_rows() {
-    use faultline_composite::{Input, InputError};
-    use faultline_kinematics::{dh_chain, DhLink};
-    use faultline_measures::MeasuresError;
+fn frames_short_of_a_kind_cannot_be_built() {
+    use faultline_kinematics::{dh_chain, DhLink, KinematicsError};
     let n = 40;
     let chain = dh_chain("long", &vec![DhLink::revolute(0.1, 0.0, 0.3); n]).unwrap();
-    let mut frames = Frames::at(&chain, &vec![0.2; n]).unwrap();
-    frames.kinds.pop();
-    let bob = Moments::from_inertial(1.0, nalgebra::Vector3::zeros(), nalgebra::Matrix3::zeros());
-    let errors = JointErrors::new(vec![0.1; n], vec![0.0; n * n]).unwrap();
-    let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
-    let e = multi_object_gradients(&frames, &vec![bob; n + 1], &PathLength, &errors, &mut ws, &mut out);
-    assert!(
-        matches!(e, Err(MeasuresError::Input(InputError::WrongLength { input: Input::FramesKinds, .. }))),
-        "{e:?}"
+    let frames = Frames::at(&chain, &vec![0.2; n]).unwrap();
+    let kinds = frames.kinds()[..n - 1].to_vec();
+    let e = Frames::from_parts(
+        frames.q().to_vec(),
+        frames.link_poses().to_vec(),
+        frames.axes().to_vec(),
+        kinds,
+        *frames.tool_pose(),
     );
+    assert!(matches!(e, Err(KinematicsError::WrongLength { expected: 40, got: 39 })), "{e:?}");
 }
 
 /// Regression: the φ batch ran over every joint's error, a prismatic joint's (metres)
@@ -567,13 +561,21 @@ fn phi_sees_no_prismatic_error() {
     multi_object_gradients(&frames, &moments, &Strict, &errors, &mut ws, &mut out).unwrap();
     let mut values = Measures::new(2);
     multi_object_measures(&frames, &moments, &Strict, &errors, &mut ws, &mut values).unwrap();
-    multi_object_measures_at(&LocalChain::new(&chain), &q, &moments, &Strict, &errors, &mut ws, &mut values)
-        .unwrap();
+    multi_object_measures_from_q(
+        &LocalChain::new(&chain),
+        &q,
+        &moments,
+        &Strict,
+        &errors,
+        &mut ws,
+        &mut values,
+    )
+    .unwrap();
     // the prismatic joint's value is q̃²·U, with U its outboard mass (1 kg)
     assert!((out.value[1] - 25.0).abs() < 1e-12, "{}", out.value[1]);
 }
 
-/// 3q̃²: a φ of its own memo key, whose numbers differ from every built-in φ's.
+/// 3q̃²: a φ of its own, whose numbers differ from every built-in φ's.
 struct ThreeSquares;
 
 impl Phi for ThreeSquares {
@@ -586,19 +588,17 @@ impl Phi for ThreeSquares {
     fn name(&self) -> &str {
         "three-squares"
     }
-    fn memo_key(&self) -> Option<u64> {
-        Some(3)
-    }
 }
 
 proptest! {
-    /// A workspace keeps φ(q̃) from one call to the next (`Phi::memo_key`): whatever came
-    /// before — other errors, another φ, the values alone (no φ′), another route — each
-    /// call on a reused workspace gives a fresh workspace's numbers, bit for bit.
+    /// A workspace told to keep φ(q̃) from one call to the next (`Workspace::memoize`, of any
+    /// of the φ at any step): whatever came before — other errors, another φ, the values
+    /// alone (no φ′), another route — each call on a reused workspace gives a fresh
+    /// workspace's numbers, bit for bit.
     #[test]
     fn a_reused_workspace_gives_a_fresh_ones_numbers(
         (chain, q, clouds, bounds) in scene(1, 9),
-        steps in proptest::collection::vec((0..3usize, 0..3usize, 0..3usize), 1..12),
+        steps in proptest::collection::vec((0..3usize, 0..3usize, 0..3usize, 0..5usize), 1..12),
     ) {
         let n = q.len();
         let frames = Frames::at(&chain, &q).unwrap();
@@ -608,15 +608,18 @@ proptest! {
         let mut second = first.clone();
         second.value[n - 1] *= 0.5; // one joint's error changed, the rest bit for bit the same
         let third = JointErrors::new(bounds.iter().map(|b| -b).collect(), vec![0.0; n * n]).unwrap();
-        let phis: [&dyn Phi; 3] = [&EuclideanDistance, &PathLength, &ThreeSquares];
+        let phis: [&'static dyn Phi; 3] = [&EuclideanDistance, &PathLength, &ThreeSquares];
         let mut reused = Workspace::new(n);
-        for (route, phi, errors) in steps {
+        for (route, phi, errors, remember) in steps {
+            if remember < 3 {
+                reused.memoize(phis[remember]);
+            }
             let (phi, errors) = (phis[phi], [&first, &second, &third][errors]);
             let run = |ws: &mut Workspace| {
                 let mut out = Measures::new(n);
                 match route {
                     0 => multi_object_measures(&frames, &links, phi, errors, ws, &mut out).unwrap(),
-                    1 => multi_object_measures_at(&local, &q, &links, phi, errors, ws, &mut out).unwrap(),
+                    1 => multi_object_measures_from_q(&local, &q, &links, phi, errors, ws, &mut out).unwrap(),
                     _ => multi_object_gradients(&frames, &links, phi, errors, ws, &mut out).unwrap(),
                 }
                 out
@@ -628,13 +631,13 @@ proptest! {
     }
 }
 
-/// The memo does skip φ: a keyed φ is evaluated once for repeated errors, again when an
-/// error changes or φ′ is wanted too; a φ without a key is evaluated on every call.
+/// The memo does skip φ: a remembered φ (`Workspace::memoize`) is evaluated once for
+/// repeated errors, again when an error changes or φ′ is wanted too; any other φ is
+/// evaluated on every call.
 #[test]
 fn a_keyed_phi_is_evaluated_once_per_errors() {
     use std::sync::atomic::{AtomicUsize, Ordering};
     struct Counting {
-        key: Option<u64>,
         values: AtomicUsize,
         with_derivatives: AtomicUsize,
     }
@@ -660,9 +663,6 @@ fn a_keyed_phi_is_evaluated_once_per_errors() {
         fn name(&self) -> &str {
             "counting"
         }
-        fn memo_key(&self) -> Option<u64> {
-            self.key
-        }
     }
     let chain = dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
     let frames = Frames::at(&chain, &[0.3, -0.2]).unwrap();
@@ -670,32 +670,33 @@ fn a_keyed_phi_is_evaluated_once_per_errors() {
     let links = LinkMoments::new(vec![Moments::default(), bob, bob]).unwrap();
     let mut errors = JointErrors::new(vec![0.1, 0.2], vec![0.0; 4]).unwrap();
     let (mut ws, mut out) = (Workspace::new(2), Measures::new(2));
-    let keyed =
-        Counting { key: Some(11), values: AtomicUsize::new(0), with_derivatives: AtomicUsize::new(0) };
+    static KEYED: Counting = Counting { values: AtomicUsize::new(0), with_derivatives: AtomicUsize::new(0) };
+    let keyed = &KEYED;
+    ws.memoize(keyed);
     let counts =
         |phi: &Counting| (phi.values.load(Ordering::Relaxed), phi.with_derivatives.load(Ordering::Relaxed));
     for _ in 0..3 {
-        multi_object_measures(&frames, &links, &keyed, &errors, &mut ws, &mut out).unwrap();
+        multi_object_measures(&frames, &links, keyed, &errors, &mut ws, &mut out).unwrap();
     }
-    assert_eq!(counts(&keyed), (1, 0), "the same errors: evaluated once");
+    assert_eq!(counts(keyed), (1, 0), "the same errors: evaluated once");
     errors.value[1] = 0.25;
-    multi_object_measures(&frames, &links, &keyed, &errors, &mut ws, &mut out).unwrap();
-    assert_eq!(counts(&keyed), (2, 0), "one error changed in place: evaluated again");
-    multi_object_gradients(&frames, &links, &keyed, &errors, &mut ws, &mut out).unwrap();
-    multi_object_gradients(&frames, &links, &keyed, &errors, &mut ws, &mut out).unwrap();
-    assert_eq!(counts(&keyed), (2, 1), "φ′ wanted: evaluated once more, then kept");
-    multi_object_measures(&frames, &links, &keyed, &errors, &mut ws, &mut out).unwrap();
-    assert_eq!(counts(&keyed), (3, 1), "the values alone come from `values`, not φ′'s call");
-    let unkeyed = Counting { key: None, values: AtomicUsize::new(0), with_derivatives: AtomicUsize::new(0) };
+    multi_object_measures(&frames, &links, keyed, &errors, &mut ws, &mut out).unwrap();
+    assert_eq!(counts(keyed), (2, 0), "one error changed in place: evaluated again");
+    multi_object_gradients(&frames, &links, keyed, &errors, &mut ws, &mut out).unwrap();
+    multi_object_gradients(&frames, &links, keyed, &errors, &mut ws, &mut out).unwrap();
+    assert_eq!(counts(keyed), (2, 1), "φ′ wanted: evaluated once more, then kept");
+    multi_object_measures(&frames, &links, keyed, &errors, &mut ws, &mut out).unwrap();
+    assert_eq!(counts(keyed), (3, 1), "the values alone come from `values`, not φ′'s call");
+    let unkeyed = Counting { values: AtomicUsize::new(0), with_derivatives: AtomicUsize::new(0) };
     for _ in 0..3 {
         multi_object_measures(&frames, &links, &unkeyed, &errors, &mut ws, &mut out).unwrap();
     }
-    assert_eq!(counts(&unkeyed), (3, 0), "no key: evaluated every call");
-    multi_object_measures(&frames, &links, &keyed, &errors, &mut ws, &mut out).unwrap();
-    assert_eq!(counts(&keyed), (4, 1), "another φ came between: evaluated again");
+    assert_eq!(counts(&unkeyed), (3, 0), "not remembered: evaluated every call");
+    multi_object_measures(&frames, &links, keyed, &errors, &mut ws, &mut out).unwrap();
+    assert_eq!(counts(keyed), (4, 1), "another φ came between: evaluated again");
 }
 
-/// Regression (review of the φ memo): a keyed φ that panicked part-way through a call left
+/// Regression (review of the φ memo): a remembered φ that panicked part-way through a call left
 /// the memo describing the errors before it, over φ values the aborted call had partly
 /// overwritten; the next call at those errors returned them (δ̂₁ 1.24 for 0.0496).
 #[test]
@@ -712,9 +713,6 @@ fn a_phi_that_panics_leaves_no_memo_behind() {
         fn name(&self) -> &str {
             "below-one"
         }
-        fn memo_key(&self) -> Option<u64> {
-            Some(0x5eed)
-        }
     }
     let chain = dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
     let frames = Frames::at(&chain, &[0.3, -0.2]).unwrap();
@@ -723,6 +721,7 @@ fn a_phi_that_panics_leaves_no_memo_behind() {
     let good = JointErrors::new(vec![0.1, 0.2], vec![0.0; 4]).unwrap();
     let bad = JointErrors::new(vec![0.5, 2.0], vec![0.0; 4]).unwrap();
     let (mut ws, mut out) = (Workspace::new(2), Measures::new(2));
+    ws.memoize(&BelowOne);
     multi_object_measures(&frames, &links, &BelowOne, &good, &mut ws, &mut out).unwrap();
     let first = out.value.clone();
     let aborted = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
@@ -753,9 +752,6 @@ fn the_values_alone_come_from_phi_values() {
         fn name(&self) -> &str {
             "two-roundings"
         }
-        fn memo_key(&self) -> Option<u64> {
-            Some(0x2f0d)
-        }
     }
     let chain = dh_chain("three", &[DhLink::revolute(0.7, 0.3, 0.0); 3]).unwrap();
     let frames = Frames::at(&chain, &[0.3, -0.2, 0.9]).unwrap();
@@ -764,6 +760,7 @@ fn the_values_alone_come_from_phi_values() {
     let errors = JointErrors::new(vec![0.1, 0.2, 0.3], vec![0.0; 9]).unwrap();
     let fresh = |gradients_first: bool| {
         let (mut ws, mut out) = (Workspace::new(3), Measures::new(3));
+        ws.memoize(&TwoRoundings);
         if gradients_first {
             multi_object_gradients(&frames, &links, &TwoRoundings, &errors, &mut ws, &mut out).unwrap();
         }
@@ -780,24 +777,25 @@ fn the_values_alone_come_from_phi_values() {
 }
 
 /// Regression guard: a NaN axis point at the innermost joint, which is also its link's
-/// origin, is an error in every frames-given pass — it must reach the result, not be
-/// skipped as "no shift needed" (a bit-pattern test for the skip, tried in session 13,
-/// returned a finite δ̂ here).
+/// origin, once reached a frames-given pass by a hand-edited `Frames` and had to be an
+/// error there (a bit-pattern test for the "no shift needed" skip returned a finite δ̂).
+/// Such frames cannot be built now: `Frames::from_parts` refuses a non-finite axis point.
 #[test]
-fn a_nan_axis_point_at_the_link_origin_is_an_error() {
+fn a_nan_axis_point_at_the_link_origin_cannot_be_built() {
     let chain = dh_chain("one", &[DhLink::revolute(0.5, 0.0, 0.0)]).unwrap();
-    let mut frames = Frames::at(&chain, &[0.3]).unwrap();
-    frames.link_poses[1].translation.x = f64::NAN;
-    frames.axes[0].point = Point3::from(frames.link_poses[1].translation.vector);
-    let bob = Moments::from_inertial(1.0, nalgebra::Vector3::new(0.05, 0.0, 0.0), nalgebra::Matrix3::zeros());
-    let moments = [Moments::default(), bob];
-    let links = LinkMoments::new(moments.to_vec()).unwrap();
-    let errors = JointErrors::new(vec![0.1], vec![0.0]).unwrap();
-    let (mut ws, mut out) = (Workspace::new(1), Measures::new(1));
-    assert!(multi_object_measures(&frames, &moments[..], &PathLength, &errors, &mut ws, &mut out).is_err());
-    assert!(multi_object_measures(&frames, &links, &PathLength, &errors, &mut ws, &mut out).is_err());
-    assert!(multi_object_gradients(&frames, &links, &PathLength, &errors, &mut ws, &mut out).is_err());
-    assert!(multi_object_gradients(&frames, &moments[..], &PathLength, &errors, &mut ws, &mut out).is_err());
+    let frames = Frames::at(&chain, &[0.3]).unwrap();
+    let mut poses = frames.link_poses().to_vec();
+    poses[1].translation.x = f64::NAN;
+    let mut axes = frames.axes().to_vec();
+    axes[0].point = Point3::from(poses[1].translation.vector);
+    assert!(Frames::from_parts(
+        frames.q().to_vec(),
+        poses,
+        axes,
+        frames.kinds().to_vec(),
+        *frames.tool_pose()
+    )
+    .is_err());
 }
 
 proptest! {
@@ -858,7 +856,7 @@ proptest! {
                 keep(&out.value);
                 multi_object_measures(&frames, &links, phi, &errors, &mut ws, &mut out).unwrap();
                 keep(&out.value);
-                multi_object_measures_at(&local, &q, &links, phi, &errors, &mut ws, &mut out).unwrap();
+                multi_object_measures_from_q(&local, &q, &links, phi, &errors, &mut ws, &mut out).unwrap();
                 keep(&out.value);
                 multi_object_gradients(&frames, &moments[..], phi, &errors, &mut ws, &mut out).unwrap();
                 keep(&out.value);

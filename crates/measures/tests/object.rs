@@ -6,7 +6,8 @@ mod common;
 use common::{brute_e2, close, cloud_moments, scene};
 use faultline_kinematics::{Frames, JointKind};
 use faultline_measures::{
-    object_gradients, object_measures, EuclideanDistance, Measures, PathLength, Phi, Workspace,
+    multi_object_gradients, multi_object_measures, EuclideanDistance, Measures, Object, PathLength, Phi,
+    Workspace,
 };
 use proptest::prelude::*;
 
@@ -52,8 +53,8 @@ proptest! {
     fn equation_14_equals_equation_6((chain, q, clouds, bounds) in scene(1, 10), pick in 0usize..100) {
         let Setup { n, k, frames, m, errors, mut ws, mut out } = Setup::new(&chain, &q, &clouds, &bounds, pick);
         for (phi, euclid) in [(&EuclideanDistance as &dyn Phi, true), (&PathLength as &dyn Phi, false)] {
-            object_measures(&frames, k, &m, phi, &errors, &mut ws, &mut out).unwrap();
-            let pose = frames.link_poses[k];
+            multi_object_measures(&frames, &Object { link: k, moments: &m }, phi, &errors, &mut ws, &mut out).unwrap();
+            let pose = frames.link_poses()[k];
             let r = pose.rotation.to_rotation_matrix();
             let hw = r * m.h;
             let iw = r.matrix() * m.inertia * r.matrix().transpose();
@@ -69,10 +70,10 @@ proptest! {
                 let (expected, size) = if i >= k {
                     (0.0, 0.0)
                 } else {
-                    match frames.kinds[i] {
+                    match frames.kinds()[i] {
                         JointKind::Revolute => {
-                            let z = frames.axes[i].direction.into_inner();
-                            let p = pose.translation.vector - frames.axes[i].point.coords;
+                            let z = frames.axes()[i].direction.into_inner();
+                            let p = pose.translation.vector - frames.axes()[i].point.coords;
                             let terms = [
                                 m.m * p.cross(&z).norm_squared(),
                                 2.0 * z.cross(&p.cross(&z)).dot(&hw),
@@ -100,7 +101,7 @@ proptest! {
     #[test]
     fn gradient_zero_pattern((chain, q, clouds, bounds) in scene(2, 10), pick in 0usize..100) {
         let Setup { n, k, frames, m, errors, mut ws, mut out } = Setup::new(&chain, &q, &clouds, &bounds, pick);
-        object_gradients(&frames, k, &m, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
+        multi_object_gradients(&frames, &Object { link: k, moments: &m }, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
         for i in 1..=n {
             for j in 1..=n {
                 if !(i < j && j <= k) {
@@ -138,7 +139,7 @@ proptest! {
         let any = chain.clone().with_base(Isometry3::new(Vector3::from(t), Vector3::from(r)));
         let f = Frames::at(&any, &[0.0]).unwrap();
         // The object is given in link frame 1; express it in that frame for this base.
-        object_measures(&f, 1, &m, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
+        multi_object_measures(&f, &Object { link: 1, moments: &m }, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
         prop_assert!(out.value[0] >= bound * (1.0 - 1e-9) - 1e-15, "{} < bound {}", out.value[0], bound);
         // The axis through the centroid along v3 (in link-1 coordinates, which at q = 0 and
         // base = identity are the world's): place frame 0 there, so z_0 = v3 through c.
@@ -147,7 +148,7 @@ proptest! {
         // Re-express the object in the new link frame so it stays where it was in the world.
         let m_local = m.transformed(&place.inverse());
         let f = Frames::at(&chain.clone().with_base(place), &[0.0]).unwrap();
-        object_measures(&f, 1, &m_local, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
+        multi_object_measures(&f, &Object { link: 1, moments: &m_local }, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
         prop_assert!((out.value[0] - bound).abs() <= 1e-9 * bound.max(1e-12) + 1e-14, "{} vs bound {}", out.value[0], bound);
     }
 }

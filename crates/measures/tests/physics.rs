@@ -17,7 +17,7 @@ fn mass_matrix(frames: &Frames, inertials: &[(f64, Vector3<f64>, Matrix3<f64>)])
     let mut m = DMatrix::zeros(n, n);
     let mut jac = Matrix6xX::zeros(n);
     for (k, (mass, com, ic)) in inertials.iter().enumerate() {
-        let pose = frames.link_poses[k + 1];
+        let pose = frames.link_poses()[k + 1];
         let c = pose * Point3::from(*com);
         frames.jacobian_into(k + 1, &c, &mut jac).unwrap();
         let r = pose.rotation.to_rotation_matrix();

@@ -18,7 +18,7 @@ proptest! {
         let link = pick % (n + 1); // 0 (the base) ..= n
         let frames = Frames::at(&chain, &q).unwrap();
         let local = Point3::from(local);
-        let x = frames.link_poses[link] * local;
+        let x = frames.link_poses()[link] * local;
         for (phi, euclid) in [(&EuclideanDistance as &dyn Phi, true), (&PathLength as &dyn Phi, false)] {
             for joint in 0..n {
                 let e2 = point_error_squared(&frames, link, &local, joint, qe, phi).unwrap();

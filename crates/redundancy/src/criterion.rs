@@ -160,9 +160,9 @@ impl Manipulability {
     }
 
     fn jacobian_column(frames: &Frames, j: usize, p: &Vector3<f64>, mask: &Vector6<f64>) -> Vector6<f64> {
-        let ax = &frames.axes[j];
+        let ax = &frames.axes()[j];
         let z = ax.direction.into_inner();
-        let c = match frames.kinds[j] {
+        let c = match frames.kinds()[j] {
             JointKind::Revolute => {
                 let l = z.cross(&(p - ax.point.coords));
                 Vector6::new(l.x, l.y, l.z, z.x, z.y, z.z)
@@ -174,13 +174,13 @@ impl Manipulability {
 
     /// ∂(column j of J)/∂q_k (before masking).
     fn column_derivative(frames: &Frames, j: usize, k: usize, p: &Vector3<f64>) -> Vector6<f64> {
-        let zk = frames.axes[k].direction.into_inner();
-        let ok = frames.axes[k].point.coords;
-        let zj = frames.axes[j].direction.into_inner();
-        let oj = frames.axes[j].point.coords;
+        let zk = frames.axes()[k].direction.into_inner();
+        let ok = frames.axes()[k].point.coords;
+        let zj = frames.axes()[j].direction.into_inner();
+        let oj = frames.axes()[j].point.coords;
         let six = |l: Vector3<f64>, a: Vector3<f64>| Vector6::new(l.x, l.y, l.z, a.x, a.y, a.z);
         let zero = Vector3::zeros();
-        match (frames.kinds[k], frames.kinds[j]) {
+        match (frames.kinds()[k], frames.kinds()[j]) {
             (JointKind::Revolute, JointKind::Revolute) => {
                 if j > k {
                     let dz = zk.cross(&zj);
@@ -209,7 +209,7 @@ impl Manipulability {
 
     /// The decomposition of the Gram matrix JJᵀ of the masked tool Jacobian (no allocation).
     fn row_space(&self, frames: &Frames) -> RowSpace {
-        let p = frames.tool_pose.translation.vector;
+        let p = frames.tool_pose().translation.vector;
         let mask = self.task.mask();
         let mut a = Matrix6::zeros();
         for j in 0..frames.dof() {
@@ -238,7 +238,7 @@ impl Criterion for Manipulability {
         if w.is_nan() || w <= 1e-300 {
             return w;
         }
-        let p = frames.tool_pose.translation.vector;
+        let p = frames.tool_pose().translation.vector;
         let mask = self.task.mask();
         // ∂w/∂q_k = w Σ_j B_j · ∂J_j/∂q_k with B_j = (JJᵀ)⁻¹ J_j; O(n²), no allocation.
         for j in 0..n {

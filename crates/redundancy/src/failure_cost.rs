@@ -14,7 +14,10 @@ use std::cell::RefCell;
 use faultline_composite::{JointErrors, LinkMoments};
 use faultline_failures::{FailureModel, Workspace as FailureWorkspace};
 use faultline_kinematics::Frames;
-use faultline_measures::{measure, weighted_cost, Measures, Objects, PhiKind, Workspace as MeasureWorkspace};
+use faultline_measures::{
+    multi_object_gradients, multi_object_measures, weighted_cost, Measures, Object, PhiKind,
+    Workspace as MeasureWorkspace,
+};
 use faultline_moments::Moments;
 
 use crate::criterion::Criterion;
@@ -138,10 +141,16 @@ impl FailureCost {
         };
         let name = format!("Σ w·{what} ({}, {})", model.name(), phi.as_str());
         let moments = LinkMoments::new(moments)?;
+        let mut measures = MeasureWorkspace::new(n);
+        // the distance φ's trigonometry is kept while the errors do not change (a calibration
+        // model's constant bounds); path length's q̃² costs less than the memo's comparison
+        if phi == PhiKind::Euclidean {
+            measures.memoize(phi.phi());
+        }
         let scratch = Scratch {
             failure: FailureWorkspace::new(n),
             errors: JointErrors::zeros(n),
-            measures: MeasureWorkspace::new(n),
+            measures,
             out: Measures::new(n),
             error: None,
         };
@@ -206,11 +215,23 @@ impl FailureCost {
         let s = &mut *guard;
         let result: Result<()> = (|| {
             self.model.evaluate(frames, &mut s.failure, &mut s.errors)?;
-            let objects = match self.measure {
-                CostMeasure::AllLinks => Objects::Checked(&self.moments),
-                CostMeasure::Object { link } => Objects::One { link, moments: &self.moments[link] },
-            };
-            measure(frames, objects, self.phi.phi(), &s.errors, &mut s.measures, &mut s.out, with_gradients)?;
+            let (phi, errors, ws, out) = (self.phi.phi(), &s.errors, &mut s.measures, &mut s.out);
+            match (self.measure, with_gradients) {
+                (CostMeasure::AllLinks, false) => {
+                    multi_object_measures(frames, &self.moments, phi, errors, ws, out)?
+                }
+                (CostMeasure::AllLinks, true) => {
+                    multi_object_gradients(frames, &self.moments, phi, errors, ws, out)?
+                }
+                (CostMeasure::Object { link }, with_gradients) => {
+                    let object = Object { link, moments: &self.moments[link] };
+                    if with_gradients {
+                        multi_object_gradients(frames, &object, phi, errors, ws, out)?
+                    } else {
+                        multi_object_measures(frames, &object, phi, errors, ws, out)?
+                    }
+                }
+            }
             Ok(())
         })();
         s.error = result.as_ref().err().map(ToString::to_string);

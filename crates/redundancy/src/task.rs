@@ -66,7 +66,7 @@ impl Task {
     pub fn at(kind: TaskKind, chain: &Chain, q: &[f64]) -> Result<Self> {
         check_finite("q", q, chain.dof())?;
         let f = Frames::at(chain, q)?;
-        Ok(Task { kind, target: f.tool_pose })
+        Ok(Task { kind, target: *f.tool_pose() })
     }
 
     /// Checks the target is finite ([`RedundancyError::NonFinite`] otherwise).
@@ -96,7 +96,7 @@ impl Task {
     /// The task error e = target − current (position m, then rotation vector rad; world
     /// frame), with the rows outside the task set to zero.
     pub fn error(&self, frames: &Frames) -> Vector6<f64> {
-        pose_error(&frames.tool_pose, &self.target).component_mul(&self.kind.mask())
+        pose_error(frames.tool_pose(), &self.target).component_mul(&self.kind.mask())
     }
 
     /// ‖e‖ over the task rows (m and rad mixed, as the task vector is).
@@ -107,7 +107,7 @@ impl Task {
     /// Fills `jac` (6 × n) with the tool's geometric Jacobian (world frame, linear rows
     /// first) with the rows outside the task zeroed. Does not allocate.
     pub fn jacobian_into(&self, frames: &Frames, jac: &mut Matrix6xX<f64>) -> Result<()> {
-        let p = Point3::from(frames.tool_pose.translation.vector);
+        let p = Point3::from(frames.tool_pose().translation.vector);
         frames.jacobian_into(frames.dof(), &p, jac)?;
         let mask = self.kind.mask();
         for r in 0..6 {

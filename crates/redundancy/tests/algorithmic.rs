@@ -40,10 +40,10 @@ fn line_errors(chain: &faultline_kinematics::Chain, q: &[f64]) -> (f64, f64) {
     let ic = inertia - (Matrix3::identity() * c.norm_squared() - c * c.transpose()) * m;
     let eig = ic.symmetric_eigen();
     let k = (0..3).min_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b])).unwrap();
-    let t = f.link_poses[12];
+    let t = f.link_poses()[12];
     let centroid = t * nalgebra::Point3::from(c);
     let v3 = t.rotation * eig.eigenvectors.column(k).into_owned();
-    let ax = &f.axes[5];
+    let ax = &f.axes()[5];
     let z = ax.direction.into_inner();
     let d = (centroid - ax.point).cross(&z).norm();
     (d, 1.0 - z.dot(&v3).abs())

@@ -180,8 +180,9 @@ fn paper_planar_loop_closes_on_the_end_point_and_its_extrema_match_brute_force()
     let mut checked = 0;
     for q in &lp.points {
         let f = Frames::at(&chain, q).unwrap();
-        let e = ((f.tool_pose.translation.x - END.0).powi(2) + (f.tool_pose.translation.y - END.1).powi(2))
-            .sqrt();
+        let e = ((f.tool_pose().translation.x - END.0).powi(2)
+            + (f.tool_pose().translation.y - END.1).powi(2))
+        .sqrt();
         assert!(e < 1e-10, "end-point error {e}");
         checked += 1;
     }

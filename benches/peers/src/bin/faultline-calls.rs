@@ -15,7 +15,7 @@ use faultline_composite::{JointErrors, LocalChain};
 use faultline_failures::{FailureModel, FreeSwinging, Workspace as FailureWorkspace};
 use faultline_kinematics::{Frames, LoadOptions, Robot};
 use faultline_measures::{
-    multi_object_gradients, multi_object_measures, multi_object_measures_at, EuclideanDistance, Measures,
+    multi_object_gradients, multi_object_measures, multi_object_measures_from_q, EuclideanDistance, Measures,
     PathLength, Workspace,
 };
 use faultline_peers::{configurations, panda_urdf, Faultline, LongChain, BASE, TIP};
@@ -66,13 +66,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "fk" => frames.update(chain, q)?,
             "fk_jacobian" => {
                 frames.update(chain, q)?;
-                let p = Point3::from(frames.tool_pose.translation.vector);
+                let p = Point3::from(frames.tool_pose().translation.vector);
                 frames.jacobian_into(n, &p, &mut jac)?;
             }
             "delta_values" => {
                 multi_object_measures(given, &fl.links, &EuclideanDistance, &calibration, &mut ws, &mut out)?
             }
-            "delta_values_at" => multi_object_measures_at(
+            "delta_values_at" => multi_object_measures_from_q(
                 &local,
                 q,
                 &fl.links,
@@ -110,7 +110,7 @@ fn long_chain(case: &str, n: usize, calls: usize) -> Result<(), Box<dyn std::err
         if case.starts_with("delta_gradients") {
             multi_object_gradients(given, links, phi, &calibration, &mut ws, &mut out)?;
         } else if case.starts_with("delta_values_at") {
-            multi_object_measures_at(&local, q, links, phi, &calibration, &mut ws, &mut out)?;
+            multi_object_measures_from_q(&local, q, links, phi, &calibration, &mut ws, &mut out)?;
         } else {
             multi_object_measures(given, links, phi, &calibration, &mut ws, &mut out)?;
         }

@@ -29,3 +29,45 @@ pub fn any_chain_and_q(min: usize, max: usize) -> impl Strategy<Value = (Chain, 
         }),
     ]
 }
+
+/// Link moments given by a closure (`None`: a link that carries nothing), as another source
+/// of moments would implement [`faultline_composite::Links`]; no check of its own.
+#[allow(dead_code)]
+pub struct LinksFrom<'a, F>(F, std::marker::PhantomData<&'a Moments>);
+
+/// [`LinksFrom`] the closure `f`.
+#[allow(dead_code)]
+pub fn links_from<'a, F: Fn(usize) -> Option<&'a Moments>>(f: F) -> LinksFrom<'a, F> {
+    LinksFrom(f, std::marker::PhantomData)
+}
+
+impl<'a, F: Fn(usize) -> Option<&'a Moments>> faultline_composite::Links for LinksFrom<'a, F> {
+    fn link(&self, k: usize) -> Option<&Moments> {
+        (self.0)(k)
+    }
+    fn check(&self, _n: usize) -> faultline_composite::Result<()> {
+        Ok(())
+    }
+}
+
+/// Moments with a split of the caller's choosing (of any length), to reach the passes'
+/// checks of the split.
+#[allow(dead_code)]
+pub struct WithSplit<'a> {
+    /// The moments, link k's at `[k]`.
+    pub moments: &'a [Moments],
+    /// Their split for rotation.
+    pub split: &'a [faultline_composite::SplitMoments],
+}
+
+impl faultline_composite::Links for WithSplit<'_> {
+    fn link(&self, k: usize) -> Option<&Moments> {
+        self.moments.get(k)
+    }
+    fn check(&self, _n: usize) -> faultline_composite::Result<()> {
+        Ok(())
+    }
+    fn split(&self) -> Option<&[faultline_composite::SplitMoments]> {
+        Some(self.split)
+    }
+}

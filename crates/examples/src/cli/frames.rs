@@ -96,7 +96,7 @@ pub fn compute(args: &FramesArgs) -> CliResult<FramesOut> {
         joints: chain
             .joints
             .iter()
-            .zip(&frames.axes)
+            .zip(frames.axes())
             .enumerate()
             .map(|(i, (j, ax))| JointOut {
                 joint: i + 1,
@@ -108,7 +108,7 @@ pub fn compute(args: &FramesArgs) -> CliResult<FramesOut> {
             .collect(),
         links: chain
             .link_names()
-            .zip(frames.link_poses.iter().skip(1))
+            .zip(frames.link_poses().iter().skip(1))
             .enumerate()
             .map(|(k, (name, pose))| LinkOut {
                 link: k + 1,
@@ -119,7 +119,7 @@ pub fn compute(args: &FramesArgs) -> CliResult<FramesOut> {
             .collect(),
         jacobian: (0..6).map(|r| jac.row(r).iter().copied().collect()).collect(),
         notes: chain.notices.iter().map(ToString::to_string).collect(),
-        tool: arr3(&frames.tool_pose.translation.vector),
+        tool: arr3(&frames.tool_pose().translation.vector),
         q,
     };
     Ok(out)

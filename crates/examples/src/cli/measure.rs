@@ -6,7 +6,7 @@ use std::fmt::Write;
 use faultline_composite::JointErrors;
 use faultline_failures::{parse_failure, Workspace as FailureWorkspace};
 use faultline_kinematics::Frames;
-use faultline_measures::{multi_object_gradients, object_gradients, Measures, Workspace};
+use faultline_measures::{multi_object_gradients, Measures, Object, Workspace};
 use faultline_moments::link_moments;
 use serde::Serialize;
 
@@ -100,9 +100,14 @@ pub fn compute(args: &MeasureArgs) -> CliResult<MeasureOut> {
     let phi = args.phi.kind().phi();
     match args.link {
         None => multi_object_gradients(&frames, &moments, phi, &errors, &mut ws, &mut out)?,
-        Some(k) if (1..=n).contains(&k) => {
-            object_gradients(&frames, k, &moments[k], phi, &errors, &mut ws, &mut out)?
-        }
+        Some(k) if (1..=n).contains(&k) => multi_object_gradients(
+            &frames,
+            &Object { link: k, moments: &moments[k] },
+            phi,
+            &errors,
+            &mut ws,
+            &mut out,
+        )?,
         Some(link) => return Err(CliError::NoSuchLink { link, n }.into()),
     }
     // Only the notices of the links measured: the base (never moved) and, with --link K,

@@ -119,7 +119,7 @@ pub fn outboard_points(chain: &Chain, frames: &Frames, i: usize) -> Vec<(f64, Po
     let mut out = Vec::new();
     for k in (i + 1)..=chain.dof() {
         for (pose, inertial) in &chain.bodies[k].inertials {
-            let x = frames.link_poses[k] * (pose * Point3::from(inertial.com));
+            let x = frames.link_poses()[k] * (pose * Point3::from(inertial.com));
             out.push((inertial.mass, x));
         }
     }
@@ -144,7 +144,7 @@ pub struct Simulated {
 /// limit. Returns `None` when the points give no torque (neutral).
 pub fn simulate_revolute(chain: &Chain, q: &[f64], gravity: &Vector3<f64>, i: usize) -> Option<Simulated> {
     let frames = Frames::at(chain, q).expect("frames");
-    let ax = frames.axes[i];
+    let ax = frames.axes()[i];
     let z = ax.direction;
     let points: Vec<(f64, Vector3<f64>)> =
         outboard_points(chain, &frames, i).into_iter().map(|(m, x)| (m, x - ax.point)).collect();

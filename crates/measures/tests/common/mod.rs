@@ -48,8 +48,8 @@ pub fn scene(min: usize, max: usize) -> impl Strategy<Value = (Chain, Vec<f64>, 
 /// Where the world point x goes when joint i (0-based) of `frames` takes error `qe`,
 /// all other joints held: a true rotation about, or translation along, the joint axis.
 pub fn moved(frames: &Frames, i: usize, qe: f64, x: &Point3<f64>) -> Point3<f64> {
-    let ax = &frames.axes[i];
-    match frames.kinds[i] {
+    let ax = &frames.axes()[i];
+    match frames.kinds()[i] {
         JointKind::Revolute => ax.point + UnitQuaternion::from_axis_angle(&ax.direction, qe) * (x - ax.point),
         JointKind::Prismatic => x + ax.direction.into_inner() * qe,
     }
@@ -58,8 +58,8 @@ pub fn moved(frames: &Frames, i: usize, qe: f64, x: &Point3<f64>) -> Point3<f64>
 /// Brute-force e² of a world point for joint i: Euclidean from the true motion, or the
 /// arc length |q̃|·(distance to the axis) for path length.
 pub fn brute_e2(frames: &Frames, i: usize, qe: f64, x: &Point3<f64>, euclidean: bool) -> f64 {
-    let ax = &frames.axes[i];
-    match (frames.kinds[i], euclidean) {
+    let ax = &frames.axes()[i];
+    match (frames.kinds()[i], euclidean) {
         (JointKind::Prismatic, _) => (moved(frames, i, qe, x) - x).norm_squared(),
         (JointKind::Revolute, true) => (moved(frames, i, qe, x) - x).norm_squared(),
         (JointKind::Revolute, false) => {

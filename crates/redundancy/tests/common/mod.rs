@@ -134,9 +134,9 @@ impl ObjectError {
         frames: &Frames,
     ) -> (nalgebra::Vector3<f64>, nalgebra::Vector3<f64>, nalgebra::Vector3<f64>, nalgebra::Matrix3<f64>)
     {
-        let ax = &frames.axes[self.joint - 1];
+        let ax = &frames.axes()[self.joint - 1];
         let z = ax.direction.into_inner();
-        let t = frames.link_poses[frames.dof()];
+        let t = frames.link_poses()[frames.dof()];
         let r = t.rotation.to_rotation_matrix().into_inner();
         (z, t.translation.vector - ax.point.coords, r * self.h, r * self.inertia * r.transpose())
     }
@@ -161,7 +161,7 @@ impl Criterion for ObjectError {
 
     fn gradient(&self, frames: &Frames, _q: &[f64], grad: &mut [f64]) -> f64 {
         let (z, c, hw, iw) = self.parts(frames);
-        let t = frames.link_poses[frames.dof()].translation.vector;
+        let t = frames.link_poses()[frames.dof()].translation.vector;
         let cz = c.dot(&z);
         let hz = hw.dot(&z);
         for k in 0..grad.len() {
@@ -169,9 +169,9 @@ impl Criterion for ObjectError {
             if k + 1 < self.joint {
                 continue;
             }
-            let axk = &frames.axes[k];
+            let axk = &frames.axes()[k];
             let w = axk.direction.into_inner();
-            let (dc, dhw, zdiz) = match frames.kinds[k] {
+            let (dc, dhw, zdiz) = match frames.kinds()[k] {
                 faultline_kinematics::JointKind::Revolute => {
                     (w.cross(&(t - axk.point.coords)), w.cross(&hw), 2.0 * z.dot(&w.cross(&(iw * z))))
                 }

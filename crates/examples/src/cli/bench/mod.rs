@@ -17,7 +17,7 @@ use faultline_composite::{JointErrors, LinkMoments, LocalChain};
 use faultline_failures::{Calibration, FailureModel, Workspace as FailureWorkspace};
 use faultline_kinematics::{Chain, Frames, LoadOptions, Robot};
 use faultline_measures::{
-    multi_object_gradients, multi_object_measures, multi_object_measures_at, EuclideanDistance, Measures,
+    multi_object_gradients, multi_object_measures, multi_object_measures_from_q, EuclideanDistance, Measures,
     PathLength, Phi, PhiKind, Workspace,
 };
 use faultline_moments::Moments;
@@ -311,14 +311,14 @@ fn run_case(case: &'static str, r: &BenchRobot, plan: &Plan) -> CliResult<Outcom
     let timing = match case {
         "fk" => timing::time(plan, || {
             frames.update(chain, black_box(q))?;
-            black_box(&frames.tool_pose);
+            black_box(&frames.tool_pose());
             Ok(())
         })?,
         "fk_jacobian" => {
             let mut jac = Matrix6xX::zeros(n);
             timing::time(plan, || {
                 frames.update(chain, black_box(q))?;
-                let tool = Point3::from(frames.tool_pose.translation.vector);
+                let tool = Point3::from(frames.tool_pose().translation.vector);
                 frames.jacobian_into(n, &tool, &mut jac)?;
                 black_box(&jac);
                 Ok(())
@@ -333,7 +333,7 @@ fn run_case(case: &'static str, r: &BenchRobot, plan: &Plan) -> CliResult<Outcom
             // the same values straight from q: no frames, the forward pass fused away
             let local = LocalChain::new(chain);
             timing::time(plan, || {
-                multi_object_measures_at(&local, black_box(q), &links, phi, &errors, &mut ws, &mut out)?;
+                multi_object_measures_from_q(&local, black_box(q), &links, phi, &errors, &mut ws, &mut out)?;
                 black_box(&out.value);
                 Ok(())
             })?

@@ -294,7 +294,7 @@ fn draw_fig6(path: &Path, chain: &Chain, solids: &Chain, out: &CalibrationOut) -
         let f = arm(solids, &p.q, &mut scene, Look { alpha: 0.55, ..Look::solid(RGBColor(170, 180, 200)) })?;
         l_before_after(chain, &p.q, 5, &mut scene)?;
         // Joint 5 turns about z_4 through o_4: its axis line, long enough to pass the L.
-        let ax = &f.axes[4];
+        let ax = &f.axes()[4];
         let d = ax.direction.into_inner();
         // From o_4 to beyond the point of the axis nearest the L's centroid.
         let centroid = chain.bodies[7]
@@ -302,7 +302,7 @@ fn draw_fig6(path: &Path, chain: &Chain, solids: &Chain, out: &CalibrationOut) -
             .iter()
             .fold(nalgebra::Vector3::zeros(), |a, s| a + s.pose.translation.vector)
             / chain.bodies[7].objects.len().max(1) as f64;
-        let t = (f.link_poses[7] * nalgebra::Point3::from(centroid) - ax.point).dot(&d);
+        let t = (f.link_poses()[7] * nalgebra::Point3::from(centroid) - ax.point).dot(&d);
         let (t0, t1) = (t.min(0.0) - 0.15, t.max(0.0) + 0.15);
         scene.line(ax.point + d * t0, ax.point + d * t1, GUIDE, 2, true);
         scene.label(ax.point + d * (t1 + 0.02), "joint-5 axis", GUIDE);

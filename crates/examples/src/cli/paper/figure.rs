@@ -150,7 +150,7 @@ impl Scene {
     ) {
         for k in links {
             for s in &chain.bodies[k].objects {
-                self.geometry(&(frames.link_poses[k] * s.pose), &s.geometry, look);
+                self.geometry(&(frames.link_poses()[k] * s.pose), &s.geometry, look);
             }
         }
     }
@@ -158,8 +158,8 @@ impl Scene {
     /// The kinematic skeleton: a polyline through the frame origins o_0 … o_n and the tool.
     pub fn skeleton(&mut self, frames: &Frames, color: RGBColor, width: u32, dashed: bool) {
         let mut points: Vec<Point3<f64>> =
-            frames.link_poses.iter().map(|t| Point3::from(t.translation.vector)).collect();
-        points.push(Point3::from(frames.tool_pose.translation.vector));
+            frames.link_poses().iter().map(|t| Point3::from(t.translation.vector)).collect();
+        points.push(Point3::from(frames.tool_pose().translation.vector));
         for w in points.windows(2) {
             if (w[1] - w[0]).norm() > 1e-9 {
                 self.line(w[0], w[1], color, width, dashed);

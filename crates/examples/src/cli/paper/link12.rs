@@ -97,10 +97,10 @@ fn axis_errors(
     c: &Vector3<f64>,
     v3: &Vector3<f64>,
 ) -> ([f64; 2], f64, Point3<f64>, Vector3<f64>) {
-    let t = frames.link_poses[12];
+    let t = frames.link_poses()[12];
     let centroid = t * Point3::from(*c);
     let v = t.rotation * v3;
-    let ax = &frames.axes[5];
+    let ax = &frames.axes()[5];
     let z = ax.direction.into_inner();
     let d = (centroid - ax.point).cross(&z).norm();
     ([d, 1.0 - z.dot(&v).abs()], (ax.point - centroid).dot(&v), centroid, v)
@@ -147,7 +147,7 @@ fn slide(
             let shifted = |sign: f64| -> CliResult<Point3<f64>> {
                 let qs: Vec<f64> =
                     q.iter().enumerate().map(|(i, v)| v + sign * eps * alg.basis[(i, col)]).collect();
-                Ok(Frames::at(chain, &qs)?.axes[5].point)
+                Ok(Frames::at(chain, &qs)?.axes()[5].point)
             };
             a.push((shifted(1.0)? - shifted(-1.0)?).dot(&dir) / (2.0 * eps));
         }
@@ -262,12 +262,12 @@ fn draw_fig9(path: &Path, chain: &Chain, out: &Link12Out) -> CliResult<()> {
         scene.label(p - d * 0.35, "line of minima", GUIDE);
         scene.pedestal(0.06, 0.25);
         scene.skeleton(&f, colors[k], 4, false);
-        for t in &f.link_poses {
+        for t in f.link_poses() {
             scene.cuboid(t, &Vector3::repeat(0.05), Look::solid(RGBColor(200, 200, 200)));
         }
         // Joint 6 (axis z_5 through o_5) highlighted.
-        let ax = &f.axes[5];
-        scene.cuboid(&f.link_poses[5], &Vector3::repeat(0.09), Look::solid(RGBColor(240, 200, 40)));
+        let ax = &f.axes()[5];
+        scene.cuboid(&f.link_poses()[5], &Vector3::repeat(0.09), Look::solid(RGBColor(240, 200, 40)));
         scene.label(ax.point + Vector3::new(0.0, 0.0, 0.08), "joint 6", BLACK);
         scene.objects(chain, &f, [12], Look::solid(OBJECT));
         scenes.push((

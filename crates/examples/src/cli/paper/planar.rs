@@ -129,7 +129,7 @@ fn wrap(a: f64) -> f64 {
 /// The joint positions o_0 … o_3 in the plane (m).
 fn polyline(robot: &faultline_kinematics::Robot, q: &[f64]) -> CliResult<Vec<(f64, f64)>> {
     let f = Frames::at(&robot.chain, q)?;
-    Ok(f.link_poses.iter().map(|t| (t.translation.vector.x, t.translation.vector.y)).collect())
+    Ok(f.link_poses().iter().map(|t| (t.translation.vector.x, t.translation.vector.y)).collect())
 }
 
 fn draw_configurations(

@@ -1,5 +1,5 @@
 //! The outboard moments about each joint's own axis, straight from q: the backward pass of
-//! [`outboard`](crate::outboard) run in the joints' own frames (Pinocchio's `crba`: each
+//! `outboard` run in the joints' own frames (Pinocchio's `crba`: each
 //! child's composite moments carried into its parent's frame by the constant joint
 //! placement and the joint's motion), with no forward kinematics at all.
 //!
@@ -17,23 +17,8 @@ use nalgebra::{Isometry3, Matrix3, Quaternion, UnitQuaternion, Vector3};
 
 use crate::check::{self, Input, Quantity, Result};
 use crate::links::Links;
-use crate::outboard::Sym;
-
-/// Links i..n seen from joint i's axis: what the values of the multi-object measure read.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct AxialMoments {
-    /// U_i = Σ_{k≥i} m_k (27) (kg for physical moments).
-    pub mass: f64,
-    /// ẑ_i·I*_i ẑ_i = Σ_{k≥i} ∫ρ ‖(x − p_i) × ẑ_i‖² dω (26): the second moment of links i..n
-    /// about joint i's axis line (ρ-units × m²); the same number as
-    /// [`Outboard::about_axis`](crate::Outboard::about_axis) of joint i's world direction.
-    pub about_axis: f64,
-}
-
-impl AxialMoments {
-    /// Nothing: zero mass and moment.
-    pub const ZERO: AxialMoments = AxialMoments { mass: 0.0, about_axis: 0.0 };
-}
+use crate::quantities::AxialMoments;
+use crate::sym::Sym;
 
 /// A chain's constant joint placements, each in the previous joint's own frame: the
 /// constant model of [`outboard_axial_moments`], made once per chain (Pinocchio's
@@ -95,7 +80,7 @@ const fn signed_permutation(code: usize) -> ([usize; 3], [f64; 3]) {
 
 /// Signed permutation `CODE` as compile-time constants, so that its application is a fixed
 /// shuffle of registers with a few sign flips (LLVM folds the products by ±1): a gather
-/// through memory with run-time indices was ~20 instructions per placement.
+/// through memory with run-time indices costs several times as much per placement.
 struct Shuffle<const CODE: usize>;
 
 impl<const CODE: usize> Shuffle<CODE> {
@@ -270,61 +255,47 @@ impl LocalChain {
 
 /// Fills `out[i-1]` with U_i and ẑ_i·I*_i ẑ_i of links i..n (27), (26) for every joint i at
 /// configuration `q` (rad or m per joint), in O(n) and without forward kinematics: the
-/// backward pass of [`outboard_moments`](crate::outboard_moments) in the joints' own frames.
-/// `moments` has n + 1 entries, link k's at `[k]` in link frame k (the base's at `[0]` is
-/// checked but not read): a slice, checked here, or [`LinkMoments`](crate::LinkMoments),
-/// checked once when made. Checks q (n finite values of at most
-/// [`MAX_JOINT_VALUE`](crate::check::MAX_JOINT_VALUE)), the moments and `out`'s length.
+/// backward pass of [`outboard_moments`](crate::outboard_moments) in the joints' own frames,
+/// the same numbers as [`outboard_axial_moments`](crate::outboard_axial_moments) at
+/// `Frames::at(chain, q)` to rounding. `links` holds link k's moments in link frame k (n + 1
+/// entries for a slice, the base's at `[0]` checked but not read): a slice is checked here,
+/// a [`LinkMoments`](crate::LinkMoments) was checked once when made. Checks q (n finite
+/// values of at most 10⁶ rad or m), the moments and `out`'s length.
 ///
 /// ```
-/// use faultline_composite::{outboard_axial_moments, AxialMoments, LocalChain};
+/// use faultline_composite::{outboard_axial_moments_from_q, AxialMoments, LocalChain};
 /// use faultline_kinematics::{dh_chain, DhLink};
 /// use faultline_moments::Moments;
 /// use nalgebra::{Matrix3, Vector3};
 /// let chain = LocalChain::new(&dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap());
 /// let bob = Moments::from_inertial(1.0, Vector3::zeros(), Matrix3::zeros());
 /// let mut out = [AxialMoments::ZERO; 2];
-/// outboard_axial_moments(&chain, &[0.3, 0.0], &[Moments::default(), bob, bob], &mut out).unwrap();
+/// outboard_axial_moments_from_q(&chain, &[0.3, 0.0], &[Moments::default(), bob, bob], &mut out).unwrap();
 /// assert_eq!(out[0].mass, 2.0);
 /// assert!((out[0].about_axis - 5.0).abs() < 1e-12); // 1² + 2²: the bobs 1 m and 2 m out
 /// assert!((out[1].about_axis - 1.0).abs() < 1e-12);
 /// ```
-pub fn outboard_axial_moments<L: Links + ?Sized>(
+pub fn outboard_axial_moments_from_q<L: Links + ?Sized>(
     chain: &LocalChain,
     q: &[f64],
-    moments: &L,
+    links: &L,
     out: &mut [AxialMoments],
 ) -> Result<()> {
     let n = chain.dof();
     check::length(Input::Configuration, n, q.len())?;
     // finite and within ±10⁶ (rad or m), as forward kinematics requires of q
     check::bounded(Quantity::JointValue, q)?;
-    moments.check(n)?;
-    let moments = moments.moments();
-    outboard_axial_moments_of(chain, q, |k| moments.get(k), out)
-}
-
-/// The same pass with link k's moments given by `link(k)` for k = 1..n (`None` = an empty
-/// link), for a caller that checked q and the moments already; checks the lengths of q and
-/// `out` only.
-pub fn outboard_axial_moments_of<'a>(
-    chain: &LocalChain,
-    q: &[f64],
-    link: impl Fn(usize) -> Option<&'a Moments>,
-    out: &mut [AxialMoments],
-) -> Result<()> {
-    let n = chain.dof();
-    check::length(Input::Configuration, n, q.len())?;
+    links.check(n)?;
     check::length(Input::Outboard, n, out.len())?;
     // compiled for the CPU's widest vector instructions, `link` with it
     vectorized(
         #[inline(always)]
-        || local_pass(chain, q, link, out),
+        || local_pass(chain, q, |k| links.link(k), out),
     );
     Ok(())
 }
 
-/// [`outboard_axial_moments_of`]'s loop, for lengths checked.
+/// [`outboard_axial_moments_from_q`]'s loop, for lengths checked.
 #[inline(always)]
 fn local_pass<'a>(
     chain: &LocalChain,
