@@ -213,3 +213,72 @@ fn point_in_world_out_of_range_is_an_error_not_a_panic() {
         Err(faultline_kinematics::KinematicsError::LinkOutOfRange { link: 2, n: 1 })
     ));
 }
+
+proptest! {
+    /// Frames rebuilt from their own parts by `Frames::from_parts` (a user's own FK handing
+    /// over its link poses and joint axes) equal forward kinematics' frames exactly,
+    /// rotation matrices included, so every pass reading them computes the same numbers.
+    #[test]
+    fn frames_from_their_parts_equal_forward_kinematics((chain, q) in chain_and_q(1, 10)) {
+        let fk = Frames::at(&chain, &q).unwrap();
+        let rebuilt = Frames::from_parts(
+            fk.q().to_vec(),
+            fk.link_poses().to_vec(),
+            fk.axes().to_vec(),
+            fk.kinds().to_vec(),
+            *fk.tool_pose(),
+        )
+        .unwrap();
+        prop_assert_eq!(&rebuilt, &fk);
+        for (r, p) in rebuilt.link_rotations().iter().zip(fk.link_poses()) {
+            prop_assert_eq!(*r, p.rotation.to_rotation_matrix().into_inner());
+        }
+    }
+}
+
+/// `Frames::from_parts` refuses parts that do not describe one chain, each with a typed
+/// error naming the link or joint: wrong lengths, a non-finite pose, value or axis, an axis
+/// direction that is not unit.
+#[test]
+fn frames_from_inconsistent_parts_are_typed_errors() {
+    use faultline_kinematics::{Axis, FramesProblem, KinematicsError};
+    use nalgebra::{Isometry3, UnitVector3};
+    let chain = dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
+    let fk = Frames::at(&chain, &[0.3, -0.4]).unwrap();
+    let (q, poses, axes, kinds, tool) =
+        (fk.q().to_vec(), fk.link_poses().to_vec(), fk.axes().to_vec(), fk.kinds().to_vec(), *fk.tool_pose());
+    let build = |q: Vec<f64>, poses: Vec<Isometry3<f64>>, axes: Vec<Axis>, kinds: Vec<JointKind>, tool| {
+        Frames::from_parts(q, poses, axes, kinds, tool)
+    };
+    let wrong = |e: Result<Frames, KinematicsError>, want: usize, have: usize| matches!(e, Err(KinematicsError::WrongLength { expected, got }) if expected == want && got == have);
+    assert!(wrong(build(q[..1].to_vec(), poses.clone(), axes.clone(), kinds.clone(), tool), 2, 1));
+    assert!(wrong(build(q.clone(), poses[..2].to_vec(), axes.clone(), kinds.clone(), tool), 2, 1));
+    assert!(wrong(build(q.clone(), poses.clone(), axes.clone(), kinds[..1].to_vec(), tool), 2, 1));
+    let problem = |e: Result<Frames, KinematicsError>| match e {
+        Err(KinematicsError::InvalidFrames { problem }) => Some(problem),
+        _ => None,
+    };
+    let mut nan_pose = poses.clone();
+    nan_pose[2].translation.vector.y = f64::NAN;
+    assert_eq!(
+        problem(build(q.clone(), nan_pose, axes.clone(), kinds.clone(), tool)),
+        Some(FramesProblem::LinkPose { link: 2 })
+    );
+    let nan_tool = Isometry3::translation(f64::INFINITY, 0.0, 0.0);
+    assert_eq!(
+        problem(build(q.clone(), poses.clone(), axes.clone(), kinds.clone(), nan_tool)),
+        Some(FramesProblem::ToolPose)
+    );
+    assert_eq!(
+        problem(build(vec![0.3, f64::NAN], poses.clone(), axes.clone(), kinds.clone(), tool)),
+        Some(FramesProblem::NotFinite { joint: 2 })
+    );
+    let mut long = axes.clone();
+    long[0].direction = UnitVector3::new_unchecked(Vector3::new(0.0, 0.0, 2.0));
+    assert_eq!(
+        problem(build(q.clone(), poses.clone(), long, kinds.clone(), tool)),
+        Some(FramesProblem::NotUnit { joint: 1, norm: 2.0 })
+    );
+    let e = build(q, poses, axes, kinds, nan_tool).unwrap_err();
+    assert_eq!(e.to_string(), "frames: the tool pose is not finite");
+}
