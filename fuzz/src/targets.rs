@@ -11,9 +11,9 @@ use std::path::Path;
 use std::sync::OnceLock;
 
 use faultline_composite::JointErrors;
-use faultline_failures::{parse_failure, FailureSpec, Workspace as FailureWorkspace};
+use faultline_failures::{parse_failure, FailureScratch, FailureSpec};
 use faultline_kinematics::{parse_dh_robot, parse_urdf, Frames, LoadOptions, Robot};
-use faultline_measures::{multi_object_gradients, EuclideanDistance, Measures, Workspace};
+use faultline_measures::{multi_object_gradients, EuclideanDistance, MeasureScratch, Measures};
 use faultline_moments::{link_moments, parse_mesh, MeshObject, MeshPolicy, Source, Weighting};
 use nalgebra::Vector3;
 
@@ -140,12 +140,12 @@ pub fn measure(data: &[u8]) {
     let Ok((moments, _notices)) = link_moments(chain, Weighting::Geometry, MeshPolicy::Hull) else { return };
     let Ok(model) = parse_failure("calibration:0.1", &robot) else { return };
     let Ok(frames) = Frames::at(chain, &q) else { return };
-    let mut failure_ws = FailureWorkspace::new(n);
+    let mut failure_ws = FailureScratch::new(n);
     let mut errors = JointErrors::zeros(n);
     if model.evaluate(&frames, &mut failure_ws, &mut errors).is_err() {
         return;
     }
-    let mut ws = Workspace::new(n);
+    let mut ws = MeasureScratch::new(n);
     let mut out = Measures::new(n);
     let _ = multi_object_gradients(&frames, &moments, &EuclideanDistance, &errors, &mut ws, &mut out);
 }

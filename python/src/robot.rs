@@ -8,9 +8,9 @@ use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 
 use faultline_composite::JointErrors;
-use faultline_failures::{joint_index, parse_failure, FreeSwinging, Workspace as FailureWorkspace};
+use faultline_failures::{joint_index, parse_failure, FreeSwinging, FailureScratch};
 use faultline_kinematics::{solve_ik_restarts, Frames, IkOptions, JointKind, LoadOptions};
-use faultline_measures::{multi_object_gradients, object_gradients, Measures, Workspace};
+use faultline_measures::{multi_object_gradients, object_gradients, Measures, MeasureScratch};
 use faultline_moments::{link_moments, MeshPolicy, Moments, Weighting};
 use faultline_redundancy::{
     loops_from, optimize, polish_extended, self_motion_extrema, CostMeasure, Direction, ExtremaOptions,
@@ -326,7 +326,7 @@ impl Robot {
         let (errors, status) = py.detach(|| -> Result<_> {
             let model = parse_failure(failure, &self.robot)?;
             let frames = Frames::at(&self.robot.chain, &q)?;
-            let mut ws = FailureWorkspace::new(n);
+            let mut ws = FailureScratch::new(n);
             let mut errors = JointErrors::zeros(n);
             model.evaluate(&frames, &mut ws, &mut errors)?;
             Ok((errors, ws.status.iter().map(|s| s.as_str()).collect::<Vec<_>>()))
@@ -358,10 +358,10 @@ impl Robot {
             let moments = self.link_moments(w, p)?;
             let model = parse_failure(failure, &self.robot)?;
             let frames = Frames::at(chain, &q)?;
-            let mut failure_ws = FailureWorkspace::new(n);
+            let mut failure_ws = FailureScratch::new(n);
             let mut errors = JointErrors::zeros(n);
             model.evaluate(&frames, &mut failure_ws, &mut errors)?;
-            let mut ws = Workspace::new(n);
+            let mut ws = MeasureScratch::new(n);
             let mut out = Measures::new(n);
             match link {
                 None => multi_object_gradients(&frames, &moments.0, phi.phi(), &errors, &mut ws, &mut out)?,
@@ -384,7 +384,7 @@ impl Robot {
             let index = joint_index(joint, chain.dof())?;
             let model = FreeSwinging::from_robot(&self.robot)?.only(index)?;
             let frames = Frames::at(chain, &q)?;
-            let mut ws = FailureWorkspace::new(chain.dof());
+            let mut ws = FailureScratch::new(chain.dof());
             let mut gradient = vec![0.0; chain.dof()];
             let e = model.settle_one(&frames, &mut ws, index, &mut gradient)?;
             Ok((e, gradient, ws.status_of(index)?))

@@ -5,7 +5,7 @@
 
 use faultline_kinematics::{Frames, Geometry, LoadOptions, Robot};
 use faultline_measures::{
-    multi_object_measures, EuclideanDistance, Measures, Object, PathLength, Phi, Workspace,
+    multi_object_measures, EuclideanDistance, MeasureScratch, Measures, Object, PathLength, Phi,
 };
 use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use faultline_tests::fixture;
@@ -20,7 +20,7 @@ fn l_object_measure_equals_monte_carlo_over_its_volume() {
     let frames = Frames::at(chain, &q).unwrap();
     let bounds = [0.1, 0.3, 0.5, 0.7, 0.9, 1.1, 1.3];
     let errors = faultline_tests::constant_errors(&bounds).unwrap();
-    let mut ws = Workspace::new(7);
+    let mut ws = MeasureScratch::new(7);
     let mut out = Measures::new(7);
     // Stratified samples: a regular grid of cell centres in every cube (exact for the
     // quadratic integrand up to the midpoint rule's O(h²) bias, with 32³ cells per cube).

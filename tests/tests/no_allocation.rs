@@ -4,10 +4,10 @@
 //! (this test binary only).
 
 use faultline_composite::JointErrors;
-use faultline_failures::{parse_failure, Workspace as FailureWorkspace};
+use faultline_failures::{parse_failure, FailureScratch};
 use faultline_kinematics::{Frames, LoadOptions, Robot};
 use faultline_measures::{
-    multi_object_gradients, EuclideanDistance, Measures, Object, PathLength, Workspace,
+    multi_object_gradients, EuclideanDistance, MeasureScratch, Measures, Object, PathLength,
 };
 use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use faultline_tests::panda_urdf;
@@ -30,9 +30,9 @@ fn control_loop_tick_does_not_allocate() {
     ];
     let mut frames = Frames::new(chain);
     let mut jac = Matrix6xX::zeros(n);
-    let mut fws = FailureWorkspace::new(n);
+    let mut fws = FailureScratch::new(n);
     let mut errors = JointErrors::zeros(n);
-    let mut ws = Workspace::new(n);
+    let mut ws = MeasureScratch::new(n);
     let mut out = Measures::new(n);
     let qs = [[0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785], [0.3, 0.2, -0.4, -1.9, 0.5, 2.0, -0.3]];
 

@@ -5,21 +5,19 @@
 //! the scale laws (δ̂ ∝ s², q̃ invariant), central differences, closed forms.
 
 use faultline_composite::JointErrors;
-use faultline_failures::{
-    Calibration, FailureModel, FailuresError, FreeSwinging, Status, Workspace as FsWorkspace,
-};
+use faultline_failures::{Calibration, FailureModel, FailureScratch, FailuresError, FreeSwinging, Status};
 use faultline_kinematics::{
     chain::MAX_LENGTH, dh_chain, solve_ik, Chain, DhLink, Frames, IkOptions, JointKind, KinematicsError,
     Limits,
 };
 use faultline_measures::{
-    multi_object_gradients, multi_object_measures, EuclideanDistance, Measures, PathLength, Phi, PhiKind,
-    Workspace,
+    multi_object_gradients, multi_object_measures, EuclideanDistance, MeasureScratch, Measures, PathLength,
+    Phi, PhiKind,
 };
 use faultline_moments::Moments;
 use faultline_redundancy::{
-    optimize, CostMeasure, Direction, FailureCost, GpOptions, Manipulability, RedundancyError, Stop, Task,
-    TaskKind,
+    optimize, CostMeasure, Direction, FailureCost, GpOptions, Manipulability, RedundancyError, StopReason,
+    Task, TaskKind,
 };
 use nalgebra::{Matrix3, Vector3};
 use proptest::prelude::*;
@@ -75,7 +73,7 @@ fn measures_at(chain: &Chain, moments: &[Moments], q: &[f64], bounds: &[f64], ph
     let frames = Frames::at(chain, q).unwrap();
     let model = Calibration::new(bounds.to_vec()).unwrap();
     let (errors, _) = model.joint_errors(&frames).unwrap();
-    let mut ws = Workspace::new(n);
+    let mut ws = MeasureScratch::new(n);
     let mut out = Measures::new(n);
     multi_object_gradients(&frames, moments, phi, &errors, &mut ws, &mut out).unwrap();
     out
@@ -196,7 +194,11 @@ fn regression_absolute_tolerances_failed_at_large_and_tiny_scales() {
                 r.value
             );
             assert!(r.task_error <= 1e-11f64.max(floor), "scale {s}: task error {}", r.task_error);
-            assert!(matches!(r.stop, Stop::Converged | Stop::JointLimit), "scale {s}: stop {:?}", r.stop);
+            assert!(
+                matches!(r.stop, StopReason::Converged | StopReason::JointLimit),
+                "scale {s}: stop {:?}",
+                r.stop
+            );
             // the optimum of manipulability is scale-free in q: the same as at 1 m
             let unit = optimize(
                 &planar(1.0),
@@ -224,7 +226,7 @@ fn regression_absolute_tolerances_failed_at_large_and_tiny_scales() {
 
 /// The planar arm stretched straight (its Jacobian loses rank) and within 10⁻¹² … 10⁻³ rad of
 /// it: the measures are finite (they invert nothing); gradient projection either moves off
-/// the singularity or stops with the typed `Stop::Singular` / `RedundancyError::Singular`,
+/// the singularity or stops with the typed `StopReason::Singular` / `RedundancyError::Singular`,
 /// never with a NaN.
 #[test]
 fn stretched_arm_near_singular_gives_finite_or_typed_outcomes() {
@@ -313,7 +315,7 @@ fn axis_parallel_and_nearly_parallel_to_gravity() {
             s => panic!("tilt {tilt}: status {s:?}"),
         }
         let bob = Moments::from_inertial(2.0, Vector3::zeros(), Matrix3::zeros());
-        let mut mws = Workspace::new(1);
+        let mut mws = MeasureScratch::new(1);
         let mut out = Measures::new(1);
         multi_object_gradients(&frames, &[Moments::default(), bob], &PathLength, &e, &mut mws, &mut out)
             .unwrap();
@@ -379,7 +381,7 @@ fn thousand_joint_chain_is_finite_and_its_gradient_checks() {
     assert_finite("δ̂", &m.value);
     assert_finite("∇δ̂", &m.gradient);
     let errors = JointErrors::new(bounds.clone(), vec![0.0; n * n]).unwrap();
-    let mut ws = Workspace::new(n);
+    let mut ws = MeasureScratch::new(n);
     let mut out = Measures::new(n);
     let mut x = q.clone();
     let scale = m.gradient.iter().fold(0.0f64, |a, v| a.max(v.abs()));
@@ -461,7 +463,7 @@ fn gravity_magnitude_changes_no_rest_angle() {
         FreeSwinging::new(&chain, moments.clone(), dir * 9.81).unwrap().joint_errors(&frames).unwrap();
     for g in [1e-300, 1e-30, 1e30, 1e300] {
         let model = FreeSwinging::new(&chain, moments.clone(), dir * g).unwrap();
-        let mut fws = FsWorkspace::new(12);
+        let mut fws = FailureScratch::new(12);
         let mut e = JointErrors::zeros(12);
         model.evaluate(&frames, &mut fws, &mut e).unwrap();
         assert_finite("q̃", &e.value);
@@ -500,7 +502,7 @@ fn failure_cost_optimum_is_the_same_at_every_scale() {
     assert!(unit.iterations > 0 && unit.value < unit.start_value, "{unit:?}");
     for s in [1e-5, 1e-3, 1e3, 1e5] {
         let r = run(s);
-        assert!(matches!(r.stop, Stop::Converged | Stop::JointLimit), "scale {s}: {:?}", r.stop);
+        assert!(matches!(r.stop, StopReason::Converged | StopReason::JointLimit), "scale {s}: {:?}", r.stop);
         assert!(
             rel(r.value / (s * s), unit.value, 1e-300) < 1e-6,
             "scale {s}: {} vs {}",

@@ -2,7 +2,7 @@
 //! the K-1207i's last frame do not change along the self-motion, while o_5 does.
 
 use faultline_kinematics::{solve_ik, Frames, IkOptions, LoadOptions, Robot};
-use faultline_measures::{multi_object_gradients, EuclideanDistance, Measures, Object, Workspace};
+use faultline_measures::{multi_object_gradients, EuclideanDistance, MeasureScratch, Measures, Object};
 use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use faultline_tests::{fixture, pose37};
 use nalgebra::DVector;
@@ -65,7 +65,7 @@ fn first_and_last_joint_measures_are_constant_along_self_motion() {
     let l = moments[7];
     assert!((l.m - 4.0 * 0.06f64.powi(3)).abs() < 1e-15, "the L is four 0.06 m cubes");
     let errors = faultline_tests::constant_errors(&[0.1; 7]).unwrap();
-    let mut ws = Workspace::new(7);
+    let mut ws = MeasureScratch::new(7);
     let mut out = Measures::new(7);
     let mut q = interior_solution(&robot);
     let frames = Frames::at(chain, &q).unwrap();

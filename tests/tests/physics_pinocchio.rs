@@ -6,7 +6,7 @@
 use faultline_composite::LocalChain;
 use faultline_kinematics::{Frames, LoadOptions, Robot};
 use faultline_measures::{
-    multi_object_measures, multi_object_measures_from_q, Measures, PathLength, Workspace,
+    multi_object_measures, multi_object_measures_from_q, MeasureScratch, Measures, PathLength,
 };
 use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use faultline_tests::{floats, panda_urdf, reference_json};
@@ -20,7 +20,7 @@ fn panda_delta_hat_equals_crba_diagonal() {
     assert_eq!(n, 7);
     let (moments, _) = link_moments(&robot.chain, Weighting::Inertial, MeshPolicy::Hull).unwrap();
     let errors = faultline_tests::constant_errors(&[1.0; 7]).unwrap();
-    let mut ws = Workspace::new(n);
+    let mut ws = MeasureScratch::new(n);
     let mut out = Measures::new(n);
     let mut fused = Measures::new(n);
     let local = LocalChain::new(&robot.chain);

@@ -8,7 +8,7 @@ use std::time::Instant;
 
 use faultline_composite::{JointErrors, LinkMoments};
 use faultline_kinematics::{dh_chain, Chain, DhLink, Frames, LoadOptions, Robot};
-use faultline_measures::{multi_object_measures, Measures, Phi, Workspace};
+use faultline_measures::{multi_object_measures, MeasureScratch, Measures, Phi};
 use faultline_moments::{link_moments, MeshPolicy, Moments, Weighting};
 use nalgebra::{Matrix3, Vector3};
 
@@ -61,7 +61,7 @@ impl Faultline {
         let n = self.chain.dof();
         let frames = Frames::at(&self.chain, q)?;
         let errors = JointErrors::new(vec![error; n], vec![0.0; n * n])?;
-        let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+        let (mut ws, mut out) = (MeasureScratch::new(n), Measures::new(n));
         multi_object_measures(&frames, &self.moments, phi, &errors, &mut ws, &mut out)?;
         Ok(out.value)
     }

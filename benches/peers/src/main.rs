@@ -16,8 +16,8 @@ use std::process::Command;
 use faultline_composite::{JointErrors, LocalChain};
 use faultline_kinematics::{Chain, Frames};
 use faultline_measures::{
-    multi_object_measures, multi_object_measures_from_q, EuclideanDistance, Measures, PathLength, Phi,
-    Workspace,
+    multi_object_measures, multi_object_measures_from_q, EuclideanDistance, MeasureScratch, Measures,
+    PathLength, Phi,
 };
 use faultline_peers::{
     configurations, k_arm, panda_urdf, repo, time_case, time_pair, Faultline, Ratios, Stats, Timing,
@@ -164,7 +164,7 @@ fn main() -> Res<()> {
     // load of a shared machine falls on all three.
     let t = &args.timing;
     let errors = JointErrors::new(vec![1.0; n], vec![0.0; n * n])?;
-    let mut ws = Workspace::new(n);
+    let mut ws = MeasureScratch::new(n);
     let mut out = Measures::new(n);
     let all_frames: Vec<Frames> = qs.iter().map(|q| Frames::at(&fl.chain, q)).collect::<Result<_, _>>()?;
     let load_before = load_average();

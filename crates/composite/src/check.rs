@@ -21,8 +21,8 @@ pub enum Input {
     MeasureValues,
     /// A measures output's gradients (n × n).
     MeasureGradients,
-    /// A workspace made for another chain.
-    Workspace,
+    /// Scratch memory (a measure's or failure model's) made for another chain.
+    Scratch,
     /// Weights over the joints (n).
     Weights,
     /// An output gradient over q (n).
@@ -48,7 +48,7 @@ impl std::fmt::Display for Input {
             Input::Outboard => "outboard output",
             Input::MeasureValues => "measures output",
             Input::MeasureGradients => "measures gradient output",
-            Input::Workspace => "workspace",
+            Input::Scratch => "scratch memory",
             Input::Weights => "weights",
             Input::Gradient => "gradient output",
             Input::FramesQ => "frames (q)",

@@ -25,7 +25,7 @@
 //! and link *numbers* 1..n appear only in text: docs, error messages, CLI output, JSON.
 #![forbid(unsafe_code)]
 
-/// Workspace-internal, not part of the API: the input checks that faultline-measures and
+/// Internal to the faultline crates, not part of the API: the input checks that faultline-measures and
 /// faultline-failures share with this crate (lengths, finiteness, bounds, indices), public
 /// only so that those crates can reach them.
 #[doc(hidden)]

@@ -20,7 +20,7 @@ use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use faultline_composite::JointErrors;
-use faultline_failures::{FailureModel, FreeSwinging, Workspace};
+use faultline_failures::{FailureModel, FailureScratch, FreeSwinging};
 use faultline_kinematics::{dh_chain, Chain, DhLink, Frames, Inertial, LoadOptions, Robot};
 use nalgebra::{Isometry3, Matrix3, Vector3};
 
@@ -54,7 +54,7 @@ fn bench(c: &mut Criterion) {
         let n = chain.dof();
         let model = FreeSwinging::from_chain(&chain, Vector3::new(0.0, 0.0, -9.81)).expect("model");
         let frames = Frames::at(&chain, &q).expect("frames");
-        let mut ws = Workspace::new(n);
+        let mut ws = FailureScratch::new(n);
         let mut out = JointErrors::zeros(n);
         group.bench_function(BenchmarkId::new("evaluate", &name), |b| {
             b.iter(|| model.evaluate(black_box(&frames), &mut ws, &mut out).expect("evaluate"))
@@ -71,7 +71,7 @@ fn bench(c: &mut Criterion) {
 /// forward kinematics, free-swinging q̃ and ∇q̃ of every joint, then δ̂_i and ∇δ̂_i of every
 /// joint (path length) — everything a 1 kHz gradient-projection loop needs per tick.
 fn control_step(c: &mut Criterion) {
-    use faultline_measures::{multi_object_gradients, Measures, PathLength, Workspace as MeasuresWorkspace};
+    use faultline_measures::{multi_object_gradients, MeasureScratch, Measures, PathLength};
     use faultline_moments::{link_moments, MeshPolicy, Weighting};
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
@@ -85,9 +85,9 @@ fn control_step(c: &mut Criterion) {
     let model = FreeSwinging::from_chain(chain, robot.gravity).expect("model");
     let q = [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785];
     let mut frames = Frames::new(chain);
-    let mut fws = Workspace::new(n);
+    let mut fws = FailureScratch::new(n);
     let mut errors = JointErrors::zeros(n);
-    let mut mws = MeasuresWorkspace::new(n);
+    let mut mws = MeasureScratch::new(n);
     let mut out = Measures::new(n);
     c.bench_function("control_step/panda", |b| {
         b.iter(|| {

@@ -5,10 +5,10 @@ use faultline_composite::JointErrors;
 use faultline_kinematics::Frames;
 
 use crate::error::Result;
-use crate::model::{check_inputs, FailureModel, Status, Workspace};
+use crate::model::{check_inputs, FailureModel, FailureScratch, Status};
 
 /// q̃_i = B_i, a fixed non-negative bound per joint (rad or m), with ∇q̃_i = 0: the one
-/// calibration model of the workspace.
+/// calibration model.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Calibration {
     bounds: Vec<f64>,
@@ -52,7 +52,7 @@ impl FailureModel for Calibration {
         self.bounds.len()
     }
 
-    fn evaluate(&self, frames: &Frames, ws: &mut Workspace, out: &mut JointErrors) -> Result<()> {
+    fn evaluate(&self, frames: &Frames, ws: &mut FailureScratch, out: &mut JointErrors) -> Result<()> {
         check_inputs(self.dof(), frames, ws, out)?;
         ws.reset();
         out.value.copy_from_slice(&self.bounds);

@@ -49,7 +49,7 @@
 //!   `tol` is [`FreeSwinging::tolerance`], default [`DEFAULT_TOLERANCE`].
 //! - **Near-neutral** (just above the tolerance): q̃_i is the exact rest angle, which
 //!   jumps as the configuration passes through neutral, and ∇q̃_i is exact but grows like
-//!   1/(|h*_⊥||g_⊥|). [`Workspace::gravity_load`] reports U_i|c_⊥||g_⊥| (N·m) so callers
+//!   1/(|h*_⊥||g_⊥|). [`FailureScratch::gravity_load`] reports U_i|c_⊥||g_⊥| (N·m) so callers
 //!   can see it.
 //! - **Already at rest** (centre of mass straight below the axis): q̃_i = 0 with the
 //!   finite gradient above.
@@ -68,7 +68,7 @@ use faultline_moments::{link_moments, MeshPolicy, Moments, Weighting};
 use nalgebra::Vector3;
 
 use crate::error::{FailuresError, Result};
-use crate::model::{check_frames, check_joint_errors, FailureModel, Neutral, Status, Stop, Workspace};
+use crate::model::{check_frames, check_joint_errors, FailureModel, FailureScratch, Neutral, Status, Stop};
 
 /// The default relative tolerance of the neutral tests (see the module docs).
 pub const DEFAULT_TOLERANCE: f64 = 1e-9;
@@ -264,7 +264,7 @@ impl FreeSwinging {
 
     /// Only the values q̃_i (rad or m) for every joint, in O(n), into `value` (n
     /// entries), with each joint's status and gravity load in `ws`; no gradient.
-    pub fn values(&self, frames: &Frames, ws: &mut Workspace, value: &mut [f64]) -> Result<()> {
+    pub fn values(&self, frames: &Frames, ws: &mut FailureScratch, value: &mut [f64]) -> Result<()> {
         let n = self.dof();
         self.prepare(frames, ws)?;
         check::length(Input::JointErrors, n, value.len())?;
@@ -283,7 +283,7 @@ impl FreeSwinging {
     /// n × n gradient (a `settle` of one joint on a long chain).
     ///
     /// ```
-    /// use faultline_failures::{FailureModel, FreeSwinging, Workspace};
+    /// use faultline_failures::{FailureModel, FreeSwinging, FailureScratch};
     /// use faultline_kinematics::{dh_chain, DhLink, Frames};
     /// use faultline_moments::Moments;
     /// use nalgebra::{Matrix3, Vector3};
@@ -291,7 +291,7 @@ impl FreeSwinging {
     /// let bob = Moments::from_inertial(1.0, Vector3::new(-0.5, 0.0, 0.0), Matrix3::zeros());
     /// let model = FreeSwinging::new(&chain, vec![Moments::default(), bob], Vector3::new(0.0, -9.81, 0.0)).unwrap();
     /// let frames = Frames::at(&chain, &[0.0]).unwrap();
-    /// let (mut ws, mut row) = (Workspace::new(1), vec![0.0]);
+    /// let (mut ws, mut row) = (FailureScratch::new(1), vec![0.0]);
     /// let value = model.settle_one(&frames, &mut ws, 0, &mut row).unwrap();
     /// let (all, _) = model.joint_errors(&frames).unwrap();
     /// assert_eq!((value, row[0]), (all.value[0], all.gradient[0]));
@@ -299,7 +299,7 @@ impl FreeSwinging {
     pub fn settle_one(
         &self,
         frames: &Frames,
-        ws: &mut Workspace,
+        ws: &mut FailureScratch,
         index: usize,
         row: &mut [f64],
     ) -> Result<f64> {
@@ -323,7 +323,7 @@ impl FreeSwinging {
     }
 
     /// Checks the inputs' shapes and fills the outboard pass.
-    fn prepare(&self, frames: &Frames, ws: &mut Workspace) -> Result<()> {
+    fn prepare(&self, frames: &Frames, ws: &mut FailureScratch) -> Result<()> {
         check_frames(self.dof(), frames, ws)?;
         ws.reset();
         // the moments were checked once, by `new` (every constructor's way in)
@@ -333,7 +333,7 @@ impl FreeSwinging {
 
     /// What [`FreeSwinging::swing`] reads of joint i (0-based), by indexing: for the
     /// one-joint callers (the all-joint loop zips the same inputs instead).
-    fn joint(&self, frames: &Frames, ws: &Workspace, i: usize) -> JointInputs {
+    fn joint(&self, frames: &Frames, ws: &FailureScratch, i: usize) -> JointInputs {
         JointInputs::new(
             self.failed[i],
             self.limits[i],
@@ -609,9 +609,9 @@ impl FailureModel for FreeSwinging {
         self.failed.len()
     }
 
-    fn evaluate(&self, frames: &Frames, ws: &mut Workspace, out: &mut JointErrors) -> Result<()> {
+    fn evaluate(&self, frames: &Frames, ws: &mut FailureScratch, out: &mut JointErrors) -> Result<()> {
         let n = self.dof();
-        self.prepare(frames, ws)?; // checks the frames and the workspace
+        self.prepare(frames, ws)?; // checks the frames and the scratch
         check_joint_errors(n, out)?;
         out.gradient.fill(0.0);
         // compiled for the CPU's widest vector instructions, the swings and rows with it
@@ -634,10 +634,10 @@ impl FailureModel for FreeSwinging {
 }
 
 impl FreeSwinging {
-    /// [`FailureModel::evaluate`]'s loop over the joints, for a prepared workspace and
+    /// [`FailureModel::evaluate`]'s loop over the joints, for a prepared scratch and
     /// checked lengths: each joint's q̃_i, status and gravity load, and its gradient row.
     #[inline(always)]
-    fn errors_and_rows(&self, frames: &Frames, ws: &mut Workspace, out: &mut JointErrors) -> Result<()> {
+    fn errors_and_rows(&self, frames: &Frames, ws: &mut FailureScratch, out: &mut JointErrors) -> Result<()> {
         let n = self.dof();
         // long chains: each joint's part of the settled rows once, for all rows
         let columns = n >= SETTLED_COLUMNS_FROM;

@@ -3,7 +3,7 @@
 //!
 //! | module | what |
 //! |---|---|
-//! | [`model`] | the [`FailureModel`] trait, its reusable [`Workspace`], per-joint [`Status`] ([`Stop`], [`Neutral`]), [`failed_configuration`] |
+//! | [`model`] | the [`FailureModel`] trait, its reusable [`FailureScratch`], per-joint [`Status`] ([`Stop`], [`Neutral`]), [`failed_configuration`] |
 //! | [`calibration`] | [`Calibration`]: a fixed bound per joint, zero gradient (Sec. VI-A) |
 //! | [`locked`] | [`Locked`]: q̃_i = locked − q_i, ∂q̃_i/∂q_j = −δ_ij |
 //! | [`free_swinging`] | [`FreeSwinging`]: gravity settles the outboard centre of mass at its lowest point, or a stop comes first (Sec. VI-B); values O(n), gradients O(n²) |
@@ -27,5 +27,5 @@ pub use calibration::Calibration;
 pub use error::{FailuresError, Result, SpecProblem};
 pub use free_swinging::{FreeSwinging, DEFAULT_TOLERANCE};
 pub use locked::Locked;
-pub use model::{failed_configuration, FailureModel, Neutral, Status, Stop, Workspace};
+pub use model::{failed_configuration, FailureModel, FailureScratch, Neutral, Status, Stop};
 pub use spec::{joint_index, parse_failure, FailureSpec};

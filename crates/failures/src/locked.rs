@@ -5,7 +5,7 @@ use faultline_composite::JointErrors;
 use faultline_kinematics::Frames;
 
 use crate::error::Result;
-use crate::model::{check_inputs, FailureModel, Status, Workspace};
+use crate::model::{check_inputs, FailureModel, FailureScratch, Status};
 
 /// Some joints locked at fixed values: q̃_i = locked_i − q_i (rad or m, no wrapping) and
 /// ∂q̃_i/∂q_j = −δ_ij for a locked joint i; q̃_i = 0 and ∇q̃_i = 0 for a free one.
@@ -72,7 +72,7 @@ impl FailureModel for Locked {
         self.locked.len()
     }
 
-    fn evaluate(&self, frames: &Frames, ws: &mut Workspace, out: &mut JointErrors) -> Result<()> {
+    fn evaluate(&self, frames: &Frames, ws: &mut FailureScratch, out: &mut JointErrors) -> Result<()> {
         let n = self.dof();
         check_inputs(n, frames, ws, out)?;
         ws.reset();

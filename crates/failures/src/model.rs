@@ -1,4 +1,4 @@
-//! The [`FailureModel`] trait every failure model implements, its reusable [`Workspace`],
+//! The [`FailureModel`] trait every failure model implements, its reusable [`FailureScratch`],
 //! and the per-joint [`Status`] a model reports beside q̃_i.
 
 use faultline_composite::check::{self, Input};
@@ -85,10 +85,10 @@ impl Status {
 }
 
 /// Reusable scratch memory and per-joint reports of a failure model for one n-joint chain;
-/// made once with [`Workspace::new`], refilled by every [`FailureModel::evaluate`] without
+/// made once with [`FailureScratch::new`], refilled by every [`FailureModel::evaluate`] without
 /// allocating.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Workspace {
+pub struct FailureScratch {
     /// Outboard mass, first moment and polar moment of the physical moments, `outboard[i-1]`
     /// about joint i's axis point (world axes; kg, kg·m, kg·m²). Filled by the free-swinging
     /// model only.
@@ -104,15 +104,15 @@ pub struct Workspace {
     pub(crate) settled: SettledColumns,
 }
 
-impl Workspace {
+impl FailureScratch {
     /// Scratch memory for an n-joint chain, every joint [`Status::Healthy`].
     ///
     /// ```
-    /// let ws = faultline_failures::Workspace::new(3);
+    /// let ws = faultline_failures::FailureScratch::new(3);
     /// assert_eq!(ws.dof(), 3);
     /// ```
     pub fn new(n: usize) -> Self {
-        Workspace {
+        FailureScratch {
             outboard: vec![OutboardMass::ZERO; n],
             status: vec![Status::Healthy; n],
             gravity_load: vec![0.0; n],
@@ -120,7 +120,7 @@ impl Workspace {
         }
     }
 
-    /// Number of joints n this workspace serves.
+    /// Number of joints n this scratch serves.
     pub fn dof(&self) -> usize {
         self.status.len()
     }
@@ -132,18 +132,18 @@ impl Workspace {
         Ok(self.status[index])
     }
 
-    /// Checks that this workspace was made for an n-joint chain (Pinocchio's
+    /// Checks that this scratch was made for an n-joint chain (Pinocchio's
     /// `checkData`); every model's `evaluate` calls it at the door.
     ///
     /// ```
-    /// let ws = faultline_failures::Workspace::new(3);
+    /// let ws = faultline_failures::FailureScratch::new(3);
     /// assert!(ws.check(3).is_ok() && ws.check(4).is_err());
     /// ```
     pub fn check(&self, n: usize) -> Result<()> {
-        check::length(Input::Workspace, n, self.status.len())?;
-        check::length(Input::Workspace, n, self.outboard.len())?;
-        check::length(Input::Workspace, n, self.gravity_load.len())?;
-        check::length(Input::Workspace, n, self.settled.len())?;
+        check::length(Input::Scratch, n, self.status.len())?;
+        check::length(Input::Scratch, n, self.outboard.len())?;
+        check::length(Input::Scratch, n, self.gravity_load.len())?;
+        check::length(Input::Scratch, n, self.settled.len())?;
         Ok(())
     }
 
@@ -158,7 +158,7 @@ impl Workspace {
 ///
 /// Implement it to add your own model: fill `out.value[i-1]` and row i−1 of
 /// `out.gradient` (row-major n × n) and `ws.status[i-1]` for every joint i, without
-/// allocating; call [`Workspace::check`] first. The desired configuration is `frames.q()`.
+/// allocating; call [`FailureScratch::check`] first. The desired configuration is `frames.q()`.
 pub trait FailureModel: std::fmt::Debug + Send + Sync {
     /// The model's name for output (`calibration`, `locked`, `free-swinging`, ...).
     fn name(&self) -> &str;
@@ -168,12 +168,12 @@ pub trait FailureModel: std::fmt::Debug + Send + Sync {
 
     /// Fills `out` with q̃_i and ∇q̃_i for every joint at `frames` (the desired
     /// configuration), and `ws` with each joint's [`Status`]. Does not allocate.
-    fn evaluate(&self, frames: &Frames, ws: &mut Workspace, out: &mut JointErrors) -> Result<()>;
+    fn evaluate(&self, frames: &Frames, ws: &mut FailureScratch, out: &mut JointErrors) -> Result<()>;
 
     /// [`FailureModel::evaluate`] into freshly allocated output, for one-off use.
-    fn joint_errors(&self, frames: &Frames) -> Result<(JointErrors, Workspace)> {
+    fn joint_errors(&self, frames: &Frames) -> Result<(JointErrors, FailureScratch)> {
         let n = self.dof();
-        let mut ws = Workspace::new(n);
+        let mut ws = FailureScratch::new(n);
         let mut out = JointErrors::zeros(n);
         self.evaluate(frames, &mut ws, &mut out)?;
         Ok((out, ws))
@@ -200,7 +200,7 @@ pub fn failed_configuration(desired: &[f64], index: usize, errors: &JointErrors)
 }
 
 /// Checks the shapes of everything a model's `evaluate` receives, and that q is finite.
-pub(crate) fn check_inputs(n: usize, frames: &Frames, ws: &Workspace, out: &JointErrors) -> Result<()> {
+pub(crate) fn check_inputs(n: usize, frames: &Frames, ws: &FailureScratch, out: &JointErrors) -> Result<()> {
     check_frames(n, frames, ws)?;
     check_joint_errors(n, out)
 }
@@ -212,8 +212,8 @@ pub(crate) fn check_joint_errors(n: usize, out: &JointErrors) -> Result<()> {
     Ok(())
 }
 
-/// Checks the frames (consistent, finite q, n joints) and the workspace against n joints.
-pub(crate) fn check_frames(n: usize, frames: &Frames, ws: &Workspace) -> Result<()> {
+/// Checks the frames (consistent, finite q, n joints) and the scratch against n joints.
+pub(crate) fn check_frames(n: usize, frames: &Frames, ws: &FailureScratch) -> Result<()> {
     check::frames_and_q(frames)?;
     check::length(Input::FramesQ, n, frames.dof())?;
     ws.check(n)

@@ -4,7 +4,7 @@ mod common;
 
 use common::fixture;
 use faultline_composite::{Input, InputError, JointErrors, Quantity};
-use faultline_failures::{Calibration, FailureModel, FailuresError, Status, Workspace};
+use faultline_failures::{Calibration, FailureModel, FailureScratch, FailuresError, Status};
 use faultline_kinematics::Frames;
 use proptest::prelude::*;
 
@@ -50,7 +50,7 @@ fn bad_bounds_and_shapes_are_typed_errors() {
     let robot = fixture("planar3.toml");
     let frames = Frames::at(&robot.chain, &[0.0; 3]).unwrap();
     let model = Calibration::uniform(2, 0.1).unwrap();
-    let err = model.evaluate(&frames, &mut Workspace::new(2), &mut JointErrors::zeros(2)).unwrap_err();
+    let err = model.evaluate(&frames, &mut FailureScratch::new(2), &mut JointErrors::zeros(2)).unwrap_err();
     assert!(
         matches!(
             err,
@@ -71,7 +71,7 @@ proptest! {
         let n = chain.dof();
         let model = Calibration::uniform(n, b).unwrap();
         let frames = Frames::at(&chain, &q).unwrap();
-        let mut ws = Workspace::new(n);
+        let mut ws = FailureScratch::new(n);
         let mut out = JointErrors::zeros(n);
         out.gradient.fill(7.0);
         model.evaluate(&frames, &mut ws, &mut out).unwrap();

@@ -12,7 +12,7 @@ use common::{
 use faultline_composite::JointErrors;
 use faultline_composite::{Input, InputError};
 use faultline_failures::{
-    FailureModel, FailuresError, FreeSwinging, Neutral, Status, Stop, Workspace, DEFAULT_TOLERANCE,
+    FailureModel, FailureScratch, FailuresError, FreeSwinging, Neutral, Status, Stop, DEFAULT_TOLERANCE,
 };
 use faultline_kinematics::strategies::run_counted;
 use faultline_kinematics::{dh_chain, DhLink, Frames, JointKind, Limits};
@@ -21,7 +21,7 @@ use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use nalgebra::Vector3;
 use proptest::prelude::*;
 
-fn planar(q: &[f64]) -> (JointErrors, Workspace) {
+fn planar(q: &[f64]) -> (JointErrors, FailureScratch) {
     let robot = fixture("planar3.toml");
     evaluate(&robot.chain, q, &robot.gravity)
 }
@@ -329,7 +329,7 @@ fn values_and_only_agree_with_evaluate() {
     let model = FreeSwinging::from_robot(&robot).unwrap();
     let frames = Frames::at(&robot.chain, &[0.2, -0.7, 1.1]).unwrap();
     let (e, ws) = model.joint_errors(&frames).unwrap();
-    let mut ws2 = Workspace::new(3);
+    let mut ws2 = FailureScratch::new(3);
     let mut v = vec![0.0; 3];
     model.values(&frames, &mut ws2, &mut v).unwrap();
     assert_eq!(v, e.value);
@@ -350,7 +350,7 @@ fn bad_input_is_a_typed_error() {
     let robot = fixture("planar3.toml");
     let model = FreeSwinging::from_robot(&robot).unwrap();
     let frames = Frames::at(&robot.chain, &[0.1, 0.2, 0.3]).unwrap();
-    let mut ws = Workspace::new(3);
+    let mut ws = FailureScratch::new(3);
     let mut out = JointErrors::zeros(3);
 
     // a NaN q cannot reach the model: no Frames holds one (their constructors refuse it)
@@ -360,8 +360,8 @@ fn bad_input_is_a_typed_error() {
         matches!(e, FailuresError::Input(InputError::WrongLength { input, expected, got })
             if *input == which && *expected == want && *got == have)
     };
-    let err = model.evaluate(&frames, &mut Workspace::new(2), &mut out).unwrap_err();
-    assert!(wrong(&err, Input::Workspace, 3, 2), "{err}");
+    let err = model.evaluate(&frames, &mut FailureScratch::new(2), &mut out).unwrap_err();
+    assert!(wrong(&err, Input::Scratch, 3, 2), "{err}");
     let err = model.evaluate(&frames, &mut ws, &mut JointErrors::zeros(4)).unwrap_err();
     assert!(wrong(&err, Input::JointErrors, 3, 4), "{err}");
     let other = dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
@@ -492,7 +492,7 @@ fn delta_hat(
         return None;
     }
     let frames = Frames::at(chain, q).unwrap();
-    let mut mws = faultline_measures::Workspace::new(n);
+    let mut mws = faultline_measures::MeasureScratch::new(n);
     let mut out = Measures::new(n);
     multi_object_gradients(&frames, &moments, phi, &e, &mut mws, &mut out).unwrap();
     Some((out, ws.status))
@@ -530,7 +530,7 @@ fn check_delta_hat(
 
 /// Whether joint i (0-based) of a scene is well away from the neutral and upside-down
 /// cases, so that the pendulum simulation and finite differences are well conditioned.
-fn well_conditioned(e: &JointErrors, ws: &Workspace, g: &Vector3<f64>, i: usize) -> bool {
+fn well_conditioned(e: &JointErrors, ws: &FailureScratch, g: &Vector3<f64>, i: usize) -> bool {
     ws.gravity_load[i] > 0.05 * spread(ws, i) * g.norm() && e.value[i].abs() < PI - 0.05
 }
 
@@ -715,7 +715,7 @@ proptest! {
         let (all, ws_all) = evaluate(&chain, &q, &g);
         let model = FreeSwinging::from_chain(&chain, g).unwrap();
         let frames = Frames::at(&chain, &q).unwrap();
-        let (mut ws, mut row) = (Workspace::new(n), vec![f64::NAN; n]);
+        let (mut ws, mut row) = (FailureScratch::new(n), vec![f64::NAN; n]);
         let value = model.settle_one(&frames, &mut ws, i, &mut row).unwrap();
         prop_assert_eq!(value, all.value[i]);
         prop_assert_eq!(&row[..], all.gradient_row(i));

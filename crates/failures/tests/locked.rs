@@ -4,7 +4,7 @@ mod common;
 
 use common::{cases, fd4};
 use faultline_composite::{Input, InputError, JointErrors, Quantity};
-use faultline_failures::{FailureModel, FailuresError, Locked, Status, Workspace};
+use faultline_failures::{FailureModel, FailureScratch, FailuresError, Locked, Status};
 use faultline_kinematics::Frames;
 use proptest::prelude::*;
 
@@ -33,7 +33,7 @@ fn bad_locked_values_are_typed_errors() {
     let robot = common::fixture("planar3.toml");
     let frames = Frames::at(&robot.chain, &[0.0; 3]).unwrap();
     let model = Locked::single(4, 0, 0.0).unwrap();
-    let err = model.evaluate(&frames, &mut Workspace::new(4), &mut JointErrors::zeros(4)).unwrap_err();
+    let err = model.evaluate(&frames, &mut FailureScratch::new(4), &mut JointErrors::zeros(4)).unwrap_err();
     assert!(
         matches!(
             err,

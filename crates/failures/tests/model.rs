@@ -4,7 +4,7 @@ mod common;
 
 use faultline_composite::{Input, InputError, JointErrors};
 use faultline_failures::{
-    failed_configuration, FailureModel, FailuresError, Neutral, Result, Status, Stop, Workspace,
+    failed_configuration, FailureModel, FailureScratch, FailuresError, Neutral, Result, Status, Stop,
 };
 use faultline_kinematics::Frames;
 
@@ -19,7 +19,7 @@ impl FailureModel for Wobble {
     fn dof(&self) -> usize {
         self.0
     }
-    fn evaluate(&self, frames: &Frames, ws: &mut Workspace, out: &mut JointErrors) -> Result<()> {
+    fn evaluate(&self, frames: &Frames, ws: &mut FailureScratch, out: &mut JointErrors) -> Result<()> {
         let n = self.0;
         ws.check(n)?;
         if frames.dof() != n {
@@ -52,8 +52,8 @@ fn user_models_box_and_evaluate() {
     let mut e = JointErrors::zeros(3);
     let frames = Frames::at(&robot.chain, &[0.0; 3]).unwrap();
     assert!(matches!(
-        model.evaluate(&frames, &mut Workspace::new(2), &mut e),
-        Err(FailuresError::Input(InputError::WrongLength { input: Input::Workspace, expected: 3, got: 2 }))
+        model.evaluate(&frames, &mut FailureScratch::new(2), &mut e),
+        Err(FailuresError::Input(InputError::WrongLength { input: Input::Scratch, expected: 3, got: 2 }))
     ));
 }
 
@@ -64,7 +64,7 @@ fn statuses_name_themselves() {
     assert!(Status::Neutral(Neutral::NoMass).is_neutral());
     assert_eq!(Status::Stop(Stop::Lower).as_str(), "stop-lower");
     assert_eq!(Status::Neutral(Neutral::CentreOnAxis).as_str(), "neutral-centre-on-axis");
-    assert_eq!(Workspace::new(4).status, vec![Status::Healthy; 4]);
+    assert_eq!(FailureScratch::new(4).status, vec![Status::Healthy; 4]);
 }
 
 #[test]

@@ -28,13 +28,13 @@ pub mod read;
 pub mod robot;
 #[cfg(feature = "proptest")]
 pub mod strategies;
-/// Workspace-internal, not part of the API: sin and cos of joint angles for FK and the
+/// Internal to the faultline crates, not part of the API: sin and cos of joint angles for FK and the
 /// Euclidean φ of faultline-measures (public only so that crate can reach it).
 #[doc(hidden)]
 pub mod trig;
 #[cfg(feature = "urdf")]
 pub mod urdf;
-/// Workspace-internal, not part of the API: the run-time choice of vector instructions
+/// Internal to the faultline crates, not part of the API: the run-time choice of vector instructions
 /// for the hot loops of faultline-composite, -measures and -failures (public only so that
 /// those crates can reach it).
 #[doc(hidden)]

@@ -12,7 +12,7 @@ pub const MAX_POINTS: usize = 1 << 40;
 /// One axis of the grid: `count` equally spaced values from `start` to `end` inclusive
 /// (m, base frame). Written `START:END:COUNT`; with `count == 1` only `start` is used.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Axis {
+pub struct GridAxis {
     /// First value, m.
     pub start: f64,
     /// Last value, m (reached exactly when `count > 1`).
@@ -21,21 +21,21 @@ pub struct Axis {
     pub count: usize,
 }
 
-impl Axis {
+impl GridAxis {
     /// Parses `START:END:COUNT` (finite numbers, COUNT ≥ 1) for axis `x`.
     ///
     /// ```
-    /// use faultline_maps::Axis;
-    /// let a = Axis::parse("0.2:0.7:6").unwrap();
+    /// use faultline_maps::GridAxis;
+    /// let a = GridAxis::parse("0.2:0.7:6").unwrap();
     /// assert_eq!((a.count, a.value(0), a.value(5)), (6, 0.2, 0.7));
-    /// assert!(Axis::parse("0.2:0.7").is_err());
+    /// assert!(GridAxis::parse("0.2:0.7").is_err());
     /// ```
-    pub fn parse(text: &str) -> Result<Axis> {
-        Axis::parse_named(text, 'x')
+    pub fn parse(text: &str) -> Result<GridAxis> {
+        GridAxis::parse_named(text, 'x')
     }
 
-    /// [`Axis::parse`] with the axis name (`x`, `y`, `z`) the error reports.
-    pub fn parse_named(text: &str, axis: char) -> Result<Axis> {
+    /// [`GridAxis::parse`] with the axis name (`x`, `y`, `z`) the error reports.
+    pub fn parse_named(text: &str, axis: char) -> Result<GridAxis> {
         let bad =
             |problem: &str| MapError::BadAxis { axis, text: text.to_string(), problem: problem.to_string() };
         let parts: Vec<&str> = text.split(':').map(str::trim).collect();
@@ -57,7 +57,7 @@ impl Axis {
         if count == 0 {
             return Err(bad("COUNT must be at least 1"));
         }
-        Ok(Axis { start, end, count })
+        Ok(GridAxis { start, end, count })
     }
 
     /// The i-th value (m): `start + i (end − start)/(count − 1)`, `end` exactly at the
@@ -73,7 +73,7 @@ impl Axis {
     }
 }
 
-impl fmt::Display for Axis {
+impl fmt::Display for GridAxis {
     /// `START:END:COUNT`, the numbers written so that they parse back to the same bits.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{:?}:{:?}:{}", self.start, self.end, self.count)
@@ -85,11 +85,11 @@ impl fmt::Display for Axis {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Grid {
     /// The x axis.
-    pub x: Axis,
+    pub x: GridAxis,
     /// The y axis.
-    pub y: Axis,
+    pub y: GridAxis,
     /// The z axis.
-    pub z: Axis,
+    pub z: GridAxis,
 }
 
 impl Grid {
@@ -112,9 +112,9 @@ impl Grid {
             });
         }
         let grid = Grid {
-            x: Axis::parse_named(parts[0], 'x')?,
-            y: Axis::parse_named(parts[1], 'y')?,
-            z: Axis::parse_named(parts[2], 'z')?,
+            x: GridAxis::parse_named(parts[0], 'x')?,
+            y: GridAxis::parse_named(parts[1], 'y')?,
+            z: GridAxis::parse_named(parts[2], 'z')?,
         };
         grid.check().map_err(|problem| MapError::BadGrid { text: text.to_string(), problem })?;
         Ok(grid)
@@ -122,7 +122,7 @@ impl Grid {
 
     /// A grid from three axes, checked like [`Grid::parse`] (finite, counts ≥ 1, at most
     /// [`MAX_POINTS`] points).
-    pub fn new(x: Axis, y: Axis, z: Axis) -> Result<Grid> {
+    pub fn new(x: GridAxis, y: GridAxis, z: GridAxis) -> Result<Grid> {
         let grid = Grid { x, y, z };
         grid.check().map_err(|problem| MapError::BadGrid { text: grid.to_string(), problem })?;
         Ok(grid)

@@ -4,7 +4,7 @@
 //! configurations — computed in parallel, in deterministic shards that N jobs compute
 //! apart and [`merge`] joins, written as CSV or (feature `parquet`) Parquet.
 //!
-//! - [`grid`]: the grid ([`Axis`], [`Grid`]: `X0:X1:NX,Y0:Y1:NY,Z0:Z1:NZ`, x fastest) and
+//! - [`grid`]: the grid ([`GridAxis`], [`Grid`]: `X0:X1:NX,Y0:Y1:NY,Z0:Z1:NZ`, x fastest) and
 //!   its shards ([`Shard`]: `K/N`, contiguous balanced blocks).
 //! - [`map`]: [`map_points`] (rayon over the points, feature `parallel`), one point
 //!   ([`map_point`]), [`MapOptions`], the rows ([`MapRow`], [`Method`]) and the per-point
@@ -54,7 +54,7 @@ pub mod parquet_io;
 pub mod table;
 
 pub use error::{MapError, Result};
-pub use grid::{Axis, Grid, Shard, MAX_POINTS};
+pub use grid::{Grid, GridAxis, Shard, MAX_POINTS};
 pub use map::{map_point, map_points, point_seed, target_pose, MapOptions, MapRow, Method};
 #[cfg(feature = "parquet")]
 pub use parquet_io::{read_parquet, write_parquet};

@@ -9,8 +9,8 @@ use std::path::PathBuf;
 use faultline_failures::parse_failure;
 use faultline_kinematics::{pose_error, Chain, Frames, LoadOptions, Robot};
 use faultline_maps::{
-    map_points, merge, read_csv_from, write_csv, Axis, Grid, MapError, MapMeta, MapOptions, MapRow, MapTable,
-    Method, Shard,
+    map_points, merge, read_csv_from, write_csv, Grid, GridAxis, MapError, MapMeta, MapOptions, MapRow,
+    MapTable, Method, Shard,
 };
 use faultline_measures::PhiKind;
 use faultline_moments::{link_moments, MeshPolicy, Moments, Weighting};
@@ -82,9 +82,9 @@ fn csv(t: &MapTable) -> String {
 
 #[test]
 fn axes_grids_and_shards_parse_and_refuse_bad_input() {
-    let a = Axis::parse("-1:1:5").unwrap();
+    let a = GridAxis::parse("-1:1:5").unwrap();
     assert_eq!((a.value(0), a.value(1), a.value(2), a.value(4)), (-1.0, -0.5, 0.0, 1.0));
-    assert_eq!(Axis::parse("0.3:9:1").unwrap().value(0), 0.3);
+    assert_eq!(GridAxis::parse("0.3:9:1").unwrap().value(0), 0.3);
     let g = Grid::parse("0:1:3, -1:1:2 ,5:5:1").unwrap();
     assert_eq!(g.len(), 6);
     for i in 0..g.len() {

@@ -21,8 +21,8 @@ use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use faultline_composite::JointErrors;
 use faultline_kinematics::{dh_chain, load_dh_file, Chain, DhLink, Frames, JointKind};
 use faultline_measures::{
-    multi_object_gradients, multi_object_measures, EuclideanDistance, Measures, Phi,
-    Result as MeasuresResult, Workspace,
+    multi_object_gradients, multi_object_measures, EuclideanDistance, MeasureScratch, Measures, Phi,
+    Result as MeasuresResult,
 };
 use faultline_moments::Moments;
 use nalgebra::{Matrix3, Vector3};
@@ -64,11 +64,17 @@ fn bench_case(c: &mut Criterion, label: &str, chain: &Chain, q: &[f64], moments:
     let n = chain.dof();
     let frames = Frames::at(chain, q).unwrap();
     let errors = JointErrors::new(vec![0.1; n], vec![0.0; n * n]).unwrap();
-    let mut ws = Workspace::new(n);
+    let mut ws = MeasureScratch::new(n);
     let mut out = Measures::new(n);
     let mut group = c.benchmark_group("measures");
-    type Pass =
-        fn(&Frames, &[Moments], &dyn Phi, &JointErrors, &mut Workspace, &mut Measures) -> MeasuresResult<()>;
+    type Pass = fn(
+        &Frames,
+        &[Moments],
+        &dyn Phi,
+        &JointErrors,
+        &mut MeasureScratch,
+        &mut Measures,
+    ) -> MeasuresResult<()>;
     let passes: [(&str, Pass); 2] =
         [("values", multi_object_measures), ("gradients", multi_object_gradients)];
     for (name, pass) in passes {

@@ -3,7 +3,7 @@
 use faultline_composite::check::{self, Input, Quantity};
 
 use crate::error::Result;
-use crate::workspace::Measures;
+use crate::scratch::Measures;
 
 /// f = Σ w_i m_i and ∇f = Σ w_i ∇m_i over the joints' measures (δ̂_i or o_i(Ω_k));
 /// writes ∇f into `gradient` (n values, reused) and returns f. `weights[i-1]` is joint

@@ -11,26 +11,26 @@ use crate::error::{MeasuresError, Result};
 use crate::layout::{pair_row, revolute_pairs, JointTerms};
 use crate::phi::Phi;
 use crate::phi_memo::PhiValues;
+use crate::scratch::{MeasureScratch, Measures};
 use crate::values::non_finite_result;
-use crate::workspace::{Measures, Workspace};
 
 /// δ̂_i and ∇δ̂_i for every joint in O(n²) (32)-(36): `out.value[i-1]` = δ̂_i and row i−1
 /// of `out.gradient` = ∂δ̂_i/∂q_j (per rad or per m of q_j), for the objects `objects`
 /// ([`multi_object_measures`] says which), φ and each joint's error q̃_i with its gradient
 /// ∇q̃_i (`errors`, from any failure model). For one [`Object`](crate::Object) on link K
-/// only the joints j ≤ K move it (18). From [`Workspace::PARALLEL_FROM`] joints the rows
+/// only the joints j ≤ K move it (18). From [`MeasureScratch::PARALLEL_FROM`] joints the rows
 /// run on rayon's threads (feature `parallel`); below, each row starts as soon as the
 /// backward pass reaches its joint.
 ///
 /// ```
-/// use faultline_measures::{multi_object_gradients, Frames, JointErrors, Measures, Moments, PathLength, Workspace};
+/// use faultline_measures::{multi_object_gradients, Frames, JointErrors, Measures, Moments, PathLength, MeasureScratch};
 /// use faultline_kinematics::{dh_chain, DhLink};
 /// use nalgebra::{Matrix3, Vector3};
 /// let chain = dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
 /// let frames = Frames::at(&chain, &[0.0, 0.0]).unwrap();
 /// let bob = Moments::from_inertial(1.0, Vector3::zeros(), Matrix3::zeros());
 /// let errors = JointErrors::new(vec![0.5, 0.5], vec![0.0; 4]).unwrap();
-/// let (mut ws, mut out) = (Workspace::new(2), Measures::new(2));
+/// let (mut ws, mut out) = (MeasureScratch::new(2), Measures::new(2));
 /// multi_object_gradients(&frames, &[Moments::default(), bob, bob], &PathLength, &errors, &mut ws, &mut out).unwrap();
 /// assert!((out.value[0] - 0.25 * 5.0).abs() < 1e-12); // q̃² (1² + 2²)
 /// // turning joint 2 by q_2 moves the outer bob: |p_3 − p_1|² = 2 + 2 cos q_2, ∂/∂q_2 = 0 at q_2 = 0
@@ -41,7 +41,7 @@ pub fn multi_object_gradients<L: Links + ?Sized>(
     objects: &L,
     phi: &dyn Phi,
     errors: &JointErrors,
-    ws: &mut Workspace,
+    ws: &mut MeasureScratch,
     out: &mut Measures,
 ) -> Result<()> {
     let n = frames.dof();
@@ -52,7 +52,7 @@ pub fn multi_object_gradients<L: Links + ?Sized>(
     out.check(n)?;
     let last = objects.last_link(n);
     ws.phi.evaluate(phi, frames.kinds(), &errors.value, true);
-    let bad = if n >= Workspace::PARALLEL_FROM && Workspace::gradient_threads() > 1 {
+    let bad = if n >= MeasureScratch::PARALLEL_FROM && MeasureScratch::gradient_threads() > 1 {
         outboard_moments(frames, objects, &mut ws.outboard)?;
         gradients_from_outboard(frames, &ws.phi, errors, &ws.outboard, &mut ws.terms, last, out)
     } else {
@@ -72,7 +72,7 @@ pub fn multi_object_gradients<L: Links + ?Sized>(
 ///   the h*_j term is needed whenever the outboard centroid is off joint j's axis point
 ///   (checked against finite differences in the tests).
 ///
-/// Rows are independent: from [`Workspace::PARALLEL_FROM`] joints (feature `parallel`) they are
+/// Rows are independent: from [`MeasureScratch::PARALLEL_FROM`] joints (feature `parallel`) they are
 /// computed on rayon's threads.
 fn gradients_from_outboard(
     frames: &Frames,
@@ -88,7 +88,7 @@ fn gradients_from_outboard(
     terms.fill(frames, outboard, 1, last);
     let pass = RowPass { frames, outboard, terms, last };
     #[cfg(feature = "parallel")]
-    if n >= Workspace::PARALLEL_FROM {
+    if n >= MeasureScratch::PARALLEL_FROM {
         use rayon::prelude::*;
         return out
             .gradient
@@ -184,13 +184,13 @@ fn gradients_in_the_pass<L: Links + ?Sized>(
 ///
 /// ```
 /// use faultline_kinematics::{dh_chain, DhLink, Frames};
-/// use faultline_measures::{multi_object_gradient_row, PathLength, Workspace};
+/// use faultline_measures::{multi_object_gradient_row, PathLength, MeasureScratch};
 /// use faultline_moments::Moments;
 /// use nalgebra::{Matrix3, Vector3};
 /// let chain = dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
 /// let frames = Frames::at(&chain, &[0.0, 0.0]).unwrap();
 /// let bob = Moments::from_inertial(1.0, Vector3::zeros(), Matrix3::zeros());
-/// let (mut ws, mut row) = (Workspace::new(2), [0.0; 2]);
+/// let (mut ws, mut row) = (MeasureScratch::new(2), [0.0; 2]);
 /// let d1 = multi_object_gradient_row(&frames, &[Moments::default(), bob, bob], &PathLength, 0, 1.0, &[0.0; 2], &mut ws, &mut row).unwrap();
 /// assert!((d1 - 5.0).abs() < 1e-12); // 1² + 2²
 /// ```
@@ -202,7 +202,7 @@ pub fn multi_object_gradient_row<L: Links + ?Sized>(
     index: usize,
     error: f64,
     error_gradient: &[f64],
-    ws: &mut Workspace,
+    ws: &mut MeasureScratch,
     row: &mut [f64],
 ) -> Result<f64> {
     let n = frames.dof();

@@ -240,7 +240,7 @@ pub(crate) fn revolute_pairs(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{multi_object_gradients, EuclideanDistance, Measures, Workspace};
+    use crate::{multi_object_gradients, EuclideanDistance, MeasureScratch, Measures};
     use faultline_composite::JointErrors;
     use faultline_kinematics::Frames;
     use faultline_kinematics::{dh_chain, DhLink};
@@ -276,7 +276,7 @@ mod tests {
                 .unwrap()
                 .with_base(nalgebra::Isometry3::new(Vector3::zeros(), turn));
             let frames = Frames::at(&chain, &q).unwrap();
-            let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+            let (mut ws, mut out) = (MeasureScratch::new(n), Measures::new(n));
             if !columns {
                 ws.terms.columns_from = usize::MAX;
             }
@@ -332,7 +332,7 @@ mod tests {
             let base = nalgebra::Isometry3::new(offset, Vector3::new(0.3, -0.2, 0.1));
             let chain = dh_chain("long", &links).unwrap().with_base(base);
             let frames = Frames::at(&chain, &q).unwrap();
-            let (mut ws, mut columns) = (Workspace::new(n), Measures::new(n));
+            let (mut ws, mut columns) = (MeasureScratch::new(n), Measures::new(n));
             multi_object_gradients(&frames, &moments, &EuclideanDistance, &errors, &mut ws, &mut columns)
                 .unwrap();
             assert!(ws.terms.columns);

@@ -18,11 +18,11 @@
 //! [`Moments`] in its own frame (a slice of n + 1, link k's at `[k]`, or [`LinkMoments`],
 //! checked once), and each joint's error q̃_i with its gradient ∇q̃_i ([`JointErrors`], from
 //! any failure model). Every frame-dependent vector here is in world (base) axes; nothing
-//! allocates per call once a [`Workspace`] is made.
+//! allocates per call once a [`MeasureScratch`] is made.
 //!
 //! ```
 //! use faultline_measures::{
-//!     multi_object_gradients, Axis, Frames, JointErrors, JointKind, Measures, Moments, PathLength, Workspace,
+//!     multi_object_gradients, Axis, Frames, JointErrors, JointKind, Measures, Moments, PathLength, MeasureScratch,
 //! };
 //! use nalgebra::{Isometry3, Matrix3, Point3, Vector3};
 //! // your own FK: one revolute joint about the base z axis, a 2 kg point 1 m out on link 1
@@ -31,7 +31,7 @@
 //! let frames = Frames::from_parts(vec![0.0], poses, axes, vec![JointKind::Revolute], Isometry3::identity()).unwrap();
 //! let moments = [Moments::default(), Moments::from_inertial(2.0, Vector3::zeros(), Matrix3::zeros())];
 //! let errors = JointErrors::new(vec![0.1], vec![0.0]).unwrap(); // q̃_1 = 0.1 rad
-//! let (mut ws, mut out) = (Workspace::new(1), Measures::new(1));
+//! let (mut ws, mut out) = (MeasureScratch::new(1), Measures::new(1));
 //! multi_object_gradients(&frames, &moments, &PathLength, &errors, &mut ws, &mut out).unwrap();
 //! assert!((out.value[0] - 2.0 * 0.1 * 0.1).abs() < 1e-15); // m · q̃² · r², m²·kg
 //! ```
@@ -45,8 +45,8 @@ mod object;
 mod phi;
 mod phi_memo;
 mod point;
+mod scratch;
 mod values;
-mod workspace;
 
 pub use cost::weighted_cost;
 pub use error::{MeasuresError, Result};
@@ -54,8 +54,8 @@ pub use gradients::{multi_object_gradient_row, multi_object_gradients};
 pub use object::Object;
 pub use phi::{EuclideanDistance, PathLength, Phi, PhiKind};
 pub use point::point_error_squared;
+pub use scratch::{MeasureScratch, Measures};
 pub use values::{multi_object_measures, multi_object_measures_from_q};
-pub use workspace::{Measures, Workspace};
 
 /// The types the measures' signatures take, from the layers below.
 pub use faultline_composite::{InputError, JointErrors, LinkMoments, Links, LocalChain};

@@ -5,8 +5,8 @@ use faultline_kinematics::trig::{self, small_cos, small_sin};
 /// A point-error shape φ(q̃): even, non-negative and differentiable, φ(0) = 0. A φ of your
 /// own implements [`Phi::value`] and [`Phi::derivative`]; the other methods have defaults
 /// (a φ with trigonometry may override the batch ones to evaluate several joints at once).
-/// A measure [`Workspace`](crate::Workspace) evaluates φ on every call unless told to keep
-/// its values ([`Workspace::memoize`](crate::Workspace::memoize)).
+/// A measure [`MeasureScratch`](crate::MeasureScratch) evaluates φ on every call unless told to keep
+/// its values ([`MeasureScratch::memoize`](crate::MeasureScratch::memoize)).
 pub trait Phi: Sync {
     /// φ(q̃), dimensionless; q̃ in rad.
     fn value(&self, q: f64) -> f64;

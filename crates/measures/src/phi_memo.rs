@@ -1,5 +1,5 @@
 //! φ and φ′ at every joint's error, evaluated once per call for all joints, and (opt-in,
-//! [`Workspace::memoize`](crate::Workspace::memoize)) kept for the next call while the
+//! [`MeasureScratch::memoize`](crate::MeasureScratch::memoize)) kept for the next call while the
 //! errors do not change.
 
 use faultline_kinematics::JointKind;
@@ -8,7 +8,7 @@ use crate::phi::Phi;
 
 /// φ and φ′ at every joint's error, from one [`Phi::values`] or
 /// [`Phi::values_and_derivatives`] call (several joints per instruction), kept for the next
-/// call when the workspace was told to remember this φ.
+/// call when the scratch was told to remember this φ.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct PhiValues {
     /// φ(q̃_i) at `[i-1]`.
@@ -17,18 +17,18 @@ pub(crate) struct PhiValues {
     pub(crate) derivative: Vec<f64>,
     /// The errors φ was evaluated at, when some joint is prismatic (its entry 0).
     pub(crate) input: Vec<f64>,
-    /// The φ whose values may be kept ([`Workspace::memoize`](crate::Workspace::memoize)).
+    /// The φ whose values may be kept ([`MeasureScratch::memoize`](crate::MeasureScratch::memoize)).
     pub(crate) remembered: Option<Remembered>,
     /// What `value` (and `derivative`) hold, when they are the remembered φ's at the errors
     /// `seen`: whether they came from [`Phi::values_and_derivatives`] (else
-    /// [`Phi::values`]); `None` when they are not to be reused. (So two workspaces holding
+    /// [`Phi::values`]); `None` when they are not to be reused. (So two scratch values holding
     /// the same numbers can compare unequal.)
     pub(crate) held: Option<Held>,
     /// The errors (as φ took them) of the evaluation `held` describes.
     pub(crate) seen: Vec<f64>,
 }
 
-/// A φ a workspace keeps values of, compared by identity (the same object and type).
+/// A φ a scratch keeps values of, compared by identity (the same object and type).
 #[derive(Clone, Copy)]
 pub(crate) struct Remembered(pub(crate) &'static dyn Phi);
 

@@ -9,7 +9,7 @@ use faultline_kinematics::{Frames, JointKind};
 
 use crate::error::{MeasuresError, Result};
 use crate::phi::Phi;
-use crate::workspace::{Measures, Workspace};
+use crate::scratch::{MeasureScratch, Measures};
 
 /// δ̂_i for every joint i in O(n): φ(q̃_i)·ẑ_i·I*_i ẑ_i for revolute i (26), q̃_i²·U_i for
 /// prismatic i (31), into `out.value[i-1]` (ρ-units × m²; `out.gradient` is not touched).
@@ -21,14 +21,14 @@ use crate::workspace::{Measures, Workspace};
 /// `errors` each joint's q̃_i (from any failure model; only the values are read).
 ///
 /// ```
-/// use faultline_measures::{multi_object_measures, Frames, JointErrors, Measures, Moments, Object, PathLength, Workspace};
+/// use faultline_measures::{multi_object_measures, Frames, JointErrors, Measures, Moments, Object, PathLength, MeasureScratch};
 /// use faultline_kinematics::{dh_chain, DhLink};
 /// use nalgebra::{Matrix3, Vector3};
 /// let chain = dh_chain("one", &[DhLink::revolute(1.0, 0.0, 0.0)]).unwrap();
 /// let frames = Frames::at(&chain, &[0.0]).unwrap();
 /// let bob = Moments::from_inertial(2.0, Vector3::zeros(), Matrix3::zeros()); // 1 m from the axis
 /// let errors = JointErrors::new(vec![0.5], vec![0.0]).unwrap();
-/// let (mut ws, mut out) = (Workspace::new(1), Measures::new(1));
+/// let (mut ws, mut out) = (MeasureScratch::new(1), Measures::new(1));
 /// multi_object_measures(&frames, &Object { link: 1, moments: &bob }, &PathLength, &errors, &mut ws, &mut out).unwrap();
 /// assert!((out.value[0] - 2.0 * 0.25).abs() < 1e-15); // m · q̃² · r²
 /// ```
@@ -37,7 +37,7 @@ pub fn multi_object_measures<L: Links + ?Sized>(
     objects: &L,
     phi: &dyn Phi,
     errors: &JointErrors,
-    ws: &mut Workspace,
+    ws: &mut MeasureScratch,
     out: &mut Measures,
 ) -> Result<()> {
     let n = frames.dof();
@@ -57,13 +57,13 @@ pub fn multi_object_measures<L: Links + ?Sized>(
 /// `out.value`; `out.gradient` is not touched.
 ///
 /// ```
-/// use faultline_measures::{multi_object_measures_from_q, JointErrors, LocalChain, Measures, Moments, PathLength, Workspace};
+/// use faultline_measures::{multi_object_measures_from_q, JointErrors, LocalChain, Measures, Moments, PathLength, MeasureScratch};
 /// use faultline_kinematics::{dh_chain, DhLink};
 /// use nalgebra::{Matrix3, Vector3};
 /// let chain = LocalChain::new(&dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap());
 /// let bob = Moments::from_inertial(1.0, Vector3::zeros(), Matrix3::zeros());
 /// let errors = JointErrors::new(vec![0.5, 0.5], vec![0.0; 4]).unwrap();
-/// let (mut ws, mut out) = (Workspace::new(2), Measures::new(2));
+/// let (mut ws, mut out) = (MeasureScratch::new(2), Measures::new(2));
 /// multi_object_measures_from_q(&chain, &[0.0, 0.0], &[Moments::default(), bob, bob], &PathLength, &errors, &mut ws, &mut out).unwrap();
 /// assert!((out.value[0] - 0.25 * 5.0).abs() < 1e-12); // q̃² (1² + 2²)
 /// ```
@@ -73,7 +73,7 @@ pub fn multi_object_measures_from_q<L: Links + ?Sized>(
     objects: &L,
     phi: &dyn Phi,
     errors: &JointErrors,
-    ws: &mut Workspace,
+    ws: &mut MeasureScratch,
     out: &mut Measures,
 ) -> Result<()> {
     let n = chain.dof();

@@ -7,7 +7,7 @@ use faultline_composite::{JointErrors, LinkMoments, Links, LocalChain};
 use faultline_kinematics::{dh_chain, Chain, DhLink, Frames, JointKind};
 use faultline_measures::{
     multi_object_gradient_row, multi_object_gradients, multi_object_measures, multi_object_measures_from_q,
-    EuclideanDistance, Measures, Object, PathLength, Phi, Workspace,
+    EuclideanDistance, MeasureScratch, Measures, Object, PathLength, Phi,
 };
 use faultline_moments::Moments;
 use nalgebra::Point3;
@@ -15,7 +15,7 @@ use proptest::prelude::*;
 
 fn values(frames: &Frames, moments: &[Moments], phi: &dyn Phi, errors: &JointErrors) -> Vec<f64> {
     let n = frames.dof();
-    let mut ws = Workspace::new(n);
+    let mut ws = MeasureScratch::new(n);
     let mut out = Measures::new(n);
     multi_object_measures(frames, moments, phi, errors, &mut ws, &mut out).unwrap();
     out.value
@@ -99,7 +99,7 @@ proptest! {
         let moments = chain_moments(&clouds);
         let errors = JointErrors { value: bounds.clone(), gradient: vec![0.0; n * n] };
         let local = LocalChain::new(&chain);
-        let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+        let (mut ws, mut out) = (MeasureScratch::new(n), Measures::new(n));
         for (phi, euclid) in [(&EuclideanDistance as &dyn Phi, true), (&PathLength as &dyn Phi, false)] {
             multi_object_measures_from_q(&local, &q, &moments, phi, &errors, &mut ws, &mut out).unwrap();
             for i in 0..n {
@@ -124,7 +124,7 @@ proptest! {
         let errors = JointErrors { value: bounds, gradient: vec![0.0; n * n] };
         let multi = values(&frames, &moments, &EuclideanDistance, &errors);
         let mut sum = vec![0.0; n];
-        let mut ws = Workspace::new(n);
+        let mut ws = MeasureScratch::new(n);
         let mut out = Measures::new(n);
         for (k, m) in moments.iter().enumerate() {
             multi_object_measures(&frames, &Object { link: k, moments: m }, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
@@ -146,7 +146,7 @@ proptest! {
         let frames = Frames::at(&chain, &q).unwrap();
         for phi in [&EuclideanDistance as &dyn Phi, &PathLength] {
             let errors = synthetic_errors(&bounds, &q);
-            let mut ws = Workspace::new(n);
+            let mut ws = MeasureScratch::new(n);
             let mut out = Measures::new(n);
             multi_object_gradients(&frames, &moments, phi, &errors, &mut ws, &mut out).unwrap();
             let h = 1e-5;
@@ -175,7 +175,7 @@ proptest! {
         let moments = chain_moments(&clouds);
         let frames = Frames::at(&chain, &q).unwrap();
         let errors = synthetic_errors(&bounds, &q);
-        let mut ws = Workspace::new(n);
+        let mut ws = MeasureScratch::new(n);
         let mut out = Measures::new(n);
         multi_object_gradients(&frames, &moments, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
         let h = 1e-5;
@@ -203,7 +203,7 @@ proptest! {
         let moments = chain_moments(&clouds);
         let frames = Frames::at(&chain, &q).unwrap();
         let errors = synthetic_errors(&bounds, &q);
-        let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+        let (mut ws, mut out) = (MeasureScratch::new(n), Measures::new(n));
         multi_object_gradients(&frames, &moments, &EuclideanDistance, &errors, &mut ws, &mut out).unwrap();
         let mut row = vec![0.0; n];
         for i in 0..n {
@@ -222,7 +222,7 @@ proptest! {
         let base = nalgebra::Isometry3::new(t.into(), r.into());
         let mut a = Measures::new(n);
         let mut b = Measures::new(n);
-        let mut ws = Workspace::new(n);
+        let mut ws = MeasureScratch::new(n);
         multi_object_gradients(&Frames::at(&chain, &q).unwrap(), &moments, &EuclideanDistance, &errors, &mut ws, &mut a).unwrap();
         multi_object_gradients(&Frames::at(&chain.clone().with_base(base), &q).unwrap(), &moments, &EuclideanDistance, &errors, &mut ws, &mut b).unwrap();
         let scale = a.value.iter().chain(&a.gradient).fold(1e-6f64, |m, v| m.max(v.abs()));
@@ -242,7 +242,7 @@ fn bad_input_gets_typed_errors() {
             .unwrap();
     let frames = Frames::at(&chain, &[0.1, 0.2]).unwrap();
     let m = Moments { m: 1.0, h: nalgebra::Vector3::zeros(), inertia: nalgebra::Matrix3::zeros() };
-    let mut ws = Workspace::new(2);
+    let mut ws = MeasureScratch::new(2);
     let mut out = Measures::new(2);
     let ok = common::constant_errors(&[0.1, 0.1]).unwrap();
     // n moments where n + 1 (base, links 1..n) are needed.
@@ -295,10 +295,10 @@ fn bad_input_gets_typed_errors() {
         multi_object_measures(&frames, &Object { link: 3, moments: &m }, &PathLength, &ok, &mut ws, &mut out),
         Err(MeasuresError::Input(InputError::LinkOutOfRange { link: 3, n: 2 }))
     ));
-    let mut small = Workspace::new(1);
+    let mut small = MeasureScratch::new(1);
     assert!(wrong(
         multi_object_measures(&frames, &[m; 3], &PathLength, &ok, &mut small, &mut out),
-        Input::Workspace
+        Input::Scratch
     ));
     let mut short = Measures::new(1);
     assert!(wrong(
@@ -323,10 +323,13 @@ fn bad_input_gets_typed_errors() {
     assert!(parts(nan_pose).is_err());
     // The values straight from q: the same checks at the door, and q's own.
     let local = LocalChain::new(&chain);
-    let at =
-        |q: &[f64], moments: &[Moments], errors: &JointErrors, ws: &mut Workspace, out: &mut Measures| {
-            multi_object_measures_from_q(&local, q, moments, &PathLength, errors, ws, out)
-        };
+    let at = |q: &[f64],
+              moments: &[Moments],
+              errors: &JointErrors,
+              ws: &mut MeasureScratch,
+              out: &mut Measures| {
+        multi_object_measures_from_q(&local, q, moments, &PathLength, errors, ws, out)
+    };
     assert!(at(&[0.1, 0.2], &[m; 3], &ok, &mut ws, &mut out).is_ok());
     assert!(wrong(at(&[0.1], &[m; 3], &ok, &mut ws, &mut out), Input::Configuration));
     assert!(matches!(
@@ -347,7 +350,7 @@ fn bad_input_gets_typed_errors() {
         at(&[0.1, 0.2], &[m; 3], &nan, &mut ws, &mut out),
         Err(MeasuresError::Input(InputError::NonFinite { quantity: Quantity::JointError, joint: 2, .. }))
     ));
-    assert!(wrong(at(&[0.1, 0.2], &[m; 3], &ok, &mut small, &mut out), Input::Workspace));
+    assert!(wrong(at(&[0.1, 0.2], &[m; 3], &ok, &mut small, &mut out), Input::Scratch));
     assert!(wrong(at(&[0.1, 0.2], &[m; 3], &ok, &mut ws, &mut short), Input::MeasureValues));
     // finite inputs whose product overflows: a typed error, not an infinite value
     let huge = Moments { m: 1e308, ..m };
@@ -383,11 +386,11 @@ proptest! {
         let moments = chain_moments(&clouds);
         let errors = synthetic_errors(&bounds, &q);
         for phi in [&EuclideanDistance as &dyn Phi, &PathLength as &dyn Phi] {
-            let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+            let (mut ws, mut out) = (MeasureScratch::new(n), Measures::new(n));
             multi_object_gradients(&frames, &moments, phi, &errors, &mut ws, &mut out).unwrap();
             for i in 0..n {
                 let mut row = vec![0.0; n];
-                let v = multi_object_gradient_row(&frames, &moments, phi, i, errors.value[i], errors.gradient_row(i), &mut Workspace::new(n), &mut row).unwrap();
+                let v = multi_object_gradient_row(&frames, &moments, phi, i, errors.value[i], errors.gradient_row(i), &mut MeasureScratch::new(n), &mut row).unwrap();
                 prop_assert_eq!(v, out.value[i]);
                 prop_assert_eq!(&row[..], out.gradient_row(i));
             }
@@ -403,7 +406,7 @@ fn parallel_rows_equal_serial_rows() {
     use faultline_kinematics::{dh_chain, DhLink};
     fn check<L: Links + ?Sized>(frames: &Frames, moments: &L, errors: &JointErrors) -> Measures {
         let n = frames.dof();
-        let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+        let (mut ws, mut out) = (MeasureScratch::new(n), Measures::new(n));
         multi_object_gradients(frames, moments, &EuclideanDistance, errors, &mut ws, &mut out).unwrap();
         let mut row = vec![0.0; n];
         for i in [0, 1, n / 2, n - 2, n - 1] {
@@ -416,7 +419,7 @@ fn parallel_rows_equal_serial_rows() {
         }
         out
     }
-    let n = 2 * Workspace::PARALLEL_FROM;
+    let n = 2 * MeasureScratch::PARALLEL_FROM;
     let links: Vec<DhLink> = (0..n)
         .map(|i| DhLink::revolute(0.1 + 0.01 * (i % 7) as f64, 0.05 * (i % 3) as f64, 0.3 * i as f64))
         .collect();
@@ -461,7 +464,7 @@ proptest! {
             Ok(())
         };
         for phi in [&EuclideanDistance as &dyn Phi, &PathLength as &dyn Phi] {
-            let ws = || Workspace::new(n);
+            let ws = || MeasureScratch::new(n);
             let m = || Measures::new(n);
             let (mut slice, mut checked, mut through) = (m(), m(), m());
             multi_object_gradients(&frames, &moments, phi, &errors, &mut ws(), &mut slice).unwrap();
@@ -502,7 +505,7 @@ fn checked_moments_for_another_chain_are_refused() {
     let frames = Frames::at(&chain, &[0.1, 0.2]).unwrap();
     let links = LinkMoments::new(vec![Moments::default(); 4]).unwrap(); // for n = 3
     let errors = JointErrors::zeros(2);
-    let (mut ws, mut out) = (Workspace::new(2), Measures::new(2));
+    let (mut ws, mut out) = (MeasureScratch::new(2), Measures::new(2));
     let e = multi_object_measures(&frames, &links, &PathLength, &errors, &mut ws, &mut out).unwrap_err();
     assert!(e.to_string().contains("link moments"), "{e}");
     let e = multi_object_gradients(&frames, &links, &PathLength, &errors, &mut ws, &mut out).unwrap_err();
@@ -557,7 +560,7 @@ fn phi_sees_no_prismatic_error() {
     let bob = Moments::from_inertial(1.0, nalgebra::Vector3::new(0.1, 0.0, 0.0), nalgebra::Matrix3::zeros());
     let moments = [bob; 3];
     let errors = JointErrors::new(vec![0.1, 5.0], vec![0.0; 4]).unwrap();
-    let (mut ws, mut out) = (Workspace::new(2), Measures::new(2));
+    let (mut ws, mut out) = (MeasureScratch::new(2), Measures::new(2));
     multi_object_gradients(&frames, &moments, &Strict, &errors, &mut ws, &mut out).unwrap();
     let mut values = Measures::new(2);
     multi_object_measures(&frames, &moments, &Strict, &errors, &mut ws, &mut values).unwrap();
@@ -591,7 +594,7 @@ impl Phi for ThreeSquares {
 }
 
 proptest! {
-    /// A workspace told to keep φ(q̃) from one call to the next (`Workspace::memoize`, of any
+    /// A workspace told to keep φ(q̃) from one call to the next (`MeasureScratch::memoize`, of any
     /// of the φ at any step): whatever came before — other errors, another φ, the values
     /// alone (no φ′), another route — each call on a reused workspace gives a fresh
     /// workspace's numbers, bit for bit.
@@ -609,13 +612,13 @@ proptest! {
         second.value[n - 1] *= 0.5; // one joint's error changed, the rest bit for bit the same
         let third = JointErrors::new(bounds.iter().map(|b| -b).collect(), vec![0.0; n * n]).unwrap();
         let phis: [&'static dyn Phi; 3] = [&EuclideanDistance, &PathLength, &ThreeSquares];
-        let mut reused = Workspace::new(n);
+        let mut reused = MeasureScratch::new(n);
         for (route, phi, errors, remember) in steps {
             if remember < 3 {
                 reused.memoize(phis[remember]);
             }
             let (phi, errors) = (phis[phi], [&first, &second, &third][errors]);
-            let run = |ws: &mut Workspace| {
+            let run = |ws: &mut MeasureScratch| {
                 let mut out = Measures::new(n);
                 match route {
                     0 => multi_object_measures(&frames, &links, phi, errors, ws, &mut out).unwrap(),
@@ -625,13 +628,13 @@ proptest! {
                 out
             };
             let got = run(&mut reused);
-            let fresh = run(&mut Workspace::new(n));
+            let fresh = run(&mut MeasureScratch::new(n));
             prop_assert_eq!(got, fresh, "route {} φ {}", route, phi.name());
         }
     }
 }
 
-/// The memo does skip φ: a remembered φ (`Workspace::memoize`) is evaluated once for
+/// The memo does skip φ: a remembered φ (`MeasureScratch::memoize`) is evaluated once for
 /// repeated errors, again when an error changes or φ′ is wanted too; any other φ is
 /// evaluated on every call.
 #[test]
@@ -669,7 +672,7 @@ fn a_keyed_phi_is_evaluated_once_per_errors() {
     let bob = Moments::from_inertial(1.0, nalgebra::Vector3::zeros(), nalgebra::Matrix3::zeros());
     let links = LinkMoments::new(vec![Moments::default(), bob, bob]).unwrap();
     let mut errors = JointErrors::new(vec![0.1, 0.2], vec![0.0; 4]).unwrap();
-    let (mut ws, mut out) = (Workspace::new(2), Measures::new(2));
+    let (mut ws, mut out) = (MeasureScratch::new(2), Measures::new(2));
     static KEYED: Counting = Counting { values: AtomicUsize::new(0), with_derivatives: AtomicUsize::new(0) };
     let keyed = &KEYED;
     ws.memoize(keyed);
@@ -720,7 +723,7 @@ fn a_phi_that_panics_leaves_no_memo_behind() {
     let links = LinkMoments::new(vec![Moments::default(), bob, bob]).unwrap();
     let good = JointErrors::new(vec![0.1, 0.2], vec![0.0; 4]).unwrap();
     let bad = JointErrors::new(vec![0.5, 2.0], vec![0.0; 4]).unwrap();
-    let (mut ws, mut out) = (Workspace::new(2), Measures::new(2));
+    let (mut ws, mut out) = (MeasureScratch::new(2), Measures::new(2));
     ws.memoize(&BelowOne);
     multi_object_measures(&frames, &links, &BelowOne, &good, &mut ws, &mut out).unwrap();
     let first = out.value.clone();
@@ -759,7 +762,7 @@ fn the_values_alone_come_from_phi_values() {
     let links = LinkMoments::new(vec![bob; 4]).unwrap();
     let errors = JointErrors::new(vec![0.1, 0.2, 0.3], vec![0.0; 9]).unwrap();
     let fresh = |gradients_first: bool| {
-        let (mut ws, mut out) = (Workspace::new(3), Measures::new(3));
+        let (mut ws, mut out) = (MeasureScratch::new(3), Measures::new(3));
         ws.memoize(&TwoRoundings);
         if gradients_first {
             multi_object_gradients(&frames, &links, &TwoRoundings, &errors, &mut ws, &mut out).unwrap();
@@ -817,11 +820,11 @@ proptest! {
             let bits = |m: &Measures| m.value.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
             for phi in [&EuclideanDistance as &dyn Phi, &PathLength as &dyn Phi] {
                 let (mut alone, mut with) = (Measures::new(n), Measures::new(n));
-                multi_object_measures(&frames, &moments[..], phi, &errors, &mut Workspace::new(n), &mut alone).unwrap();
-                multi_object_gradients(&frames, &moments[..], phi, &errors, &mut Workspace::new(n), &mut with).unwrap();
+                multi_object_measures(&frames, &moments[..], phi, &errors, &mut MeasureScratch::new(n), &mut alone).unwrap();
+                multi_object_gradients(&frames, &moments[..], phi, &errors, &mut MeasureScratch::new(n), &mut with).unwrap();
                 prop_assert_eq!(bits(&alone), bits(&with), "slice, φ {}", phi.name());
-                multi_object_measures(&frames, &links, phi, &errors, &mut Workspace::new(n), &mut alone).unwrap();
-                multi_object_gradients(&frames, &links, phi, &errors, &mut Workspace::new(n), &mut with).unwrap();
+                multi_object_measures(&frames, &links, phi, &errors, &mut MeasureScratch::new(n), &mut alone).unwrap();
+                multi_object_gradients(&frames, &links, phi, &errors, &mut MeasureScratch::new(n), &mut with).unwrap();
                 prop_assert_eq!(bits(&alone), bits(&with), "checked, φ {}", phi.name());
             }
         }
@@ -851,7 +854,7 @@ proptest! {
             let mut bits = Vec::new();
             let mut keep = |v: &[f64]| bits.extend(v.iter().map(|x| x.to_bits()));
             for phi in [&EuclideanDistance as &dyn Phi, &PathLength as &dyn Phi] {
-                let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+                let (mut ws, mut out) = (MeasureScratch::new(n), Measures::new(n));
                 multi_object_measures(&frames, &moments[..], phi, &errors, &mut ws, &mut out).unwrap();
                 keep(&out.value);
                 multi_object_measures(&frames, &links, phi, &errors, &mut ws, &mut out).unwrap();

@@ -6,8 +6,8 @@ mod common;
 use common::{brute_e2, close, cloud_moments, scene};
 use faultline_kinematics::{Frames, JointKind};
 use faultline_measures::{
-    multi_object_gradients, multi_object_measures, EuclideanDistance, Measures, Object, PathLength, Phi,
-    Workspace,
+    multi_object_gradients, multi_object_measures, EuclideanDistance, MeasureScratch, Measures, Object,
+    PathLength, Phi,
 };
 use proptest::prelude::*;
 
@@ -19,7 +19,7 @@ struct Setup {
     frames: Frames,
     m: faultline_moments::Moments,
     errors: faultline_composite::JointErrors,
-    ws: Workspace,
+    ws: MeasureScratch,
     out: Measures,
 }
 
@@ -40,7 +40,7 @@ impl Setup {
             frames: Frames::at(chain, q).unwrap(),
             m: cloud_moments(&clouds[k - 1]),
             errors,
-            ws: Workspace::new(n),
+            ws: MeasureScratch::new(n),
             out: Measures::new(n),
         }
     }
@@ -133,7 +133,7 @@ proptest! {
         // One revolute joint with a zero-length link, so link 1's frame is frame 0 turned by q.
         let chain = faultline_kinematics::dh_chain("one", &[faultline_kinematics::DhLink::revolute(0.0, 0.0, 0.0)]).unwrap();
         let errors = common::constant_errors(&[qe]).unwrap();
-        let mut ws = Workspace::new(1);
+        let mut ws = MeasureScratch::new(1);
         let mut out = Measures::new(1);
         // Any axis placement: the measure is at least the bound.
         let any = chain.clone().with_base(Isometry3::new(Vector3::from(t), Vector3::from(r)));

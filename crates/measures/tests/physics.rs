@@ -5,7 +5,7 @@
 mod common;
 
 use faultline_kinematics::Frames;
-use faultline_measures::{multi_object_measures, Measures, PathLength, Workspace};
+use faultline_measures::{multi_object_measures, MeasureScratch, Measures, PathLength};
 use faultline_moments::Moments;
 use nalgebra::{DMatrix, Matrix3, Matrix6xX, Point3, Vector3};
 use proptest::prelude::*;
@@ -42,7 +42,7 @@ proptest! {
         // The base (frame 0) carries a mass too, which moves with no joint and must not count.
         let base = Moments::from_inertial(3.0, Vector3::new(0.1, 0.2, 0.3), Matrix3::identity());
         let moments: Vec<Moments> = std::iter::once(base).chain(inertials.iter().map(|(m, c, i)| Moments::from_inertial(*m, *c, *i))).collect();
-        let mut ws = Workspace::new(n);
+        let mut ws = MeasureScratch::new(n);
         let mut out = Measures::new(n);
         multi_object_measures(&frames, &moments, &PathLength, &common::constant_errors(&vec![1.0; n]).unwrap(), &mut ws, &mut out).unwrap();
         let m = mass_matrix(&frames, inertials);

@@ -45,7 +45,7 @@ use faultline_measures::PhiKind;
 use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use faultline_redundancy::linalg::{project_null, RowSpace};
 use faultline_redundancy::{
-    gradient_projection_rate, CostMeasure, FailureCost, GpOptions, GpWorkspace, JointLimitCriterion, Task,
+    gradient_projection_rate, CostMeasure, FailureCost, GpOptions, GpScratch, JointLimitCriterion, Task,
     TaskKind,
 };
 use nalgebra::{DMatrix, DVector, Matrix6xX, Vector6};
@@ -112,7 +112,7 @@ fn gp_step(c: &mut Criterion) {
             Box::new(JointLimitCriterion::new(&chain).unwrap())
         };
         let task = Task::at(kind, &chain, &q).unwrap();
-        let mut ws = GpWorkspace::new(&chain);
+        let mut ws = GpScratch::new(&chain);
         let mut rate = vec![0.0; chain.dof()];
         let xdot = Vector6::new(0.01, 0.0, 0.0, 0.0, 0.0, 0.0);
         let opts = GpOptions::default();

@@ -411,7 +411,7 @@ pub struct Polished {
     /// Gradient-projection steps plus the Newton steps kept.
     pub iterations: usize,
     /// Why it stopped (`Converged` when Newton's critical point was kept).
-    pub stop: crate::gradient_projection::Stop,
+    pub stop: crate::gradient_projection::StopReason,
     /// ‖(I − J⁺J)∇f‖ at q.
     pub projected_gradient_norm: f64,
     /// `solved`, another [`NewtonOutcome::as_str`], or `skipped` (the optimum sat at a joint
@@ -431,7 +431,7 @@ pub fn polish_extended(
     opt: &crate::gradient_projection::Optimum,
     newton: &NewtonOptions,
 ) -> Result<Polished> {
-    use crate::gradient_projection::Stop;
+    use crate::gradient_projection::StopReason;
     let mut out = Polished {
         q: opt.q.clone(),
         value: opt.value,
@@ -440,7 +440,7 @@ pub fn polish_extended(
         projected_gradient_norm: opt.projected_gradient_norm,
         outcome: "skipped",
     };
-    if !opt.active_limits.is_empty() || opt.stop == Stop::Singular {
+    if !opt.active_limits.is_empty() || opt.stop == StopReason::Singular {
         return Ok(out);
     }
     let frames = Frames::at(chain, &opt.q)?;
@@ -463,7 +463,7 @@ pub fn polish_extended(
             out.q = trial;
             out.value = f;
             out.iterations += iterations;
-            out.stop = Stop::Converged;
+            out.stop = StopReason::Converged;
         }
     }
     Ok(out)

@@ -12,11 +12,10 @@
 use std::cell::RefCell;
 
 use faultline_composite::{JointErrors, LinkMoments};
-use faultline_failures::{FailureModel, Workspace as FailureWorkspace};
+use faultline_failures::{FailureModel, FailureScratch};
 use faultline_kinematics::Frames;
 use faultline_measures::{
-    multi_object_gradients, multi_object_measures, weighted_cost, Measures, Object, PhiKind,
-    Workspace as MeasureWorkspace,
+    multi_object_gradients, multi_object_measures, weighted_cost, MeasureScratch, Measures, Object, PhiKind,
 };
 use faultline_moments::Moments;
 
@@ -50,9 +49,9 @@ pub struct FailureCost {
 
 /// What one evaluation needs, refilled in place.
 struct Scratch {
-    failure: FailureWorkspace,
+    failure: FailureScratch,
     errors: JointErrors,
-    measures: MeasureWorkspace,
+    measures: MeasureScratch,
     out: Measures,
     /// The last evaluation's error, if any (the trait's methods return NaN then).
     error: Option<String>,
@@ -141,14 +140,14 @@ impl FailureCost {
         };
         let name = format!("Σ w·{what} ({}, {})", model.name(), phi.as_str());
         let moments = LinkMoments::new(moments)?;
-        let mut measures = MeasureWorkspace::new(n);
+        let mut measures = MeasureScratch::new(n);
         // the distance φ's trigonometry is kept while the errors do not change (a calibration
         // model's constant bounds); path length's q̃² costs less than the memo's comparison
         if phi == PhiKind::Euclidean {
             measures.memoize(phi.phi());
         }
         let scratch = Scratch {
-            failure: FailureWorkspace::new(n),
+            failure: FailureScratch::new(n),
             errors: JointErrors::zeros(n),
             measures,
             out: Measures::new(n),

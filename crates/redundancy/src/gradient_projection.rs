@@ -48,7 +48,7 @@ impl Direction {
 
 /// Why an optimisation stopped.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Stop {
+pub enum StopReason {
     /// The projected gradient fell below tolerance with no joint at a limit.
     Converged,
     /// The projected gradient of the free joints fell below tolerance with at least one
@@ -62,15 +62,15 @@ pub enum Stop {
     Stalled,
 }
 
-impl Stop {
+impl StopReason {
     /// The kebab-case name used in output (`converged`, `joint-limit`, …).
     pub fn as_str(self) -> &'static str {
         match self {
-            Stop::Converged => "converged",
-            Stop::JointLimit => "joint-limit",
-            Stop::Singular => "singular",
-            Stop::MaxIterations => "max-iterations",
-            Stop::Stalled => "stalled",
+            StopReason::Converged => "converged",
+            StopReason::JointLimit => "joint-limit",
+            StopReason::Singular => "singular",
+            StopReason::MaxIterations => "max-iterations",
+            StopReason::Stalled => "stalled",
         }
     }
 }
@@ -184,14 +184,14 @@ pub struct Optimum {
     /// Reduced-Newton polish steps accepted after them (0 without [`GpOptions::newton_polish`]).
     pub polish_steps: usize,
     /// Why it stopped (after the polish, if any: `Converged` when the polish met the tolerance).
-    pub stop: Stop,
+    pub stop: StopReason,
     /// Joints (1..n) saturated at a limit at the end.
     pub active_limits: Vec<usize>,
 }
 
 /// Per-configuration scratch of gradient projection for one chain (no allocation per step).
 #[derive(Debug, Clone)]
-pub struct GpWorkspace {
+pub struct GpScratch {
     /// Frames at the current configuration.
     pub frames: Frames,
     /// Task Jacobian, 6 × n masked.
@@ -232,11 +232,11 @@ pub struct OptimizerScratch {
     pub frozen: Vec<bool>,
 }
 
-impl GpWorkspace {
+impl GpScratch {
     /// Buffers for `chain`.
     pub fn new(chain: &Chain) -> Self {
         let n = chain.dof();
-        GpWorkspace {
+        GpScratch {
             frames: Frames::new(chain),
             jac: Matrix6xX::zeros(n),
             jac_free: Matrix6xX::zeros(n),
@@ -274,7 +274,7 @@ pub fn saturated_projection(
     q: &[f64],
     mask: &Vector6<f64>,
     sign: f64,
-    ws: &mut GpWorkspace,
+    ws: &mut GpScratch,
 ) -> f64 {
     let n = q.len();
     ws.frozen.iter_mut().for_each(|f| *f = false);
@@ -319,7 +319,7 @@ pub fn gradient_projection_rate(
     xdot: &Vector6<f64>,
     k: f64,
     options: &GpOptions,
-    ws: &mut GpWorkspace,
+    ws: &mut GpScratch,
     rate: &mut [f64],
 ) -> Result<f64> {
     let mask = task.kind.mask();
@@ -352,7 +352,7 @@ fn evaluate(
     criterion: &dyn Criterion,
     q: &[f64],
     sign: f64,
-    ws: &mut GpWorkspace,
+    ws: &mut GpScratch,
 ) -> Result<(Point, f64)> {
     task.jacobian_into(&ws.frames, &mut ws.jac)?;
     let f = checked_gradient(criterion, &ws.frames, q, &mut ws.grad)?;
@@ -396,7 +396,7 @@ pub fn optimize(
 ) -> Result<Optimum> {
     options.check()?;
     check_start(chain, task, start)?;
-    let mut ws = GpWorkspace::new(chain);
+    let mut ws = GpScratch::new(chain);
     optimize_with(chain, task, criterion, start, options, &mut ws)
 }
 
@@ -407,7 +407,7 @@ pub fn optimize_with(
     criterion: &dyn Criterion,
     start: &[f64],
     options: &GpOptions,
-    ws: &mut GpWorkspace,
+    ws: &mut GpScratch,
 ) -> Result<Optimum> {
     let sign = options.direction.sign();
     let popt = ProjectionOptions {
@@ -453,7 +453,7 @@ fn iterate(
     criterion: &dyn Criterion,
     options: &GpOptions,
     popt: &ProjectionOptions,
-    ws: &mut GpWorkspace,
+    ws: &mut GpScratch,
     scratch: &mut OptimizerScratch,
     mut q: Vec<f64>,
     mut cur: Point,
@@ -474,14 +474,14 @@ fn iterate(
     let singular_tolerance = options.singular_tolerance * chain.length_scale().min(1.0);
     let stop = loop {
         if sigma_min < singular_tolerance {
-            break Stop::Singular;
+            break StopReason::Singular;
         }
         let tol = absolute_tolerance.max(options.relative_gradient_tolerance * cur.gnorm);
         if cur.pnorm <= tol {
-            break if ws.frozen.iter().any(|&f| f) { Stop::JointLimit } else { Stop::Converged };
+            break if ws.frozen.iter().any(|&f| f) { StopReason::JointLimit } else { StopReason::Converged };
         }
         if iterations >= options.max_iterations {
-            break Stop::MaxIterations;
+            break StopReason::MaxIterations;
         }
         iterations += 1;
         for i in 0..n {
@@ -549,20 +549,20 @@ fn iterate(
             None => {
                 ws.frames.update(chain, &q)?;
                 cur = evaluate(chain, task, criterion, &q, sign, ws)?.0;
-                break Stop::Stalled;
+                break StopReason::Stalled;
             }
         }
     };
     let mut stop = stop;
     let mut polish_steps = 0;
-    if options.newton_polish > 0 && !ws.frozen.iter().any(|&f| f) && stop != Stop::Singular {
+    if options.newton_polish > 0 && !ws.frozen.iter().any(|&f| f) && stop != StopReason::Singular {
         let (f, pnorm, steps) = newton_polish(chain, task, criterion, options, popt, ws, &mut q, cur.f)?;
         polish_steps = steps;
         cur.f = f;
         cur.pnorm = pnorm;
         let tol = absolute_tolerance.max(options.relative_gradient_tolerance * cur.gnorm);
         if pnorm <= tol {
-            stop = Stop::Converged;
+            stop = StopReason::Converged;
         }
     }
     ws.frames.update(chain, &q)?;
@@ -596,7 +596,7 @@ fn newton_polish(
     criterion: &dyn Criterion,
     options: &GpOptions,
     popt: &ProjectionOptions,
-    ws: &mut GpWorkspace,
+    ws: &mut GpScratch,
     q: &mut Vec<f64>,
     f_start: f64,
 ) -> Result<(f64, f64, usize)> {

@@ -54,8 +54,8 @@ pub use extended::{
 };
 pub use failure_cost::{CostMeasure, FailureCost};
 pub use gradient_projection::{
-    gradient_projection_rate, optimize, optimize_with, Direction, GpOptions, GpWorkspace, OptimizerScratch,
-    Optimum, Stop,
+    gradient_projection_rate, optimize, optimize_with, Direction, GpOptions, GpScratch, OptimizerScratch,
+    Optimum, StopReason,
 };
 pub use linalg::DampingSchedule;
 pub use path::{track, TrackMethod, TrackOptions, TrackStop, Trajectory};

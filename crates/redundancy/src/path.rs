@@ -9,7 +9,7 @@ use nalgebra::Isometry3;
 use crate::criterion::Criterion;
 use crate::error::{RedundancyError, Result};
 use crate::extended::{solve_augmented, solve_extended, task_rows, NewtonOptions, NewtonOutcome, Partition};
-use crate::gradient_projection::{check_start, optimize_with, GpOptions, GpWorkspace, Stop};
+use crate::gradient_projection::{check_start, optimize_with, GpOptions, GpScratch, StopReason};
 use crate::task::{Task, TaskKind};
 
 /// How the redundancy is resolved along the path.
@@ -97,7 +97,7 @@ pub fn track(
     };
     let mut task = Task::new(kind, *first);
     check_start(chain, &task, start)?;
-    let mut ws = GpWorkspace::new(chain);
+    let mut ws = GpScratch::new(chain);
     let mut traj = Trajectory { q: vec![], value: vec![], task_error: vec![], stop: TrackStop::Completed };
     let mut q = start.to_vec();
     let mut partition: Option<Partition> = None;
@@ -108,7 +108,7 @@ pub fn track(
             TrackMethod::GradientProjection { steps_per_pose } => {
                 let opts = GpOptions { max_iterations: steps_per_pose, ..*gp };
                 let r = optimize_with(chain, &task, criterion, &q, &opts, &mut ws)?;
-                if r.stop == Stop::Singular {
+                if r.stop == StopReason::Singular {
                     traj.stop = TrackStop::Singular { index };
                     break;
                 }

@@ -10,7 +10,7 @@ use common::{robot, ObjectError};
 use faultline_kinematics::{solve_ik_restarts, Frames, IkOptions};
 use faultline_redundancy::{
     algorithmic_null_space, optimize, project_onto_task, Criterion, GpOptions, ProjectionOptions,
-    ProjectionScratch, Stop, Task, TaskKind,
+    ProjectionScratch, StopReason, Task, TaskKind,
 };
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 
@@ -86,7 +86,7 @@ fn sec7_o6_global_minimum_leaves_two_degrees_of_freedom() {
     println!("stop {:?}, projected gradient {:e}", best.stop, best.projected_gradient_norm);
     // First-order gradient projection crawls along this degenerate minimum (35k iterations
     // to 4e-9 relative); the reduced-Newton polish converges.
-    assert_eq!(best.stop, Stop::Converged, "{best:?}");
+    assert_eq!(best.stop, StopReason::Converged, "{best:?}");
     // The polish ends before its cap of 50, when no step lowers o_6 any more: this minimum
     // needs 15–23 steps depending on rounding, and a cap of 20 once ended the CLI's run at
     // `max-iterations` with joint 6's axis 5e-8 m off the line (`tests/paper.rs` checks it).

@@ -9,8 +9,8 @@ use common::{cases, panda, planar3, Rng};
 use faultline_kinematics::strategies::{chain_and_q, run_counted};
 use faultline_kinematics::{Frames, Limits};
 use faultline_redundancy::{
-    optimize, ClosureCriterion, Criterion, Direction, GpOptions, JointLimitCriterion, RedundancyError, Stop,
-    Task, TaskKind,
+    optimize, ClosureCriterion, Criterion, Direction, GpOptions, JointLimitCriterion, RedundancyError,
+    StopReason, Task, TaskKind,
 };
 use nalgebra::{DMatrix, Isometry3};
 use proptest::prelude::*;
@@ -66,7 +66,7 @@ fn planar_best_and_worst_are_critical_points_of_the_closed_form_self_motion() {
         for direction in [Direction::Best, Direction::Worst] {
             let r = optimize(&chain, &task, &c, &start, &GpOptions { direction, ..GpOptions::default() })
                 .unwrap();
-            assert_eq!(r.stop, Stop::Converged, "{r:?}");
+            assert_eq!(r.stop, StopReason::Converged, "{r:?}");
             assert!(r.task_error < 1e-10, "{}", r.task_error);
             match direction {
                 Direction::Best => assert!(r.value <= r.start_value + 1e-15),
@@ -100,7 +100,7 @@ fn planar_saturates_at_a_joint_limit_instead_of_clamping() {
     });
     let start = planar_q(-0.9, 1.0, END).unwrap();
     let r = optimize(&chain, &task_at_end(), &c, &start, &GpOptions::default()).unwrap();
-    assert_eq!(r.stop, Stop::JointLimit, "{r:?}");
+    assert_eq!(r.stop, StopReason::JointLimit, "{r:?}");
     assert_eq!(r.active_limits, vec![1]);
     assert_eq!(r.q[0], -1.3);
     assert!(chain.within_limits(&r.q));
@@ -185,7 +185,7 @@ fn random_chains_keep_task_and_limits() {
     });
 }
 
-/// Stop-reason counts over random starts of the 7-DOF Panda (printed; run
+/// StopReason-reason counts over random starts of the 7-DOF Panda (printed; run
 /// with --nocapture to see them). Every run keeps the pose and the limits.
 #[test]
 fn panda_random_starts_stop_reasons() {
@@ -207,7 +207,7 @@ fn panda_random_starts_stop_reasons() {
         assert!(chain.within_limits(&r.q));
         assert!(r.task_error < 1e-9, "{}", r.task_error);
         assert!(r.value <= r.start_value);
-        if r.stop == Stop::MaxIterations || r.stop == Stop::Stalled {
+        if r.stop == StopReason::MaxIterations || r.stop == StopReason::Stalled {
             println!(
                 "{:?}: {} iterations, |Pg| {:e}, f {} -> {}, active {:?}",
                 r.stop, r.iterations, r.projected_gradient_norm, r.start_value, r.value, r.active_limits
@@ -249,10 +249,10 @@ fn panda_secondary_criterion_moves_the_arm() {
     c.gradient(&frames, &r.q, &mut g);
     let g = nalgebra::DVector::from_vec(g);
     let pg = &g - &pinv * (&j * &g);
-    if r.stop == Stop::Converged {
+    if r.stop == StopReason::Converged {
         assert!(pg.norm() < 1e-7, "projected gradient {} (stop {:?})", pg.norm(), r.stop);
     } else {
-        assert_eq!(r.stop, Stop::JointLimit, "{r:?}");
+        assert_eq!(r.stop, StopReason::JointLimit, "{r:?}");
     }
     println!(
         "panda: q1 {} -> {}, moved {moved:.3} rad, f {} -> {}, stop {:?}, {} iterations",
@@ -260,7 +260,7 @@ fn panda_secondary_criterion_moves_the_arm() {
     );
 }
 
-/// Stop-reason counts over seeded random 7-joint D-H chains (limits around a random start,
+/// StopReason-reason counts over seeded random 7-joint D-H chains (limits around a random start,
 /// position task, joint-limit criterion; best and worst): printed with --nocapture. Every
 /// run keeps its task and its limits, none returns NaN, and most end at an optimum.
 #[test]
@@ -309,7 +309,7 @@ fn random_chain_stop_reasons() {
 /// the Panda away from singularities and limits: J q̇ = ẋ and the null part is −k P∇f.
 #[test]
 fn liegeois_rate_matches_an_svd_pseudo_inverse() {
-    use faultline_redundancy::{gradient_projection_rate, GpWorkspace};
+    use faultline_redundancy::{gradient_projection_rate, GpScratch};
     use nalgebra::{DVector, Vector6};
     let chain = panda();
     let q = [0.1, -0.6, 0.2, -2.0, 0.3, 1.6, 0.5];
@@ -317,7 +317,7 @@ fn liegeois_rate_matches_an_svd_pseudo_inverse() {
     let c = JointLimitCriterion::new(&chain).unwrap();
     let xdot = Vector6::new(0.05, -0.02, 0.01, 0.1, 0.0, -0.05);
     let k = 0.7;
-    let mut ws = GpWorkspace::new(&chain);
+    let mut ws = GpScratch::new(&chain);
     let mut rate = vec![0.0; 7];
     gradient_projection_rate(&chain, &task, &c, &q, &xdot, k, &GpOptions::default(), &mut ws, &mut rate)
         .unwrap();
@@ -341,7 +341,7 @@ fn singular_and_max_iterations_stops() {
     let c = wave();
     let reach = Task::new(TaskKind::Plane, Isometry3::translation(3.0, 0.0, 0.0));
     let r = optimize(&chain, &reach, &c, &[0.0, 0.0, 0.0], &GpOptions::default()).unwrap();
-    assert_eq!(r.stop, Stop::Singular);
+    assert_eq!(r.stop, StopReason::Singular);
     assert!(r.q.iter().all(|v| v.is_finite()));
     let start = planar_q(-0.9, 1.0, END).unwrap();
     let r = optimize(
@@ -352,7 +352,7 @@ fn singular_and_max_iterations_stops() {
         &GpOptions { max_iterations: 1, ..GpOptions::default() },
     )
     .unwrap();
-    assert_eq!(r.stop, Stop::MaxIterations);
+    assert_eq!(r.stop, StopReason::MaxIterations);
     assert_eq!(r.iterations, 1);
     assert!(r.value < r.start_value);
 }

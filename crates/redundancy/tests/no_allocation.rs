@@ -7,7 +7,7 @@ mod common;
 
 use common::panda;
 use faultline_redundancy::{
-    gradient_projection_rate, project_onto_task, Criterion, GpOptions, GpWorkspace, JointLimitCriterion,
+    gradient_projection_rate, project_onto_task, Criterion, GpOptions, GpScratch, JointLimitCriterion,
     Manipulability, ProjectionOptions, ProjectionScratch, Task, TaskKind,
 };
 use nalgebra::Vector6;
@@ -23,7 +23,7 @@ fn a_gradient_projection_step_does_not_allocate() {
     let limits = JointLimitCriterion::new(&chain).unwrap();
     let manip = Manipulability::new(TaskKind::Pose);
     let criteria: [&dyn Criterion; 2] = [&limits, &manip];
-    let mut ws = GpWorkspace::new(&chain);
+    let mut ws = GpScratch::new(&chain);
     let mut ps = ProjectionScratch::new(7);
     let mut rate = [0.0; 7];
     let mut q = q0;

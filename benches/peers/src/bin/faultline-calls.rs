@@ -12,11 +12,11 @@
 use std::hint::black_box;
 
 use faultline_composite::{JointErrors, LocalChain};
-use faultline_failures::{FailureModel, FreeSwinging, Workspace as FailureWorkspace};
+use faultline_failures::{FailureModel, FailureScratch, FreeSwinging};
 use faultline_kinematics::{Frames, LoadOptions, Robot};
 use faultline_measures::{
-    multi_object_gradients, multi_object_measures, multi_object_measures_from_q, EuclideanDistance, Measures,
-    PathLength, Workspace,
+    multi_object_gradients, multi_object_measures, multi_object_measures_from_q, EuclideanDistance,
+    MeasureScratch, Measures, PathLength,
 };
 use faultline_peers::{configurations, panda_urdf, Faultline, LongChain, BASE, TIP};
 use nalgebra::{Matrix6xX, Point3};
@@ -57,9 +57,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut frames = Frames::new(chain);
     let mut jac = Matrix6xX::zeros(n);
     let calibration = JointErrors::new(vec![0.1; n], vec![0.0; n * n])?;
-    let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+    let (mut ws, mut out) = (MeasureScratch::new(n), Measures::new(n));
     let local = LocalChain::new(chain);
-    let (mut fws, mut swing) = (FailureWorkspace::new(n), JointErrors::zeros(n));
+    let (mut fws, mut swing) = (FailureScratch::new(n), JointErrors::zeros(n));
     for k in 0..calls {
         let (q, given) = (black_box(&qs[k % qs.len()]), black_box(&all[k % all.len()]));
         match case {
@@ -102,7 +102,7 @@ fn long_chain(case: &str, n: usize, calls: usize) -> Result<(), Box<dyn std::err
     let all: Vec<Frames> =
         long.configurations.iter().map(|q| Frames::at(&long.chain, q)).collect::<Result<_, _>>()?;
     let calibration = JointErrors::new(vec![0.1; n], vec![0.0; n * n])?;
-    let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+    let (mut ws, mut out) = (MeasureScratch::new(n), Measures::new(n));
     let local = LocalChain::new(&long.chain);
     for k in 0..calls {
         let (q, given) = (black_box(&long.configurations[k % all.len()]), black_box(&all[k % all.len()]));

@@ -3,7 +3,7 @@
 //! (`faultline_peers::LongChain`), inside a rayon pool of 1 thread and of 2: one untimed
 //! loop in each, then the best of 7 timed loops each, the two pools alternating which goes
 //! first; prints both and the speed-up. On one thread the rows are computed inside the backward pass; on more, from
-//! `Workspace::PARALLEL_FROM` joints on, they are split over the pool (docs/performance.md, "Large n").
+//! `MeasureScratch::PARALLEL_FROM` joints on, they are split over the pool (docs/performance.md, "Large n").
 //!
 //!     cargo run --release -p faultline-peers --bin parallel-rows -- 100 128 200 500 1000
 
@@ -11,7 +11,7 @@ use std::time::Instant;
 
 use faultline_composite::JointErrors;
 use faultline_kinematics::Frames;
-use faultline_measures::{multi_object_gradients, EuclideanDistance, Measures, Workspace};
+use faultline_measures::{multi_object_gradients, EuclideanDistance, MeasureScratch, Measures};
 use faultline_peers::LongChain;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -19,7 +19,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     if sizes.is_empty() {
         sizes = vec![100, 128, 160, 200, 256, 400, 500, 1000, 2000];
     }
-    println!("all-joint ∇δ̂, best of 7 loops; rows split over the pool from n = {}", Workspace::PARALLEL_FROM);
+    println!(
+        "all-joint ∇δ̂, best of 7 loops; rows split over the pool from n = {}",
+        MeasureScratch::PARALLEL_FROM
+    );
     for n in sizes.into_iter().filter(|&n| n > 0) {
         let long = LongChain::new(n, 1)?;
         let frames = Frames::at(&long.chain, &long.configurations[0])?;
@@ -28,7 +31,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let pools = [1usize, 2].map(|threads| rayon::ThreadPoolBuilder::new().num_threads(threads).build());
         let pools =
             [pools[0].as_ref().map_err(|e| e.to_string())?, pools[1].as_ref().map_err(|e| e.to_string())?];
-        let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+        let (mut ws, mut out) = (MeasureScratch::new(n), Measures::new(n));
         let calls = (2_000_000 / (n * n)).max(3);
         let mut timed = |pool: &rayon::ThreadPool| {
             pool.install(|| -> Result<f64, faultline_measures::MeasuresError> {
@@ -54,7 +57,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             best[0] * 1e6,
             best[1] * 1e6,
             best[0] / best[1],
-            if n < Workspace::PARALLEL_FROM { "   (below PARALLEL_FROM: both serial)" } else { "" }
+            if n < MeasureScratch::PARALLEL_FROM { "   (below PARALLEL_FROM: both serial)" } else { "" }
         );
     }
     Ok(())

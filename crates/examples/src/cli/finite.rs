@@ -30,32 +30,32 @@ struct Walker {
 }
 
 #[derive(Debug)]
-struct Stop;
+struct NonFiniteFound;
 
-impl std::fmt::Display for Stop {
+impl std::fmt::Display for NonFiniteFound {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str("non-finite number")
     }
 }
 
-impl std::error::Error for Stop {}
+impl std::error::Error for NonFiniteFound {}
 
-impl ser::Error for Stop {
+impl ser::Error for NonFiniteFound {
     fn custom<T: std::fmt::Display>(_: T) -> Self {
-        Stop
+        NonFiniteFound
     }
 }
 
 impl Walker {
-    fn float(&mut self, v: f64) -> Result<(), Stop> {
+    fn float(&mut self, v: f64) -> Result<(), NonFiniteFound> {
         if v.is_finite() {
             return Ok(());
         }
         let field = self.path.concat();
         self.bad = Some((if field.is_empty() { "(value)".into() } else { field }, v));
-        Err(Stop)
+        Err(NonFiniteFound)
     }
-    fn nested<T: Serialize + ?Sized>(&mut self, segment: String, value: &T) -> Result<(), Stop> {
+    fn nested<T: Serialize + ?Sized>(&mut self, segment: String, value: &T) -> Result<(), NonFiniteFound> {
         self.path.push(segment);
         let r = value.serialize(&mut *self);
         self.path.pop();
@@ -63,7 +63,7 @@ impl Walker {
     }
 }
 
-type R = Result<(), Stop>;
+type R = Result<(), NonFiniteFound>;
 
 /// A compound (sequence, map, struct, variant) being walked; `index` counts elements.
 struct Compound<'a> {
@@ -73,7 +73,7 @@ struct Compound<'a> {
 
 impl<'a> ser::Serializer for &'a mut Walker {
     type Ok = ();
-    type Error = Stop;
+    type Error = NonFiniteFound;
     type SerializeSeq = Compound<'a>;
     type SerializeTuple = Compound<'a>;
     type SerializeTupleStruct = Compound<'a>;
@@ -151,13 +151,13 @@ impl<'a> ser::Serializer for &'a mut Walker {
     ) -> R {
         self.nested(format!(".{variant}"), value)
     }
-    fn serialize_seq(self, _: Option<usize>) -> Result<Compound<'a>, Stop> {
+    fn serialize_seq(self, _: Option<usize>) -> Result<Compound<'a>, NonFiniteFound> {
         Ok(Compound { walker: self, index: 0 })
     }
-    fn serialize_tuple(self, _: usize) -> Result<Compound<'a>, Stop> {
+    fn serialize_tuple(self, _: usize) -> Result<Compound<'a>, NonFiniteFound> {
         Ok(Compound { walker: self, index: 0 })
     }
-    fn serialize_tuple_struct(self, _: &'static str, _: usize) -> Result<Compound<'a>, Stop> {
+    fn serialize_tuple_struct(self, _: &'static str, _: usize) -> Result<Compound<'a>, NonFiniteFound> {
         Ok(Compound { walker: self, index: 0 })
     }
     fn serialize_tuple_variant(
@@ -166,13 +166,13 @@ impl<'a> ser::Serializer for &'a mut Walker {
         _: u32,
         _: &'static str,
         _: usize,
-    ) -> Result<Compound<'a>, Stop> {
+    ) -> Result<Compound<'a>, NonFiniteFound> {
         Ok(Compound { walker: self, index: 0 })
     }
-    fn serialize_map(self, _: Option<usize>) -> Result<Compound<'a>, Stop> {
+    fn serialize_map(self, _: Option<usize>) -> Result<Compound<'a>, NonFiniteFound> {
         Ok(Compound { walker: self, index: 0 })
     }
-    fn serialize_struct(self, _: &'static str, _: usize) -> Result<Compound<'a>, Stop> {
+    fn serialize_struct(self, _: &'static str, _: usize) -> Result<Compound<'a>, NonFiniteFound> {
         Ok(Compound { walker: self, index: 0 })
     }
     fn serialize_struct_variant(
@@ -181,7 +181,7 @@ impl<'a> ser::Serializer for &'a mut Walker {
         _: u32,
         _: &'static str,
         _: usize,
-    ) -> Result<Compound<'a>, Stop> {
+    ) -> Result<Compound<'a>, NonFiniteFound> {
         Ok(Compound { walker: self, index: 0 })
     }
 }
@@ -202,7 +202,7 @@ macro_rules! sequence {
     ($trait:ident, $method:ident) => {
         impl ser::$trait for Compound<'_> {
             type Ok = ();
-            type Error = Stop;
+            type Error = NonFiniteFound;
             fn $method<T: Serialize + ?Sized>(&mut self, value: &T) -> R {
                 self.element(value)
             }
@@ -220,7 +220,7 @@ sequence!(SerializeTupleVariant, serialize_field);
 
 impl ser::SerializeMap for Compound<'_> {
     type Ok = ();
-    type Error = Stop;
+    type Error = NonFiniteFound;
     fn serialize_key<T: Serialize + ?Sized>(&mut self, _: &T) -> R {
         Ok(())
     }
@@ -234,7 +234,7 @@ impl ser::SerializeMap for Compound<'_> {
 
 impl ser::SerializeStruct for Compound<'_> {
     type Ok = ();
-    type Error = Stop;
+    type Error = NonFiniteFound;
     fn serialize_field<T: Serialize + ?Sized>(&mut self, key: &'static str, value: &T) -> R {
         self.field(key, value)
     }
@@ -245,7 +245,7 @@ impl ser::SerializeStruct for Compound<'_> {
 
 impl ser::SerializeStructVariant for Compound<'_> {
     type Ok = ();
-    type Error = Stop;
+    type Error = NonFiniteFound;
     fn serialize_field<T: Serialize + ?Sized>(&mut self, key: &'static str, value: &T) -> R {
         self.field(key, value)
     }

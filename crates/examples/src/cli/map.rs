@@ -320,7 +320,7 @@ pub fn run_plot(args: &MapPlotArgs) -> CliResult<String> {
         (lo, lo + 1.0)
     };
     // cell edges halfway between grid values (a single value gets a unit-free 0.05 m cell)
-    let edges = |a: &faultline_maps::Axis, i: usize| -> (f64, f64) {
+    let edges = |a: &faultline_maps::GridAxis, i: usize| -> (f64, f64) {
         if a.count == 1 {
             return (a.start - 0.025, a.start + 0.025);
         }

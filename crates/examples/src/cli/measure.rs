@@ -4,9 +4,9 @@
 use std::fmt::Write;
 
 use faultline_composite::JointErrors;
-use faultline_failures::{parse_failure, Workspace as FailureWorkspace};
+use faultline_failures::{parse_failure, FailureScratch};
 use faultline_kinematics::Frames;
-use faultline_measures::{multi_object_gradients, Measures, Object, Workspace};
+use faultline_measures::{multi_object_gradients, MeasureScratch, Measures, Object};
 use faultline_moments::link_moments;
 use serde::Serialize;
 
@@ -92,10 +92,10 @@ pub fn compute(args: &MeasureArgs) -> CliResult<MeasureOut> {
     let (moments, notices) = link_moments(chain, weighting, args.mesh_policy.policy())?;
     let model = parse_failure(&args.failure, &robot)?;
     let frames = Frames::at(chain, &q)?;
-    let mut failure_ws = FailureWorkspace::new(n);
+    let mut failure_ws = FailureScratch::new(n);
     let mut errors = JointErrors::zeros(n);
     model.evaluate(&frames, &mut failure_ws, &mut errors)?;
-    let mut ws = Workspace::new(n);
+    let mut ws = MeasureScratch::new(n);
     let mut out = Measures::new(n);
     let phi = args.phi.kind().phi();
     match args.link {

@@ -2,7 +2,7 @@
 
 use std::fmt::Write;
 
-use faultline_failures::{joint_index, FreeSwinging, Status, Stop, Workspace};
+use faultline_failures::{joint_index, FailureScratch, FreeSwinging, Status, Stop};
 use faultline_kinematics::{Frames, JointKind};
 use serde::Serialize;
 
@@ -78,7 +78,7 @@ pub fn compute(args: &SettleArgs) -> CliResult<SettleOut> {
     let model = FreeSwinging::from_robot(&robot)?.only(index)?;
     let frames = Frames::at(chain, &q)?;
     // One joint's row only: O(n) memory on any chain length.
-    let mut ws = Workspace::new(chain.dof());
+    let mut ws = FailureScratch::new(chain.dof());
     let mut gradient = vec![0.0; chain.dof()];
     let joint_error = model.settle_one(&frames, &mut ws, index, &mut gradient)?;
     let status = ws.status_of(index)?;

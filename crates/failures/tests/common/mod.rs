@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 
 use faultline_composite::JointErrors;
-use faultline_failures::{FailureModel, FreeSwinging, Status, Workspace};
+use faultline_failures::{FailureModel, FailureScratch, FreeSwinging, Status};
 use faultline_kinematics::{Chain, Frames, Inertial, JointKind, Limits, LoadOptions, Robot};
 use nalgebra::{Isometry3, Matrix3, Point3, UnitQuaternion, Vector3};
 use proptest::prelude::*;
@@ -71,7 +71,7 @@ pub fn scene(min: usize, max: usize) -> impl Strategy<Value = (Chain, Vec<f64>, 
 }
 
 /// Every model output at q for the chain's own inertials and `gravity`.
-pub fn evaluate(chain: &Chain, q: &[f64], gravity: &Vector3<f64>) -> (JointErrors, Workspace) {
+pub fn evaluate(chain: &Chain, q: &[f64], gravity: &Vector3<f64>) -> (JointErrors, FailureScratch) {
     let model = FreeSwinging::from_chain(chain, *gravity).expect("model");
     let frames = Frames::at(chain, q).expect("frames");
     model.joint_errors(&frames).expect("evaluate")
@@ -109,7 +109,7 @@ pub fn cases(default: u32) -> u32 {
 
 /// The outboard links' "spread" about joint i's axis point, √(U·½ tr I*) (kg·m): the
 /// largest |h*| their masses could give; the neutral test's scale.
-pub fn spread(ws: &Workspace, i: usize) -> f64 {
+pub fn spread(ws: &FailureScratch, i: usize) -> f64 {
     let ob = &ws.outboard[i];
     (ob.mass * ob.polar).max(0.0).sqrt()
 }

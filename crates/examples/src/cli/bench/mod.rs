@@ -14,15 +14,15 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use faultline_composite::{JointErrors, LinkMoments, LocalChain};
-use faultline_failures::{Calibration, FailureModel, Workspace as FailureWorkspace};
+use faultline_failures::{Calibration, FailureModel, FailureScratch};
 use faultline_kinematics::{Chain, Frames, LoadOptions, Robot};
 use faultline_measures::{
-    multi_object_gradients, multi_object_measures, multi_object_measures_from_q, EuclideanDistance, Measures,
-    PathLength, Phi, PhiKind, Workspace,
+    multi_object_gradients, multi_object_measures, multi_object_measures_from_q, EuclideanDistance,
+    MeasureScratch, Measures, PathLength, Phi, PhiKind,
 };
 use faultline_moments::Moments;
 use faultline_redundancy::{
-    gradient_projection_rate, CostMeasure, FailureCost, GpOptions, GpWorkspace, Task, TaskKind,
+    gradient_projection_rate, CostMeasure, FailureCost, GpOptions, GpScratch, Task, TaskKind,
 };
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use nalgebra::{Matrix6xX, Point3, Vector6};
@@ -205,7 +205,7 @@ pub enum BenchError {
 pub struct FdScratch {
     q: Vec<f64>,
     frames: Frames,
-    ws: Workspace,
+    ws: MeasureScratch,
     plus: Measures,
     minus: Measures,
 }
@@ -217,7 +217,7 @@ impl FdScratch {
         FdScratch {
             q: vec![0.0; n],
             frames: Frames::new(chain),
-            ws: Workspace::new(n),
+            ws: MeasureScratch::new(n),
             plus: Measures::new(n),
             minus: Measures::new(n),
         }
@@ -260,7 +260,7 @@ pub fn calibration_errors(chain: &Chain, frames: &Frames) -> CliResult<JointErro
     let n = chain.dof();
     let model = Calibration::uniform(n, CALIBRATION_BOUND)?;
     let mut errors = JointErrors::zeros(n);
-    model.evaluate(frames, &mut FailureWorkspace::new(n), &mut errors)?;
+    model.evaluate(frames, &mut FailureScratch::new(n), &mut errors)?;
     Ok(errors)
 }
 
@@ -270,7 +270,7 @@ pub fn analytic_gradients(r: &BenchRobot) -> CliResult<Vec<f64>> {
     let frames = Frames::at(&r.chain, &r.q)?;
     let errors = calibration_errors(&r.chain, &frames)?;
     let mut out = Measures::new(n);
-    let mut ws = Workspace::new(n);
+    let mut ws = MeasureScratch::new(n);
     multi_object_gradients(&frames, &r.moments, &EuclideanDistance, &errors, &mut ws, &mut out)?;
     Ok(out.gradient)
 }
@@ -305,7 +305,7 @@ fn run_case(case: &'static str, r: &BenchRobot, plan: &Plan) -> CliResult<Outcom
     let links = LinkMoments::new(r.moments.clone())?;
     let mut frames = Frames::at(chain, q)?;
     let errors = calibration_errors(chain, &frames)?;
-    let mut ws = Workspace::new(n);
+    let mut ws = MeasureScratch::new(n);
     let mut out = Measures::new(n);
     let phi = &EuclideanDistance;
     // a calibration model's bounds do not change: the φ memo (opt-in) keeps φ(q̃) between
@@ -363,7 +363,7 @@ fn run_case(case: &'static str, r: &BenchRobot, plan: &Plan) -> CliResult<Outcom
                 Ok(m) => m,
                 Err(reason) => return Ok(Outcome::Skipped(reason.clone())),
             };
-            let mut fws = FailureWorkspace::new(n);
+            let mut fws = FailureScratch::new(n);
             let mut swing = JointErrors::zeros(n);
             timing::time(plan, || {
                 frames.update(chain, black_box(q))?;
@@ -390,7 +390,7 @@ fn run_case(case: &'static str, r: &BenchRobot, plan: &Plan) -> CliResult<Outcom
                 CostMeasure::AllLinks,
             )?;
             let task = Task::at(TaskKind::Pose, chain, q)?;
-            let mut gws = GpWorkspace::new(chain);
+            let mut gws = GpScratch::new(chain);
             let mut rate = vec![0.0; n];
             let xdot = Vector6::new(0.01, 0.0, 0.0, 0.0, 0.0, 0.0);
             let options = GpOptions::default();
@@ -666,7 +666,7 @@ mod tests {
             &panda.moments,
             &EuclideanDistance,
             &errors,
-            &mut Workspace::new(7),
+            &mut MeasureScratch::new(7),
             &mut out,
         )
         .unwrap();

@@ -7,10 +7,10 @@ use std::fmt::Write;
 use std::path::Path;
 use std::time::Instant;
 
-use faultline_measures::Workspace;
+use faultline_measures::MeasureScratch;
 
 /// The joint count from which ∇δ̂'s rows run in parallel.
-const PARALLEL_FROM: usize = Workspace::PARALLEL_FROM;
+const PARALLEL_FROM: usize = MeasureScratch::PARALLEL_FROM;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use plotters::prelude::*;
 use serde::Serialize;
@@ -178,7 +178,7 @@ pub fn compute(plan: &Plan, quick: bool, out: &Path, progress: bool) -> CliResul
         figure: out.display().to_string(),
         quick,
         machine: machine(),
-        gradient_threads: faultline_measures::Workspace::gradient_threads(),
+        gradient_threads: faultline_measures::MeasureScratch::gradient_threads(),
         load_average,
         seconds: 0.0,
     };

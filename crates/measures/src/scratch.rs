@@ -1,4 +1,4 @@
-//! The measures' reusable scratch memory ([`Workspace`], Pinocchio's `Data`) and their
+//! The measures' reusable scratch memory ([`MeasureScratch`], Pinocchio's `Data`) and their
 //! output ([`Measures`]): made once per chain, refilled in place, nothing allocated per call.
 
 use faultline_composite::check::{self, Input};
@@ -11,7 +11,7 @@ use crate::phi_memo::{PhiValues, Remembered};
 
 /// Reusable scratch memory for the measures of one chain: nothing allocates per call.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Workspace {
+pub struct MeasureScratch {
     /// The outboard quantities of the last gradient call, `outboard[i-1]` for joint i
     /// (world axes); a one-thread call on an all-revolute chain leaves it as it was (its
     /// rows read each joint's set straight from the pass), as do the values alone.
@@ -24,15 +24,15 @@ pub struct Workspace {
     pub(crate) phi: PhiValues,
 }
 
-impl Workspace {
+impl MeasureScratch {
     /// Scratch memory for an n-joint chain.
     ///
     /// ```
-    /// let ws = faultline_measures::Workspace::new(7);
+    /// let ws = faultline_measures::MeasureScratch::new(7);
     /// assert!(ws.check(7).is_ok() && ws.check(6).is_err());
     /// ```
     pub fn new(n: usize) -> Self {
-        Workspace {
+        MeasureScratch {
             outboard: vec![Outboard::ZERO; n],
             terms: JointTerms::new(n),
             axial: vec![AxialMoments::ZERO; n],
@@ -40,16 +40,16 @@ impl Workspace {
         }
     }
 
-    /// Checks that this workspace was made for an n-joint chain (Pinocchio's
+    /// Checks that this scratch was made for an n-joint chain (Pinocchio's
     /// `checkData`): every measure calls it at the door.
     pub fn check(&self, n: usize) -> Result<()> {
-        check::length(Input::Workspace, n, self.terms.n())?;
-        check::length(Input::Workspace, n, self.axial.len())?;
-        check::length(Input::Workspace, n, self.phi.value.len())?;
-        check::length(Input::Workspace, n, self.phi.derivative.len())?;
-        check::length(Input::Workspace, n, self.phi.input.len())?;
-        check::length(Input::Workspace, n, self.phi.seen.len())?;
-        Ok(check::length(Input::Workspace, n, self.outboard.len())?)
+        check::length(Input::Scratch, n, self.terms.n())?;
+        check::length(Input::Scratch, n, self.axial.len())?;
+        check::length(Input::Scratch, n, self.phi.value.len())?;
+        check::length(Input::Scratch, n, self.phi.derivative.len())?;
+        check::length(Input::Scratch, n, self.phi.input.len())?;
+        check::length(Input::Scratch, n, self.phi.seen.len())?;
+        Ok(check::length(Input::Scratch, n, self.outboard.len())?)
     }
 
     /// Opt-in memo: from now on, a call with this very `phi` (the same object) whose joint
@@ -60,8 +60,8 @@ impl Workspace {
     /// every call as before. Replaces a φ remembered earlier.
     ///
     /// ```
-    /// use faultline_measures::{PhiKind, Workspace};
-    /// let mut ws = Workspace::new(7);
+    /// use faultline_measures::{PhiKind, MeasureScratch};
+    /// let mut ws = MeasureScratch::new(7);
     /// ws.memoize(PhiKind::Euclidean.phi());
     /// ```
     pub fn memoize(&mut self, phi: &'static dyn Phi) {
@@ -74,7 +74,7 @@ impl Workspace {
     /// (chosen with `benches/peers`' `parallel-rows`, docs/performance.md).
     pub const PARALLEL_FROM: usize = 200;
 
-    /// Threads the gradient rows of a chain of [`Workspace::PARALLEL_FROM`] joints or more
+    /// Threads the gradient rows of a chain of [`MeasureScratch::PARALLEL_FROM`] joints or more
     /// run on: rayon's global pool (`RAYON_NUM_THREADS`, else one per core), 1 without the
     /// feature `parallel`.
     pub fn gradient_threads() -> usize {
