@@ -41,7 +41,7 @@ pub enum KinematicsError {
         key: String,
     },
     /// A D-H robot file states a `weighting`: that is an analysis choice, not a robot property.
-    #[error("{}: the robot file sets 'weighting', which robot files no longer hold: remove it and pass --weighting geometry|inertial on the command line instead", .path.display())]
+    #[error("{}: the robot file sets 'weighting', which robot files no longer hold: remove it and choose the weighting (geometry or inertial) where the measures are computed", .path.display())]
     WeightingInRobotFile {
         /// The file.
         path: PathBuf,
@@ -141,7 +141,7 @@ pub enum KinematicsError {
     },
     /// The chain from the base to the tip has no movable joint (only fixed joints, or the
     /// base is the tip): there is nothing a joint failure could move.
-    #[error("{}: the chain from link '{base}' to link '{tip}' has no movable joint (give --base/--tip of a chain with revolute, continuous or prismatic joints)", .path.display())]
+    #[error("{}: the chain from link '{base}' to link '{tip}' has no movable joint (choose a base and tip link of a chain with revolute, continuous or prismatic joints)", .path.display())]
     NoMovableJoints {
         /// The file.
         path: PathBuf,
