@@ -185,7 +185,7 @@ pub fn length(input: Input, expected: usize, got: usize) -> Result<()> {
 /// integers, which the compiler vectorises with no chain through the float unit. The fast
 /// path of a finiteness check over an n × n gradient, the first bad index then looked for
 /// only when there is one. (For n values a scan that stops at the first bad one costs no
-/// more: `callgrind.sh` counted +22 instructions on the Panda's δ̂ with it.)
+/// more than this.)
 ///
 /// ```
 /// use faultline_composite::check::all_finite;

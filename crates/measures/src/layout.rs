@@ -246,7 +246,7 @@ mod tests {
     use faultline_kinematics::{dh_chain, DhLink};
     use faultline_moments::Moments;
 
-    /// Regression (review of c899fe7): with positions from joint 1's axis point, the rows
+    /// Regression: with positions from joint 1's axis point, the rows
     /// near the far end of a long stretched arm — the smallest entries — differed from the
     /// factored form by 1.2·10⁻¹¹ of their own largest entry, 22× what FK's rounding alone
     /// moves them (the base turned). From the far end's axis point they stay within it.

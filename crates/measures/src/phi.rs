@@ -90,8 +90,7 @@ impl Phi for EuclideanDistance {
     }
     fn values(&self, q: &[f64], value: &mut [f64]) {
         // the same numbers as `value`; with every half angle small, a loop without
-        // branches that runs two joints per instruction (libm's `sin` per joint was ~38
-        // instructions with the call)
+        // branches that runs two joints per instruction instead of a libm call per joint
         if all_small(q) {
             for (v, qi) in value.iter_mut().zip(q) {
                 let s = small_sin(0.5 * qi);
