@@ -62,7 +62,7 @@ impl DhLink {
 /// use faultline_kinematics::{dh_chain, DhLink, Frames};
 /// let chain = dh_chain("two-link", &[DhLink::revolute(1.0, 0.0, 0.0), DhLink::revolute(1.0, 0.0, 0.0)]).unwrap();
 /// let f = Frames::at(&chain, &[0.0, std::f64::consts::FRAC_PI_2]).unwrap();
-/// assert!((f.tool_pose.translation.vector - nalgebra::Vector3::new(1.0, 1.0, 0.0)).norm() < 1e-12);
+/// assert!((f.tool_pose().translation.vector - nalgebra::Vector3::new(1.0, 1.0, 0.0)).norm() < 1e-12);
 /// ```
 pub fn dh_chain(name: &str, links: &[DhLink]) -> Result<Chain> {
     let joints = links.iter().enumerate().map(|(i, l)| l.joint(format!("joint{}", i + 1), None)).collect();

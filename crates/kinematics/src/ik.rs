@@ -91,7 +91,7 @@ fn check_request(target: &Isometry3<f64>, o: &IkOptions) -> Result<()> {
 /// ```
 /// use faultline_kinematics::{dh_chain, solve_ik, DhLink, Frames, IkOptions};
 /// let chain = dh_chain("planar", &[DhLink::revolute(1.0, 0.0, 0.0); 3]).unwrap();
-/// let goal = Frames::at(&chain, &[0.3, 0.4, -0.5]).unwrap().tool_pose;
+/// let goal = *Frames::at(&chain, &[0.3, 0.4, -0.5]).unwrap().tool_pose();
 /// let sol = solve_ik(&chain, &goal, &[0.1, 0.1, 0.1], &IkOptions::default()).unwrap();
 /// assert!(sol.position_residual < 1e-9);
 /// ```
