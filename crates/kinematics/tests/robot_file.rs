@@ -104,13 +104,15 @@ fn missing_field_and_unknown_field_are_errors() {
 }
 
 #[test]
-fn a_weighting_key_says_to_use_the_command_line() {
+fn a_weighting_key_says_where_to_choose_it() {
     let e = err(&GOOD.replace("name = \"two\"", "name = \"two\"\nweighting = \"inertial\""));
     assert!(
         matches!(&e, KinematicsError::WeightingInRobotFile { path } if path == Path::new("bad.toml")),
         "{e}"
     );
-    assert!(e.to_string().contains("--weighting"), "{e}");
+    // a library error names the value, not a command-line flag
+    assert!(e.to_string().contains("choose the weighting (geometry or inertial)"), "{e}");
+    assert!(!e.to_string().contains("--"), "{e}");
 }
 
 #[test]
