@@ -29,20 +29,21 @@ pub struct Frames {
 impl Frames {
     /// The arrays of `f`, forward kinematics at `q`.
     pub fn new(py: Python<'_>, q: Vec<f64>, f: &faultline_kinematics::Frames) -> PyResult<Frames> {
-        let n = f.axes.len();
-        let links = f.link_poses.len();
-        let poses: Vec<f64> = f.link_poses.iter().flat_map(homogeneous).collect();
+        let n = f.axes().len();
+        let links = f.link_poses().len();
+        let poses: Vec<f64> = f.link_poses().iter().flat_map(homogeneous).collect();
         let jac = f.tool_jacobian();
         let jac: Vec<f64> =
             (0..6).flat_map(|r| (0..n).map(move |c| (r, c))).map(|(r, c)| jac[(r, c)]).collect();
-        let points = f.axes.iter().flat_map(|a| [a.point.x, a.point.y, a.point.z]).collect();
-        let directions = f.axes.iter().flat_map(|a| [a.direction.x, a.direction.y, a.direction.z]).collect();
+        let points = f.axes().iter().flat_map(|a| [a.point.x, a.point.y, a.point.z]).collect();
+        let directions =
+            f.axes().iter().flat_map(|a| [a.direction.x, a.direction.y, a.direction.z]).collect();
         Ok(Frames {
             q: array1(py, q),
             axis_points: array2(py, points, n, 3)?,
             axis_directions: array2(py, directions, n, 3)?,
             link_poses: array3(py, poses, links, 4, 4)?,
-            tool_pose: array2(py, homogeneous(&f.tool_pose).to_vec(), 4, 4)?,
+            tool_pose: array2(py, homogeneous(f.tool_pose()).to_vec(), 4, 4)?,
             jacobian: array2(py, jac, 6, n)?,
         })
     }

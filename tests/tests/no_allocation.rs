@@ -7,7 +7,7 @@ use faultline_composite::JointErrors;
 use faultline_failures::parse_failure;
 use faultline_kinematics::{Frames, LoadOptions, Robot};
 use faultline_measures::{
-    multi_object_gradients, object_gradients, EuclideanDistance, Measures, PathLength, Workspace,
+    multi_object_gradients, EuclideanDistance, MeasureScratch, Measures, Object, PathLength,
 };
 use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use faultline_tests::panda_urdf;
@@ -31,9 +31,9 @@ fn control_loop_tick_does_not_allocate() {
     let mut frames = Frames::new(chain);
     let mut jac = Matrix6xX::zeros(n);
     // made by the free-swinging model, so that its scratch exists before the first tick
-    let mut fws = models[0].workspace();
+    let mut fws = models[0].new_scratch();
     let mut errors = JointErrors::zeros(n);
-    let mut ws = Workspace::new(n);
+    let mut ws = MeasureScratch::new(n);
     let mut out = Measures::new(n);
     let qs = [[0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785], [0.3, 0.2, -0.4, -1.9, 0.5, 2.0, -0.3]];
 
@@ -41,13 +41,20 @@ fn control_loop_tick_does_not_allocate() {
     let before = dhat::HeapStats::get();
     for q in &qs {
         frames.update(chain, q).unwrap();
-        let p = Point3::from(frames.tool_pose.translation.vector);
+        let p = Point3::from(frames.tool_pose().translation.vector);
         frames.jacobian_into(n, &p, &mut jac).unwrap();
         for model in &models {
             model.evaluate(&frames, &mut fws, &mut errors).unwrap();
             multi_object_gradients(&frames, &moments, &PathLength, &errors, &mut ws, &mut out).unwrap();
-            object_gradients(&frames, n, &moments[n], &EuclideanDistance, &errors, &mut ws, &mut out)
-                .unwrap();
+            multi_object_gradients(
+                &frames,
+                &Object { link: n, moments: &moments[n] },
+                &EuclideanDistance,
+                &errors,
+                &mut ws,
+                &mut out,
+            )
+            .unwrap();
         }
     }
     let after = dhat::HeapStats::get();

@@ -9,7 +9,7 @@ use std::time::Instant;
 use faultline_composite::{JointErrors, LinkMoments};
 use faultline_kinematics::rng::{random_chain, SeededRng};
 use faultline_kinematics::{Chain, Frames, LoadOptions, Robot};
-use faultline_measures::{multi_object_measures, Measures, Phi, Workspace};
+use faultline_measures::{multi_object_measures, MeasureScratch, Measures, Phi};
 use faultline_moments::{link_moments, MeshPolicy, Moments, Weighting};
 use nalgebra::{Matrix3, Vector3};
 
@@ -62,7 +62,7 @@ impl Faultline {
         let n = self.chain.dof();
         let frames = Frames::at(&self.chain, q)?;
         let errors = JointErrors::new(vec![error; n], vec![0.0; n * n])?;
-        let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+        let (mut ws, mut out) = (MeasureScratch::new(n), Measures::new(n));
         multi_object_measures(&frames, &self.moments, phi, &errors, &mut ws, &mut out)?;
         Ok(out.value)
     }

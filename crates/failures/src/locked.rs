@@ -6,8 +6,8 @@ use faultline_kinematics::Frames;
 
 use crate::error::Result;
 use crate::model::{check_inputs, FailureModel};
+use crate::scratch::FailureScratch;
 use crate::status::Status;
-use crate::workspace::Workspace;
 
 /// Some joints locked at fixed values: q̃_i = locked_i − q_i (rad or m, no wrapping) and
 /// ∂q̃_i/∂q_j = −δ_ij for a locked joint i; q̃_i = 0 and ∇q̃_i = 0 for a free one.
@@ -74,7 +74,7 @@ impl FailureModel for Locked {
         self.locked.len()
     }
 
-    fn evaluate(&self, frames: &Frames, ws: &mut Workspace, out: &mut JointErrors) -> Result<()> {
+    fn evaluate(&self, frames: &Frames, ws: &mut FailureScratch, out: &mut JointErrors) -> Result<()> {
         let n = self.dof();
         check_inputs(n, frames, ws, out)?;
         ws.reset();
@@ -82,7 +82,7 @@ impl FailureModel for Locked {
         for (i, locked) in self.locked.iter().enumerate() {
             match *locked {
                 Some(v) => {
-                    out.value[i] = v - frames.q[i];
+                    out.value[i] = v - frames.q()[i];
                     out.gradient[i * n + i] = -1.0;
                     ws.status[i] = Status::Locked;
                 }

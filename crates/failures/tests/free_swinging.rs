@@ -11,9 +11,9 @@ use common::{
     with_point_masses, Masses,
 };
 use faultline_composite::JointErrors;
-use faultline_composite::{Input, InputError, Quantity};
+use faultline_composite::{Input, InputError};
 use faultline_failures::{
-    FailureModel, FailuresError, FreeSwinging, Neutral, Status, Stop, Workspace, DEFAULT_TOLERANCE,
+    FailureModel, FailureScratch, FailuresError, FreeSwinging, Neutral, Status, Stop, DEFAULT_TOLERANCE,
 };
 use faultline_kinematics::strategies::run_counted;
 use faultline_kinematics::{dh_chain, DhLink, Frames, JointKind, Limits};
@@ -22,7 +22,7 @@ use faultline_moments::{link_moments, MeshPolicy, Weighting};
 use nalgebra::Vector3;
 use proptest::prelude::*;
 
-fn planar(q: &[f64]) -> (JointErrors, Workspace) {
+fn planar(q: &[f64]) -> (JointErrors, FailureScratch) {
     let robot = fixture("planar3.toml");
     evaluate(&robot.chain, q, &robot.gravity)
 }
@@ -330,7 +330,7 @@ fn values_and_only_agree_with_evaluate() {
     let model = FreeSwinging::from_robot(&robot).unwrap();
     let frames = Frames::at(&robot.chain, &[0.2, -0.7, 1.1]).unwrap();
     let (e, ws) = model.joint_errors(&frames).unwrap();
-    let mut ws2 = Workspace::new(3);
+    let mut ws2 = FailureScratch::new(3);
     let mut v = vec![0.0; 3];
     model.values(&frames, &mut ws2, &mut v).unwrap();
     assert_eq!(v, e.value);
@@ -350,27 +350,19 @@ fn values_and_only_agree_with_evaluate() {
 fn bad_input_is_a_typed_error() {
     let robot = fixture("planar3.toml");
     let model = FreeSwinging::from_robot(&robot).unwrap();
-    let mut frames = Frames::at(&robot.chain, &[0.1, 0.2, 0.3]).unwrap();
-    let mut ws = Workspace::new(3);
+    let frames = Frames::at(&robot.chain, &[0.1, 0.2, 0.3]).unwrap();
+    let mut ws = FailureScratch::new(3);
     let mut out = JointErrors::zeros(3);
 
-    frames.q[1] = f64::NAN;
-    let err = model.evaluate(&frames, &mut ws, &mut out).unwrap_err();
-    assert!(
-        matches!(
-            err,
-            FailuresError::Input(InputError::NonFinite { quantity: Quantity::JointValue, joint: 2, .. })
-        ),
-        "{err}"
-    );
-    frames.q[1] = 0.2;
+    // a NaN q cannot reach the model: no Frames holds one (their constructors refuse it)
+    assert!(Frames::at(&robot.chain, &[0.1, f64::NAN, 0.3]).is_err());
 
     let wrong = |e: &FailuresError, which: Input, want: usize, have: usize| {
         matches!(e, FailuresError::Input(InputError::WrongLength { input, expected, got })
             if *input == which && *expected == want && *got == have)
     };
-    let err = model.evaluate(&frames, &mut Workspace::new(2), &mut out).unwrap_err();
-    assert!(wrong(&err, Input::Workspace, 3, 2), "{err}");
+    let err = model.evaluate(&frames, &mut FailureScratch::new(2), &mut out).unwrap_err();
+    assert!(wrong(&err, Input::Scratch, 3, 2), "{err}");
     let err = model.evaluate(&frames, &mut ws, &mut JointErrors::zeros(4)).unwrap_err();
     assert!(wrong(&err, Input::JointErrors, 3, 4), "{err}");
     let other = dh_chain("two", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
@@ -501,7 +493,7 @@ fn delta_hat(
         return None;
     }
     let frames = Frames::at(chain, q).unwrap();
-    let mut mws = faultline_measures::Workspace::new(n);
+    let mut mws = faultline_measures::MeasureScratch::new(n);
     let mut out = Measures::new(n);
     multi_object_gradients(&frames, &moments, phi, &e, &mut mws, &mut out).unwrap();
     Some((out, ws.status))
@@ -539,7 +531,7 @@ fn check_delta_hat(
 
 /// Whether joint i (0-based) of a scene is well away from the neutral and upside-down
 /// cases, so that the pendulum simulation and finite differences are well conditioned.
-fn well_conditioned(e: &JointErrors, ws: &Workspace, g: &Vector3<f64>, i: usize) -> bool {
+fn well_conditioned(e: &JointErrors, ws: &FailureScratch, g: &Vector3<f64>, i: usize) -> bool {
     loads(ws)[i] > 0.05 * spread(ws, i) * g.norm() && e.value[i].abs() < PI - 0.05
 }
 
@@ -632,7 +624,7 @@ fn settled_centroid_points_down() {
             let mut qa = q.clone();
             qa[i] += e.value[i];
             let (_, after) = evaluate(&chain, &qa, &g);
-            let z = Frames::at(&chain, &qa).unwrap().axes[i].direction.into_inner();
+            let z = Frames::at(&chain, &qa).unwrap().axes()[i].direction.into_inner();
             let h = outboard(&after)[i].first_moment;
             let hp = h - z * h.dot(&z);
             let gp = g - z * g.dot(&z);
@@ -724,7 +716,7 @@ proptest! {
         let (all, ws_all) = evaluate(&chain, &q, &g);
         let model = FreeSwinging::from_chain(&chain, g).unwrap();
         let frames = Frames::at(&chain, &q).unwrap();
-        let (mut ws, mut row) = (Workspace::new(n), vec![f64::NAN; n]);
+        let (mut ws, mut row) = (FailureScratch::new(n), vec![f64::NAN; n]);
         let value = model.settle_one(&frames, &mut ws, i, &mut row).unwrap();
         prop_assert_eq!(value, all.value[i]);
         prop_assert_eq!(&row[..], all.gradient_row(i));

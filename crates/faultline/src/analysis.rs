@@ -3,11 +3,9 @@
 //! free-swinging joint comes to rest.
 
 use faultline_composite::JointErrors;
-use faultline_failures::{
-    joint_index, FreeSwinging, FreeSwingingScratch, Status, Workspace as FailureWorkspace,
-};
+use faultline_failures::{joint_index, FailureScratch, FreeSwinging, FreeSwingingScratch, Status};
 use faultline_kinematics::{Frames, Robot};
-use faultline_measures::{multi_object_gradients, object_gradients, Measures, Workspace};
+use faultline_measures::{multi_object_gradients, MeasureScratch, Measures, Object};
 use faultline_moments::Notice;
 
 use crate::cost::MeasureSpec;
@@ -27,7 +25,7 @@ pub struct FailureOutcome {
 fn evaluate(robot: &Robot, failure: &str, frames: &Frames) -> Result<FailureOutcome> {
     let n = robot.chain.dof();
     let model = faultline_failures::parse_failure(failure, robot)?;
-    let mut ws = FailureWorkspace::new(n);
+    let mut ws = FailureScratch::new(n);
     let mut errors = JointErrors::zeros(n);
     model.evaluate(frames, &mut ws, &mut errors)?;
     Ok(FailureOutcome { errors, statuses: ws.status })
@@ -58,7 +56,7 @@ pub fn measure(model: &Model, q: &[f64], spec: &MeasureSpec) -> Result<MeasureRe
     let link_objects = model.link_objects(spec.weighting, spec.mesh_policy)?;
     let frames = Frames::at(chain, q)?;
     let failure = evaluate(&model.robot, &spec.failure, &frames)?;
-    let mut ws = Workspace::new(n);
+    let mut ws = MeasureScratch::new(n);
     let mut out = Measures::new(n);
     let phi = spec.phi.phi();
     let moments = &link_objects.moments;
@@ -66,9 +64,14 @@ pub fn measure(model: &Model, q: &[f64], spec: &MeasureSpec) -> Result<MeasureRe
         faultline_redundancy::CostMeasure::AllLinks => {
             multi_object_gradients(&frames, moments, phi, &failure.errors, &mut ws, &mut out)?
         }
-        faultline_redundancy::CostMeasure::Object { link } => {
-            object_gradients(&frames, link, &moments[link], phi, &failure.errors, &mut ws, &mut out)?
-        }
+        faultline_redundancy::CostMeasure::Object { link } => multi_object_gradients(
+            &frames,
+            &Object { link, moments: &moments[link] },
+            phi,
+            &failure.errors,
+            &mut ws,
+            &mut out,
+        )?,
     }
     let notices = link_objects.notices_of(chain, spec.link).cloned().collect();
     Ok(MeasureReport { failure, measures: out, notices })
@@ -98,7 +101,7 @@ pub fn settle(robot: &Robot, q: &[f64], joint: usize) -> Result<Settled> {
     let index = joint_index(joint, n)?;
     let model = FreeSwinging::from_robot(robot)?.only(index)?;
     let frames = Frames::at(chain, q)?;
-    let mut ws = FailureWorkspace::new(n);
+    let mut ws = FailureScratch::new(n);
     let mut gradient = vec![0.0; n];
     let joint_error = model.settle_one(&frames, &mut ws, index, &mut gradient)?;
     let status = ws.status_of(index)?;

@@ -108,7 +108,7 @@ fn tasks_from_values() {
         "task 'hover': expected pose, position or plane"
     );
     let at = TaskSpec::at_start(TaskKind::Plane).task(chain, &Q).unwrap();
-    assert_eq!(at.target, Frames::at(chain, &Q).unwrap().tool_pose);
+    assert_eq!(at.target, *Frames::at(chain, &Q).unwrap().tool_pose());
     let plane =
         TaskSpec { kind: TaskKind::Plane, position: Some([1.0, 0.5, 0.0]), orientation: Orientation::Free };
     assert_eq!(plane.task(chain, &Q).unwrap().target.translation.vector.x, 1.0);

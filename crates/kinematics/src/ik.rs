@@ -92,7 +92,7 @@ fn check_request(target: &Isometry3<f64>, o: &IkOptions) -> Result<()> {
 /// ```
 /// use faultline_kinematics::{dh_chain, solve_ik, DhLink, Frames, IkOptions};
 /// let chain = dh_chain("planar", &[DhLink::revolute(1.0, 0.0, 0.0); 3]).unwrap();
-/// let goal = Frames::at(&chain, &[0.3, 0.4, -0.5]).unwrap().tool_pose;
+/// let goal = *Frames::at(&chain, &[0.3, 0.4, -0.5]).unwrap().tool_pose();
 /// let sol = solve_ik(&chain, &goal, &[0.1, 0.1, 0.1], &IkOptions::default()).unwrap();
 /// assert!(sol.position_residual < 1e-9);
 /// ```
@@ -114,7 +114,7 @@ pub fn solve_ik(
         if options.position_only { Vector6::new(1.0, 1.0, 1.0, 0.0, 0.0, 0.0) } else { Vector6::repeat(1.0) };
     let residual = |e: &Vector6<f64>| e.component_mul(&weights).norm_squared();
     frames.update(chain, &q)?;
-    let mut err = pose_error(&frames.tool_pose, target);
+    let mut err = pose_error(frames.tool_pose(), target);
     let mut cost = residual(&err);
     let mut lambda = options.damping;
     let mut iterations = 0;
@@ -126,7 +126,7 @@ pub fn solve_ik(
     };
     while !done(&err) && iterations < options.max_iterations {
         iterations += 1;
-        let p = frames.tool_pose.translation.vector.into();
+        let p = frames.tool_pose().translation.vector.into();
         frames.jacobian_into(n, &p, &mut jac)?;
         for r in 0..6 {
             jac.row_mut(r).scale_mut(weights[r]);
@@ -145,7 +145,7 @@ pub fn solve_ik(
         }
         chain.clamp_to_limits(&mut trial);
         frames.update(chain, &trial)?;
-        let trial_err = pose_error(&frames.tool_pose, target);
+        let trial_err = pose_error(frames.tool_pose(), target);
         let trial_cost = residual(&trial_err);
         if trial_cost < cost {
             q.copy_from_slice(&trial);

@@ -22,8 +22,8 @@ use faultline_composite::JointErrors;
 use faultline_kinematics::rng::{self, SeededRng};
 use faultline_kinematics::{dh_chain, load_dh_file, Chain, Frames, JointKind};
 use faultline_measures::{
-    multi_object_gradients, multi_object_measures, EuclideanDistance, Measures, Phi,
-    Result as MeasuresResult, Workspace,
+    multi_object_gradients, multi_object_measures, EuclideanDistance, MeasureScratch, Measures, Phi,
+    Result as MeasuresResult,
 };
 use faultline_moments::Moments;
 use nalgebra::{Matrix3, Vector3};
@@ -54,11 +54,17 @@ fn bench_case(c: &mut Criterion, label: &str, chain: &Chain, q: &[f64], moments:
     let n = chain.dof();
     let frames = Frames::at(chain, q).unwrap();
     let errors = JointErrors::new(vec![0.1; n], vec![0.0; n * n]).unwrap();
-    let mut ws = Workspace::new(n);
+    let mut ws = MeasureScratch::new(n);
     let mut out = Measures::new(n);
     let mut group = c.benchmark_group("measures");
-    type Pass =
-        fn(&Frames, &[Moments], &dyn Phi, &JointErrors, &mut Workspace, &mut Measures) -> MeasuresResult<()>;
+    type Pass = fn(
+        &Frames,
+        &[Moments],
+        &dyn Phi,
+        &JointErrors,
+        &mut MeasureScratch,
+        &mut Measures,
+    ) -> MeasuresResult<()>;
     let passes: [(&str, Pass); 2] =
         [("values", multi_object_measures), ("gradients", multi_object_gradients)];
     for (name, pass) in passes {
@@ -73,7 +79,7 @@ fn bench_case(c: &mut Criterion, label: &str, chain: &Chain, q: &[f64], moments:
     group.bench_with_input(BenchmarkId::new("frames", label), &n, |b, _| {
         b.iter(|| {
             frames2.update(chain, black_box(q)).unwrap();
-            black_box(frames2.tool_pose.translation.x)
+            black_box(frames2.tool_pose().translation.x)
         })
     });
     group.finish();

@@ -19,7 +19,7 @@ use nalgebra::{DMatrix, DVector, Matrix6xX};
 use crate::criterion::{checked_gradient, Criterion};
 use crate::error::{check_finite, RedundancyError, Result};
 use crate::linalg::{null_basis, null_dimension_by_gap, singular_values};
-use crate::optimum::{Optimum, Stop};
+use crate::optimum::{Optimum, StopReason};
 use crate::task::Task;
 
 /// The m task rows of J as a dense m × n matrix.
@@ -412,7 +412,7 @@ pub struct Polished {
     /// Gradient-projection steps plus the Newton steps kept.
     pub iterations: usize,
     /// Why it stopped (`Converged` when Newton's critical point was kept).
-    pub stop: Stop,
+    pub stop: StopReason,
     /// ‖(I − J⁺J)∇f‖ at q.
     pub projected_gradient_norm: f64,
     /// `solved`, another [`NewtonOutcome::as_str`], or `skipped` (the optimum sat at a joint
@@ -440,7 +440,7 @@ pub fn polish_extended(
         projected_gradient_norm: opt.projected_gradient_norm,
         outcome: "skipped",
     };
-    if !opt.active_limits.is_empty() || opt.stop == Stop::Singular {
+    if !opt.active_limits.is_empty() || opt.stop == StopReason::Singular {
         return Ok(out);
     }
     let frames = Frames::at(chain, &opt.q)?;
@@ -463,7 +463,7 @@ pub fn polish_extended(
             out.q = trial;
             out.value = f;
             out.iterations += iterations;
-            out.stop = Stop::Converged;
+            out.stop = StopReason::Converged;
         }
     }
     Ok(out)

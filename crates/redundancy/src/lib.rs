@@ -11,7 +11,7 @@
 //!   cofactor null vectors, the singular-value gap.
 //! - [`projection`]: Newton re-projection onto the task inside the joint limits.
 //! - [`optimum`]: what an optimisation at a fixed task seeks and ends with — [`Direction`],
-//!   [`Stop`], [`Optimum`] — read by gradient projection, the extended-Jacobian polish and
+//!   [`StopReason`], [`Optimum`] — read by gradient projection, the extended-Jacobian polish and
 //!   path tracking.
 //! - [`gradient_projection`]: Liégeois's q̇ = J⁺ẋ + (I − J⁺J)(∓k∇f) and configuration
 //!   optimisation at a fixed task (saturation at the limits, line search, Newton polish).
@@ -58,8 +58,8 @@ pub use extended::{
 };
 pub use failure_cost::{CostMeasure, FailureCost};
 pub use gradient_projection::{
-    gradient_projection_rate, optimize, optimize_with, Direction, GpOptions, GpWorkspace, OptimizerScratch,
-    Optimum, Stop,
+    gradient_projection_rate, optimize, optimize_with, Direction, GpOptions, GpScratch, OptimizerScratch,
+    Optimum, StopReason,
 };
 pub use linalg::DampingSchedule;
 pub use path::{track, TrackMethod, TrackOptions, TrackStop, Trajectory};

@@ -1,5 +1,5 @@
 //! What an optimisation at a fixed task seeks and ends with: the [`Direction`] (best or
-//! worst case), the [`Stop`] reason and the [`Optimum`]. Gradient projection produces an
+//! worst case), the [`StopReason`] reason and the [`Optimum`]. Gradient projection produces an
 //! optimum; the extended-Jacobian polish and path tracking read one, so these types sit
 //! below both.
 
@@ -32,7 +32,7 @@ impl Direction {
 
 /// Why an optimisation stopped.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Stop {
+pub enum StopReason {
     /// The projected gradient fell below tolerance with no joint at a limit.
     Converged,
     /// The projected gradient of the free joints fell below tolerance with at least one
@@ -46,15 +46,15 @@ pub enum Stop {
     Stalled,
 }
 
-impl Stop {
+impl StopReason {
     /// The kebab-case name used in output (`converged`, `joint-limit`, …).
     pub fn as_str(self) -> &'static str {
         match self {
-            Stop::Converged => "converged",
-            Stop::JointLimit => "joint-limit",
-            Stop::Singular => "singular",
-            Stop::MaxIterations => "max-iterations",
-            Stop::Stalled => "stalled",
+            StopReason::Converged => "converged",
+            StopReason::JointLimit => "joint-limit",
+            StopReason::Singular => "singular",
+            StopReason::MaxIterations => "max-iterations",
+            StopReason::Stalled => "stalled",
         }
     }
 }
@@ -81,7 +81,7 @@ pub struct Optimum {
     /// Reduced-Newton polish steps accepted after them (0 without [`GpOptions::newton_polish`](crate::GpOptions::newton_polish)).
     pub polish_steps: usize,
     /// Why it stopped (after the polish, if any: `Converged` when the polish met the tolerance).
-    pub stop: Stop,
+    pub stop: StopReason,
     /// Joints (1..n) saturated at a limit at the end.
     pub active_limits: Vec<usize>,
 }

@@ -12,11 +12,11 @@
 use std::hint::black_box;
 
 use faultline_composite::{JointErrors, LocalChain};
-use faultline_failures::{FailureModel, FreeSwinging, Workspace as FailureWorkspace};
+use faultline_failures::{FailureModel, FailureScratch, FreeSwinging};
 use faultline_kinematics::{Frames, LoadOptions, Robot};
 use faultline_measures::{
-    multi_object_gradients, multi_object_measures, multi_object_measures_at, EuclideanDistance, Measures,
-    PathLength, Workspace,
+    multi_object_gradients, multi_object_measures, multi_object_measures_from_q, EuclideanDistance,
+    MeasureScratch, Measures, PathLength,
 };
 use faultline_peers::{configurations, panda_urdf, Faultline, LongChain, BASE, TIP};
 use nalgebra::{Matrix6xX, Point3};
@@ -57,22 +57,22 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut frames = Frames::new(chain);
     let mut jac = Matrix6xX::zeros(n);
     let calibration = JointErrors::new(vec![0.1; n], vec![0.0; n * n])?;
-    let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+    let (mut ws, mut out) = (MeasureScratch::new(n), Measures::new(n));
     let local = LocalChain::new(chain);
-    let (mut fws, mut swing) = (FailureWorkspace::new(n), JointErrors::zeros(n));
+    let (mut fws, mut swing) = (FailureScratch::new(n), JointErrors::zeros(n));
     for k in 0..calls {
         let (q, given) = (black_box(&qs[k % qs.len()]), black_box(&all[k % all.len()]));
         match case {
             "fk" => frames.update(chain, q)?,
             "fk_jacobian" => {
                 frames.update(chain, q)?;
-                let p = Point3::from(frames.tool_pose.translation.vector);
+                let p = Point3::from(frames.tool_pose().translation.vector);
                 frames.jacobian_into(n, &p, &mut jac)?;
             }
             "delta_values" => {
                 multi_object_measures(given, &fl.links, &EuclideanDistance, &calibration, &mut ws, &mut out)?
             }
-            "delta_values_at" => multi_object_measures_at(
+            "delta_values_at" => multi_object_measures_from_q(
                 &local,
                 q,
                 &fl.links,
@@ -102,7 +102,7 @@ fn long_chain(case: &str, n: usize, calls: usize) -> Result<(), Box<dyn std::err
     let all: Vec<Frames> =
         long.configurations.iter().map(|q| Frames::at(&long.chain, q)).collect::<Result<_, _>>()?;
     let calibration = JointErrors::new(vec![0.1; n], vec![0.0; n * n])?;
-    let (mut ws, mut out) = (Workspace::new(n), Measures::new(n));
+    let (mut ws, mut out) = (MeasureScratch::new(n), Measures::new(n));
     let local = LocalChain::new(&long.chain);
     for k in 0..calls {
         let (q, given) = (black_box(&long.configurations[k % all.len()]), black_box(&all[k % all.len()]));
@@ -110,7 +110,7 @@ fn long_chain(case: &str, n: usize, calls: usize) -> Result<(), Box<dyn std::err
         if case.starts_with("delta_gradients") {
             multi_object_gradients(given, links, phi, &calibration, &mut ws, &mut out)?;
         } else if case.starts_with("delta_values_at") {
-            multi_object_measures_at(&local, q, links, phi, &calibration, &mut ws, &mut out)?;
+            multi_object_measures_from_q(&local, q, links, phi, &calibration, &mut ws, &mut out)?;
         } else {
             multi_object_measures(given, links, phi, &calibration, &mut ws, &mut out)?;
         }

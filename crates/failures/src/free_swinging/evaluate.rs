@@ -3,7 +3,7 @@
 //! alone ([`FreeSwinging::settle_one`]).
 
 use faultline_composite::check::{self, Input};
-use faultline_composite::{outboard_mass_moments_of, JointErrors, OutboardMass};
+use faultline_composite::{outboard_mass_moments, JointErrors, OutboardMass};
 use faultline_kinematics::vector::vectorized;
 use faultline_kinematics::Frames;
 
@@ -12,13 +12,13 @@ use super::scratch::FreeSwingingScratch;
 use super::swing::JointInputs;
 use crate::error::{FailuresError, Result};
 use crate::model::{check_frames, check_joint_errors, FailureModel};
+use crate::scratch::FailureScratch;
 use crate::status::Status;
-use crate::workspace::Workspace;
 
 impl FreeSwinging {
     /// Only the values q̃_i (rad or m) for every joint, in O(n), into `value` (n
     /// entries), with each joint's status in `ws` and gravity load in its [`FreeSwingingScratch`]; no gradient.
-    pub fn values(&self, frames: &Frames, ws: &mut Workspace, value: &mut [f64]) -> Result<()> {
+    pub fn values(&self, frames: &Frames, ws: &mut FailureScratch, value: &mut [f64]) -> Result<()> {
         let n = self.dof();
         let (status, scratch) = self.prepare(frames, ws)?;
         check::length(Input::JointErrors, n, value.len())?;
@@ -37,7 +37,7 @@ impl FreeSwinging {
     /// n × n gradient (a `settle` of one joint on a long chain).
     ///
     /// ```
-    /// use faultline_failures::{FailureModel, FreeSwinging, Workspace};
+    /// use faultline_failures::{FailureModel, FreeSwinging, FailureScratch};
     /// use faultline_kinematics::{dh_chain, DhLink, Frames};
     /// use faultline_moments::Moments;
     /// use nalgebra::{Matrix3, Vector3};
@@ -45,7 +45,7 @@ impl FreeSwinging {
     /// let bob = Moments::from_inertial(1.0, Vector3::new(-0.5, 0.0, 0.0), Matrix3::zeros());
     /// let model = FreeSwinging::new(&chain, vec![Moments::default(), bob], Vector3::new(0.0, -9.81, 0.0)).unwrap();
     /// let frames = Frames::at(&chain, &[0.0]).unwrap();
-    /// let (mut ws, mut row) = (Workspace::new(1), vec![0.0]);
+    /// let (mut ws, mut row) = (FailureScratch::new(1), vec![0.0]);
     /// let value = model.settle_one(&frames, &mut ws, 0, &mut row).unwrap();
     /// let (all, _) = model.joint_errors(&frames).unwrap();
     /// assert_eq!((value, row[0]), (all.value[0], all.gradient[0]));
@@ -53,7 +53,7 @@ impl FreeSwinging {
     pub fn settle_one(
         &self,
         frames: &Frames,
-        ws: &mut Workspace,
+        ws: &mut FailureScratch,
         index: usize,
         row: &mut [f64],
     ) -> Result<f64> {
@@ -81,7 +81,7 @@ impl FreeSwinging {
     fn prepare<'w>(
         &self,
         frames: &Frames,
-        ws: &'w mut Workspace,
+        ws: &'w mut FailureScratch,
     ) -> Result<(&'w mut [Status], &'w mut FreeSwingingScratch)> {
         let n = self.dof();
         check_frames(n, frames, ws)?;
@@ -89,7 +89,7 @@ impl FreeSwinging {
         let (status, scratch) = ws.parts(|| FreeSwingingScratch::new(n));
         scratch.gravity_load.fill(0.0);
         // the moments were checked once, by `new` (every constructor's way in)
-        outboard_mass_moments_of(frames, |k| self.moments.get(k), &mut scratch.outboard)?;
+        outboard_mass_moments(frames, &self.moments, &mut scratch.outboard)?;
         Ok((status, scratch))
     }
 
@@ -100,9 +100,9 @@ impl FreeSwinging {
             self.failed[i],
             self.limits[i],
             &outboard[i],
-            &frames.axes[i],
-            frames.q[i],
-            frames.kinds[i],
+            &frames.axes()[i],
+            frames.q()[i],
+            frames.kinds()[i],
         )
     }
 }
@@ -116,12 +116,12 @@ impl FailureModel for FreeSwinging {
         self.failed.len()
     }
 
-    fn workspace(&self) -> Workspace {
+    fn new_scratch(&self) -> FailureScratch {
         let n = self.dof();
-        Workspace::with_scratch(n, FreeSwingingScratch::new(n))
+        FailureScratch::with_model_scratch(n, FreeSwingingScratch::new(n))
     }
 
-    fn evaluate(&self, frames: &Frames, ws: &mut Workspace, out: &mut JointErrors) -> Result<()> {
+    fn evaluate(&self, frames: &Frames, ws: &mut FailureScratch, out: &mut JointErrors) -> Result<()> {
         let n = self.dof();
         let (status, scratch) = self.prepare(frames, ws)?; // checks the frames and the workspace
         check_joint_errors(n, out)?;

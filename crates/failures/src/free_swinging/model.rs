@@ -2,6 +2,7 @@
 //! joints and the neutral tolerance, with the constructors that check them.
 
 use faultline_composite::check::{self, Input};
+use faultline_composite::LinkMoments;
 use faultline_kinematics::{Chain, Limits, Robot};
 use faultline_moments::{link_moments, MeshPolicy, Moments, Weighting};
 use nalgebra::Vector3;
@@ -15,7 +16,7 @@ pub const DEFAULT_TOLERANCE: f64 = 1e-9;
 /// limits and gravity (world axes), and which joints it fails.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FreeSwinging {
-    pub(super) moments: Vec<Moments>,
+    pub(super) moments: LinkMoments,
     pub(super) limits: Vec<Option<Limits>>,
     pub(super) gravity: Vector3<f64>,
     /// ĝ = g/|g| (zero when g is), computed without squaring g: the rest angle, the neutral
@@ -64,7 +65,7 @@ impl FreeSwinging {
             return Err(bad_gravity);
         }
         Ok(FreeSwinging {
-            moments,
+            moments: LinkMoments::new(moments)?,
             limits: chain.joints.iter().map(|j| j.limits).collect(),
             gravity,
             gravity_unit,
@@ -154,7 +155,7 @@ impl FreeSwinging {
 
     /// The physical moments of frames 0..=n, link k's at `[k]` in link frame k (kg, kg·m, kg·m²).
     pub fn moments(&self) -> &[Moments] {
-        &self.moments
+        self.moments.as_slice()
     }
 
     /// The indices (0..n, joint index+1) of the joints this model fails, ascending.

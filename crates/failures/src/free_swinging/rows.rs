@@ -30,7 +30,7 @@ impl FreeSwinging {
         (s, k): (f64, f64),
     ) -> (Vector3<f64>, Vector3<f64>) {
         let g = self.gravity_unit;
-        let z: Vector3<f64> = frames.axes[i].direction.into_inner();
+        let z: Vector3<f64> = frames.axes()[i].direction.into_inner();
         let h = outboard[i].first_moment;
         let inv_r2 = 1.0 / (s * s + k * k);
         let before = (z.cross(&h) * k - (h - z * h.dot(&z)) * s) * inv_r2;
@@ -52,7 +52,7 @@ impl FreeSwinging {
     ) {
         let g = self.gravity_unit;
         let (before, after) = self.settled_row_vectors(frames, outboard, i, (s, k));
-        let joints = frames.axes.iter().zip(&frames.kinds).zip(outboard);
+        let joints = frames.axes().iter().zip(frames.kinds()).zip(outboard);
         for (j, (d, ((axis, kind), ob))) in row.iter_mut().zip(joints).enumerate() {
             let zj: Vector3<f64> = axis.direction.into_inner();
             *d = if j < i {
@@ -156,18 +156,16 @@ impl FreeSwinging {
         let columns = n >= SETTLED_COLUMNS_FROM;
         if columns {
             let g = self.gravity_unit;
-            let joints = frames.axes.iter().zip(&frames.kinds).zip(&scratch.outboard).enumerate();
+            let joints = frames.axes().iter().zip(frames.kinds()).zip(&scratch.outboard).enumerate();
             for (j, ((axis, kind), ob)) in joints {
                 let z = axis.direction.into_inner();
                 scratch.settled.set(j, turns_g(&g, &z, *kind), moves_h(&z, *kind, ob));
             }
         }
         // every per-joint input and output zipped (lengths checked above): no bounds checks
-        let inputs = self
-            .failed
-            .iter()
-            .zip(&self.limits)
-            .zip(scratch.outboard.iter().zip(frames.axes.iter().zip(frames.q.iter().zip(&frames.kinds))));
+        let inputs = self.failed.iter().zip(&self.limits).zip(
+            scratch.outboard.iter().zip(frames.axes().iter().zip(frames.q().iter().zip(frames.kinds()))),
+        );
         let outputs = out
             .value
             .iter_mut()

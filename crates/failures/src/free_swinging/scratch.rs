@@ -1,11 +1,11 @@
-//! The free-swinging model's own scratch, kept in a [`Workspace`]'s model slot between
+//! The free-swinging model's own scratch, kept in a [`FailureScratch`]'s model slot between
 //! calls: the outboard sums of the last configuration, each joint's gravity load, and the
 //! settled-row columns of long chains.
 
 use faultline_composite::OutboardMass;
 use nalgebra::Vector3;
 
-use crate::workspace::{ModelScratch, Workspace};
+use crate::scratch::{FailureScratch, ModelScratch};
 
 /// Every joint's part of the settled rows (`turns_g`, `moves_h` in `rows`) at the last
 /// evaluation of a chain long enough to use them (left as they were below that), as six columns (x, y,
@@ -37,7 +37,7 @@ impl SettledColumns {
 }
 
 /// The free-swinging model's scratch for one n-joint chain ([`crate::FailureModel::workspace`]
-/// makes it; [`Workspace::scratch`] reads it after an evaluation).
+/// makes it; [`FailureScratch::scratch`] reads it after an evaluation).
 #[derive(Debug, Clone, PartialEq)]
 pub struct FreeSwingingScratch {
     /// Outboard mass, first moment and polar moment of the physical moments, `outboard[i-1]`
@@ -63,8 +63,8 @@ impl FreeSwingingScratch {
     }
 
     /// The free-swinging scratch in `ws`, if a free-swinging model has evaluated with it.
-    pub fn of(ws: &Workspace) -> Option<&Self> {
-        ws.scratch::<Self>()
+    pub fn of(ws: &FailureScratch) -> Option<&Self> {
+        ws.model_scratch::<Self>()
     }
 }
 

@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 
 use faultline_composite::JointErrors;
-use faultline_failures::{FailureModel, FreeSwinging, FreeSwingingScratch, Status, Workspace};
+use faultline_failures::{FailureModel, FailureScratch, FreeSwinging, FreeSwingingScratch, Status};
 use faultline_kinematics::{Chain, Frames, Inertial, JointKind, Limits, LoadOptions, Robot};
 use nalgebra::{Isometry3, Matrix3, Point3, UnitQuaternion, Vector3};
 use proptest::prelude::*;
@@ -71,7 +71,7 @@ pub fn scene(min: usize, max: usize) -> impl Strategy<Value = (Chain, Vec<f64>, 
 }
 
 /// Every model output at q for the chain's own inertials and `gravity`.
-pub fn evaluate(chain: &Chain, q: &[f64], gravity: &Vector3<f64>) -> (JointErrors, Workspace) {
+pub fn evaluate(chain: &Chain, q: &[f64], gravity: &Vector3<f64>) -> (JointErrors, FailureScratch) {
     let model = FreeSwinging::from_chain(chain, *gravity).expect("model");
     let frames = Frames::at(chain, q).expect("frames");
     model.joint_errors(&frames).expect("evaluate")
@@ -109,7 +109,7 @@ pub fn cases(default: u32) -> u32 {
 
 /// The outboard links' "spread" about joint i's axis point, √(U·½ tr I*) (kg·m): the
 /// largest |h*| their masses could give; the neutral test's scale.
-pub fn spread(ws: &Workspace, i: usize) -> f64 {
+pub fn spread(ws: &FailureScratch, i: usize) -> f64 {
     let ob = &outboard(ws)[i];
     (ob.mass * ob.polar).max(0.0).sqrt()
 }
@@ -119,7 +119,7 @@ pub fn outboard_points(chain: &Chain, frames: &Frames, i: usize) -> Vec<(f64, Po
     let mut out = Vec::new();
     for k in (i + 1)..=chain.dof() {
         for (pose, inertial) in &chain.bodies[k].inertials {
-            let x = frames.link_poses[k] * (pose * Point3::from(inertial.com));
+            let x = frames.link_poses()[k] * (pose * Point3::from(inertial.com));
             out.push((inertial.mass, x));
         }
     }
@@ -144,7 +144,7 @@ pub struct Simulated {
 /// limit. Returns `None` when the points give no torque (neutral).
 pub fn simulate_revolute(chain: &Chain, q: &[f64], gravity: &Vector3<f64>, i: usize) -> Option<Simulated> {
     let frames = Frames::at(chain, q).expect("frames");
-    let ax = frames.axes[i];
+    let ax = frames.axes()[i];
     let z = ax.direction;
     let points: Vec<(f64, Vector3<f64>)> =
         outboard_points(chain, &frames, i).into_iter().map(|(m, x)| (m, x - ax.point)).collect();
@@ -204,11 +204,11 @@ pub fn settled(s: Status) -> bool {
 }
 
 /// The gravity loads a free-swinging evaluation left in `ws` (its model scratch).
-pub fn loads(ws: &Workspace) -> &[f64] {
+pub fn loads(ws: &FailureScratch) -> &[f64] {
     &FreeSwingingScratch::of(ws).expect("a free-swinging model evaluated with this workspace").gravity_load
 }
 
 /// The outboard sums a free-swinging evaluation left in `ws` (its model scratch).
-pub fn outboard(ws: &Workspace) -> &[faultline_composite::OutboardMass] {
+pub fn outboard(ws: &FailureScratch) -> &[faultline_composite::OutboardMass] {
     &FreeSwingingScratch::of(ws).expect("a free-swinging model evaluated with this workspace").outboard
 }

@@ -5,7 +5,7 @@
 use faultline_kinematics::Chain;
 
 use super::options::GpOptions;
-use super::saturation::{evaluate, GpWorkspace, Point};
+use super::saturation::{evaluate, GpScratch, Point};
 use crate::criterion::Criterion;
 use crate::error::Result;
 use crate::projection::{limit_ratio, project_onto_task, step_within_limits, ProjectionOptions};
@@ -53,7 +53,7 @@ pub(super) fn line_search(
     criterion: &dyn Criterion,
     options: &GpOptions,
     popt: &ProjectionOptions,
-    ws: &mut GpWorkspace,
+    ws: &mut GpScratch,
     q: &[f64],
     d: &[f64],
     trial: &mut [f64],

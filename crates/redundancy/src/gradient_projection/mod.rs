@@ -9,10 +9,10 @@
 //! iterate ever leaves the limits and nothing is clamped after the fact.
 //!
 //! The parts: [`options`] ([`GpOptions`]); [`saturation`], the saturated projected
-//! gradient and the joint rate with their scratch ([`GpWorkspace`]); `line_search`, the
+//! gradient and the joint rate with their scratch ([`GpScratch`]); `line_search`, the
 //! step length of one iteration; `polish`, the optional reduced-Newton refinement; and
 //! [`optimize`](fn@optimize), the iterations and their stop reasons. What an optimisation
-//! ends with ([`Direction`], [`Stop`], [`Optimum`]) lives in [`crate::optimum`], which the
+//! ends with ([`Direction`], [`StopReason`], [`Optimum`]) lives in [`crate::optimum`], which the
 //! extended-Jacobian polish and path tracking read as well.
 
 mod line_search;
@@ -21,7 +21,7 @@ pub mod options;
 mod polish;
 pub mod saturation;
 
-pub use crate::optimum::{Direction, Optimum, Stop};
+pub use crate::optimum::{Direction, Optimum, StopReason};
 pub use optimize::{check_start, optimize, optimize_with};
 pub use options::GpOptions;
-pub use saturation::{gradient_projection_rate, saturated_projection, GpWorkspace, OptimizerScratch};
+pub use saturation::{gradient_projection_rate, saturated_projection, GpScratch, OptimizerScratch};

@@ -7,10 +7,10 @@ use faultline_kinematics::Chain;
 use super::line_search::{barzilai_borwein, line_search};
 use super::options::GpOptions;
 use super::polish::newton_polish;
-use super::saturation::{evaluate, GpWorkspace, OptimizerScratch, Point};
+use super::saturation::{evaluate, GpScratch, OptimizerScratch, Point};
 use crate::criterion::Criterion;
 use crate::error::{check_finite, RedundancyError, Result};
-use crate::optimum::{Optimum, Stop};
+use crate::optimum::{Optimum, StopReason};
 use crate::projection::{project_onto_task, ProjectionOptions};
 use crate::task::Task;
 
@@ -48,7 +48,7 @@ pub fn optimize(
 ) -> Result<Optimum> {
     options.check()?;
     check_start(chain, task, start)?;
-    let mut ws = GpWorkspace::new(chain);
+    let mut ws = GpScratch::new(chain);
     optimize_with(chain, task, criterion, start, options, &mut ws)
 }
 
@@ -59,7 +59,7 @@ pub fn optimize_with(
     criterion: &dyn Criterion,
     start: &[f64],
     options: &GpOptions,
-    ws: &mut GpWorkspace,
+    ws: &mut GpScratch,
 ) -> Result<Optimum> {
     let sign = options.direction.sign();
     let popt = ProjectionOptions {
@@ -105,7 +105,7 @@ fn iterate(
     criterion: &dyn Criterion,
     options: &GpOptions,
     popt: &ProjectionOptions,
-    ws: &mut GpWorkspace,
+    ws: &mut GpScratch,
     scratch: &mut OptimizerScratch,
     mut q: Vec<f64>,
     mut cur: Point,
@@ -126,14 +126,14 @@ fn iterate(
     let singular_tolerance = options.singular_tolerance * chain.length_scale().min(1.0);
     let stop = loop {
         if sigma_min < singular_tolerance {
-            break Stop::Singular;
+            break StopReason::Singular;
         }
         let tol = absolute_tolerance.max(options.relative_gradient_tolerance * cur.gnorm);
         if cur.pnorm <= tol {
-            break if ws.frozen.iter().any(|&f| f) { Stop::JointLimit } else { Stop::Converged };
+            break if ws.frozen.iter().any(|&f| f) { StopReason::JointLimit } else { StopReason::Converged };
         }
         if iterations >= options.max_iterations {
-            break Stop::MaxIterations;
+            break StopReason::MaxIterations;
         }
         iterations += 1;
         for i in 0..n {
@@ -171,20 +171,20 @@ fn iterate(
             None => {
                 ws.frames.update(chain, &q)?;
                 cur = evaluate(chain, task, criterion, &q, sign, ws)?.0;
-                break Stop::Stalled;
+                break StopReason::Stalled;
             }
         }
     };
     let mut stop = stop;
     let mut polish_steps = 0;
-    if options.newton_polish > 0 && !ws.frozen.iter().any(|&f| f) && stop != Stop::Singular {
+    if options.newton_polish > 0 && !ws.frozen.iter().any(|&f| f) && stop != StopReason::Singular {
         let (f, pnorm, steps) = newton_polish(chain, task, criterion, options, popt, ws, &mut q, cur.f)?;
         polish_steps = steps;
         cur.f = f;
         cur.pnorm = pnorm;
         let tol = absolute_tolerance.max(options.relative_gradient_tolerance * cur.gnorm);
         if pnorm <= tol {
-            stop = Stop::Converged;
+            stop = StopReason::Converged;
         }
     }
     ws.frames.update(chain, &q)?;

@@ -4,7 +4,7 @@ use faultline_kinematics::Chain;
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
 use super::options::GpOptions;
-use super::saturation::GpWorkspace;
+use super::saturation::GpScratch;
 use crate::criterion::{checked_gradient, Criterion};
 use crate::error::Result;
 use crate::extended::task_rows;
@@ -25,7 +25,7 @@ pub(super) fn newton_polish(
     criterion: &dyn Criterion,
     options: &GpOptions,
     popt: &ProjectionOptions,
-    ws: &mut GpWorkspace,
+    ws: &mut GpScratch,
     q: &mut Vec<f64>,
     f_start: f64,
 ) -> Result<(f64, f64, usize)> {

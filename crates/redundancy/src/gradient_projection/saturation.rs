@@ -13,7 +13,7 @@ use crate::task::Task;
 
 /// Per-configuration scratch of gradient projection for one chain (no allocation per step).
 #[derive(Debug, Clone)]
-pub struct GpWorkspace {
+pub struct GpScratch {
     /// Frames at the current configuration.
     pub frames: Frames,
     /// Task Jacobian, 6 × n masked.
@@ -54,11 +54,11 @@ pub struct OptimizerScratch {
     pub frozen: Vec<bool>,
 }
 
-impl GpWorkspace {
+impl GpScratch {
     /// Buffers for `chain`.
     pub fn new(chain: &Chain) -> Self {
         let n = chain.dof();
-        GpWorkspace {
+        GpScratch {
             frames: Frames::new(chain),
             jac: Matrix6xX::zeros(n),
             jac_free: Matrix6xX::zeros(n),
@@ -96,7 +96,7 @@ pub fn saturated_projection(
     q: &[f64],
     mask: &Vector6<f64>,
     sign: f64,
-    ws: &mut GpWorkspace,
+    ws: &mut GpScratch,
 ) -> f64 {
     let n = q.len();
     ws.frozen.iter_mut().for_each(|f| *f = false);
@@ -141,7 +141,7 @@ pub fn gradient_projection_rate(
     xdot: &Vector6<f64>,
     k: f64,
     options: &GpOptions,
-    ws: &mut GpWorkspace,
+    ws: &mut GpScratch,
     rate: &mut [f64],
 ) -> Result<f64> {
     let mask = task.kind.mask();
@@ -177,7 +177,7 @@ pub(super) fn evaluate(
     criterion: &dyn Criterion,
     q: &[f64],
     sign: f64,
-    ws: &mut GpWorkspace,
+    ws: &mut GpScratch,
 ) -> Result<(Point, f64)> {
     task.jacobian_into(&ws.frames, &mut ws.jac)?;
     let f = checked_gradient(criterion, &ws.frames, q, &mut ws.grad)?;

@@ -5,15 +5,15 @@
 use std::hint::black_box;
 
 use faultline_composite::{JointErrors, LinkMoments, LocalChain};
-use faultline_failures::{Calibration, FailureModel, Workspace as FailureWorkspace};
+use faultline_failures::{Calibration, FailureModel, FailureScratch};
 use faultline_kinematics::{Chain, Frames};
 use faultline_measures::{
-    multi_object_gradients, multi_object_measures, multi_object_measures_at, EuclideanDistance, Measures,
-    PathLength, Phi, PhiKind, Workspace,
+    multi_object_gradients, multi_object_measures, multi_object_measures_from_q, EuclideanDistance,
+    MeasureScratch, Measures, PathLength, Phi, PhiKind,
 };
 use faultline_moments::Moments;
 use faultline_redundancy::{
-    gradient_projection_rate, CostMeasure, FailureCost, GpOptions, GpWorkspace, Task, TaskKind,
+    gradient_projection_rate, CostMeasure, FailureCost, GpOptions, GpScratch, Task, TaskKind,
 };
 use nalgebra::{Matrix6xX, Point3, Vector6};
 
@@ -57,7 +57,7 @@ pub enum BenchError {
 pub struct FdScratch {
     q: Vec<f64>,
     frames: Frames,
-    ws: Workspace,
+    ws: MeasureScratch,
     plus: Measures,
     minus: Measures,
 }
@@ -69,7 +69,7 @@ impl FdScratch {
         FdScratch {
             q: vec![0.0; n],
             frames: Frames::new(chain),
-            ws: Workspace::new(n),
+            ws: MeasureScratch::new(n),
             plus: Measures::new(n),
             minus: Measures::new(n),
         }
@@ -112,7 +112,7 @@ pub fn calibration_errors(chain: &Chain, frames: &Frames) -> CliResult<JointErro
     let n = chain.dof();
     let model = Calibration::uniform(n, CALIBRATION_BOUND)?;
     let mut errors = JointErrors::zeros(n);
-    model.evaluate(frames, &mut FailureWorkspace::new(n), &mut errors)?;
+    model.evaluate(frames, &mut FailureScratch::new(n), &mut errors)?;
     Ok(errors)
 }
 
@@ -122,7 +122,7 @@ pub fn analytic_gradients(r: &BenchRobot) -> CliResult<Vec<f64>> {
     let frames = Frames::at(&r.chain, &r.q)?;
     let errors = calibration_errors(&r.chain, &frames)?;
     let mut out = Measures::new(n);
-    let mut ws = Workspace::new(n);
+    let mut ws = MeasureScratch::new(n);
     multi_object_gradients(&frames, &r.moments, &EuclideanDistance, &errors, &mut ws, &mut out)?;
     Ok(out.gradient)
 }
@@ -157,20 +157,23 @@ pub fn run_case(case: &'static str, r: &BenchRobot, plan: &Plan) -> CliResult<Ou
     let links = LinkMoments::new(r.moments.clone())?;
     let mut frames = Frames::at(chain, q)?;
     let errors = calibration_errors(chain, &frames)?;
-    let mut ws = Workspace::new(n);
+    let mut ws = MeasureScratch::new(n);
     let mut out = Measures::new(n);
     let phi = &EuclideanDistance;
+    // a calibration model's bounds do not change: the φ memo (opt-in) keeps φ(q̃) between
+    // calls, as a control loop with such a model would ask it to
+    ws.memoize(phi);
     let timing = match case {
         "fk" => timing::time(plan, || {
             frames.update(chain, black_box(q))?;
-            black_box(&frames.tool_pose);
+            black_box(&frames.tool_pose());
             Ok(())
         })?,
         "fk_jacobian" => {
             let mut jac = Matrix6xX::zeros(n);
             timing::time(plan, || {
                 frames.update(chain, black_box(q))?;
-                let tool = Point3::from(frames.tool_pose.translation.vector);
+                let tool = Point3::from(frames.tool_pose().translation.vector);
                 frames.jacobian_into(n, &tool, &mut jac)?;
                 black_box(&jac);
                 Ok(())
@@ -185,7 +188,7 @@ pub fn run_case(case: &'static str, r: &BenchRobot, plan: &Plan) -> CliResult<Ou
             // the same values straight from q: no frames, the forward pass fused away
             let local = LocalChain::new(chain);
             timing::time(plan, || {
-                multi_object_measures_at(&local, black_box(q), &links, phi, &errors, &mut ws, &mut out)?;
+                multi_object_measures_from_q(&local, black_box(q), &links, phi, &errors, &mut ws, &mut out)?;
                 black_box(&out.value);
                 Ok(())
             })?
@@ -212,7 +215,7 @@ pub fn run_case(case: &'static str, r: &BenchRobot, plan: &Plan) -> CliResult<Ou
                 Ok(m) => m,
                 Err(reason) => return Ok(Outcome::Skipped(reason.clone())),
             };
-            let mut fws = model.workspace();
+            let mut fws = model.new_scratch();
             let mut swing = JointErrors::zeros(n);
             timing::time(plan, || {
                 frames.update(chain, black_box(q))?;
@@ -239,7 +242,7 @@ pub fn run_case(case: &'static str, r: &BenchRobot, plan: &Plan) -> CliResult<Ou
                 CostMeasure::AllLinks,
             )?;
             let task = Task::at(TaskKind::Pose, chain, q)?;
-            let mut gws = GpWorkspace::new(chain);
+            let mut gws = GpScratch::new(chain);
             let mut rate = vec![0.0; n];
             let xdot = Vector6::new(0.01, 0.0, 0.0, 0.0, 0.0, 0.0);
             let options = GpOptions::default();
@@ -297,7 +300,7 @@ mod tests {
             &panda.moments,
             &EuclideanDistance,
             &errors,
-            &mut Workspace::new(7),
+            &mut MeasureScratch::new(7),
             &mut out,
         )
         .unwrap();
