@@ -24,6 +24,7 @@ pub mod ik;
 pub mod joint_kind;
 pub mod notice;
 pub mod package;
+mod problems;
 pub mod read;
 /// The seeded generator and random chain of the random starts, tests and benches (internal).
 #[doc(hidden)]

@@ -288,7 +288,16 @@ impl RobotArgs {
             tip: self.tip.clone(),
             package_paths: self.package_path.clone(),
         };
-        Ok(Robot::load(&self.robot, &options)?)
+        Robot::load(&self.robot, &options).map_err(|e| -> Box<dyn std::error::Error> {
+            use faultline_kinematics::KinematicsError as K;
+            // the library names the values; the command line adds the flag that sets them
+            match &e {
+                K::Ambiguous { which, .. } => format!("{e} (--{which} LINK)").into(),
+                K::NoMovableJoints { .. } => format!("{e} (--base, --tip)").into(),
+                K::WeightingInRobotFile { .. } => format!("{e} (--weighting geometry|inertial)").into(),
+                _ => e.into(),
+            }
+        })
     }
 
     /// Loads the robot as a [`Model`] (its link objects computed when first asked for).
