@@ -8,12 +8,12 @@
 //! free-swinging failure model (physical masses), and by the redundancy resolvers through
 //! both; so they live here, below all three.
 
-use faultline_kinematics::Frames;
+use faultline_kinematics::{Axis, Frames};
 
 use crate::check::{self, Input, Result};
 #[cfg(doc)]
 use crate::links::LinkMoments;
-use crate::links::{Links, SplitMoments};
+use crate::links::Links;
 use crate::pass::{backward_pass, backward_visit, backward_visit_rotated, write_axial};
 use crate::quantities::{AxialMoments, Outboard, OutboardMass};
 use crate::sym::Sym;
@@ -66,26 +66,12 @@ pub fn outboard_moments_each<L: Links + ?Sized>(
 ) -> Result<()> {
     check::frames(frames)?;
     links.check(frames.dof())?;
-    match links.split() {
-        Some(split) => {
-            check_split(frames, split)?;
-            backward_visit_rotated::<Sym>(
-                frames,
-                #[inline(always)]
-                |k, r| Some(Sym::of_split(r, &split[k])),
-                #[inline(always)]
-                |index, _, acc| visit(index, &acc.outboard()),
-            )
-        }
-        None => backward_visit::<Sym>(
-            frames,
-            #[inline(always)]
-            |k| links.link(k),
-            #[inline(always)]
-            |index, _, acc| visit(index, &acc.outboard()),
-        ),
-    }
-    Ok(())
+    world_pass(
+        frames,
+        links,
+        #[inline(always)]
+        |index, _, acc| visit(index, &acc.outboard()),
+    )
 }
 
 /// The outboard pass reduced to what the multi-object measure's values (26), (31) read:
@@ -117,24 +103,7 @@ pub fn outboard_axial_moments<L: Links + ?Sized>(
     check::frames(frames)?;
     links.check(frames.dof())?;
     check::length(Input::Outboard, frames.dof(), out.len())?;
-    match links.split() {
-        Some(split) => {
-            check_split(frames, split)?;
-            backward_visit_rotated::<Sym>(
-                frames,
-                #[inline(always)]
-                |k, r| Some(Sym::of_split(r, &split[k])),
-                write_axial(out),
-            )
-        }
-        None => backward_visit::<Sym>(
-            frames,
-            #[inline(always)]
-            |k| links.link(k),
-            write_axial(out),
-        ),
-    }
-    Ok(())
+    world_pass(frames, links, write_axial(out))
 }
 
 /// [`outboard_moments`] without the inertia: `out[i-1]` gets the mass, first moment and
@@ -170,8 +139,31 @@ pub fn outboard_mass_moments<L: Links + ?Sized>(
     )
 }
 
-/// A split's length: n + 1 entries for the frames' n joints.
-#[inline]
-fn check_split(frames: &Frames, split: &[SplitMoments]) -> Result<()> {
-    check::length(Input::LinkMoments, frames.dof() + 1, split.len())
+/// The full world-axes pass over `links` for checked frames and links, each joint's set
+/// handed to `visit(i - 1, joint i's axis, links i..n about p_i)`: each link rotated in its
+/// split form where `links` keeps one (checked for length here), else as R I Rᵀ.
+#[inline(always)]
+fn world_pass<L: Links + ?Sized>(
+    frames: &Frames,
+    links: &L,
+    visit: impl FnMut(usize, &Axis, &Sym),
+) -> Result<()> {
+    match links.split() {
+        Some(split) => {
+            check::length(Input::LinkMoments, frames.dof() + 1, split.len())?;
+            backward_visit_rotated::<Sym>(
+                frames,
+                #[inline(always)]
+                |k, r| Some(Sym::of_split(r, &split[k])),
+                visit,
+            )
+        }
+        None => backward_visit::<Sym>(
+            frames,
+            #[inline(always)]
+            |k| links.link(k),
+            visit,
+        ),
+    }
+    Ok(())
 }

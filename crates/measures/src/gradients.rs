@@ -45,11 +45,7 @@ pub fn multi_object_gradients<L: Links + ?Sized>(
     out: &mut Measures,
 ) -> Result<()> {
     let n = frames.dof();
-    // O(n) here; ∇q̃'s n² entries are not scanned up front: a non-finite one makes its
-    // output row non-finite, which the row check catches while the row is in cache.
-    errors.check_values(n)?;
-    ws.check(n)?;
-    out.check(n)?;
+    ws.check_call(n, errors, out)?;
     let last = objects.last_link(n);
     ws.phi.evaluate(phi, frames.kinds(), &errors.value, true);
     let bad = if n >= MeasureScratch::PARALLEL_FROM && MeasureScratch::gradient_threads() > 1 {

@@ -2,7 +2,7 @@
 //! output ([`Measures`]): made once per chain, refilled in place, nothing allocated per call.
 
 use faultline_composite::check::{self, Input};
-use faultline_composite::{AxialMoments, Outboard};
+use faultline_composite::{AxialMoments, JointErrors, Outboard};
 
 use crate::error::Result;
 use crate::layout::JointTerms;
@@ -50,6 +50,15 @@ impl MeasureScratch {
         check::length(Input::Scratch, n, self.phi.input.len())?;
         check::length(Input::Scratch, n, self.phi.seen.len())?;
         Ok(check::length(Input::Scratch, n, self.outboard.len())?)
+    }
+
+    /// The checks at the door of every all-joint measure: this scratch, the errors' values
+    /// and the output made for an n-joint chain (∇q̃'s n² entries are not scanned here: a
+    /// non-finite one makes its output row non-finite, which the row check catches).
+    pub(crate) fn check_call(&self, n: usize, errors: &JointErrors, out: &Measures) -> Result<()> {
+        errors.check_values(n)?;
+        self.check(n)?;
+        out.check(n)
     }
 
     /// Opt-in memo: from now on, a call with this very `phi` (the same object) whose joint

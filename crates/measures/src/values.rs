@@ -41,9 +41,7 @@ pub fn multi_object_measures<L: Links + ?Sized>(
     out: &mut Measures,
 ) -> Result<()> {
     let n = frames.dof();
-    errors.check_values(n)?;
-    ws.check(n)?;
-    out.check(n)?;
+    ws.check_call(n, errors, out)?;
     outboard_axial_moments(frames, objects, &mut ws.axial)?;
     ws.phi.evaluate(phi, frames.kinds(), &errors.value, false);
     values_from_axial(frames.kinds(), &ws.phi.value, errors, &ws.axial, &mut out.value);
@@ -77,9 +75,7 @@ pub fn multi_object_measures_from_q<L: Links + ?Sized>(
     out: &mut Measures,
 ) -> Result<()> {
     let n = chain.dof();
-    errors.check_values(n)?;
-    ws.check(n)?;
-    out.check(n)?;
+    ws.check_call(n, errors, out)?;
     outboard_axial_moments_from_q(chain, q, objects, &mut ws.axial)?;
     ws.phi.evaluate(phi, chain.kinds(), &errors.value, false);
     values_from_axial(chain.kinds(), &ws.phi.value, errors, &ws.axial, &mut out.value);
