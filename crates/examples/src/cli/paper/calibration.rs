@@ -21,7 +21,7 @@ use plotters::prelude::*;
 use serde::Serialize;
 
 use super::figure::{draw_scene, shared_cube, write_svg, Look, Scene, View, AFTER, GUIDE, OBJECT};
-use super::{fixture, gp_pair, pose37, qrow, QCost};
+use super::shared::{fixture, gp_pair, pose37, qrow, QCost};
 use crate::cli::common::CliResult;
 
 /// The calibration error bound of Sec. VI-A (rad).
@@ -50,9 +50,9 @@ pub struct JointOut {
 #[derive(Debug, Serialize)]
 pub struct GpRatio {
     /// Ascent from the start.
-    pub worst: super::GpOut,
+    pub worst: super::shared::GpOut,
     /// Descent from the start.
-    pub best: super::GpOut,
+    pub best: super::shared::GpOut,
     /// worst / best.
     pub ratio: f64,
 }

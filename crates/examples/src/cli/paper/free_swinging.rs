@@ -23,7 +23,7 @@ use serde::Serialize;
 
 use super::calibration::arm;
 use super::figure::{draw_scene, shared_cube, write_svg, Look, Scene, View, AFTER, BEFORE, GUIDE};
-use super::{fixture, gp_pair, pose37, qrow, GpPair, QCost};
+use super::shared::{fixture, gp_pair, pose37, qrow, GpPair, QCost};
 use crate::cli::common::CliResult;
 
 /// The solids, in words (for the JSON and the captions).

@@ -21,7 +21,7 @@ use plotters::prelude::*;
 use serde::Serialize;
 
 use super::figure::{draw_scene, shared_cube, write_svg, Look, Scene, View, AFTER, BEFORE, GUIDE, OBJECT};
-use super::{fixture, pose, qrow};
+use super::shared::{fixture, pose, qrow};
 use crate::cli::common::CliResult;
 
 /// The calibration error on joint 6 (rad).

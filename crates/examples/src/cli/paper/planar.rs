@@ -19,7 +19,7 @@ use plotters::prelude::*;
 use serde::Serialize;
 
 use super::figure::{write_svg, AFTER, BEFORE, GUIDE};
-use super::{cost_at, fixture, gp_pair, qrow, GpPair, QCost};
+use super::shared::{cost_at, fixture, gp_pair, qrow, GpPair, QCost};
 use crate::cli::common::CliResult;
 
 /// The end point of Sec. V (m, base x-y plane).
