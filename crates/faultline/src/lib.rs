@@ -52,3 +52,8 @@ pub use cost::{CostKey, CostSpec, MeasureSpec};
 pub use error::{Error, Result};
 pub use model::{LinkObjects, Model};
 pub use task::{Orientation, TaskSpec};
+
+/// docs/guide.md's Rust blocks, compiled and run as doctests.
+#[doc = include_str!("../../../docs/guide.md")]
+#[cfg(doctest)]
+pub struct GuideDoctests;
