@@ -23,7 +23,30 @@
 //! Per-joint data has n entries, joint i at `[i-1]`; per-frame data (link poses, bodies,
 //! link moments) has n + 1 entries, link k at `[k]`, the base (frame 0) at `[0]`. Joint
 //! and link *numbers* 1..n appear only in text: docs, error messages, CLI output, JSON.
+//!
+//! ```
+//! use faultline_composite::{outboard_axial_moments, AxialMoments};
+//! use faultline_kinematics::{dh_chain, DhLink, Frames};
+//! use faultline_moments::Moments;
+//! use nalgebra::Vector3;
+//! // two 1 m links in a plane, 1 kg at the end of each (link k's frame origin), elbow at 90°
+//! let chain = dh_chain("planar2", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
+//! let frames = Frames::at(&chain, &[0.4, std::f64::consts::FRAC_PI_2]).unwrap();
+//! let links = vec![Moments::zero(), Moments::point(1.0, Vector3::zeros()), Moments::point(1.0, Vector3::zeros())];
+//! let mut out = [AxialMoments::ZERO; 2];
+//! outboard_axial_moments(&frames, &links, &mut out).unwrap();
+//! // joint 1: both masses, at 1 m and √2 m from its axis; joint 2: the last mass, 1 m out
+//! assert_eq!(out[0].mass, 2.0);
+//! assert!((out[0].about_axis - 3.0).abs() < 1e-12 && (out[1].about_axis - 1.0).abs() < 1e-12);
+//! ```
+//!
+//! The paper's equations here: the outboard sums U_i (27), h*_i (28), I*_i (25), (29) by
+//! the recursion (25)-(30), and the axial second moment ẑ_i·I*_i ẑ_i of (26), (31).
+//!
+//! Features: none; the crate depends on `faultline-kinematics` and `faultline-moments`
+//! without their file loaders.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 /// Internal to the faultline crates, not part of the API: the input checks that faultline-measures and
 /// faultline-failures share with this crate (lengths, finiteness, bounds, indices), public

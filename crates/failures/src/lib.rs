@@ -16,7 +16,30 @@
 //! axes) and fills a [`faultline_composite::JointErrors`] without allocating; the
 //! free-swinging model reads the outboard sums from the same layer
 //! ([`faultline_composite::outboard_mass_moments`]). Nothing here depends on the measures.
+//!
+//! ```
+//! use faultline_failures::{FailureModel, FreeSwinging};
+//! use faultline_kinematics::{dh_chain, DhLink, Frames};
+//! use faultline_moments::Moments;
+//! use nalgebra::Vector3;
+//! // a pendulum: one joint about the base z axis, 1 kg at the end of a 1 m link, gravity −y
+//! let chain = dh_chain("pendulum", &[DhLink::revolute(1.0, 0.0, 0.0)]).unwrap();
+//! let moments = vec![Moments::zero(), Moments::point(1.0, Vector3::zeros())];
+//! let model = FreeSwinging::new(&chain, moments, Vector3::new(0.0, -9.81, 0.0)).unwrap();
+//! let (errors, _) = model.joint_errors(&Frames::at(&chain, &[0.3]).unwrap()).unwrap();
+//! // losing torque at q = 0.3 it swings down to q = −π/2: q̃ = −π/2 − q, ∂q̃/∂q = −1
+//! assert!((errors.value[0] + std::f64::consts::FRAC_PI_2 + 0.3).abs() < 1e-9);
+//! assert!((errors.gradient[0] + 1.0).abs() < 1e-9);
+//! ```
+//!
+//! The paper's equations here: none of its numbered ones — the failure models are the
+//! q̃_i (and ∇q̃_i) its measures take: a fixed calibration error (Sec. VI-A), a locked joint,
+//! and a free-swinging joint's rest under gravity (Sec. VI-B).
+//!
+//! Features: none; the crate depends on `faultline-kinematics` and `faultline-moments`
+//! without their file loaders (`FreeSwinging::from_robot` takes a loaded robot).
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 pub mod calibration;
 pub mod error;

@@ -30,7 +30,17 @@
 //! assert!(d[0] > d[2] && d[2] > 0.0);
 //! assert_eq!(report.failure.errors.value, vec![0.1; 3]);
 //! ```
+//!
+//! The README's example (the Panda: δ̂, ∇δ̂ and the best configuration over the
+//! self-motion) runs as a doctest of this crate too.
+//!
+//! The paper's equations here: none of its own — every equation lives in the layer that
+//! owns it (measures: (1)-(36); composite: (25)-(31); moments: (5), (8)-(13)).
+//!
+//! Features: `parquet` (off by default) turns on the maps crate's Parquet map files. The
+//! layers' file loaders (URDF, D-H files, mesh files) are always on here.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 pub use faultline_composite as composite;
 pub use faultline_failures as failures;
@@ -52,6 +62,11 @@ pub use cost::{CostKey, CostSpec, MeasureSpec};
 pub use error::{Error, Result};
 pub use model::{LinkObjects, Model};
 pub use task::{Orientation, TaskSpec};
+
+/// The README's Rust blocks, compiled and run by `cargo test -p faultline --doc`.
+#[doc = include_str!("../../../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;
 
 /// docs/guide.md's Rust blocks, compiled and run as doctests.
 #[doc = include_str!("../../../docs/guide.md")]

@@ -10,7 +10,33 @@
 //! and `package` on them; the parsers `dh_file` (feature `dh-file`) and `urdf` (feature
 //! `urdf`) return a [`RobotDescription`]; `robot` ([`Robot::load`]) sits on top. With
 //! `default-features = false` the crate needs neither urdf-rs, toml nor serde.
+//!
+//! ```
+//! use faultline_kinematics::{dh_chain, solve_ik, DhLink, Frames, IkOptions};
+//! // two 1 m links in a plane (a = 1, d = 0, α = 0 each), both joints about z
+//! let chain = dh_chain("planar2", &[DhLink::revolute(1.0, 0.0, 0.0); 2]).unwrap();
+//! let q = [0.3, 0.5];
+//! let frames = Frames::at(&chain, &q).unwrap();
+//! let tip = frames.tool_pose().translation.vector;
+//! let (x, y) = (q[0].cos() + (q[0] + q[1]).cos(), q[0].sin() + (q[0] + q[1]).sin());
+//! assert!((tip.x - x).abs() < 1e-12 && (tip.y - y).abs() < 1e-12);
+//! // the Jacobian's column of joint 1 (about z through the origin): linear z × p, angular z
+//! let jac = frames.tool_jacobian();
+//! assert!((jac[(0, 0)] + y).abs() < 1e-12 && (jac[(1, 0)] - x).abs() < 1e-12 && jac[(5, 0)] == 1.0);
+//! // and back: IK from the zero configuration reaches the same tool pose
+//! let found = solve_ik(&chain, frames.tool_pose(), &[0.0, 0.1], &IkOptions::default()).unwrap();
+//! assert!(found.position_residual < 1e-9);
+//! ```
+//!
+//! The paper's equations here: none of its failure measures — this is the chain model they
+//! read (Sec. II: joint i about z_{i−1} through o_{i−1}; Paul's D-H
+//! A_i = Rot_z(θ_i) Trans_z(d_i) Trans_x(a_i) Rot_x(α_i)).
+//!
+//! Features: `urdf` (default; urdf-rs) and `dh-file` (default; toml, serde) are the file
+//! loaders; `serde` derives serde on `JointKind` and `Limits`; `proptest` exports random
+//! chains and configurations in `strategies`.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 pub mod chain;
 pub mod description;

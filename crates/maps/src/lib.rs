@@ -46,7 +46,15 @@
 //!
 //! Units SI (m, rad); positions and orientations in the chain's base (world) frame;
 //! joints 1..n in files (`best_q1` is joint 1).
+//!
+//! The paper's equations here: none of its own — a map applies its measures and the
+//! redundancy resolution (the layers below) at every pose of a grid.
+//!
+//! Features: `parallel` (default; rayon) computes the points on rayon's threads, with the
+//! same rows as the serial run; `parquet` (off by default: parquet and arrow add ~110 s
+//! to a clean build) reads and writes Parquet map files.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 pub mod error;
 pub mod file;

@@ -35,7 +35,15 @@
 //! multi_object_gradients(&frames, &moments, &PathLength, &errors, &mut ws, &mut out).unwrap();
 //! assert!((out.value[0] - 2.0 * 0.1 * 0.1).abs() < 1e-15); // m · q̃² · r², m²·kg
 //! ```
+//!
+//! The paper's equations here: (1)-(4) point error and φ, (7), (14)-(21) the object measure
+//! and its gradient, (22)-(36) the multi-object measure, its O(n) recursion and its O(n²)
+//! gradients, and the weighted cost of Sec. V.
+//!
+//! Features: `parallel` (default; rayon) computes the gradient rows of long chains on
+//! rayon's threads, with the same numbers as the serial rows.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 mod cost;
 mod error;

@@ -21,10 +21,31 @@
 //! | [`error`] | [`MomentsError`] and the typed problems it carries |
 //! | `strategies` | proptest strategies (feature `proptest`) |
 //!
+//! ```
+//! use faultline_moments::{Cuboid, Source};
+//! use nalgebra::{Isometry3, Vector3};
+//! // a 1 × 2 × 3 m box of ρ = 2 kg/m³ centred at the origin: m = ρabc, I_xx = m(b² + c²)/12
+//! let size = Vector3::new(1.0, 2.0, 3.0);
+//! let at_origin = Cuboid::new(size).unwrap().moments(2.0);
+//! assert_eq!(at_origin.m, 12.0);
+//! assert!((at_origin.inertia[(0, 0)] - 13.0).abs() < 1e-12);
+//! // the same box 1 m up the frame's z axis: h = m·c, and I_xx gains m·1² (parallel axes)
+//! let up = Cuboid::new(size).unwrap().with_pose(Isometry3::translation(0.0, 0.0, 1.0)).unwrap();
+//! let shifted = up.moments(2.0);
+//! assert!((shifted.h - Vector3::new(0.0, 0.0, 12.0)).norm() < 1e-12);
+//! assert!((shifted.inertia[(0, 0)] - 25.0).abs() < 1e-12);
+//! ```
+//!
+//! The paper's equations here: the interest parameters m, h, I that the object measure
+//! (14) reads, the time-varying weighting ρ = Σ ρ′(r)ρ″(t) (5) and its terms
+//! (8)-(13).
+//!
 //! Features: `mesh-files` (default) brings mesh-file loading (mesh-loader, roxmltree);
-//! without it a mesh shape is [`MomentsError::MeshFilesDisabled`]. The crate depends on
-//! `faultline-kinematics` without its file loaders.
+//! without it a mesh shape is [`MomentsError::MeshFilesDisabled`]; `proptest` exports
+//! proptest strategies in `strategies`. The crate depends on `faultline-kinematics` without
+//! its file loaders.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 #[cfg(feature = "mesh-files")]
 mod collada;

@@ -33,9 +33,37 @@
 //! assert!(r.value >= r.start_value && r.task_error < 1e-10);
 //! ```
 //!
+//! Its main use, the paper's: the best configuration for a failure cost. The same arm with
+//! 1 kg at each link's end, a 0.1 rad calibration error anticipated at every joint,
+//! f = Σ_i δ̂_i (Euclidean φ) made small by gradient projection:
+//!
+//! ```
+//! use faultline_failures::Calibration;
+//! use faultline_kinematics::{dh_chain, DhLink};
+//! use faultline_measures::PhiKind;
+//! use faultline_moments::Moments;
+//! use faultline_redundancy::{optimize, CostMeasure, FailureCost, GpOptions, Task, TaskKind};
+//! let chain = dh_chain("planar3", &[DhLink::revolute(1.0, 0.0, 0.0); 3]).unwrap();
+//! let mut moments = vec![Moments::point(1.0, nalgebra::Vector3::zeros()); 4];
+//! moments[0] = Moments::zero(); // the base is never moved
+//! let model = Box::new(Calibration::uniform(3, 0.1).unwrap());
+//! let cost = FailureCost::sum(model, PhiKind::Euclidean, moments, CostMeasure::AllLinks).unwrap();
+//! let start = [-0.9, -1.0, 1.7];
+//! let task = Task::at(TaskKind::Plane, &chain, &start).unwrap();
+//! let r = optimize(&chain, &task, &cost, &start, &GpOptions::default()).unwrap();
+//! assert!(r.value < r.start_value && r.task_error < 1e-10);
+//! ```
+//!
+//! The paper's equations here: none numbered — it uses gradient projection (its references 25
+//! and 26) on the failure costs f = Σ_i w_i δ̂_i of Sec. V, and characterises the global
+//! minima of Sec. VII (Fig. 9) by the null space of [J; H_f] computed here.
+//!
+//! Features: none; the crate depends on the layers below without their file loaders.
+//!
 //! Joints are numbered 1..n in docs and messages; slices are 0-based (joint i at `[i-1]`).
 //! Units SI (m, rad); every vector is in the world (base) frame.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 pub mod criterion;
 pub mod error;
