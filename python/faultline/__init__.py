@@ -7,8 +7,12 @@ the docstrings are the paper's. Units SI (m, rad, kg); every vector in the robot
 frame; joints are 1..n in messages and 0..n-1 in arrays.
 
     >>> import faultline
-    >>> robot = faultline.Robot.load("panda.urdf", tip="panda_hand")      # doctest: +SKIP
-    >>> values, gradient = robot.measure("home", failure="free-swinging")  # doctest: +SKIP
+    >>> robot = faultline.Robot.load(
+    ...     "fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf",
+    ...     tip="panda_hand")                              # paths from the repository root
+    >>> values, gradient = robot.measure("home", failure="free-swinging")
+    >>> values.shape, gradient.shape                   # δ̂_i (eq. 26) and ∂δ̂_i/∂q_j
+    ((7,), (7, 7))
 
 `Robot` does the per-configuration work (frames, moments, joint errors, the measures and
 their gradients, settle, IK, optimize, self-motion) and workspace maps (`Robot.map`,

@@ -46,7 +46,13 @@ def map_shard(
     path: str, load: Mapping[str, Any], grid: str, shard: str, options: Mapping[str, Any]
 ) -> faultline.Map:
     """One task: shard `shard` ("k/N") of the map of `grid` for the robot file `path`
-    (loaded with `load`: tip, base, package_paths), with `Robot.map`'s keyword `options`."""
+    (loaded with `load`: tip, base, package_paths), with `Robot.map`'s keyword `options`.
+
+    >>> from faultline.distributed import map_shard
+    >>> map_shard("fixtures/robots/planar3.toml", {}, "1:2:2,0:1:2,0:0:1", "2/2",
+    ...           {"failure": "free-swinging", "task": "position"})
+    Map(robot='planar3', grid='1.0:2.0:2,0.0:1.0:2,0.0:0.0:1', shard=2/2, points=2, reachable=2)
+    """
     load_key = tuple(sorted((k, tuple(v) if isinstance(v, list) else v) for k, v in load.items()))
     return _robot(os.fspath(path), load_key).map(grid, shard=shard, **options)
 

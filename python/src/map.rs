@@ -20,6 +20,17 @@ use crate::errors::Error;
 /// is reachable inside the limits and the best and worst failure cost over every
 /// configuration reaching it (self-motion loops for one degree of redundancy, multi-start
 /// IK otherwise), with those configurations. Positions m, base frame; costs ρ-units × m².
+///
+/// ```python
+/// >>> robot = faultline.Robot.load("fixtures/robots/planar3.toml")
+/// >>> m = robot.map("1:2:2,0:1:2,0:0:1", failure="free-swinging", task="position")
+/// >>> m, len(m)
+/// (Map(robot='planar3', grid='1.0:2.0:2,0.0:1.0:2,0.0:0.0:1', shard=1/1, points=4, reachable=4), 4)
+/// >>> import pickle
+/// >>> pickle.loads(pickle.dumps(m)) == m              # bit for bit
+/// True
+///
+/// ```
 #[pyclass(module = "faultline", frozen)]
 pub struct Map {
     /// The table.
@@ -69,6 +80,17 @@ impl Map {
     /// method (`self-motion` or `ik`), loops, best, worst (NaN where none), best_q, worst_q
     /// (rows×n, NaN rows where none), error (str or None). `pandas.DataFrame` takes the
     /// 1-D ones directly.
+    ///
+    /// ```python
+    /// >>> robot = faultline.Robot.load("fixtures/robots/planar3.toml")
+    /// >>> m = robot.map("1:2:2,0:1:2,0:0:1", failure="free-swinging", task="position")
+    /// >>> c = m.columns
+    /// >>> c["x"].tolist(), c["y"].tolist(), c["method"]
+    /// ([1.0, 2.0, 1.0, 2.0], [0.0, 0.0, 1.0, 1.0], ['ik', 'ik', 'ik', 'ik'])
+    /// >>> c["best_q"].shape, bool((c["best"] <= c["worst"]).all())
+    /// ((4, 3), True)
+    ///
+    /// ```
     #[getter]
     fn columns<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         columns(py, &self.table)
@@ -76,6 +98,14 @@ impl Map {
 
     /// The settings it was computed with (robot, robot_id, dof, grid, rotation as w,x,y,z,
     /// task, cost, seed, starts, ik_restarts, shard), as text.
+    ///
+    /// ```python
+    /// >>> robot = faultline.Robot.load("fixtures/robots/planar3.toml")
+    /// >>> m = robot.map("1:2:2,0:1:2,0:0:1", failure="free-swinging", task="position")
+    /// >>> dict(m.meta)["task"], dict(m.meta)["starts"]
+    /// ('position', '16')
+    ///
+    /// ```
     #[getter]
     fn meta(&self) -> Vec<(&'static str, String)> {
         self.table.meta.pairs()
@@ -93,17 +123,42 @@ impl Map {
 
     /// Writes the map as CSV (`.csv`; always) or Parquet (`.parquet`; if the extension was
     /// built with the `parquet` feature).
+    ///
+    /// ```python
+    /// >>> robot = faultline.Robot.load("fixtures/robots/planar3.toml")
+    /// >>> m = robot.map("1:2:2,0:1:2,0:0:1", failure="free-swinging", task="position")
+    /// >>> m.write("planar3-map.csv")
+    /// >>> faultline.read_map("planar3-map.csv") == m
+    /// True
+    ///
+    /// ```
     fn write(&self, py: Python<'_>, path: PathBuf) -> PyResult<()> {
         py.detach(|| write_map(&self.table, &path)).map_err(Error::from)?;
         Ok(())
     }
 
     /// The map as its CSV text (`# key: value` settings, header, rows).
+    ///
+    /// ```python
+    /// >>> robot = faultline.Robot.load("fixtures/robots/planar3.toml")
+    /// >>> m = robot.map("1:2:2,0:1:2,0:0:1", failure="free-swinging", task="position")
+    /// >>> m.to_csv().splitlines()[:2]
+    /// ['# faultline-map 1', '# robot: planar3']
+    ///
+    /// ```
     fn to_csv(&self) -> PyResult<String> {
         Ok(csv_text(&self.table)?)
     }
 
     /// A map from its CSV text (`to_csv`).
+    ///
+    /// ```python
+    /// >>> robot = faultline.Robot.load("fixtures/robots/planar3.toml")
+    /// >>> m = robot.map("1:2:2,0:1:2,0:0:1", failure="free-swinging", task="position")
+    /// >>> faultline.Map.from_csv(m.to_csv()) == m
+    /// True
+    ///
+    /// ```
     #[staticmethod]
     fn from_csv(text: &str) -> PyResult<Map> {
         let table = mapping::read_csv(text, "the CSV text").map_err(Error::from)?;
@@ -134,6 +189,15 @@ impl Map {
 
 /// Reads a map file (`.csv`, or `.parquet` if built with it) written by `faultline map`,
 /// `faultline map-merge` or `Map.write`.
+///
+/// ```python
+/// >>> robot = faultline.Robot.load("fixtures/robots/planar3.toml")
+/// >>> m = robot.map("1:2:2,0:1:2,0:0:1", failure="free-swinging", task="position")
+/// >>> m.write("planar3-map.csv")
+/// >>> len(faultline.read_map("planar3-map.csv"))
+/// 4
+///
+/// ```
 #[pyfunction]
 fn read_map(py: Python<'_>, path: PathBuf) -> PyResult<Map> {
     let table = py.detach(|| mapping::read(&path)).map_err(Error::from)?;
@@ -142,6 +206,22 @@ fn read_map(py: Python<'_>, path: PathBuf) -> PyResult<Map> {
 
 /// Joins the shards of one map into the whole (rows sorted by grid index); refuses shards
 /// of different maps, overlapping shards and missing points (`MapError`).
+///
+/// ```python
+/// >>> robot = faultline.Robot.load("fixtures/robots/planar3.toml")
+/// >>> grid = "1:2:2,0:1:2,0:0:1"
+/// >>> shards = [robot.map(grid, failure="free-swinging", task="position", shard=f"{k}/2")
+/// ...           for k in (1, 2)]
+/// >>> [len(s) for s in shards]
+/// [2, 2]
+/// >>> faultline.merge_maps(shards) == robot.map(grid, failure="free-swinging", task="position")
+/// True
+/// >>> faultline.merge_maps(shards[:1])
+/// Traceback (most recent call last):
+///     ...
+/// faultline.MapError: ...
+///
+/// ```
 #[pyfunction]
 fn merge_maps(shards: Vec<PyRef<'_, Map>>) -> PyResult<Map> {
     let named: Vec<(String, MapTable)> =
@@ -150,6 +230,12 @@ fn merge_maps(shards: Vec<PyRef<'_, Map>>) -> PyResult<Map> {
 }
 
 /// The number of points of a grid text (`X0:X1:NX,Y0:Y1:NY,Z0:Z1:NZ`).
+///
+/// ```python
+/// >>> faultline.grid_size("0.2:0.7:11,-0.4:0.4:17,0.5:0.5:1")
+/// 187
+///
+/// ```
 #[pyfunction]
 fn grid_size(grid: &str) -> PyResult<usize> {
     Ok(Grid::parse(grid).map_err(Error::from)?.len())

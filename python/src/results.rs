@@ -142,6 +142,16 @@ impl IkSolution {
 }
 
 /// The outcome of `Robot.optimize` (same fields as `faultline optimize --json`).
+///
+/// ```python
+/// >>> robot = faultline.Robot.load("fixtures/robots/planar3.toml")
+/// >>> o = robot.optimize("home", failure="free-swinging", task="plane")
+/// >>> o.direction, o.method, o.task, o.stop
+/// ('best', 'gradient-projection', 'plane', 'converged')
+/// >>> o.cost < o.start_cost, o.q.shape
+/// (True, (3,))
+///
+/// ```
 #[pyclass(module = "faultline", frozen, get_all)]
 pub struct Optimum {
     /// `best` or `worst`.
@@ -275,6 +285,19 @@ impl Loop {
 }
 
 /// The outcome of `Robot.self_motion` (same fields as `faultline self-motion --json`).
+///
+/// ```python
+/// >>> robot = faultline.Robot.load("fixtures/robots/planar3.toml")
+/// >>> s = robot.self_motion("home", failure="free-swinging", task="plane")
+/// >>> len(s.loops), round(s.best.cost, 6), round(s.worst.cost, 6)
+/// (1, 8.788883, 14.397434)
+/// >>> loop = s.loops[0]
+/// >>> loop.closed, loop.feasible_fraction, loop.points.shape[1]
+/// (True, 1.0, 3)
+/// >>> s.best.loop_index, s.best.at_limit, len(s.local_minima) >= 1
+/// (0, False, True)
+///
+/// ```
 #[pyclass(module = "faultline", frozen, get_all)]
 pub struct SelfMotion {
     /// The loops traced (the one through the start first).

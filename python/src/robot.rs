@@ -30,6 +30,19 @@ type JointErrorsOut = (Py<PyArray1<f64>>, Py<PyArray2<f64>>, Vec<&'static str>);
 ///
 /// Joints are numbered 1..n in messages and 0..n-1 in arrays; link k's entries sit at
 /// `[k]` with the base at `[0]`. Units SI (m, rad, kg); every vector in the base frame.
+///
+/// ```python
+/// The examples run from the repository root (the vendored robots under `fixtures/`):
+/// >>> import faultline
+/// >>> robot = faultline.Robot.load("fixtures/robots/planar3.toml")
+/// >>> robot
+/// Robot('planar3', dof=3, joints=RRR, source='fixtures/robots/planar3.toml')
+/// >>> robot.joint_names, robot.link_names
+/// (['joint1', 'joint2', 'joint3'], ['link1', 'link2', 'link3'])
+/// >>> robot.gravity.tolist(), robot.lower.tolist()
+/// ([0.0, -9.81, 0.0], [-inf, -inf, -inf])
+///
+/// ```
 #[pyclass(module = "faultline", frozen)]
 pub struct Robot {
     /// The loaded robot and the link objects computed for it so far.
@@ -41,6 +54,20 @@ impl Robot {
     /// Loads a robot file: `.urdf` (meshes from `package://` through `package_paths` and the
     /// ROS environment) or a D-H `.toml`. `tip` and `base` name the chain's end links
     /// (default: the one leaf, the root).
+    ///
+    /// ```python
+    /// >>> import faultline
+    /// >>> robot = faultline.Robot.load(
+    /// ...     "fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf",
+    /// ...     tip="panda_hand")
+    /// >>> robot.name, robot.dof, robot.joint_kinds[0]
+    /// ('panda', 7, 'revolute')
+    /// >>> robot.link_names[-1], sorted(robot.configurations)    # the hand is merged into link 7
+    /// ('panda_link7', ['home'])
+    /// >>> faultline.Robot.load("fixtures/robots/planar3.toml").dof
+    /// 3
+    ///
+    /// ```
     #[staticmethod]
     #[pyo3(signature = (path, *, tip=None, base=None, package_paths=Vec::new()))]
     fn load(
@@ -79,7 +106,7 @@ impl Robot {
         self.model.chain().joints.iter().map(|j| j.kind.as_str()).collect()
     }
 
-    /// The links' names, base first (n + 1).
+    /// The moving links' names, 1..n (link k is moved by joint k; the base is not listed).
     #[getter]
     fn link_names(&self) -> Vec<String> {
         self.model.chain().link_names().map(str::to_string).collect()
@@ -125,11 +152,28 @@ impl Robot {
     }
 
     /// A configuration as an array: a name (`home`, `zeros`, one of `configurations`) or values.
+    ///
+    /// ```python
+    /// >>> robot = faultline.Robot.load("fixtures/robots/planar3.toml")
+    /// >>> robot.configuration("home").tolist(), robot.configuration("zeros").tolist()
+    /// ([-1.0, 0.5, 0.5], [0.0, 0.0, 0.0])
+    ///
+    /// ```
     fn configuration<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Py<PyArray1<f64>>> {
         Ok(array1(py, configuration(&self.model.robot, q)?))
     }
 
     /// Forward kinematics at q: joint axes, link poses and the tool Jacobian (base frame).
+    ///
+    /// ```python
+    /// >>> robot = faultline.Robot.load("fixtures/robots/planar3.toml")
+    /// >>> f = robot.frames([0.0, 0.0, 0.0])
+    /// >>> f.tool_pose[:3, 3].tolist()
+    /// [3.0, 0.0, 0.0]
+    /// >>> f.link_poses.shape, f.jacobian.shape, f.axis_directions[0].tolist()
+    /// ((4, 4, 4), (6, 3), [0.0, 0.0, 1.0])
+    ///
+    /// ```
     fn frames(&self, py: Python<'_>, q: &Bound<'_, PyAny>) -> PyResult<PyFrames> {
         let q = configuration(&self.model.robot, q)?;
         let f = py.detach(|| Frames::at(self.model.chain(), &q)).map_err(Error::from)?;
@@ -139,6 +183,18 @@ impl Robot {
     /// Each link's interest object's moments m, h, I in its own link frame (base at [0]):
     /// `weighting` `geometry` (objects, else collision, else visual shapes; ρ = their density
     /// or 1) or `inertial` (ρ = mass density: m kg, h kg·m, I kg·m²).
+    ///
+    /// ```python
+    /// >>> robot = faultline.Robot.load("fixtures/robots/planar3.toml")
+    /// >>> m = robot.moments()
+    /// >>> m.weighting, m.mass.tolist()
+    /// ('geometry', [0.0, 1.0, 1.0, 1.0])
+    /// >>> m.first.shape, m.inertia.shape
+    /// ((4, 3), (4, 3, 3))
+    /// >>> robot.moments("inertial").mass.tolist()
+    /// [0.0, 1.0, 1.0, 1.0]
+    ///
+    /// ```
     #[pyo3(signature = (weighting="geometry", *, mesh_policy="hull"))]
     fn moments(&self, py: Python<'_>, weighting: &str, mesh_policy: &str) -> PyResult<PyMoments> {
         let (w, p) = (convert::weighting(weighting)?, convert::mesh_policy(mesh_policy)?);
@@ -149,6 +205,16 @@ impl Robot {
     /// The failure model's joint errors at q: (q̃ (n,), ∇q̃ (n×n, row i = ∂q̃_{i+1}/∂q),
     /// statuses). q̃ is the calibration bound, the locked offset or the free-swinging rest
     /// angle (Sec. IV); rad or m.
+    ///
+    /// ```python
+    /// >>> robot = faultline.Robot.load("fixtures/robots/planar3.toml")
+    /// >>> errors, gradient, statuses = robot.joint_errors("home", "calibration:0.01")
+    /// >>> errors.tolist(), gradient.shape, statuses
+    /// ([0.01, 0.01, 0.01], (3, 3), ['bounded', 'bounded', 'bounded'])
+    /// >>> robot.joint_errors("home", "free-swinging")[2]
+    /// ['settled', 'settled', 'settled']
+    ///
+    /// ```
     fn joint_errors<'py>(
         &self,
         py: Python<'py>,
@@ -166,6 +232,24 @@ impl Robot {
     /// The failure measures at q and their gradients: `(values, gradient)`, values (n,) of
     /// δ̂_i (eq. 26, every link's object) or, with `link=K`, o_i(Ω_K) (eq. 21) for joints
     /// i = 1..n; gradient (n×n) with row i = ∂values[i]/∂q (eqs. 29–34). Units ρ-units × m².
+    ///
+    /// ```python
+    /// >>> robot = faultline.Robot.load(
+    /// ...     "fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf",
+    /// ...     tip="panda_hand")
+    /// >>> q = [0, -0.785, 0, -2.356, 0, 1.571, 0.785]
+    /// >>> values, gradient = robot.measure(q, failure="free-swinging")
+    /// >>> values.shape, gradient.shape
+    /// ((7,), (7, 7))
+    /// >>> round(float(values.sum()), 6)             # Σ_i δ̂_i, m² for unit density
+    /// 0.009858
+    /// >>> bool(values[0] == 0.0)                    # joint 1's axis is vertical: it does not swing
+    /// True
+    /// >>> link7 = robot.measure(q, failure="free-swinging", link=7)[0]   # o_i(Ω_7), eq. 21
+    /// >>> bool((link7 <= values + 1e-15).all())
+    /// True
+    ///
+    /// ```
     #[pyo3(signature = (q, *, failure, phi="euclidean", weighting="geometry", link=None, mesh_policy="hull"))]
     #[allow(clippy::too_many_arguments)]
     fn measure<'py>(
@@ -187,6 +271,16 @@ impl Robot {
 
     /// Where joint `joint` (1..n) comes to rest if it loses torque at q (free-swinging,
     /// Sec. IV-C): q̃_i, ∇q̃_i, the settled configuration, whether a stop was hit. O(n) memory.
+    ///
+    /// ```python
+    /// >>> robot = faultline.Robot.load("fixtures/robots/planar3.toml")
+    /// >>> s = robot.settle("home", 2)
+    /// >>> s.status, s.hit_stop, round(s.joint_error, 6)
+    /// ('settled', False, -1.193812)
+    /// >>> s.settled_q.shape, s.gradient.shape
+    /// ((3,), (3,))
+    ///
+    /// ```
     fn settle(&self, py: Python<'_>, q: &Bound<'_, PyAny>, joint: usize) -> PyResult<Settle> {
         let q = configuration(&self.model.robot, q)?;
         let s = py.detach(|| analysis::settle(&self.model.robot, &q, joint)).map_err(Error::from)?;
@@ -204,6 +298,16 @@ impl Robot {
     /// A configuration inside the limits that puts the tool at `xyz` (m, base frame) with
     /// orientation `rpy` or `rotation` (or any orientation with `position_only=True`):
     /// damped least squares from `start` (default `home`), then `restarts` seeded random starts.
+    ///
+    /// ```python
+    /// >>> robot = faultline.Robot.load("fixtures/robots/planar3.toml")
+    /// >>> sol = robot.ik([1.5, 0.5, 0.0], position_only=True)
+    /// >>> sol.position_residual < 1e-9
+    /// True
+    /// >>> robot.frames(sol.q).tool_pose[:3, 3].round(6).tolist()
+    /// [1.5, 0.5, 0.0]
+    ///
+    /// ```
     #[pyo3(signature = (xyz, *, rpy=None, rotation=None, position_only=false, start=None, restarts=100, seed=1))]
     #[allow(clippy::too_many_arguments)]
     fn ik(
@@ -244,6 +348,23 @@ impl Robot {
     /// while the hand keeps its task (gradient projection, eq. 35; `method="extended-jacobian"`
     /// then polishes with Baillieul's extended Jacobian). The task is `pose`, `position` or
     /// `plane`, at `xyz` (+ `rpy`/`rotation`) or where q puts the tool.
+    ///
+    /// ```python
+    /// >>> robot = faultline.Robot.load(
+    /// ...     "fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf",
+    /// ...     tip="panda_hand")
+    /// >>> q = [0, -0.785, 0, -2.356, 0, 1.571, 0.785]
+    /// >>> best = robot.optimize(q, failure="free-swinging")     # keeps the hand's pose at q
+    /// >>> best.stop, best.cost < best.start_cost
+    /// ('converged', True)
+    /// >>> import numpy as np
+    /// >>> bool(np.allclose(robot.frames(best.q).tool_pose, robot.frames(q).tool_pose, atol=1e-6))
+    /// True
+    /// >>> planar = faultline.Robot.load("fixtures/robots/planar3.toml")   # x, y in its plane
+    /// >>> round(planar.optimize("home", failure="free-swinging", task="plane").cost, 6)
+    /// 8.788883
+    ///
+    /// ```
     #[pyo3(signature = (q, *, failure, direction="best", phi="euclidean", weighting="geometry", link=None, joint=None,
                         task="pose", xyz=None, rpy=None, rotation=None, method="gradient-projection", mesh_policy="hull"))]
     #[allow(clippy::too_many_arguments)]
@@ -283,6 +404,23 @@ impl Robot {
     /// The self-motion loop through q (or, with `all_loops=True`, every loop of its task value
     /// found by multi-start IK), the arcs inside the limits, and the global best and worst of
     /// the failure cost over them with every interior local extremum (one degree of redundancy).
+    ///
+    /// ```python
+    /// >>> robot = faultline.Robot.load(
+    /// ...     "fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf",
+    /// ...     tip="panda_hand")
+    /// >>> q = [0, -0.785, 0, -2.356, 0, 1.571, 0.785]
+    /// >>> motion = robot.self_motion(q, failure="free-swinging")
+    /// >>> len(motion.loops), motion.loops[0].closed
+    /// (1, True)
+    /// >>> motion.best.cost <= motion.start_cost <= motion.worst.cost
+    /// True
+    /// >>> round(motion.worst.cost / motion.best.cost, 2)     # the same hand pose, 2.6x the motion
+    /// 2.6
+    /// >>> motion.best.q.shape, motion.loops[0].points.shape[1]
+    /// ((7,), 7)
+    ///
+    /// ```
     #[pyo3(signature = (q, *, failure, phi="euclidean", weighting="geometry", link=None, joint=None,
                         task="pose", xyz=None, rpy=None, rotation=None, all_loops=false, mesh_policy="hull"))]
     #[allow(clippy::too_many_arguments)]
@@ -322,6 +460,26 @@ impl Robot {
     /// blocks of grid points (a job of a job array; `merge_maps` joins them). `starts`
     /// random IK starts per point, seeded per point from `seed`: any split gives the same
     /// rows. `threads` limits the rayon threads (default: all cores).
+    ///
+    /// ```python
+    /// >>> robot = faultline.Robot.load(
+    /// ...     "fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf",
+    /// ...     tip="panda_hand")
+    /// >>> m = robot.map("0.3:0.5:2,-0.1:0.1:2,0.5:0.5:1", rpy=[3.14159, 0, 0],
+    /// ...               failure="free-swinging")             # 2×2×1 points, the hand pointing down
+    /// >>> m
+    /// Map(robot='panda', grid='0.3:0.5:2,-0.1:0.1:2,0.5:0.5:1', shard=1/1, points=4, reachable=4)
+    /// >>> c = m.columns
+    /// >>> c["reachable"].tolist(), c["method"][0], c["best_q"].shape
+    /// ([True, True, True, True], 'self-motion', (4, 7))
+    /// >>> bool((c["best"] <= c["worst"]).all())
+    /// True
+    /// >>> first = robot.map("0.3:0.5:2,-0.1:0.1:2,0.5:0.5:1", rpy=[3.14159, 0, 0],
+    /// ...                   failure="free-swinging", shard="1/2")     # points 1 and 2 of 4
+    /// >>> len(first), first.columns["best"].tolist() == c["best"][:2].tolist()
+    /// (2, True)
+    ///
+    /// ```
     #[pyo3(signature = (grid, *, failure, rpy=None, rotation=None, phi="euclidean", weighting="geometry", link=None,
                         joint=None, task="pose", shard="1/1", starts=16, ik_restarts=4, seed=1, threads=None,
                         mesh_policy="hull"))]
