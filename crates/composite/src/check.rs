@@ -1,5 +1,5 @@
 //! The input checks shared by every analysis crate: lengths, finiteness, bounds, joint and
-//! link indices, and the consistency of a [`Frames`] value — each once, each returning a
+//! link indices, and the consistency of a [`Frames`](faultline_kinematics::Frames) value — each once, each returning a
 //! typed [`InputError`] that names the joint or link (numbered 1..n) and the input.
 
 use faultline_kinematics::Frames;

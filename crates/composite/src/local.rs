@@ -21,7 +21,7 @@ use crate::quantities::AxialMoments;
 use crate::sym::Sym;
 
 /// A chain's constant joint placements, each in the previous joint's own frame: the
-/// constant model of [`outboard_axial_moments`], made once per chain (Pinocchio's
+/// constant model of [`outboard_axial_moments`](crate::outboard_axial_moments), made once per chain (Pinocchio's
 /// `Model::jointPlacements`). Made from a [`Chain`] and not updated with it: remake it if
 /// the chain is edited.
 #[derive(Debug, Clone, PartialEq)]

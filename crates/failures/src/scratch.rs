@@ -13,8 +13,8 @@ use crate::error::Result;
 use crate::status::Status;
 
 /// Scratch memory a failure model keeps between calls in a [`FailureScratch`]'s slot: made by
-/// the model ([`crate::FailureModel::workspace`]), found again by its type
-/// ([`FailureScratch::scratch`], [`FailureScratch::parts`]).
+/// the model ([`crate::FailureModel::new_scratch`]), found again by its type
+/// ([`FailureScratch::model_scratch`], [`FailureScratch::parts`]).
 pub trait ModelScratch: Any + Clone + Debug + Send + Sync {
     /// The number of joints the scratch was made for.
     fn dof(&self) -> usize;
@@ -60,7 +60,7 @@ fn show<T: ModelScratch>(scratch: &Erased, f: &mut fmt::Formatter<'_>) -> fmt::R
 }
 
 /// Reusable memory and per-joint reports of a failure model for one n-joint chain; made
-/// once ([`crate::FailureModel::workspace`], or [`FailureScratch::new`] for a model without
+/// once ([`crate::FailureModel::new_scratch`], or [`FailureScratch::new`] for a model without
 /// scratch), refilled by every [`crate::FailureModel::evaluate`] without allocating.
 #[derive(Debug)]
 pub struct FailureScratch {
@@ -81,7 +81,7 @@ impl Clone for FailureScratch {
 
 impl FailureScratch {
     /// Memory for an n-joint chain, every joint [`Status::Healthy`], no model scratch yet (a
-    /// model that keeps some makes it on its first call; [`crate::FailureModel::workspace`]
+    /// model that keeps some makes it on its first call; [`crate::FailureModel::new_scratch`]
     /// makes it up front).
     ///
     /// ```

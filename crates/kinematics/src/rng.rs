@@ -1,5 +1,5 @@
-//! The workspace's one seeded pseudo-random generator, [`SeededRng`], and its one random
-//! chain, [`random_chain`]: the random IK starts and restarts, the maps' and self-motion
+//! The workspace's one seeded pseudo-random generator, [`SeededRng`](crate::rng::SeededRng), and its one random
+//! chain, [`random_chain`](crate::rng::random_chain): the random IK starts and restarts, the maps' and self-motion
 //! searches' starts, and every test and bench that needs numbers that repeat draw from them.
 //!
 //! Hidden from the docs (`#[doc(hidden)]` on the module): the library's own random starts

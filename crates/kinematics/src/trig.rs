@@ -3,8 +3,8 @@
 //! joint's error, and libm's `sincos` per joint, with its argument reduction and the
 //! branches that choose it, is a large share of FK. For |x| ≤ 2.35 (a half angle of a
 //! joint within ±4.7 rad: every joint of the Panda's range; the K-1207i's ±2π joints
-//! beyond it take the per-joint fallback) [`sin_cos`] reduces x by k·π/2, k ∈ {−1, 0, 1},
-//! with plain arithmetic and no branch, and [`half_angle_block`] evaluates eight joints at
+//! beyond it take the per-joint fallback) [`sin_cos`](crate::trig::sin_cos) reduces x by k·π/2, k ∈ {−1, 0, 1},
+//! with plain arithmetic and no branch, and [`half_angle_block`](crate::trig::half_angle_block) evaluates eight joints at
 //! a time, two per SSE2 instruction (four with AVX2, [`crate::vector`]). Beyond (a joint
 //! turned further, NaN) libm is used. Both sin(±0) give +0 (libm keeps the sign).
 //!

@@ -1,6 +1,6 @@
 //! The vector instructions the hot loops are compiled for, chosen at run time: forward
 //! kinematics, every backward pass, the gradient rows and the free-swinging model's rows run
-//! inside [`vectorized`], which hands them to the widest instruction set this CPU has
+//! inside [`vectorized`](crate::vector::vectorized), which hands them to the widest instruction set this CPU has
 //! (pulp's dispatch, detected once, at first use: AVX2 and FMA on an x86-64 that has them,
 //! else the build's baseline, SSE2). The arithmetic is the same IEEE operations in the same
 //! order either way — Rust never fuses a multiply and an add on its own, and what is

@@ -16,7 +16,7 @@ use crate::values::non_finite_result;
 
 /// δ̂_i and ∇δ̂_i for every joint in O(n²) (32)-(36): `out.value[i-1]` = δ̂_i and row i−1
 /// of `out.gradient` = ∂δ̂_i/∂q_j (per rad or per m of q_j), for the objects `objects`
-/// ([`multi_object_measures`] says which), φ and each joint's error q̃_i with its gradient
+/// ([`multi_object_measures`](crate::multi_object_measures) says which), φ and each joint's error q̃_i with its gradient
 /// ∇q̃_i (`errors`, from any failure model). For one [`Object`](crate::Object) on link K
 /// only the joints j ≤ K move it (18). From [`MeasureScratch::PARALLEL_FROM`] joints the rows
 /// run on rayon's threads (feature `parallel`); below, each row starts as soon as the

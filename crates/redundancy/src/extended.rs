@@ -1,5 +1,5 @@
-//! The extended Jacobian (Baillieul 1985, the paper's [24]), the augmented Jacobian (the
-//! paper's [22], [23]) and algorithmic redundancy (the paper's Sec. VII).
+//! The extended Jacobian (Baillieul 1985, the paper's \[24\]), the augmented Jacobian (the
+//! paper's \[22\], \[23\]) and algorithmic redundancy (the paper's Sec. VII).
 //!
 //! - Extended: the optimality condition h(q) = Nᵀ∇f = 0 (N a null-space basis of the task
 //!   Jacobian) is appended to the task, F(q) = [e; h] = 0, and Newton steps on F track a

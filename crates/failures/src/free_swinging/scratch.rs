@@ -36,8 +36,8 @@ impl SettledColumns {
     }
 }
 
-/// The free-swinging model's scratch for one n-joint chain ([`crate::FailureModel::workspace`]
-/// makes it; [`FailureScratch::scratch`] reads it after an evaluation).
+/// The free-swinging model's scratch for one n-joint chain ([`crate::FailureModel::new_scratch`]
+/// makes it; [`FailureScratch::model_scratch`] reads it after an evaluation).
 #[derive(Debug, Clone, PartialEq)]
 pub struct FreeSwingingScratch {
     /// Outboard mass, first moment and polar moment of the physical moments, `outboard[i-1]`

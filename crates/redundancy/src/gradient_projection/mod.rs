@@ -1,4 +1,4 @@
-//! Gradient projection (Liégeois 1977, the paper's [25], [26]):
+//! Gradient projection (Liégeois 1977, the paper's \[25\], \[26\]):
 //! q̇ = J⁺ẋ + (I − J⁺J)(∓k∇f), descending f for the best case and ascending for the worst,
 //! and configuration optimisation at a fixed task built on it: each step moves along the
 //! projected gradient, is re-projected onto the task by Newton steps (task error below

@@ -1,6 +1,6 @@
 //! Self-motion manifolds for one degree of redundancy (n = m + 1): the set of
 //! configurations that keep a task value is a union of closed curves ("self-motion
-//! manifolds", Burdick 1989 — the paper's [31] finds local optima on them). This module
+//! manifolds", Burdick 1989 — the paper's \[31\] finds local optima on them). This module
 //! traces the loop through a configuration by predictor–corrector continuation (the
 //! cofactor null vector of J as the consistently oriented tangent, then Newton back onto
 //! the task), splits it into arcs inside the joint limits (a revolute angle is feasible
