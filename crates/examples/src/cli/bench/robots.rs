@@ -10,7 +10,7 @@ use faultline_moments::{link_moments, MeshPolicy, Moments, Weighting};
 use nalgebra::{Isometry3, Matrix3, Vector3};
 
 use super::super::common::CliResult;
-use super::super::paper::fixture;
+use super::super::paper::shared::fixture;
 
 /// The vendored Panda URDF, resolved at compile time from this crate's folder (its meshes
 /// are beside it, so it cannot be compiled in).
