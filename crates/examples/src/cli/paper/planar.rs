@@ -19,7 +19,7 @@ use plotters::prelude::*;
 use serde::Serialize;
 
 use super::figure::{write_svg, AFTER, BEFORE, GUIDE};
-use super::shared::{cost_at, fixture, gp_pair, qrow, GpPair, QCost};
+use super::shared::{cost_from_q, fixture, gp_pair, qrow, GpPair, QCost};
 use crate::cli::common::CliResult;
 
 /// The end point of Sec. V (m, base x-y plane).
@@ -98,7 +98,7 @@ pub fn run(dir: &Path, figures: &mut Vec<PathBuf>) -> CliResult<PlanarOut> {
         for q in &l.trace.points {
             let q1 = wrap(q[0]);
             let up = q[2].sin() >= 0.0;
-            let f = cost_at(&robot, &cost, q)?;
+            let f = cost_from_q(&robot, &cost, q)?;
             if let Some(&(p1, pf, pu)) = run.last() {
                 if (q1 - p1).abs() > 1.0 {
                     curve.push(std::mem::take(&mut run));

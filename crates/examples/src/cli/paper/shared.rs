@@ -109,7 +109,7 @@ pub fn gp_pair(
 }
 
 /// The cost at `q`, a typed error if it cannot be evaluated.
-pub fn cost_at(robot: &Robot, cost: &faultline_redundancy::FailureCost, q: &[f64]) -> CliResult<f64> {
+pub fn cost_from_q(robot: &Robot, cost: &faultline_redundancy::FailureCost, q: &[f64]) -> CliResult<f64> {
     Ok(cost.checked_value(&Frames::at(&robot.chain, q)?)?)
 }
 
