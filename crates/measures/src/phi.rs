@@ -1,13 +1,16 @@
 //! φ, the shape of the point error of a revolute joint: e² = φ(q̃)·‖r*‖² (1).
 
+use std::any::Any;
+
 use faultline_kinematics::trig::{self, small_cos, small_sin};
 
 /// A point-error shape φ(q̃): even, non-negative and differentiable, φ(0) = 0. A φ of your
 /// own implements [`Phi::value`] and [`Phi::derivative`]; the other methods have defaults
 /// (a φ with trigonometry may override the batch ones to evaluate several joints at once).
-/// A measure [`MeasureScratch`](crate::MeasureScratch) evaluates φ on every call unless told to keep
-/// its values ([`MeasureScratch::memoize`](crate::MeasureScratch::memoize)).
-pub trait Phi: Sync {
+/// A measure [`MeasureScratch`](crate::MeasureScratch) evaluates φ on every call unless told
+/// to keep its values ([`MeasureScratch::memoize`](crate::MeasureScratch::memoize)). A φ is
+/// `'static` (`Any`): the memo tells two φ apart by their type.
+pub trait Phi: Any + Sync {
     /// φ(q̃), dimensionless; q̃ in rad.
     fn value(&self, q: f64) -> f64;
     /// dφ/dq̃, per rad.

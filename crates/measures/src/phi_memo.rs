@@ -2,6 +2,8 @@
 //! [`MeasureScratch::memoize`](crate::MeasureScratch::memoize)) kept for the next call while the
 //! errors do not change.
 
+use std::any::{Any, TypeId};
+
 use faultline_kinematics::JointKind;
 
 use crate::phi::Phi;
@@ -28,28 +30,28 @@ pub(crate) struct PhiValues {
     pub(crate) seen: Vec<f64>,
 }
 
-/// A φ a scratch keeps values of, compared by identity (the same object and type).
-#[derive(Clone, Copy)]
-pub(crate) struct Remembered(pub(crate) &'static dyn Phi);
+/// A φ a scratch keeps values of, by identity: its type and its address. Two φ of one type
+/// at one address are one object (or, for a φ with no data, two that compute alike).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct Remembered {
+    /// The φ's concrete type.
+    ty: TypeId,
+    /// Its address (only compared, never dereferenced).
+    at: usize,
+}
 
 impl Remembered {
-    /// Whether `phi` is this very φ (address and type; a false "no" only costs a φ call).
+    /// The identity of `phi`.
+    #[inline(always)]
+    pub(crate) fn of(phi: &dyn Phi) -> Remembered {
+        let any: &dyn Any = phi;
+        Remembered { ty: any.type_id(), at: (phi as *const dyn Phi).cast::<()>() as usize }
+    }
+
+    /// Whether `phi` is this φ.
     #[inline(always)]
     fn is(&self, phi: &dyn Phi) -> bool {
-        let (a, b): (*const dyn Phi, *const dyn Phi) = (self.0, phi);
-        std::ptr::eq(a, b)
-    }
-}
-
-impl std::fmt::Debug for Remembered {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_tuple("Remembered").field(&self.0.name()).finish()
-    }
-}
-
-impl PartialEq for Remembered {
-    fn eq(&self, other: &Remembered) -> bool {
-        self.is(other.0)
+        *self == Remembered::of(phi)
     }
 }
 

@@ -61,9 +61,9 @@ impl MeasureScratch {
         out.check(n)
     }
 
-    /// Opt-in memo: from now on, a call with this very `phi` (the same object) whose joint
-    /// errors have the same bits as the last call's reuses the φ(q̃_i) and φ′(q̃_i) it
-    /// computed then — a calibration model's constant bounds then cost no trigonometry after
+    /// Opt-in memo: from now on, a call with this very `phi` (the same object: its type and
+    /// address) whose joint errors have the same bits as the last call's reuses the φ(q̃_i)
+    /// and φ′(q̃_i) it computed then — a calibration model's constant bounds then cost no trigonometry after
     /// the first call. Only for a φ whose numbers are a function of q̃ alone (the built-in
     /// ones are: [`PhiKind::phi`](crate::PhiKind::phi)); any other φ passed is evaluated on
     /// every call as before. Replaces a φ remembered earlier.
@@ -73,8 +73,8 @@ impl MeasureScratch {
     /// let mut ws = MeasureScratch::new(7);
     /// ws.memoize(PhiKind::Euclidean.phi());
     /// ```
-    pub fn memoize(&mut self, phi: &'static dyn Phi) {
-        self.phi.remembered = Some(Remembered(phi));
+    pub fn memoize(&mut self, phi: &dyn Phi) {
+        self.phi.remembered = Some(Remembered::of(phi));
         self.phi.held = None;
     }
 
