@@ -66,7 +66,8 @@ impl MeasureScratch {
     /// and φ′(q̃_i) it computed then — a calibration model's constant bounds then cost no trigonometry after
     /// the first call. Only for a φ whose numbers are a function of q̃ alone (the built-in
     /// ones are: [`PhiKind::phi`](crate::PhiKind::phi)); any other φ passed is evaluated on
-    /// every call as before. Replaces a φ remembered earlier.
+    /// every call as before. Replaces a φ remembered earlier; asking again for the φ already
+    /// remembered keeps what is held.
     ///
     /// ```
     /// use faultline_measures::{PhiKind, MeasureScratch};
@@ -74,8 +75,11 @@ impl MeasureScratch {
     /// ws.memoize(PhiKind::Euclidean.phi());
     /// ```
     pub fn memoize(&mut self, phi: &dyn Phi) {
-        self.phi.remembered = Some(Remembered::of(phi));
-        self.phi.held = None;
+        let id = Some(Remembered::of(phi));
+        if self.phi.remembered != id {
+            self.phi.remembered = id;
+            self.phi.held = None;
+        }
     }
 
     /// The joint count from which the gradient rows run in parallel on rayon's threads

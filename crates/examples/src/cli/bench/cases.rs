@@ -90,6 +90,8 @@ pub fn fd_gradients(
     gradient: &mut [f64],
 ) -> CliResult<()> {
     let n = chain.dof();
+    // the errors are held fixed: φ's values are kept between the 2n passes (and calls)
+    s.ws.memoize(phi);
     s.q.copy_from_slice(q);
     for j in 0..n {
         let h = f64::EPSILON.cbrt() * q[j].abs().max(1.0);
