@@ -43,8 +43,7 @@ pub fn multi_object_measures<L: Links + ?Sized>(
     let n = frames.dof();
     ws.check_call(n, errors, out)?;
     outboard_axial_moments(frames, objects, &mut ws.axial)?;
-    ws.phi.evaluate(phi, frames.kinds(), &errors.value, false);
-    values_from_axial(frames.kinds(), &ws.phi.value, errors, &ws.axial, &mut out.value);
+    values_after_pass(frames.kinds(), phi, errors, ws, out);
     non_finite_result(first_non_finite(&out.value), errors, n)
 }
 
@@ -77,12 +76,24 @@ pub fn multi_object_measures_from_q<L: Links + ?Sized>(
     let n = chain.dof();
     ws.check_call(n, errors, out)?;
     outboard_axial_moments_from_q(chain, q, objects, &mut ws.axial)?;
-    ws.phi.evaluate(phi, chain.kinds(), &errors.value, false);
-    values_from_axial(chain.kinds(), &ws.phi.value, errors, &ws.axial, &mut out.value);
+    values_after_pass(chain.kinds(), phi, errors, ws, out);
     match first_non_finite(&out.value) {
         None => Ok(()),
         Some(i) => Err(MeasuresError::NonFiniteResult { joint: i + 1 }),
     }
+}
+
+/// φ at every joint's error, then the values (26), (31) from the axial moments the pass
+/// left in `ws`, into `out.value`: the part both value routes share after their pass.
+fn values_after_pass(
+    kinds: &[JointKind],
+    phi: &dyn Phi,
+    errors: &JointErrors,
+    ws: &mut MeasureScratch,
+    out: &mut Measures,
+) {
+    ws.phi.evaluate(phi, kinds, &errors.value, false);
+    values_from_axial(kinds, &ws.phi.value, errors, &ws.axial, &mut out.value);
 }
 
 /// The error for a non-finite result at joint `bad` (0-based), if any: the precise input
