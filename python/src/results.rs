@@ -180,6 +180,8 @@ pub struct Optimum {
     pub active_limits: Vec<usize>,
     /// The extended-Jacobian outcome, if that method was asked for.
     pub extended_outcome: Option<&'static str>,
+    /// The cost at the start and after each accepted iteration (k,), as `optimize --plot` draws it.
+    pub history: Py<PyArray1<f64>>,
 }
 
 impl Optimum {
@@ -205,6 +207,7 @@ impl Optimum {
             stop: o.stop,
             active_limits: o.active_limits,
             extended_outcome: o.extended_outcome,
+            history: array1(py, o.history),
         }
     }
 }

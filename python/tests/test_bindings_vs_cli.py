@@ -115,6 +115,8 @@ def test_optimize(cli, panda, direction, method):
     close([o.cost, o.start_cost, o.task_error], [ref["cost"], ref["start_cost"], ref["task_error"]])
     assert (o.iterations, o.stop, o.active_limits) == (ref["iterations"], ref["stop"], ref["active_limits"])
     assert o.extended_outcome == ref["extended_outcome"]
+    close(o.history, ref["history"])
+    assert o.history[0] == o.start_cost and o.history[-1] == o.cost
     # the cost reported is the measure's sum at q
     values, _ = panda.measure(o.q, failure="free-swinging")
     close([values.sum()], [o.cost])

@@ -6,9 +6,9 @@ use std::str::FromStr;
 
 use faultline_kinematics::{Chain, Frames};
 use faultline_redundancy::{
-    loops_from, optimize as gradient_projection, polish_extended, self_motion_extrema, Direction,
-    ExtremaOptions, FailureCost, GpOptions, LoopAnalysis, LoopPoint, LoopSearchOptions, NewtonOptions,
-    SelfMotionExtrema, Task, TraceOptions,
+    loops_from, optimize as gradient_projection, polish_extended, self_motion_extrema, wrap_into_limits,
+    Direction, ExtremaOptions, FailureCost, GpOptions, LoopAnalysis, LoopPoint, LoopSearchOptions,
+    NewtonOptions, SelfMotionExtrema, Task, TraceOptions,
 };
 use serde::Serialize;
 
@@ -86,6 +86,9 @@ pub struct Optimized {
     /// `kinematic-singularity`, `joint-limit`, `not-converged`, `skipped`); none for
     /// gradient projection alone.
     pub extended_outcome: Option<&'static str>,
+    /// The cost at the start (projected) and after each accepted iteration, in order; with
+    /// the extended Jacobian, its solution's cost last (ρ-units × m²).
+    pub history: Vec<f64>,
 }
 
 /// The best (or worst) configuration of `cost` that the self-motion reaches from `start`
@@ -110,6 +113,10 @@ pub fn optimize(
         }
     };
     let frames = Frames::at(chain, &q)?;
+    let mut history = opt.history;
+    if extended_outcome.is_some() {
+        history.push(cost_value);
+    }
     Ok(Optimized {
         start_q: start.to_vec(),
         task_error: task.error_norm(&frames),
@@ -121,6 +128,7 @@ pub fn optimize(
         stop: stop.as_str(),
         active_limits: opt.active_limits,
         extended_outcome,
+        history,
     })
 }
 
@@ -161,4 +169,34 @@ pub fn sorted_arcs(analysis: &LoopAnalysis) -> Vec<[f64; 2]> {
     let mut arcs: Vec<[f64; 2]> = analysis.arcs.iter().map(|r| [r.start, r.end]).collect();
     arcs.sort_by(|x, y| x[0].total_cmp(&y[0]));
     arcs
+}
+
+/// One traced point of a self-motion loop with the cost there, for plots and views.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ProfilePoint {
+    /// Arc-length position along the loop (rad, or m for prismatic joints).
+    pub arc: f64,
+    /// The cost at the traced configuration (ρ-units × m²).
+    pub cost: f64,
+    /// Whether the configuration lies on an arc inside the joint limits.
+    pub feasible: bool,
+}
+
+/// The cost at every traced point of a loop, in order along it, each point evaluated at
+/// its 2π-equivalent inside the limits where it has one (as the extrema are: a
+/// free-swinging joint's stops depend on it); a closed loop ends with its first point again
+/// at arc position `length`, so that the curve closes.
+pub fn loop_profile(chain: &Chain, cost: &FailureCost, analysis: &LoopAnalysis) -> Result<Vec<ProfilePoint>> {
+    let trace = &analysis.trace;
+    let mut frames = Frames::new(chain);
+    let mut out = Vec::with_capacity(trace.points.len() + 1);
+    for (q, &arc) in trace.points.iter().zip(&trace.arc) {
+        let wrapped = wrap_into_limits(chain, q);
+        frames.update(chain, wrapped.as_deref().unwrap_or(q))?;
+        out.push(ProfilePoint { arc, cost: cost.checked_value(&frames)?, feasible: wrapped.is_some() });
+    }
+    if let (true, Some(first)) = (trace.closed, out.first().copied()) {
+        out.push(ProfilePoint { arc: trace.length, ..first });
+    }
+    Ok(out)
 }

@@ -84,4 +84,9 @@ pub struct Optimum {
     pub stop: StopReason,
     /// Joints (1..n) saturated at a limit at the end.
     pub active_limits: Vec<usize>,
+    /// f after each accepted iteration: `history[0]` at the start (projected onto the
+    /// task), then one per accepted first-order iteration (a `Stalled` last one took no
+    /// step), then the value after the Newton polish
+    /// when it took a step.
+    pub history: Vec<f64>,
 }

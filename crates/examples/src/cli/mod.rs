@@ -12,6 +12,7 @@ pub mod measure;
 pub mod moments;
 pub mod optimize;
 pub mod paper;
+pub mod plot;
 pub mod self_motion;
 pub mod settle;
 pub mod track;

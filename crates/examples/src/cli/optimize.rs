@@ -2,6 +2,7 @@
 //! self-motion reaches from START while the hand keeps its task.
 
 use std::fmt::Write;
+use std::path::{Path, PathBuf};
 
 use faultline::resolve::{self, OptimizeMethod, Optimized};
 use faultline_redundancy::Direction;
@@ -10,6 +11,7 @@ use serde::Serialize;
 use super::common::{CliResult, RobotArgs};
 use super::cost::{CostArgs, TaskArgs};
 use super::format;
+use super::plot::{self, Curve, Mark, MarkKind, Panel, PALETTE};
 
 /// How the self-motion is resolved, as the command line names it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
@@ -56,6 +58,9 @@ pub struct OptimizeArgs {
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
+    /// Also write the cost per iteration as an SVG.
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
 }
 
 /// The JSON of `faultline optimize --json` (a contract: add fields, never rename).
@@ -157,10 +162,47 @@ pub fn table(out: &OptimizeOut) -> Result<String, std::fmt::Error> {
     Ok(s)
 }
 
+/// Writes `--plot`: the cost after each accepted iteration (0: START projected onto the task).
+pub fn write_plot(path: &Path, out: &OptimizeOut) -> CliResult<()> {
+    let o = &out.result;
+    let points: Vec<(f64, f64)> = o.history.iter().enumerate().map(|(k, &f)| (k as f64, f)).collect();
+    let last = points.last().copied().unwrap_or((0.0, o.cost));
+    let end = if out.direction == "worst" { MarkKind::Worst } else { MarkKind::Best };
+    let panel = Panel {
+        title: format!("{} of {} on {} by {}", out.direction, out.cost_name, out.robot, out.method),
+        x_desc: "iteration (0: START projected onto the task)".into(),
+        y_desc: format!("{} (ρ-units × m²)", out.cost_name),
+        log_y: false,
+        curves: vec![Curve { label: None, points, color: PALETTE[0], width: 2 }],
+        marks: vec![
+            Mark { x: 0.0, y: o.start_cost, kind: MarkKind::Start },
+            Mark { x: last.0, y: last.1, kind: end },
+        ],
+    };
+    let change = if o.start_cost != 0.0 { 100.0 * (o.cost - o.start_cost) / o.start_cost.abs() } else { 0.0 };
+    let caption = vec![format!(
+        "{} under {} (phi {}), task {} at {} m: {:.6e} at START, {:.6e} after {} iterations ({change:+.2} %), stop {}.",
+        out.cost_name,
+        out.failure,
+        out.phi,
+        out.task,
+        format::vector3(&out.target_position, 4, 0),
+        o.start_cost,
+        o.cost,
+        o.iterations,
+        o.stop
+    )];
+    plot::write_panels(path, &[panel], &caption)
+}
+
 /// Runs `faultline optimize` and returns what to print.
 pub fn run(args: &OptimizeArgs) -> CliResult<String> {
     let report = compute(args)?;
     super::finite::check(&report)?;
+    if let Some(path) = &args.plot {
+        write_plot(path, &report)?;
+        eprintln!("wrote {}", path.display());
+    }
     if args.json {
         return Ok(serde_json::to_string_pretty(&report)? + "\n");
     }

@@ -4,9 +4,10 @@
 
 use std::fmt::Write;
 use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use faultline::resolve::{self, SelfMotion};
+use faultline::resolve::{self, ProfilePoint, SelfMotion};
 use faultline_redundancy::LoopPoint;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
@@ -15,6 +16,7 @@ use super::common::{CliResult, RobotArgs};
 use super::cost::{CostArgs, TaskArgs};
 use super::format;
 use super::optimize::qrow;
+use super::plot::{self, Mark, MarkKind, Panel, PALETTE};
 
 /// Arguments of `faultline self-motion`.
 #[derive(Debug, Clone, clap::Args)]
@@ -34,6 +36,10 @@ pub struct SelfMotionArgs {
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
+    /// Also write the cost against arc length along each loop as an SVG, the global and
+    /// local extrema marked (the paper's Fig. 5, right, for any robot).
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
 }
 
 /// One traced loop in `faultline self-motion --json` (a contract: add fields, never rename).
@@ -101,6 +107,9 @@ pub struct SelfMotionOut {
     pub phi: &'static str,
     /// The target tool position (m, base frame).
     pub target_position: [f64; 3],
+    /// The cost at every traced point of each loop (filled for `--plot` only).
+    #[serde(skip)]
+    pub profiles: Vec<Vec<ProfilePoint>>,
 }
 
 /// A spinner on stderr that appears only after a second, and only when `enabled`.
@@ -137,8 +146,14 @@ pub fn compute(args: &SelfMotionArgs, progress: bool) -> CliResult<SelfMotionOut
     });
     let SelfMotion { extrema, start_cost, .. } =
         resolve::self_motion(chain, &task, &cost, &start, args.all_loops)?;
-    bar.finish_and_clear();
     let analyses = &extrema.loops;
+    let profiles = match args.plot {
+        Some(_) => {
+            analyses.iter().map(|a| resolve::loop_profile(chain, &cost, a)).collect::<Result<_, _>>()?
+        }
+        None => Vec::new(),
+    };
+    bar.finish_and_clear();
     let worst = extrema.worst.as_ref().map(PointOut::from);
     let best = extrema.best.as_ref().map(PointOut::from);
     let t = task.target.translation.vector;
@@ -165,7 +180,64 @@ pub fn compute(args: &SelfMotionArgs, progress: bool) -> CliResult<SelfMotionOut
         failure: args.cost.failure.clone(),
         phi: args.cost.phi.kind().as_str(),
         target_position: [t.x, t.y, t.z],
+        profiles,
     })
+}
+
+/// Writes `--plot`: each loop's cost against arc length (inside the limits in colour,
+/// outside thin and grey), the global worst and best, the local extrema and the start marked.
+pub fn write_plot(path: &Path, r: &SelfMotionOut) -> CliResult<()> {
+    let mut curves = Vec::new();
+    for (i, profile) in r.profiles.iter().enumerate() {
+        let pts: Vec<(f64, f64, bool)> = profile.iter().map(|p| (p.arc, p.cost, p.feasible)).collect();
+        curves.extend(plot::split_by_feasibility(
+            &pts,
+            PALETTE[i % PALETTE.len()],
+            Some(format!("loop {i}")),
+        ));
+    }
+    // the extrema are on loop `r#loop` at arc position `arc` (modulo the loop's length)
+    let at = |p: &PointOut, kind| {
+        let length = r.loops.get(p.r#loop).map_or(f64::INFINITY, |l| l.length);
+        Mark { x: if p.arc > length { p.arc - length } else { p.arc }, y: p.cost, kind }
+    };
+    let mut marks: Vec<Mark> = Vec::new();
+    marks.extend(r.local_minima.iter().map(|p| at(p, MarkKind::LocalMin)));
+    marks.extend(r.local_maxima.iter().map(|p| at(p, MarkKind::LocalMax)));
+    marks.extend(r.worst.iter().map(|p| at(p, MarkKind::Worst)));
+    marks.extend(r.best.iter().map(|p| at(p, MarkKind::Best)));
+    marks.push(Mark { x: 0.0, y: r.start_cost, kind: MarkKind::Start });
+    let panel = Panel {
+        title: format!("{} over the self-motion of {}", r.cost_name, r.robot),
+        x_desc: "arc length along the loop (rad, joint space)".into(),
+        y_desc: format!("{} (ρ-units × m²)", r.cost_name),
+        log_y: false,
+        curves,
+        marks,
+    };
+    let mut caption = vec![format!(
+        "{} under {} (phi {}), task {} at {} m; {} loop(s). Thick: inside the joint limits; thin grey: outside. ▲ worst, ▼ best (with values), small ▲/▼ local maxima/minima, ● START projected onto the task (arc 0 of loop 0).",
+        r.cost_name,
+        r.failure,
+        r.phi,
+        r.task,
+        format::vector3(&r.target_position, 4, 0),
+        r.loops.len()
+    )];
+    if let (Some(w), Some(b)) = (&r.worst, &r.best) {
+        caption.push(format!(
+            "worst {:.6e} on loop {}, best {:.6e} on loop {}, ratio {:.3}; start {:.6e}.",
+            w.cost,
+            w.r#loop,
+            b.cost,
+            b.r#loop,
+            w.cost / b.cost,
+            r.start_cost
+        ));
+    } else {
+        caption.push("no configuration of the loops lies inside the joint limits".into());
+    }
+    plot::write_panels(path, &[panel], &caption)
 }
 
 /// The table of a report.
@@ -237,6 +309,10 @@ pub fn table(r: &SelfMotionOut) -> Result<String, std::fmt::Error> {
 pub fn run(args: &SelfMotionArgs) -> CliResult<String> {
     let report = compute(args, !args.json && std::io::stderr().is_terminal())?;
     super::finite::check(&report)?;
+    if let Some(path) = &args.plot {
+        write_plot(path, &report)?;
+        eprintln!("wrote {}", path.display());
+    }
     if args.json {
         return Ok(serde_json::to_string_pretty(&report)? + "\n");
     }

@@ -5,6 +5,8 @@
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
+use super::plot::{self, Curve, Mark, MarkKind, Panel, PALETTE};
+
 use faultline_kinematics::Frames;
 use faultline_redundancy::{
     project_onto_task, track, Direction, GpOptions, ProjectionOptions, ProjectionScratch, Task, TaskKind,
@@ -76,6 +78,9 @@ pub struct TrackArgs {
     /// Print JSON instead of CSV.
     #[arg(long)]
     json: bool,
+    /// Also write the cost and the task error against time as an SVG.
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
 }
 
 /// One pose of the trajectory (a contract: add fields, never rename).
@@ -230,11 +235,66 @@ pub fn csv(r: &TrackOut, n: usize) -> Result<String, std::fmt::Error> {
     Ok(s)
 }
 
+/// Writes `--plot`: the cost (top) and the task error (bottom, logarithmic) at each pose
+/// reached, against the path's time stamps.
+pub fn write_plot(path: &Path, r: &TrackOut) -> CliResult<()> {
+    let cost: Vec<(f64, f64)> = r.samples.iter().map(|p| (p.t, p.cost)).collect();
+    let error: Vec<(f64, f64)> = r.samples.iter().map(|p| (p.t, p.task_error)).collect();
+    let mut marks = Vec::new();
+    if let Some(first) = cost.first() {
+        marks.push(Mark { x: first.0, y: first.1, kind: MarkKind::Start });
+    }
+    let pick = |better: fn(f64, f64) -> bool| {
+        cost.iter().copied().reduce(|a, b| if better(b.1, a.1) { b } else { a })
+    };
+    if let Some(w) = pick(|b, a| b > a) {
+        marks.push(Mark { x: w.0, y: w.1, kind: MarkKind::Worst });
+    }
+    if let Some(b) = pick(|b, a| b < a) {
+        marks.push(Mark { x: b.0, y: b.1, kind: MarkKind::Best });
+    }
+    let max_error = r.samples.iter().map(|p| p.task_error).fold(0.0, f64::max);
+    let panels = [
+        Panel {
+            title: format!("{} along the path ({}, {})", r.cost_name, r.method, r.direction),
+            x_desc: "t (s)".into(),
+            y_desc: format!("{} (ρ-units × m²)", r.cost_name),
+            log_y: false,
+            curves: vec![Curve { label: None, points: cost, color: PALETTE[0], width: 2 }],
+            marks,
+        },
+        Panel {
+            title: "task error".into(),
+            x_desc: "t (s)".into(),
+            y_desc: "‖task error‖ (m and rad)".into(),
+            log_y: true,
+            curves: vec![Curve { label: None, points: error, color: PALETTE[1], width: 2 }],
+            marks: Vec::new(),
+        },
+    ];
+    let stop = match r.stopped_at {
+        Some(row) => format!("stopped at path row {row} ({})", r.stop),
+        None => "completed".into(),
+    };
+    let caption = vec![format!(
+        "{} on {}, task {}: {} poses reached, {stop}; largest task error {max_error:.2e} (errors of 0 are drawn at the axis' foot).",
+        r.cost_name,
+        r.robot,
+        r.task,
+        r.samples.len()
+    )];
+    plot::write_panels(path, &panels, &caption)
+}
+
 /// Runs `faultline track` and returns what to print (a stop before the path's end is
 /// reported on stderr after the CSV rows reached).
 pub fn run(args: &TrackArgs) -> CliResult<String> {
     let report = compute(args)?;
     super::finite::check(&report)?;
+    if let Some(path) = &args.plot {
+        write_plot(path, &report)?;
+        eprintln!("wrote {}", path.display());
+    }
     if args.json {
         return Ok(serde_json::to_string_pretty(&report)? + "\n");
     }

@@ -120,6 +120,8 @@ fn iterate(
     let mut has_previous = false;
     let mut step = options.initial_step;
     let mut iterations = 0;
+    let mut history = Vec::with_capacity(options.max_iterations.min(4096) + 1);
+    history.push(cur.f);
     // a cost far below 1 (a millimetre arm's δ̂ is ~10⁻¹⁰) scales the absolute tolerance down with it
     let absolute_tolerance = options.gradient_tolerance * start_value.abs().min(1.0);
     // σ of the position rows scales with the arm's size: below 1 m, so does the threshold
@@ -167,6 +169,7 @@ fn iterate(
                 q.copy_from_slice(trial);
                 cur = pt;
                 sigma_min = smin;
+                history.push(cur.f);
             }
             None => {
                 ws.frames.update(chain, &q)?;
@@ -180,6 +183,9 @@ fn iterate(
     if options.newton_polish > 0 && !ws.frozen.iter().any(|&f| f) && stop != StopReason::Singular {
         let (f, pnorm, steps) = newton_polish(chain, task, criterion, options, popt, ws, &mut q, cur.f)?;
         polish_steps = steps;
+        if steps > 0 {
+            history.push(f);
+        }
         cur.f = f;
         cur.pnorm = pnorm;
         let tol = absolute_tolerance.max(options.relative_gradient_tolerance * cur.gnorm);
@@ -202,5 +208,6 @@ fn iterate(
         polish_steps,
         stop,
         active_limits,
+        history,
     })
 }

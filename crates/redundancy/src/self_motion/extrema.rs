@@ -99,6 +99,11 @@ fn along(
     t: &mut [f64],
 ) -> Result<(f64, f64)> {
     tr.tangent(q, Some(reference), t)?;
+    // The trace is unwrapped, so a revolute angle may sit 2π away from its limits; f is
+    // taken at the equivalent inside them, as the extrema report it (a free-swinging
+    // joint's stops, a limit criterion, depend on which one). The tangent is the same.
+    let wrapped = wrap_into_limits(tr.chain, q);
+    let q = wrapped.as_deref().unwrap_or(q);
     tr.frames.update(tr.chain, q)?;
     let f = checked_gradient(c, &tr.frames, q, grad)?;
     Ok((f, dot(grad, t)))
