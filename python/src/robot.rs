@@ -52,8 +52,9 @@ pub struct Robot {
 #[pymethods]
 impl Robot {
     /// Loads a robot file: `.urdf` (meshes from `package://` through `package_paths` and the
-    /// ROS environment) or a D-H `.toml`. `tip` and `base` name the chain's end links
-    /// (default: the one leaf, the root).
+    /// ROS environment), an MJCF `.xml` (root `<mujoco>`), a `.xacro` (expanded by the
+    /// `xacro` command with `xacro_args`, each `"NAME=VALUE"`) or a D-H `.toml`. `tip` and
+    /// `base` name the chain's end links or MJCF bodies (default: the one leaf, the root).
     ///
     /// ```python
     /// >>> import faultline
@@ -69,15 +70,16 @@ impl Robot {
     ///
     /// ```
     #[staticmethod]
-    #[pyo3(signature = (path, *, tip=None, base=None, package_paths=Vec::new()))]
+    #[pyo3(signature = (path, *, tip=None, base=None, package_paths=Vec::new(), xacro_args=Vec::new()))]
     fn load(
         py: Python<'_>,
         path: PathBuf,
         tip: Option<String>,
         base: Option<String>,
         package_paths: Vec<PathBuf>,
+        xacro_args: Vec<String>,
     ) -> PyResult<Robot> {
-        let options = LoadOptions { base, tip, package_paths };
+        let options = LoadOptions { base, tip, package_paths, xacro_args };
         let model = py.detach(|| Model::load(&path, &options)).map_err(Error::from)?;
         Ok(Robot { model })
     }

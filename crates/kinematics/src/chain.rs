@@ -79,6 +79,11 @@ pub enum Geometry {
         /// Length of the cylindrical part along z, m.
         length: f64,
     },
+    /// A solid ellipsoid centred on the shape frame's origin, its semi-axes along x, y, z.
+    Ellipsoid {
+        /// Semi-axes (radii) along x, y, z, m.
+        radii: Vector3<f64>,
+    },
     /// A polyline (curve) through the points, m; weighting per metre.
     Polyline {
         /// Vertices, m.
@@ -398,6 +403,7 @@ fn non_finite_field(g: &Geometry) -> Option<&'static str> {
             }
         }
         Geometry::Sphere { radius } => (!radius.is_finite()).then_some("radius"),
+        Geometry::Ellipsoid { radii } => (!radii.iter().all(|v| v.is_finite())).then_some("radii"),
         Geometry::Polyline { points } => (!pts(points)).then_some("points (from/to)"),
         Geometry::Triangles { vertices, .. } => (!pts(vertices)).then_some("vertices"),
         Geometry::Points { points, weights } => {

@@ -36,10 +36,13 @@ pub struct RobotDescription {
 /// How to pick the chain out of a robot description, and where to find packages.
 #[derive(Debug, Clone, Default)]
 pub struct LoadOptions {
-    /// The base link (URDF); default the root link.
+    /// The base link (URDF) or body (MJCF); default the root link (URDF), the world (MJCF).
     pub base: Option<String>,
-    /// The tip link (URDF); default the end of the longest chain of movable joints.
+    /// The tip link (URDF) or body (MJCF); default the end of the longest chain of movable
+    /// joints (URDF), the one leaf whose path carries a hinge or slide (MJCF).
     pub tip: Option<String>,
     /// Extra folders searched for `package://NAME/...` (before `FAULTLINE_PACKAGE_PATH` and `ROS_PACKAGE_PATH`).
     pub package_paths: Vec<PathBuf>,
+    /// Arguments of a xacro file, each `NAME=VALUE` (passed to xacro as `NAME:=VALUE`).
+    pub xacro_args: Vec<String>,
 }

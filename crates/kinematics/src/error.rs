@@ -80,8 +80,26 @@ pub enum KinematicsError {
         /// What is wrong.
         problem: UrdfProblem,
     },
+    /// An MJCF (MuJoCo XML) file is malformed or uses what faultline does not read.
+    #[cfg(feature = "mjcf")]
+    #[error("{}: MJCF: {problem}", .path.display())]
+    Mjcf {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong.
+        problem: crate::mjcf::MjcfProblem,
+    },
+    /// A xacro file could not be expanded.
+    #[cfg(feature = "xacro")]
+    #[error("{}: xacro: {problem}", .path.display())]
+    Xacro {
+        /// The file.
+        path: PathBuf,
+        /// What went wrong.
+        problem: crate::xacro::XacroProblem,
+    },
     /// The robot file's extension names no format faultline reads.
-    #[error("{}: unknown robot file type '{extension}': expected .toml (D-H) or .urdf", .path.display())]
+    #[error("{}: unknown robot file type '{extension}': expected .toml (D-H), .urdf, .xml (URDF or MJCF) or .xacro", .path.display())]
     UnknownFileType {
         /// The file.
         path: PathBuf,

@@ -8,8 +8,10 @@
 //!
 //! Modules depend one way: `joint_kind` and `error` at the bottom, `notice` and `chain` on them; `frames`, `ik`, `dh`
 //! and `package` on them; the parsers `dh_file` (feature `dh-file`) and `urdf` (feature
-//! `urdf`) return a [`RobotDescription`]; `robot` ([`Robot::load`]) sits on top. With
-//! `default-features = false` the crate needs neither urdf-rs, toml nor serde.
+//! `urdf`) and `mjcf` (feature `mjcf`) return a [`RobotDescription`]; `xacro` (feature
+//! `xacro`) expands a xacro file to URDF text through the `xacro` command; `robot`
+//! ([`Robot::load`]) sits on top. With `default-features = false` the crate needs neither
+//! urdf-rs, roxmltree, toml nor serde.
 //!
 //! ```
 //! use faultline_kinematics::{dh_chain, solve_ik, DhLink, Frames, IkOptions};
@@ -32,8 +34,8 @@
 //! read (Sec. II: joint i about z_{i−1} through o_{i−1}; Paul's D-H
 //! A_i = Rot_z(θ_i) Trans_z(d_i) Trans_x(a_i) Rot_x(α_i)).
 //!
-//! Features: `urdf` (default; urdf-rs) and `dh-file` (default; toml, serde) are the file
-//! loaders; `serde` derives serde on `JointKind` and `Limits`; `proptest` exports random
+//! Features: `urdf` (default; urdf-rs), `mjcf` (default; roxmltree), `xacro` (default;
+//! runs the `xacro` command) and `dh-file` (default; toml, serde) are the file loaders; `serde` derives serde on `JointKind` and `Limits`; `proptest` exports random
 //! chains and configurations in `strategies`.
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
@@ -48,6 +50,8 @@ pub mod frames;
 pub mod guard;
 pub mod ik;
 pub mod joint_kind;
+#[cfg(feature = "mjcf")]
+pub mod mjcf;
 pub mod notice;
 pub mod package;
 mod problems;
@@ -64,6 +68,8 @@ pub mod strategies;
 pub mod trig;
 #[cfg(feature = "urdf")]
 pub mod urdf;
+#[cfg(feature = "xacro")]
+pub mod xacro;
 /// Internal to the faultline crates, not part of the API: the run-time choice of vector instructions
 /// for the hot loops of faultline-composite, -measures and -failures (public only so that
 /// those crates can reach it).
@@ -84,5 +90,9 @@ pub use ik::{pose_error, solve_ik, solve_ik_restarts, IkOptions, IkSolution};
 pub use notice::Notice;
 pub use package::PackageResolver;
 pub use robot::Robot;
+#[cfg(feature = "mjcf")]
+pub use mjcf::{load_mjcf, parse_mjcf, MjcfProblem};
 #[cfg(feature = "urdf")]
 pub use urdf::{load_urdf, parse_urdf};
+#[cfg(feature = "xacro")]
+pub use xacro::{expand_xacro, XacroProblem};

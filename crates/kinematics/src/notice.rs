@@ -45,6 +45,22 @@ pub enum Notice {
         /// The chain link it is merged into.
         into: String,
     },
+    /// An MJCF free joint at the top of the body tree: the body is taken as fixed to the world.
+    FreeBaseFixed {
+        /// The free joint's name.
+        joint: String,
+        /// Its body.
+        body: String,
+    },
+    /// A geom faultline cannot hold as a shape (an MJCF plane, which is infinite) was skipped.
+    SkippedGeom {
+        /// The body holding it.
+        body: String,
+        /// The geom (kind and name or line).
+        geom: String,
+        /// Its type.
+        kind: &'static str,
+    },
     /// Links not below the chosen base link are ignored.
     IgnoredLinks {
         /// The base link.
@@ -59,6 +75,7 @@ impl Notice {
     pub fn link(&self) -> Option<&str> {
         match self {
             Notice::HeldJoint { into, .. } | Notice::HeldAtOrigin { into, .. } => Some(into),
+            Notice::FreeBaseFixed { body, .. } | Notice::SkippedGeom { body, .. } => Some(body),
             Notice::ImmovableJoint { .. } | Notice::IgnoredLinks { .. } => None,
         }
     }
@@ -68,8 +85,9 @@ impl Notice {
         match self {
             Notice::ImmovableJoint { joint, .. }
             | Notice::HeldJoint { joint, .. }
-            | Notice::HeldAtOrigin { joint, .. } => Some(joint),
-            Notice::IgnoredLinks { .. } => None,
+            | Notice::HeldAtOrigin { joint, .. }
+            | Notice::FreeBaseFixed { joint, .. } => Some(joint),
+            Notice::IgnoredLinks { .. } | Notice::SkippedGeom { .. } => None,
         }
     }
 }
@@ -93,6 +111,13 @@ impl fmt::Display for Notice {
                 f,
                 "joint '{joint}' ({kind}) is off the chain: held at its origin; link '{link}' merged into '{into}'"
             ),
+            Notice::FreeBaseFixed { joint, body } => write!(
+                f,
+                "free joint '{joint}' of body '{body}' is taken as a fixed base (the body does not move)"
+            ),
+            Notice::SkippedGeom { body, geom, kind } => {
+                write!(f, "{geom} in body '{body}' is a {kind}, which has no finite shape: skipped")
+            }
             Notice::IgnoredLinks { base, links } => write!(
                 f,
                 "{} link(s) not below the base '{base}' are ignored: {}",

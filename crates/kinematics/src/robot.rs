@@ -24,15 +24,20 @@ pub struct Robot {
 }
 
 impl Robot {
-    /// Loads a robot file: `.toml` is a D-H robot file (feature `dh-file`), `.urdf`/`.xml`
-    /// a URDF (feature `urdf`); a format whose feature is off is
+    /// Loads a robot file: `.toml` is a D-H robot file (feature `dh-file`), `.urdf` a URDF
+    /// (feature `urdf`), `.xml` an MJCF when its root element is `<mujoco>` (feature `mjcf`)
+    /// and a URDF otherwise, `.xacro` (and `.urdf.xacro`) a xacro file expanded to URDF by
+    /// the `xacro` command (feature `xacro`); a format whose feature is off is
     /// [`KinematicsError::FormatDisabled`], any other extension
     /// [`KinematicsError::UnknownFileType`].
     pub fn load(path: &Path, options: &LoadOptions) -> Result<Self> {
         let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
         let description = match ext.as_str() {
             "toml" => load_dh(path)?,
-            "urdf" | "xml" => load_urdf(path, options)?,
+            "urdf" => load_urdf(path, options)?,
+            "xml" if sniff_mjcf(path) => load_mjcf(path, options)?,
+            "xml" => load_urdf(path, options)?,
+            "xacro" => load_xacro(path, options)?,
             _ => return Err(KinematicsError::UnknownFileType { path: path.to_path_buf(), extension: ext }),
         };
         Ok(Robot::from_description(description, path))
@@ -118,4 +123,48 @@ fn load_urdf(path: &Path, options: &LoadOptions) -> Result<RobotDescription> {
 #[cfg(not(feature = "urdf"))]
 fn load_urdf(path: &Path, _options: &LoadOptions) -> Result<RobotDescription> {
     Err(KinematicsError::FormatDisabled { path: path.to_path_buf(), format: "URDF", feature: "urdf" })
+}
+
+/// Whether the `.xml` file at `path` has a `<mujoco>` root (its first 64 KiB read; an
+/// unreadable file is left to the URDF loader's error).
+fn sniff_mjcf(path: &Path) -> bool {
+    use std::io::Read;
+    let mut head = Vec::new();
+    let Ok(file) = std::fs::File::open(path) else { return false };
+    if file.take(64 << 10).read_to_end(&mut head).is_err() {
+        return false;
+    }
+    let text = String::from_utf8_lossy(&head);
+    root_is_mujoco(&text)
+}
+
+#[cfg(feature = "mjcf")]
+fn root_is_mujoco(text: &str) -> bool {
+    crate::mjcf::is_mjcf(text)
+}
+
+#[cfg(not(feature = "mjcf"))]
+fn root_is_mujoco(text: &str) -> bool {
+    let t = text.trim_start_matches('\u{feff}');
+    t.find("<mujoco").is_some_and(|m| t.find("<robot").is_none_or(|r| m < r))
+}
+
+#[cfg(feature = "mjcf")]
+fn load_mjcf(path: &Path, options: &LoadOptions) -> Result<RobotDescription> {
+    crate::mjcf::load_mjcf(path, options)
+}
+
+#[cfg(not(feature = "mjcf"))]
+fn load_mjcf(path: &Path, _options: &LoadOptions) -> Result<RobotDescription> {
+    Err(KinematicsError::FormatDisabled { path: path.to_path_buf(), format: "MJCF", feature: "mjcf" })
+}
+
+#[cfg(feature = "xacro")]
+fn load_xacro(path: &Path, options: &LoadOptions) -> Result<RobotDescription> {
+    crate::xacro::load_xacro(path, options)
+}
+
+#[cfg(not(feature = "xacro"))]
+fn load_xacro(path: &Path, _options: &LoadOptions) -> Result<RobotDescription> {
+    Err(KinematicsError::FormatDisabled { path: path.to_path_buf(), format: "xacro", feature: "xacro" })
 }

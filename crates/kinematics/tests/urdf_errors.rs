@@ -11,7 +11,7 @@ use faultline_kinematics::{
 use proptest::prelude::*;
 
 fn opts(base: Option<&str>, tip: Option<&str>) -> LoadOptions {
-    LoadOptions { base: base.map(String::from), tip: tip.map(String::from), package_paths: vec![] }
+    LoadOptions { base: base.map(String::from), tip: tip.map(String::from), package_paths: vec![], xacro_args: vec![] }
 }
 
 fn parse(text: &str, options: &LoadOptions) -> Result<RobotDescription, KinematicsError> {
@@ -518,7 +518,7 @@ proptest! {
         }
         s.push_str("</robot>");
         let name = |k: usize| (k < 8).then(|| format!("l{k}"));
-        let _ = parse(&s, &LoadOptions { base: name(base), tip: name(tip), package_paths: vec![] });
+        let _ = parse(&s, &LoadOptions { base: name(base), tip: name(tip), package_paths: vec![], xacro_args: vec![] });
     }
 }
 

@@ -24,7 +24,7 @@ fn reference() -> Value {
 }
 
 fn options(tip: Option<&str>) -> LoadOptions {
-    LoadOptions { base: None, tip: tip.map(String::from), package_paths: vec![] }
+    LoadOptions { base: None, tip: tip.map(String::from), package_paths: vec![], xacro_args: vec![] }
 }
 
 fn vec3(v: &Value) -> Vector3<f64> {

@@ -11,7 +11,7 @@
 //! | [`weighted`] | [`WeightedMoments`]: ρ(r,t) = Σ ρ′ᵢ(r)ρ″ᵢ(t) (5), terms (8)-(10), online sums (11)-(13) |
 //! | [`density`] | [`Density`] ρ′(r): closures and [`Polynomial`] |
 //! | [`quadrature`] | [`Quadrature`]: Grundmann–Möller rules of stated degree over simplices |
-//! | [`sources`] | the object kinds, one file each: [`Cuboid`], [`Cylinder`], [`Sphere`], [`Capsule`], [`Union`], [`Solid`] (closed mesh), [`Surface`], [`Curve`], [`Points`]; the [`Source`] trait |
+//! | [`sources`] | the object kinds, one file each: [`Cuboid`], [`Cylinder`], [`Sphere`], [`Ellipsoid`], [`Capsule`], [`Union`], [`Solid`] (closed mesh), [`Surface`], [`Curve`], [`Points`]; the [`Source`] trait |
 //! | [`mesh`] | [`TriangleMesh`]: welding, scaling, edge [`Topology`] |
 //! | [`policy`] | [`MeshPolicy`] for meshes that bound no solid; [`MeshObject`] |
 //! | `load` | STL / OBJ / COLLADA files (feature `mesh-files`): `load_mesh`, `parse_mesh`, `load_mesh_object` |
@@ -80,6 +80,6 @@ pub use policy::{MeshObject, MeshPolicy};
 pub use quadrature::Quadrature;
 pub use robot::{body_moments, link_moments, shape_moments, MeshCache, Weighting};
 pub use sources::{
-    Capsule, Cuboid, Curve, Cylinder, Points, Primitive, Solid, Source, Sphere, Surface, Union,
+    Capsule, Cuboid, Curve, Cylinder, Ellipsoid, Points, Primitive, Solid, Source, Sphere, Surface, Union,
 };
 pub use weighted::WeightedMoments;

@@ -12,7 +12,7 @@ use crate::mesh::TriangleMesh;
 use crate::moments::Moments;
 use crate::notice::Notice;
 use crate::policy::{MeshObject, MeshPolicy};
-use crate::sources::{Capsule, Cuboid, Curve, Cylinder, Points, Source, Sphere, Surface};
+use crate::sources::{Capsule, Cuboid, Curve, Cylinder, Ellipsoid, Points, Source, Sphere, Surface};
 
 /// Which weighting defines a link's object.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -163,6 +163,7 @@ pub fn shape_moments(
         Geometry::Box { size } => Cuboid::new(*size)?.moments(rho),
         Geometry::Cylinder { radius, length } => Cylinder::new(*radius, *length)?.moments(rho),
         Geometry::Sphere { radius } => Sphere::new(*radius)?.moments(rho),
+        Geometry::Ellipsoid { radii } => Ellipsoid::new(*radii)?.moments(rho),
         Geometry::Capsule { radius, length } => Capsule::new(*radius, *length)?.moments(rho),
         Geometry::Polyline { points } => Curve::polyline(points)?.moments(rho),
         Geometry::Triangles { vertices, triangles } => {

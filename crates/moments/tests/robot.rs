@@ -99,6 +99,7 @@ fn panda() -> Robot {
         base: Some("panda_link0".into()),
         tip: Some("panda_hand".into()),
         package_paths: vec![repo().join("fixtures/robots/panda")],
+        xacro_args: vec![],
     };
     Robot::load(&urdf, &options).expect("the vendored Panda URDF loads")
 }

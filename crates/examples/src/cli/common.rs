@@ -266,18 +266,21 @@ pub fn numbers(flag: &'static str, text: &str, n: usize) -> CliResult<Vec<f64>> 
 /// Which robot to load and how to cut its chain.
 #[derive(Debug, Clone, clap::Args)]
 pub struct RobotArgs {
-    /// Robot file: a D-H robot file (.toml) or a URDF (.urdf).
+    /// Robot file: a D-H robot file (.toml), a URDF (.urdf), an MJCF (.xml with a <mujoco> root) or a xacro file (.xacro).
     #[arg(long)]
     pub robot: PathBuf,
-    /// URDF base link (default: the root link).
+    /// Base link (URDF) or body (MJCF) (default: the root link; the MJCF world).
     #[arg(long)]
     pub base: Option<String>,
-    /// URDF tip link (default: the end of the longest chain of movable joints).
+    /// Tip link (URDF) or body (MJCF) (default: the end of the longest chain of movable joints; the MJCF leaf whose path carries joints).
     #[arg(long)]
     pub tip: Option<String>,
     /// Extra folders to search for `package://NAME/...` meshes (repeatable).
     #[arg(long = "package-path")]
     pub package_path: Vec<PathBuf>,
+    /// A xacro argument NAME=VALUE for a .xacro robot file (repeatable).
+    #[arg(long = "xacro-arg")]
+    pub xacro_arg: Vec<String>,
 }
 
 impl RobotArgs {
@@ -287,6 +290,7 @@ impl RobotArgs {
             base: self.base.clone(),
             tip: self.tip.clone(),
             package_paths: self.package_path.clone(),
+            xacro_args: self.xacro_arg.clone(),
         };
         Robot::load(&self.robot, &options).map_err(|e| -> Box<dyn std::error::Error> {
             use faultline_kinematics::KinematicsError as K;

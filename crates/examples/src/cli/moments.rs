@@ -160,6 +160,7 @@ mod tests {
                 base: Some("panda_link0".into()),
                 tip: Some("panda_hand".into()),
                 package_path: vec![root.join("fixtures/robots/panda")],
+                xacro_arg: vec![],
             },
             weighting,
             mesh_policy: MeshPolicyArg::Hull,

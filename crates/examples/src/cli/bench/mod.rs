@@ -67,6 +67,7 @@ fn robots(args: &BenchArgs) -> CliResult<(Vec<BenchRobot>, Vec<Missing>)> {
         base: args.base.clone(),
         tip: args.tip.clone(),
         package_paths: args.package_path.clone(),
+        xacro_args: Vec::new(),
     };
     let robot = Robot::load(path, &options)?;
     let q = robot.parse_q(args.q.as_deref().unwrap_or("home"))?;

@@ -119,13 +119,14 @@ impl Scene {
     }
 
     /// A shape of a link body placed at `pose` (base frame): boxes and cylinders as solids,
-    /// capsules as cylinders, spheres as boxes of the same width, polylines as lines.
+    /// capsules as cylinders, spheres and ellipsoids as boxes of the same widths, polylines as lines.
     pub fn geometry(&mut self, pose: &Isometry3<f64>, geometry: &Geometry, look: Look) {
         match geometry {
             Geometry::Box { size } => self.cuboid(pose, size, look),
             Geometry::Cylinder { radius, length } => self.cylinder(pose, *radius, *length, look),
             Geometry::Capsule { radius, length } => self.cylinder(pose, *radius, length + 2.0 * radius, look),
             Geometry::Sphere { radius } => self.cuboid(pose, &Vector3::repeat(2.0 * radius), look),
+            Geometry::Ellipsoid { radii } => self.cuboid(pose, &(radii * 2.0), look),
             Geometry::Polyline { points } => {
                 for w in points.windows(2) {
                     self.line(pose * w[0], pose * w[1], look.color, 3, look.alpha < 1.0);
