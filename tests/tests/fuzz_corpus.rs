@@ -52,7 +52,7 @@ fn replay(name: &str) {
 #[test]
 fn every_target_has_a_test_here() {
     let names: Vec<&str> = targets::TARGETS.iter().map(|(n, _)| *n).collect();
-    assert_eq!(names, ["dh_toml", "urdf", "stl", "obj", "dae", "failure_spec", "configuration", "measure"]);
+    assert_eq!(names, ["dh_toml", "urdf", "mjcf", "stl", "obj", "dae", "failure_spec", "configuration", "measure"]);
 }
 
 #[test]
@@ -63,6 +63,11 @@ fn dh_toml_corpus_does_not_panic() {
 #[test]
 fn urdf_corpus_does_not_panic() {
     replay("urdf");
+}
+
+#[test]
+fn mjcf_corpus_does_not_panic() {
+    replay("mjcf");
 }
 
 #[test]

@@ -12,7 +12,7 @@ use std::sync::OnceLock;
 
 use faultline_composite::JointErrors;
 use faultline_failures::{parse_failure, FailureScratch, FailureSpec};
-use faultline_kinematics::{parse_dh_robot, parse_urdf, Frames, LoadOptions, Robot};
+use faultline_kinematics::{parse_dh_robot, parse_mjcf, parse_urdf, Frames, Geometry, LoadOptions, Robot};
 use faultline_measures::{multi_object_gradients, EuclideanDistance, MeasureScratch, Measures};
 use faultline_moments::{link_moments, parse_mesh, MeshObject, MeshPolicy, Source, Weighting};
 use nalgebra::Vector3;
@@ -21,9 +21,10 @@ use nalgebra::Vector3;
 pub type Target = fn(&[u8]);
 
 /// Every target by name, as the fuzz crate's `[[bin]]`s and the corpus folders name them.
-pub const TARGETS: [(&str, Target); 8] = [
+pub const TARGETS: [(&str, Target); 9] = [
     ("dh_toml", dh_toml),
     ("urdf", urdf),
+    ("mjcf", mjcf),
     ("stl", stl),
     ("obj", obj),
     ("dae", dae),
@@ -70,6 +71,26 @@ pub fn urdf(data: &[u8]) {
     let path = Path::new("fuzz.urdf");
     if let Ok(description) = parse_urdf(text, path, &LoadOptions::default()) {
         let _ = Robot::from_description(description, path);
+    }
+}
+
+/// An MJCF's text with the default chain choice; when it loads, its forward kinematics at
+/// `home` and its link moments (inertial, and by geometry when it names no mesh file).
+pub fn mjcf(data: &[u8]) {
+    let Ok(text) = std::str::from_utf8(data) else { return };
+    let path = Path::new("fuzz.xml");
+    let Ok(description) = parse_mjcf(text, path, &LoadOptions::default()) else { return };
+    let robot = Robot::from_description(description, path);
+    if robot.chain.dof() > MAX_MEASURE_JOINTS {
+        return;
+    }
+    if let Ok(q) = robot.parse_q("home") {
+        let _ = Frames::at(&robot.chain, &q);
+    }
+    let _ = link_moments(&robot.chain, Weighting::Inertial, MeshPolicy::Hull);
+    let meshes = robot.chain.bodies.iter().flat_map(|b| b.collision.iter().chain(&b.visual));
+    if !meshes.clone().any(|s| matches!(s.geometry, Geometry::Mesh { .. })) {
+        let _ = link_moments(&robot.chain, Weighting::Geometry, MeshPolicy::Hull);
     }
 }
 

@@ -55,6 +55,13 @@ impl Model {
             Some(t) => self.body_by_name(t, path)?,
             None => match self.tips(base).as_slice() {
                 [t] => *t,
+                [] => {
+                    return Err(KinematicsError::NoMovableJoints {
+                        path: path.to_path_buf(),
+                        base: self.bodies[base].name.clone(),
+                        tip: self.bodies[base].name.clone(),
+                    })
+                }
                 tips => {
                     return Err(KinematicsError::Ambiguous {
                         path: path.to_path_buf(),

@@ -1,0 +1,6 @@
+<mujoco model="malformed">
+  <worldbody>
+    <body name="l1">
+      <joint name="j1"/>
+  </worldbody>
+</mujoco>
