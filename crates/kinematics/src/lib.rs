@@ -95,4 +95,4 @@ pub use mjcf::{load_mjcf, parse_mjcf, MjcfProblem};
 #[cfg(feature = "urdf")]
 pub use urdf::{load_urdf, parse_urdf};
 #[cfg(feature = "xacro")]
-pub use xacro::{expand_xacro, XacroProblem};
+pub use xacro::{expand_xacro, expand_xacro_with, XacroProblem};

@@ -52,8 +52,29 @@ pub fn is_xacro(path: &Path) -> bool {
     path.extension().and_then(|e| e.to_str()).is_some_and(|e| e.eq_ignore_ascii_case("xacro"))
 }
 
-/// The URDF text xacro expands `path` to, with `args` (`NAME=VALUE`, passed as `NAME:=VALUE`).
+/// The URDF text xacro expands `path` to, with `args` (`NAME=VALUE`, passed as `NAME:=VALUE`),
+/// by `$FAULTLINE_XACRO`, else `xacro`, else `python3 -m xacro`.
 pub fn expand_xacro(path: &Path, args: &[String]) -> Result<String> {
+    let candidates: Vec<Vec<String>> = match std::env::var(XACRO_VAR) {
+        Ok(cmd) if !cmd.trim().is_empty() => vec![cmd.split_whitespace().map(str::to_string).collect()],
+        _ => vec![vec!["xacro".into()], vec!["python3".into(), "-m".into(), "xacro".into()]],
+    };
+    run(&candidates, path, args)
+}
+
+/// As [`expand_xacro`] with the command given (split on whitespace) instead of looked up.
+///
+/// ```
+/// use faultline_kinematics::{expand_xacro_with, KinematicsError, XacroProblem};
+/// let err = expand_xacro_with("/nonexistent/xacro", "arm.urdf.xacro".as_ref(), &[]).unwrap_err();
+/// assert!(matches!(err, KinematicsError::Xacro { problem: XacroProblem::NotInstalled { .. }, .. }));
+/// assert!(err.to_string().contains("pip install xacro"));
+/// ```
+pub fn expand_xacro_with(command: &str, path: &Path, args: &[String]) -> Result<String> {
+    run(&[command.split_whitespace().map(str::to_string).collect()], path, args)
+}
+
+fn run(candidates: &[Vec<String>], path: &Path, args: &[String]) -> Result<String> {
     let bad = |problem| KinematicsError::Xacro { path: path.to_path_buf(), problem };
     let mut mapped = Vec::with_capacity(args.len());
     for a in args {
@@ -62,12 +83,8 @@ pub fn expand_xacro(path: &Path, args: &[String]) -> Result<String> {
             _ => return Err(bad(XacroProblem::BadArgument { argument: crate::error::one_line(a) })),
         }
     }
-    let candidates: Vec<Vec<String>> = match std::env::var(XACRO_VAR) {
-        Ok(cmd) if !cmd.trim().is_empty() => vec![cmd.split_whitespace().map(str::to_string).collect()],
-        _ => vec![vec!["xacro".into()], vec!["python3".into(), "-m".into(), "xacro".into()]],
-    };
     let mut tried = Vec::new();
-    for cmd in &candidates {
+    for cmd in candidates.iter().filter(|c| !c.is_empty()) {
         let shown = cmd.join(" ");
         let output = Command::new(&cmd[0]).args(&cmd[1..]).arg(path).args(&mapped).output();
         let Ok(output) = output else {
