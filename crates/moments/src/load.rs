@@ -109,6 +109,19 @@ fn check_stl_length(bytes: &[u8], path: &Path) -> Result<()> {
     Err(MomentsError::StlLength { path: path.to_path_buf(), triangles, expected, got: bytes.len() as u64 })
 }
 
+/// Whether an STL that starts with `solid` is binary all the same: its length is exactly
+/// 84 + 50 × the header's triangle count (at least one) and its triangle data holds bytes
+/// that no ASCII STL has (control or non-ASCII bytes).
+fn binary_with_solid_header(bytes: &[u8]) -> bool {
+    if bytes.len() < 134 || !bytes.trim_ascii_start().starts_with(b"solid") {
+        return false;
+    }
+    let triangles = u64::from(u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]));
+    triangles > 0
+        && bytes.len() as u64 == 84 + 50 * triangles
+        && bytes[84..].iter().any(|&b| b >= 0x80 || (b < 0x20 && !b"\t\n\r\x0c".contains(&b)))
+}
+
 /// STL and OBJ: every sub-mesh as it is.
 fn plain_parts(bytes: &[u8], path: &Path) -> Result<Vec<Part>> {
     let extension = path.extension().and_then(|e| e.to_str()).unwrap_or_default().to_ascii_lowercase();
@@ -122,6 +135,17 @@ fn plain_parts(bytes: &[u8], path: &Path) -> Result<Vec<Part>> {
             })
         }
     }
+    let relabelled;
+    let bytes = if extension == "stl" && binary_with_solid_header(bytes) {
+        // a binary STL whose 80-byte header begins with `solid` (robosuite's Jaco meshes, many
+        // CAD exports): the parser would read it as ASCII; the header carries no geometry
+        let mut owned = bytes.to_vec();
+        owned[..80].fill(0);
+        relabelled = owned;
+        &relabelled[..]
+    } else {
+        bytes
+    };
     let scene = load_scene(bytes, path)?;
     Ok(scene
         .meshes

@@ -533,6 +533,23 @@ fn truncated_binary_stl_is_an_error() {
     assert!(parse_mesh(&full, "full.stl".as_ref(), &Vector3::repeat(1.0)).is_ok());
 }
 
+/// Regression: a binary STL whose 80-byte header begins with `solid` (robosuite's Jaco
+/// meshes) was read as ASCII and failed; it reads as the same file with a blank header.
+#[test]
+fn binary_stl_with_a_solid_header_reads_as_binary() {
+    let plain = binary_stl(&tris(&test_box().mesh()));
+    let mut labelled = plain.clone();
+    labelled[..14].copy_from_slice(b"solid shoulder");
+    let a = parse_mesh(&plain, "plain.stl".as_ref(), &Vector3::repeat(1.0)).unwrap();
+    let b = parse_mesh(&labelled, "labelled.stl".as_ref(), &Vector3::repeat(1.0)).unwrap();
+    assert_eq!(a.vertices(), b.vertices());
+    assert_eq!(a.triangles(), b.triangles());
+    assert_eq!(a.triangles().len(), 12);
+    // an ASCII STL still reads as ASCII
+    let text = ascii_stl(&tris(&test_box().mesh()));
+    assert_eq!(parse_mesh(text.as_bytes(), "t.stl".as_ref(), &Vector3::repeat(1.0)).unwrap().triangles().len(), 12);
+}
+
 /// Regression: an unknown extension reached the parser, whose message carried a literal
 /// `{path:?}`; a directory as mesh path said "Is a directory".
 #[test]
