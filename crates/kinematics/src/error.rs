@@ -86,8 +86,8 @@ pub enum KinematicsError {
     Mjcf {
         /// The file.
         path: PathBuf,
-        /// What is wrong.
-        problem: crate::mjcf::MjcfProblem,
+        /// What is wrong (boxed: the variants are large).
+        problem: Box<crate::mjcf::MjcfProblem>,
     },
     /// A xacro file could not be expanded.
     #[cfg(feature = "xacro")]

@@ -68,13 +68,13 @@ pub mod strategies;
 pub mod trig;
 #[cfg(feature = "urdf")]
 pub mod urdf;
-#[cfg(feature = "xacro")]
-pub mod xacro;
 /// Internal to the faultline crates, not part of the API: the run-time choice of vector instructions
 /// for the hot loops of faultline-composite, -measures and -failures (public only so that
 /// those crates can reach it).
 #[doc(hidden)]
 pub mod vector;
+#[cfg(feature = "xacro")]
+pub mod xacro;
 
 pub use chain::{joint_motion, Chain, Geometry, Inertial, Joint, JointKind, Limits, LinkBody, Shape};
 pub use description::{LoadOptions, RobotDescription, Settings};
@@ -87,11 +87,11 @@ pub use error::{
 };
 pub use frames::{Axis, Frames};
 pub use ik::{pose_error, solve_ik, solve_ik_restarts, IkOptions, IkSolution};
+#[cfg(feature = "mjcf")]
+pub use mjcf::{load_mjcf, parse_mjcf, MjcfProblem};
 pub use notice::Notice;
 pub use package::PackageResolver;
 pub use robot::Robot;
-#[cfg(feature = "mjcf")]
-pub use mjcf::{load_mjcf, parse_mjcf, MjcfProblem};
 #[cfg(feature = "urdf")]
 pub use urdf::{load_urdf, parse_urdf};
 #[cfg(feature = "xacro")]

@@ -79,7 +79,9 @@ fn run(candidates: &[Vec<String>], path: &Path, args: &[String]) -> Result<Strin
     let mut mapped = Vec::with_capacity(args.len());
     for a in args {
         match a.split_once('=') {
-            Some((name, value)) if !name.is_empty() && !name.contains(':') => mapped.push(format!("{name}:={value}")),
+            Some((name, value)) if !name.is_empty() && !name.contains(':') => {
+                mapped.push(format!("{name}:={value}"))
+            }
             _ => return Err(bad(XacroProblem::BadArgument { argument: crate::error::one_line(a) })),
         }
     }
@@ -120,5 +122,9 @@ pub fn load_xacro(path: &Path, options: &LoadOptions) -> Result<RobotDescription
 /// Without the `urdf` feature the expanded file cannot be read.
 #[cfg(not(feature = "urdf"))]
 pub fn load_xacro(path: &Path, _options: &LoadOptions) -> Result<RobotDescription> {
-    Err(KinematicsError::FormatDisabled { path: path.to_path_buf(), format: "URDF (from xacro)", feature: "urdf" })
+    Err(KinematicsError::FormatDisabled {
+        path: path.to_path_buf(),
+        format: "URDF (from xacro)",
+        feature: "urdf",
+    })
 }

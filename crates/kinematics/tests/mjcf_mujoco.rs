@@ -45,7 +45,8 @@ fn axes_and_tip_pose_match_mujoco() {
     for (name, model) in models {
         let robot = load(model);
         let names: Vec<&str> = robot.chain.joints.iter().map(|j| j.name.as_str()).collect();
-        let want: Vec<&str> = model["joints"].as_array().unwrap().iter().map(|j| j.as_str().unwrap()).collect();
+        let want: Vec<&str> =
+            model["joints"].as_array().unwrap().iter().map(|j| j.as_str().unwrap()).collect();
         assert_eq!(names, want, "{name}: chain joints");
         let configs = model["configurations"].as_array().unwrap();
         assert_eq!(configs.len(), 20);
@@ -69,7 +70,10 @@ fn axes_and_tip_pose_match_mujoco() {
             let w = floats(&config["tip_quat"]);
             let mq = UnitQuaternion::from_quaternion(Quaternion::new(w[0], w[1], w[2], w[3]));
             let er = tool.rotation.angle_to(&mq);
-            assert!(ep < TOL && er < TOL, "{name}, configuration {c}: tip position off {ep:e} m, rotation {er:e} rad");
+            assert!(
+                ep < TOL && er < TOL,
+                "{name}, configuration {c}: tip position off {ep:e} m, rotation {er:e} rad"
+            );
         }
     }
     eprintln!("worst axis error against MuJoCo: {:e} ({})", worst.0, worst.1);
@@ -78,7 +82,8 @@ fn axes_and_tip_pose_match_mujoco() {
 #[test]
 fn primitives_settings_notices_and_shapes() {
     let path = repo().join("fixtures/robots/mjcf-tests/primitives.xml");
-    let robot = Robot::load(&path, &LoadOptions { tip: Some("tool".into()), ..LoadOptions::default() }).unwrap();
+    let robot =
+        Robot::load(&path, &LoadOptions { tip: Some("tool".into()), ..LoadOptions::default() }).unwrap();
     // <option gravity> and the included <keyframe> (the chain's entries of qpos)
     assert_eq!(robot.gravity, Vector3::new(0.0, 0.0, -9.5));
     assert_eq!(robot.configurations["home"], vec![0.1, 0.2, 0.05, -0.3]);
@@ -89,7 +94,11 @@ fn primitives_settings_notices_and_shapes() {
     // the finger is held at its ref (5°), merged into link3; the plane is skipped
     assert!(robot.chain.notices.iter().any(|n| matches!(n,
         Notice::HeldJoint { joint, q, into, .. } if joint == "finger_joint" && (q - 5f64.to_radians()).abs() < 1e-15 && into == "link3")));
-    assert!(robot.chain.notices.iter().any(|n| matches!(n, Notice::SkippedGeom { body, .. } if body == "world")));
+    assert!(robot
+        .chain
+        .notices
+        .iter()
+        .any(|n| matches!(n, Notice::SkippedGeom { body, .. } if body == "world")));
     let names: Vec<&str> = robot.chain.bodies.iter().map(|b| b.name.as_str()).collect();
     assert_eq!(names, ["world", "link1", "link2", "link3", "link4"]);
     assert_eq!(robot.chain.bodies[0].merged, ["base"]);
@@ -107,7 +116,9 @@ fn primitives_settings_notices_and_shapes() {
     let masses = &reference["models"]["primitives"]["body_mass"];
     let link_mass = |k: usize| robot.chain.bodies[k].inertials.iter().map(|(_, i)| i.mass).sum::<f64>();
     let m = |b: &str| masses[b].as_f64().unwrap();
-    for (k, want) in [(1, m("link1")), (2, m("link2") + m("elbow")), (3, m("link3") + m("finger")), (4, m("link4"))] {
+    for (k, want) in
+        [(1, m("link1")), (2, m("link2") + m("elbow")), (3, m("link3") + m("finger")), (4, m("link4"))]
+    {
         assert!((link_mass(k) - want).abs() < 1e-12 * want, "link {k}: {} vs MuJoCo {want}", link_mass(k));
     }
 }

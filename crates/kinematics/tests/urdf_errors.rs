@@ -11,7 +11,12 @@ use faultline_kinematics::{
 use proptest::prelude::*;
 
 fn opts(base: Option<&str>, tip: Option<&str>) -> LoadOptions {
-    LoadOptions { base: base.map(String::from), tip: tip.map(String::from), package_paths: vec![], xacro_args: vec![] }
+    LoadOptions {
+        base: base.map(String::from),
+        tip: tip.map(String::from),
+        package_paths: vec![],
+        xacro_args: vec![],
+    }
 }
 
 fn parse(text: &str, options: &LoadOptions) -> Result<RobotDescription, KinematicsError> {

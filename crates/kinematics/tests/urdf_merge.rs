@@ -23,8 +23,12 @@ fn fixture() -> PathBuf {
 }
 
 fn load(base: Option<&str>, tip: Option<&str>) -> Result<Robot, KinematicsError> {
-    let options =
-        LoadOptions { base: base.map(String::from), tip: tip.map(String::from), package_paths: vec![], xacro_args: vec![] };
+    let options = LoadOptions {
+        base: base.map(String::from),
+        tip: tip.map(String::from),
+        package_paths: vec![],
+        xacro_args: vec![],
+    };
     Robot::load(&fixture(), &options)
 }
 

@@ -8,7 +8,9 @@
 
 use std::path::{Path, PathBuf};
 
-use faultline_kinematics::{expand_xacro, expand_xacro_with, KinematicsError, LoadOptions, Robot, XacroProblem};
+use faultline_kinematics::{
+    expand_xacro, expand_xacro_with, KinematicsError, LoadOptions, Robot, XacroProblem,
+};
 
 fn dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/robots/xacro-tests")
@@ -47,15 +49,19 @@ fn xacro_with_an_argument_equals_its_committed_expansion() {
 
 #[test]
 fn a_missing_xacro_command_is_a_typed_error() {
-    let err = expand_xacro_with("/nonexistent/xacro-command", &dir().join("arm.urdf.xacro"), &[]).unwrap_err();
-    assert!(matches!(&err, KinematicsError::Xacro { problem: XacroProblem::NotInstalled { tried }, .. } if tried.contains("/nonexistent/xacro-command")));
+    let err =
+        expand_xacro_with("/nonexistent/xacro-command", &dir().join("arm.urdf.xacro"), &[]).unwrap_err();
+    assert!(
+        matches!(&err, KinematicsError::Xacro { problem: XacroProblem::NotInstalled { tried }, .. } if tried.contains("/nonexistent/xacro-command"))
+    );
     let text = err.to_string();
     assert!(text.contains("arm.urdf.xacro") && text.contains("pip install xacro"), "{text}");
 }
 
 #[test]
 fn a_malformed_argument_is_a_typed_error() {
-    let err = expand_xacro_with("/nonexistent/xacro-command", &dir().join("arm.urdf.xacro"), &["no-equals".into()])
-        .unwrap_err();
+    let err =
+        expand_xacro_with("/nonexistent/xacro-command", &dir().join("arm.urdf.xacro"), &["no-equals".into()])
+            .unwrap_err();
     assert!(matches!(err, KinematicsError::Xacro { problem: XacroProblem::BadArgument { .. }, .. }), "{err}");
 }

@@ -547,7 +547,10 @@ fn binary_stl_with_a_solid_header_reads_as_binary() {
     assert_eq!(a.triangles().len(), 12);
     // an ASCII STL still reads as ASCII
     let text = ascii_stl(&tris(&test_box().mesh()));
-    assert_eq!(parse_mesh(text.as_bytes(), "t.stl".as_ref(), &Vector3::repeat(1.0)).unwrap().triangles().len(), 12);
+    assert_eq!(
+        parse_mesh(text.as_bytes(), "t.stl".as_ref(), &Vector3::repeat(1.0)).unwrap().triangles().len(),
+        12
+    );
 }
 
 /// Regression: an unknown extension reached the parser, whose message carried a literal

@@ -46,7 +46,7 @@ impl Model {
 
     /// The chain and settings from `options.base` to `options.tip`.
     pub(super) fn build(&self, options: &LoadOptions, path: &std::path::Path) -> Result<(Chain, Settings)> {
-        let mjcf = |problem| KinematicsError::Mjcf { path: path.to_path_buf(), problem };
+        let mjcf = |problem| KinematicsError::Mjcf { path: path.to_path_buf(), problem: Box::new(problem) };
         let base = match &options.base {
             Some(b) => self.body_by_name(b, path)?,
             None => 0,
@@ -66,7 +66,11 @@ impl Model {
                     return Err(KinematicsError::Ambiguous {
                         path: path.to_path_buf(),
                         which: "tip",
-                        candidates: tips.iter().map(|&t| self.bodies[t].name.as_str()).collect::<Vec<_>>().join(", "),
+                        candidates: tips
+                            .iter()
+                            .map(|&t| self.bodies[t].name.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", "),
                     })
                 }
             },
@@ -113,10 +117,14 @@ impl Model {
             for (ji, j) in body.joints.iter().enumerate() {
                 match (j.kind, chain_body) {
                     (Kind::Free, _) if parent == 0 && body.joints.len() == 1 => {
-                        notices.push(Notice::FreeBaseFixed { joint: j.name.clone(), body: body.name.clone() });
+                        notices
+                            .push(Notice::FreeBaseFixed { joint: j.name.clone(), body: body.name.clone() });
                     }
                     (Kind::Free, _) => {
-                        return Err(mjcf(MjcfProblem::FreeJointInside { joint: j.name.clone(), body: body.name.clone() }))
+                        return Err(mjcf(MjcfProblem::FreeJointInside {
+                            joint: j.name.clone(),
+                            body: body.name.clone(),
+                        }))
                     }
                     (Kind::Ball, true) => {
                         return Err(KinematicsError::UnsupportedJoint {
@@ -147,7 +155,11 @@ impl Model {
                         let limits = j.range.map(|(lower, upper)| Limits { lower, upper });
                         if let Some(l) = limits {
                             if l.lower == l.upper {
-                                notices.push(Notice::ImmovableJoint { joint: j.name.clone(), lower: l.lower, upper: l.upper });
+                                notices.push(Notice::ImmovableJoint {
+                                    joint: j.name.clone(),
+                                    lower: l.lower,
+                                    upper: l.upper,
+                                });
                             }
                         }
                         joints.push(Joint {
@@ -187,8 +199,10 @@ impl Model {
         bodies[0].inertials.extend(own.inertials.iter().copied());
         bodies[0].collision.extend(own.collision.iter().cloned());
         bodies[0].visual.extend(own.visual.iter().cloned());
-        let outside: Vec<String> =
-            (0..self.bodies.len()).filter(|&b| place[b].is_none()).map(|b| self.bodies[b].name.clone()).collect();
+        let outside: Vec<String> = (0..self.bodies.len())
+            .filter(|&b| place[b].is_none())
+            .map(|b| self.bodies[b].name.clone())
+            .collect();
         if !outside.is_empty() {
             notices.push(Notice::IgnoredLinks { base: own.name.clone(), links: outside });
         }
@@ -203,14 +217,19 @@ impl Model {
             });
         }
         let tool = place[tip].map_or_else(Isometry3::identity, |(_, p)| p);
-        let chain = Chain { name: self.name.clone(), base: Isometry3::identity(), joints, bodies, tool, notices };
+        let chain =
+            Chain { name: self.name.clone(), base: Isometry3::identity(), joints, bodies, tool, notices };
         chain.validate(path)?;
         // keyframes: the chain joints' entries of each key's qpos
         let (addresses, nq) = self.qpos_addresses();
         let mut configurations = BTreeMap::new();
         for (name, qpos) in &self.keys {
             if qpos.len() != nq {
-                return Err(mjcf(MjcfProblem::KeyLength { key: name.clone(), got: qpos.len(), expected: nq }));
+                return Err(mjcf(MjcfProblem::KeyLength {
+                    key: name.clone(),
+                    got: qpos.len(),
+                    expected: nq,
+                }));
             }
             let q = chain_joints.iter().map(|bj| qpos[addresses[bj]]).collect::<Vec<_>>();
             configurations.insert(name.clone(), q);

@@ -140,7 +140,11 @@ impl Attrs {
     }
 
     /// Exactly `N` finite numbers, or `default` when absent.
-    pub(super) fn array<const N: usize>(&self, key: &str, default: [f64; N]) -> Result<[f64; N], MjcfProblem> {
+    pub(super) fn array<const N: usize>(
+        &self,
+        key: &str,
+        default: [f64; N],
+    ) -> Result<[f64; N], MjcfProblem> {
         Ok(match self.numbers(key, N, N)? {
             Some(v) => {
                 let mut a = [0.0; N];

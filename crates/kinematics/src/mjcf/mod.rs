@@ -58,7 +58,7 @@ pub fn load_mjcf(path: &Path, options: &LoadOptions) -> Result<RobotDescription>
 
 /// Parses MJCF text; `path` names the file in errors and anchors `<include>` and mesh paths.
 pub fn parse_mjcf(text: &str, path: &Path, options: &LoadOptions) -> Result<RobotDescription> {
-    let mjcf = |problem| KinematicsError::Mjcf { path: path.to_path_buf(), problem };
+    let mjcf = |problem| KinematicsError::Mjcf { path: path.to_path_buf(), problem: Box::new(problem) };
     let root = xml::parse_tree(text, path).map_err(mjcf)?;
     let model = model::Model::read(&root, path).map_err(mjcf)?;
     let (chain, settings) = model.build(options, path)?;

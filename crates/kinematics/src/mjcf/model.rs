@@ -78,7 +78,14 @@ impl Model {
         let dir = path.parent().unwrap_or(Path::new(""));
         let defaults = Defaults::read(root)?;
         let compiler = Compiler::read(root)?;
-        let mut r = Reader { defaults, compiler, meshes: HashMap::new(), bodies: Vec::new(), skipped: Vec::new(), dir };
+        let mut r = Reader {
+            defaults,
+            compiler,
+            meshes: HashMap::new(),
+            bodies: Vec::new(),
+            skipped: Vec::new(),
+            dir,
+        };
         for asset in root.children.iter().filter(|n| n.name == "asset") {
             for mesh in asset.children.iter().filter(|n| n.name == "mesh") {
                 r.mesh_asset(mesh)?;
@@ -161,8 +168,11 @@ impl Reader<'_> {
         };
         let scale = Vector3::from(a.array("scale", [1.0; 3])?);
         let written = Path::new(&file);
-        let resolved =
-            if written.is_absolute() { written.to_path_buf() } else { self.dir.join(&self.compiler.meshdir).join(written) };
+        let resolved = if written.is_absolute() {
+            written.to_path_buf()
+        } else {
+            self.dir.join(&self.compiler.meshdir).join(written)
+        };
         if !resolved.is_file() {
             return Err(MjcfProblem::MissingMeshFile { mesh: name, file: resolved });
         }
@@ -211,7 +221,11 @@ impl Reader<'_> {
                             GeomMass::Mesh => mesh_geom = mesh_geom.or(Some(a.element.clone())),
                         }
                         let body = &mut self.bodies[index];
-                        if visual { body.visual.push(shape) } else { body.collision.push(shape) }
+                        if visual {
+                            body.visual.push(shape)
+                        } else {
+                            body.collision.push(shape)
+                        }
                     }
                 }
                 "frame" | "replicate" | "attach" | "composite" | "flexcomp" => {
@@ -261,9 +275,14 @@ impl Reader<'_> {
         let axis_written = a.array("axis", [0.0, 0.0, 1.0])?;
         let mut axis = Vector3::z();
         if let Kind::Moving(_) = kind {
-            axis = Vector3::from(axis_written).try_normalize(0.0).filter(|v| v.iter().all(|x| x.is_finite())).ok_or(
-                MjcfProblem::ZeroAxis { joint: name.clone(), body: body_name.clone(), axis: axis_written },
-            )?;
+            axis = Vector3::from(axis_written)
+                .try_normalize(0.0)
+                .filter(|v| v.iter().all(|x| x.is_finite()))
+                .ok_or(MjcfProblem::ZeroAxis {
+                    joint: name.clone(),
+                    body: body_name.clone(),
+                    axis: axis_written,
+                })?;
         }
         let unit = if kind == Kind::Moving(JointKind::Revolute) { self.compiler.angle } else { 1.0 };
         let written = a.numbers("range", 2, 2)?;
@@ -302,7 +321,10 @@ impl Reader<'_> {
         } else if let Some(d) = a.numbers("diaginertia", 3, 3)? {
             Matrix3::from_diagonal(&Vector3::new(d[0], d[1], d[2]))
         } else {
-            return Err(MjcfProblem::MissingAttribute { element: a.element.clone(), attribute: "diaginertia" });
+            return Err(MjcfProblem::MissingAttribute {
+                element: a.element.clone(),
+                attribute: "diaginertia",
+            });
         };
         Ok((frame, Inertial { mass, com: Vector3::zeros(), inertia_com: inertia }))
     }
@@ -340,13 +362,17 @@ impl Reader<'_> {
                 self.skipped.push((self.bodies[body].name.clone(), a.element.clone()));
                 return Ok(None);
             }
-            "sphere" => (Geometry::Sphere { radius: s0 }, 4.0 / 3.0 * pi * s0.powi(3), Vector3::repeat(0.4 * s0 * s0)),
+            "sphere" => {
+                (Geometry::Sphere { radius: s0 }, 4.0 / 3.0 * pi * s0.powi(3), Vector3::repeat(0.4 * s0 * s0))
+            }
             "capsule" => {
                 let (r, h) = (s0, 2.0 * s1);
                 let volume = pi * r * r * h + 4.0 / 3.0 * pi * r.powi(3);
                 let sphere = 4.0 * r / (4.0 * r + 3.0 * h);
                 let cyl = 1.0 - sphere;
-                let t = cyl * (3.0 * r * r + h * h) / 12.0 + 0.4 * sphere * r * r + sphere * h * (3.0 * r + 2.0 * h) / 8.0;
+                let t = cyl * (3.0 * r * r + h * h) / 12.0
+                    + 0.4 * sphere * r * r
+                    + sphere * h * (3.0 * r + 2.0 * h) / 8.0;
                 let z = cyl * r * r / 2.0 + 0.4 * sphere * r * r;
                 (Geometry::Capsule { radius: r, length: h }, volume, Vector3::new(t, t, z))
             }
@@ -369,21 +395,26 @@ impl Reader<'_> {
                 )
             }
             "mesh" => {
-                let mesh = a
-                    .get("mesh")
-                    .ok_or_else(|| MjcfProblem::MissingAttribute { element: a.element.clone(), attribute: "mesh" })?;
-                let (path, uri, scale) = self
-                    .meshes
-                    .get(mesh)
-                    .cloned()
-                    .ok_or_else(|| MjcfProblem::UnknownMesh { element: a.element.clone(), mesh: mesh.to_string() })?;
-                let shape = Shape { pose: frame, geometry: Geometry::Mesh { path, uri, scale }, density: None };
+                let mesh = a.get("mesh").ok_or_else(|| MjcfProblem::MissingAttribute {
+                    element: a.element.clone(),
+                    attribute: "mesh",
+                })?;
+                let (path, uri, scale) = self.meshes.get(mesh).cloned().ok_or_else(|| {
+                    MjcfProblem::UnknownMesh { element: a.element.clone(), mesh: mesh.to_string() }
+                })?;
+                let shape =
+                    Shape { pose: frame, geometry: Geometry::Mesh { path, uri, scale }, density: None };
                 return Ok(Some((shape, visual, GeomMass::Mesh)));
             }
             "hfield" | "sdf" => {
                 return Err(MjcfProblem::UnsupportedGeomType { element: a.element.clone(), kind })
             }
-            _ => return Err(MjcfProblem::UnknownGeomType { element: a.element.clone(), kind: crate::error::one_line(&kind) }),
+            _ => {
+                return Err(MjcfProblem::UnknownGeomType {
+                    element: a.element.clone(),
+                    kind: crate::error::one_line(&kind),
+                })
+            }
         };
         let mass = match a.get("mass") {
             Some(_) => a.number("mass", 0.0)?,
@@ -397,7 +428,8 @@ impl Reader<'_> {
                 expected: "a mass (or density) not below zero",
             });
         }
-        let inertial = Inertial { mass, com: Vector3::zeros(), inertia_com: Matrix3::from_diagonal(&(unit * mass)) };
+        let inertial =
+            Inertial { mass, com: Vector3::zeros(), inertia_com: Matrix3::from_diagonal(&(unit * mass)) };
         let shape = Shape { pose: frame, geometry, density: None };
         Ok(Some((shape, visual, GeomMass::Solid((frame, inertial)))))
     }

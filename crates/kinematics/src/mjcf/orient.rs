@@ -126,7 +126,9 @@ impl Compiler {
             let x = Vector3::new(v[0], v[1], v[2]);
             let y = Vector3::new(v[3], v[4], v[5]);
             let x = x.try_normalize(0.0).ok_or_else(|| bad("xyaxes", "a non-zero x axis"))?;
-            let y = (y - x * x.dot(&y)).try_normalize(1e-12).ok_or_else(|| bad("xyaxes", "a y axis not along x"))?;
+            let y = (y - x * x.dot(&y))
+                .try_normalize(1e-12)
+                .ok_or_else(|| bad("xyaxes", "a y axis not along x"))?;
             let z = x.cross(&y);
             let r = Rotation3::from_matrix_unchecked(Matrix3::from_columns(&[x, y, z]));
             return Ok(UnitQuaternion::from_rotation_matrix(&r));

@@ -135,7 +135,9 @@ pub enum MjcfProblem {
         geom: String,
     },
     /// A joint type faultline does not read.
-    #[error("joint '{joint}' in body '{body}': unknown joint type '{kind}' (known: hinge, slide, ball, free)")]
+    #[error(
+        "joint '{joint}' in body '{body}': unknown joint type '{kind}' (known: hinge, slide, ball, free)"
+    )]
     UnknownJointType {
         /// The joint.
         joint: String,

@@ -48,7 +48,8 @@ pub fn is_mjcf(text: &str) -> bool {
         } else if let Some(r) = rest.strip_prefix("<!") {
             rest = r.split_once('>').map_or("", |(_, r)| r);
         } else if let Some(r) = rest.strip_prefix('<') {
-            let name: String = r.chars().take_while(|c| c.is_alphanumeric() || *c == '_' || *c == ':').collect();
+            let name: String =
+                r.chars().take_while(|c| c.is_alphanumeric() || *c == '_' || *c == ':').collect();
             return name == "mujoco";
         } else {
             return false;
@@ -64,7 +65,12 @@ pub(super) fn parse_tree(text: &str, path: &Path) -> Result<Node, MjcfProblem> {
     parse_file(text, &dir, &mut stack, &mut count)
 }
 
-fn parse_file(text: &str, dir: &Path, stack: &mut Vec<PathBuf>, count: &mut usize) -> Result<Node, MjcfProblem> {
+fn parse_file(
+    text: &str,
+    dir: &Path,
+    stack: &mut Vec<PathBuf>,
+    count: &mut usize,
+) -> Result<Node, MjcfProblem> {
     if nesting_depth(text) > MAX_DEPTH {
         return Err(MjcfProblem::TooDeep { max: MAX_DEPTH });
     }
