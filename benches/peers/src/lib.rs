@@ -44,7 +44,12 @@ pub struct Faultline {
 impl Faultline {
     /// Loads the Panda from its URDF.
     pub fn load(urdf: &Path) -> Result<Self, Box<dyn std::error::Error>> {
-        let options = LoadOptions { base: Some(BASE.into()), tip: Some(TIP.into()), package_paths: vec![], xacro_args: vec![] };
+        let options = LoadOptions {
+            base: Some(BASE.into()),
+            tip: Some(TIP.into()),
+            package_paths: vec![],
+            xacro_args: vec![],
+        };
         let chain = Robot::load(urdf, &options)?.chain;
         let (moments, _notices) = link_moments(&chain, Weighting::Inertial, MeshPolicy::Hull)?;
         let links = LinkMoments::new(moments.clone())?;

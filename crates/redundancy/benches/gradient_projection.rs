@@ -63,7 +63,8 @@ fn random_chain(n: usize) -> (Chain, Vec<f64>) {
 fn panda_robot() -> Robot {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../../fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf");
-    let opts = LoadOptions { base: None, tip: Some("panda_hand".into()), package_paths: vec![], xacro_args: vec![] };
+    let opts =
+        LoadOptions { base: None, tip: Some("panda_hand".into()), package_paths: vec![], xacro_args: vec![] };
     Robot::load(&path, &opts).unwrap()
 }
 

@@ -49,7 +49,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let urdf = panda_urdf();
     let fl = Faultline::load(&urdf)?;
-    let options = LoadOptions { base: Some(BASE.into()), tip: Some(TIP.into()), package_paths: vec![], xacro_args: vec![] };
+    let options = LoadOptions {
+        base: Some(BASE.into()),
+        tip: Some(TIP.into()),
+        package_paths: vec![],
+        xacro_args: vec![],
+    };
     let model = FreeSwinging::from_robot(&Robot::load(&urdf, &options)?)?;
     let (chain, n) = (&fl.chain, fl.chain.dof());
     let qs = configurations(chain, 64);

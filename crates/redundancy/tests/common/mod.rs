@@ -13,7 +13,8 @@ pub fn repo() -> PathBuf {
 
 /// A fixture robot (D-H TOML or URDF) with an optional URDF tip.
 pub fn robot(rel: &str, tip: Option<&str>) -> Robot {
-    let opts = LoadOptions { base: None, tip: tip.map(String::from), package_paths: vec![], xacro_args: vec![] };
+    let opts =
+        LoadOptions { base: None, tip: tip.map(String::from), package_paths: vec![], xacro_args: vec![] };
     Robot::load(&repo().join(rel), &opts).expect("fixture robot loads")
 }
 
