@@ -156,3 +156,26 @@ fn malformed_models_are_typed_errors_naming_what_is_wrong() {
     let e = parse(&model(r#"<body name="l1"><joint name="j"/><body name="x"><joint name="jx"/></body><body name="y"><joint name="jy"/></body></body>"#)).unwrap_err();
     assert!(matches!(&e, KinematicsError::Ambiguous { candidates, .. } if candidates == "x, y"), "{e}");
 }
+
+#[test]
+fn include_cycles_through_two_files_and_depth_across_files_are_refused() {
+    let dir = std::env::temp_dir().join(format!("faultline-mjcf-include-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("a.xml"), r#"<mujoco><include file="b.xml"/><worldbody/></mujoco>"#).unwrap();
+    std::fs::write(dir.join("b.xml"), r#"<mujoco><include file="a.xml"/></mujoco>"#).unwrap();
+    let e = faultline_kinematics::load_mjcf(&dir.join("a.xml"), &LoadOptions::default()).unwrap_err();
+    assert!(
+        matches!(&e, KinematicsError::Mjcf { problem, .. } if matches!(**problem, MjcfProblem::IncludeCycle { ref file, .. } if file == "a.xml")),
+        "{e}"
+    );
+    // 200 levels here and 200 in the included file: deeper than 256 together
+    let nest = |inner: &str| format!("<mujoco>{}{inner}{}</mujoco>", "<x>".repeat(200), "</x>".repeat(200));
+    std::fs::write(dir.join("c.xml"), nest(r#"<include file="d.xml"/>"#)).unwrap();
+    std::fs::write(dir.join("d.xml"), nest("")).unwrap();
+    let e = faultline_kinematics::load_mjcf(&dir.join("c.xml"), &LoadOptions::default()).unwrap_err();
+    assert!(
+        matches!(&e, KinematicsError::Mjcf { problem, .. } if matches!(**problem, MjcfProblem::TooDeep { .. })),
+        "{e}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -62,16 +62,19 @@ pub(super) fn parse_tree(text: &str, path: &Path) -> Result<Node, MjcfProblem> {
     let mut count = 0usize;
     let mut stack = vec![path.to_path_buf()];
     let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
-    parse_file(text, &dir, &mut stack, &mut count)
+    parse_file(text, &dir, &mut stack, &mut count, 0)
 }
 
+/// `depth`: the element nesting at the `<include>` that reads this file, so that the
+/// limit holds across files (the conversion recurses through all of them).
 fn parse_file(
     text: &str,
     dir: &Path,
     stack: &mut Vec<PathBuf>,
     count: &mut usize,
+    depth: usize,
 ) -> Result<Node, MjcfProblem> {
-    if nesting_depth(text) > MAX_DEPTH {
+    if depth + nesting_depth(text) > MAX_DEPTH {
         return Err(MjcfProblem::TooDeep { max: MAX_DEPTH });
     }
     let options = roxmltree::ParsingOptions { allow_dtd: true, ..Default::default() };
@@ -81,7 +84,7 @@ fn parse_file(
     if root.tag_name().name() != "mujoco" {
         return Err(MjcfProblem::RootNotMujoco { root: crate::error::one_line(root.tag_name().name()) });
     }
-    convert(&doc, root, dir, stack, count)
+    convert(&doc, root, dir, stack, count, depth)
 }
 
 fn convert(
@@ -90,6 +93,7 @@ fn convert(
     dir: &Path,
     stack: &mut Vec<PathBuf>,
     count: &mut usize,
+    depth: usize,
 ) -> Result<Node, MjcfProblem> {
     *count += 1;
     if *count > MAX_ELEMENTS {
@@ -122,11 +126,11 @@ fn convert(
                 MjcfProblem::IncludeUnreadable { file: file.to_string(), resolved: resolved.clone(), source }
             })?;
             stack.push(resolved);
-            let included = parse_file(&text, dir, stack, count)?;
+            let included = parse_file(&text, dir, stack, count, depth + 1)?;
             stack.pop();
             out.children.extend(included.children);
         } else {
-            out.children.push(convert(doc, child, dir, stack, count)?);
+            out.children.push(convert(doc, child, dir, stack, count, depth + 1)?);
         }
     }
     Ok(out)
