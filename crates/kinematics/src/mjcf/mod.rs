@@ -27,7 +27,7 @@
 //! * `<default>` classes (nested, `class`, `childclass`), `<include file>` (cycles refused),
 //!   `<compiler angle meshdir assetdir autolimits eulerseq inertiafromgeom>`, orientations
 //!   `quat` (w x y z), `axisangle`, `euler`, `xyaxes`, `zaxis`; `<option gravity>` and
-//!   `<keyframe><key name qpos>` (the chain joints' entries) as [`Settings`].
+//!   `<keyframe><key name qpos>` (the chain joints' entries) as [`Settings`](crate::Settings).
 //!
 //! Parts: `xml` (the text into an owned tree, includes expanded), `defaults` (classes and
 //! typed attribute reading), `orient` (compiler and frames), `model` (bodies, joints,
