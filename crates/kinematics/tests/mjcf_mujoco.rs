@@ -42,6 +42,7 @@ fn axes_and_tip_pose_match_mujoco() {
     let models = reference["models"].as_object().unwrap();
     assert_eq!(models.len(), 4);
     let mut worst = (0.0f64, String::new());
+    let mut worst_tip = (0.0f64, 0.0f64);
     for (name, model) in models {
         let robot = load(model);
         let names: Vec<&str> = robot.chain.joints.iter().map(|j| j.name.as_str()).collect();
@@ -70,6 +71,7 @@ fn axes_and_tip_pose_match_mujoco() {
             let w = floats(&config["tip_quat"]);
             let mq = UnitQuaternion::from_quaternion(Quaternion::new(w[0], w[1], w[2], w[3]));
             let er = tool.rotation.angle_to(&mq);
+            worst_tip = (worst_tip.0.max(ep), worst_tip.1.max(er));
             assert!(
                 ep < TOL && er < TOL,
                 "{name}, configuration {c}: tip position off {ep:e} m, rotation {er:e} rad"
@@ -77,6 +79,7 @@ fn axes_and_tip_pose_match_mujoco() {
         }
     }
     eprintln!("worst axis error against MuJoCo: {:e} ({})", worst.0, worst.1);
+    eprintln!("worst tip error against MuJoCo: {:e} m, {:e} rad", worst_tip.0, worst_tip.1);
 }
 
 #[test]
