@@ -8,8 +8,10 @@
 //!
 //! Modules depend one way: `joint_kind` and `error` at the bottom, `notice` and `chain` on them; `frames`, `ik`, `dh`
 //! and `package` on them; the parsers `dh_file` (feature `dh-file`) and `urdf` (feature
-//! `urdf`) return a [`RobotDescription`]; `robot` ([`Robot::load`]) sits on top. With
-//! `default-features = false` the crate needs neither urdf-rs, toml nor serde.
+//! `urdf`) and `mjcf` (feature `mjcf`) return a [`RobotDescription`]; `xacro` (feature
+//! `xacro`) expands a xacro file to URDF text through the `xacro` command; `robot`
+//! ([`Robot::load`]) sits on top. With `default-features = false` the crate needs neither
+//! urdf-rs, roxmltree, toml nor serde.
 //!
 //! ```
 //! use faultline_kinematics::{dh_chain, solve_ik, DhLink, Frames, IkOptions};
@@ -32,8 +34,8 @@
 //! read (Sec. II: joint i about z_{i−1} through o_{i−1}; Paul's D-H
 //! A_i = Rot_z(θ_i) Trans_z(d_i) Trans_x(a_i) Rot_x(α_i)).
 //!
-//! Features: `urdf` (default; urdf-rs) and `dh-file` (default; toml, serde) are the file
-//! loaders; `serde` derives serde on `JointKind` and `Limits`; `proptest` exports random
+//! Features: `urdf` (default; urdf-rs), `mjcf` (default; roxmltree), `xacro` (default;
+//! runs the `xacro` command) and `dh-file` (default; toml, serde) are the file loaders; `serde` derives serde on `JointKind` and `Limits`; `proptest` exports random
 //! chains and configurations in `strategies`.
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
@@ -48,6 +50,8 @@ pub mod frames;
 pub mod guard;
 pub mod ik;
 pub mod joint_kind;
+#[cfg(feature = "mjcf")]
+pub mod mjcf;
 pub mod notice;
 pub mod package;
 mod problems;
@@ -69,6 +73,8 @@ pub mod urdf;
 /// those crates can reach it).
 #[doc(hidden)]
 pub mod vector;
+#[cfg(feature = "xacro")]
+pub mod xacro;
 
 pub use chain::{joint_motion, Chain, Geometry, Inertial, Joint, JointKind, Limits, LinkBody, Shape};
 pub use description::{LoadOptions, RobotDescription, Settings};
@@ -81,8 +87,12 @@ pub use error::{
 };
 pub use frames::{Axis, Frames};
 pub use ik::{pose_error, solve_ik, solve_ik_restarts, IkOptions, IkSolution};
+#[cfg(feature = "mjcf")]
+pub use mjcf::{load_mjcf, parse_mjcf, MjcfProblem};
 pub use notice::Notice;
 pub use package::PackageResolver;
 pub use robot::Robot;
 #[cfg(feature = "urdf")]
 pub use urdf::{load_urdf, parse_urdf};
+#[cfg(feature = "xacro")]
+pub use xacro::{expand_xacro, expand_xacro_with, XacroProblem};
