@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 use nalgebra::Vector3;
 
-use crate::chain::Chain;
+use crate::chain::{Chain, Shape};
 
 /// The robot-level settings a robot file may state besides its chain.
 #[derive(Debug, Clone, PartialEq)]
@@ -16,12 +16,31 @@ pub struct Settings {
     pub gravity: Vector3<f64>,
     /// Named configurations (each of n values, rad or m), as the file gives them.
     pub configurations: BTreeMap<String, Vec<f64>>,
+    /// What the file places around the robot, fixed in the base frame (an MJCF worldbody's
+    /// own collision geoms and its static side bodies'); empty for D-H files and URDF.
+    pub surroundings: Vec<Surrounding>,
 }
 
 impl Default for Settings {
     fn default() -> Self {
-        Settings { gravity: Vector3::new(0.0, 0.0, -9.81), configurations: BTreeMap::new() }
+        Settings {
+            gravity: Vector3::new(0.0, 0.0, -9.81),
+            configurations: BTreeMap::new(),
+            surroundings: Vec::new(),
+        }
     }
+}
+
+/// A named collision shape fixed in the robot's base frame that is not part of the robot
+/// (a table, a wall, an object on a side body of an MJCF worldbody): a scene obstacle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Surrounding {
+    /// The geom's name in the file (an MJCF `name`, else `BODY:geomK`).
+    pub name: String,
+    /// The body it belongs to in the file.
+    pub body: String,
+    /// The shape, its pose in the base frame (m).
+    pub shape: Shape,
 }
 
 /// A parsed robot file: its chain and its settings (no defaults added beyond gravity).

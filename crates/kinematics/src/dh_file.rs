@@ -319,7 +319,10 @@ pub fn parse_dh_robot(text: &str, path: &Path) -> Result<RobotDescription> {
             .check_q(q)
             .map_err(|e| bad(RobotFileProblem::Configuration { name: name.clone(), source: Box::new(e) }))?;
     }
-    Ok(RobotDescription { chain, settings: Settings { gravity, configurations: spec.configurations } })
+    Ok(RobotDescription {
+        chain,
+        settings: Settings { gravity, configurations: spec.configurations, surroundings: Vec::new() },
+    })
 }
 
 /// Puts the file's path into an error raised by code that did not know it.

@@ -77,7 +77,7 @@ pub mod vector;
 pub mod xacro;
 
 pub use chain::{joint_motion, Chain, Geometry, Inertial, Joint, JointKind, Limits, LinkBody, Shape};
-pub use description::{LoadOptions, RobotDescription, Settings};
+pub use description::{LoadOptions, RobotDescription, Settings, Surrounding};
 pub use dh::{dh_chain, DhLink};
 #[cfg(feature = "dh-file")]
 pub use dh_file::{load_dh_file, parse_dh_robot};

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use nalgebra::Vector3;
 
 use crate::chain::Chain;
-use crate::description::{LoadOptions, RobotDescription};
+use crate::description::{LoadOptions, RobotDescription, Surrounding};
 use crate::error::{KinematicsError, Result};
 
 /// A loaded robot: the kinematic chain and the robot-level settings of its file.
@@ -21,6 +21,9 @@ pub struct Robot {
     pub configurations: BTreeMap<String, Vec<f64>>,
     /// The file it was read from.
     pub source: PathBuf,
+    /// What the file places around the robot, in the base frame (an MJCF worldbody's
+    /// collision geoms off the chain; empty for D-H and URDF): scene obstacles.
+    pub surroundings: Vec<Surrounding>,
 }
 
 impl Robot {
@@ -52,6 +55,7 @@ impl Robot {
             gravity: settings.gravity,
             configurations: settings.configurations,
             source: source.to_path_buf(),
+            surroundings: settings.surroundings,
         };
         robot.ensure_home();
         robot

@@ -10,8 +10,8 @@ use nalgebra::{Isometry3, Translation3, UnitQuaternion, UnitVector3};
 
 use super::model::{Kind, Model};
 use super::problem::MjcfProblem;
-use crate::chain::{Chain, Joint, Limits, LinkBody};
-use crate::description::{LoadOptions, Settings};
+use crate::chain::{Chain, Joint, Limits, LinkBody, Shape};
+use crate::description::{LoadOptions, Settings, Surrounding};
 use crate::error::{KinematicsError, Result};
 use crate::notice::Notice;
 
@@ -42,6 +42,20 @@ impl Model {
             }
         }
         out
+    }
+
+    /// Body `b`'s collision geoms as surroundings, its frame at `pose` in the base frame.
+    fn surroundings_of(&self, b: usize, pose: &Isometry3<f64>) -> Vec<Surrounding> {
+        let body = &self.bodies[b];
+        body.collision
+            .iter()
+            .zip(&body.collision_names)
+            .map(|(s, name)| Surrounding {
+                name: name.clone(),
+                body: body.name.clone(),
+                shape: Shape { pose: pose * s.pose, ..s.clone() },
+            })
+            .collect()
     }
 
     /// The chain and settings from `options.base` to `options.tip`.
@@ -100,6 +114,10 @@ impl Model {
         place[base] = Some((0, Isometry3::identity()));
         let mut chain_joints: Vec<(usize, usize)> = Vec::new();
         let mut order = vec![base];
+        // whether a body is the robot's: on the path to the tip or hanging from a body that
+        // is (below a base other than the world, every body is)
+        let mut robot = vec![false; self.bodies.len()];
+        let mut surroundings = Vec::new();
         let mut k = 0;
         while k < order.len() {
             let b = order[k];
@@ -111,6 +129,7 @@ impl Model {
             let body = &self.bodies[b];
             let Some(parent) = body.parent else { continue };
             let Some((link, parent_pose)) = place[parent] else { continue };
+            robot[b] = base != 0 || robot[parent] || on_path.contains(&b);
             let mut pose = parent_pose * body.frame;
             let mut link = link;
             let chain_body = on_path.contains(&b);
@@ -180,6 +199,11 @@ impl Model {
                 }
             }
             place[b] = Some((link, pose));
+            if !robot[b] {
+                // a side body of the base (a table, an object): the surroundings, not the robot
+                surroundings.extend(self.surroundings_of(b, &pose));
+                continue;
+            }
             let target = &mut bodies[link];
             if target.name != body.name {
                 target.merged.push(body.name.clone());
@@ -196,9 +220,14 @@ impl Model {
         }
         // the base body's own elements (the world's geoms, or a chosen base's)
         let own = &self.bodies[base];
-        bodies[0].inertials.extend(own.inertials.iter().copied());
-        bodies[0].collision.extend(own.collision.iter().cloned());
-        bodies[0].visual.extend(own.visual.iter().cloned());
+        if base == 0 {
+            // the world's own geoms are the surroundings
+            surroundings.splice(0..0, self.surroundings_of(0, &Isometry3::identity()));
+        } else {
+            bodies[0].inertials.extend(own.inertials.iter().copied());
+            bodies[0].collision.extend(own.collision.iter().cloned());
+            bodies[0].visual.extend(own.visual.iter().cloned());
+        }
         let outside: Vec<String> = (0..self.bodies.len())
             .filter(|&b| place[b].is_none())
             .map(|b| self.bodies[b].name.clone())
@@ -234,7 +263,7 @@ impl Model {
             let q = chain_joints.iter().map(|bj| qpos[addresses[bj]]).collect::<Vec<_>>();
             configurations.insert(name.clone(), q);
         }
-        let settings = Settings { gravity: self.gravity, configurations };
+        let settings = Settings { gravity: self.gravity, configurations, surroundings };
         Ok((chain, settings))
     }
 }

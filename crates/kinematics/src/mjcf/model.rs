@@ -49,6 +49,8 @@ pub(super) struct MjBody {
     /// Inertials, each with its frame in the body frame.
     pub(super) inertials: Vec<(Isometry3<f64>, Inertial)>,
     pub(super) collision: Vec<Shape>,
+    /// Each collision geom's name (its `name`, else `BODY:geomK`, K its index in the body).
+    pub(super) collision_names: Vec<String>,
     pub(super) visual: Vec<Shape>,
 }
 
@@ -108,6 +110,7 @@ impl Model {
             joints: Vec::new(),
             inertials: Vec::new(),
             collision: Vec::new(),
+            collision_names: Vec::new(),
             visual: Vec::new(),
         });
         for w in world {
@@ -203,6 +206,7 @@ impl Reader<'_> {
                         joints: Vec::new(),
                         inertials: Vec::new(),
                         collision: Vec::new(),
+                        collision_names: Vec::new(),
                         visual: Vec::new(),
                     });
                     self.bodies[index].children.push(k);
@@ -224,6 +228,11 @@ impl Reader<'_> {
                         if visual {
                             body.visual.push(shape)
                         } else {
+                            let name = a.get("name").map_or_else(
+                                || format!("{}:geom{}", body.name, body.collision.len()),
+                                str::to_string,
+                            );
+                            body.collision_names.push(name);
                             body.collision.push(shape)
                         }
                     }
