@@ -41,6 +41,8 @@ enum Command {
     MapPlot(cli::map::MapPlotArgs),
     /// Follow a hand path from a CSV while the self-motion minimises or holds a failure cost.
     Track(cli::track::TrackArgs),
+    /// Write a self-contained 3-D page (HTML, no network) of the robot, each joint's failure and the self-motion.
+    View(cli::view::ViewArgs),
     /// Time faultline's own hot paths in-process (FK, δ̂, ∇δ̂, a control tick, a GP step): medians, min, max.
     Bench(cli::bench::BenchArgs),
 }
@@ -78,6 +80,7 @@ fn main() -> ExitCode {
         Command::Track(a) => cli::track::run(a),
         Command::Paper(a) => cli::paper::run(a),
         Command::Bench(a) => cli::bench::run(a),
+        Command::View(a) => cli::view::run(a),
     };
     match result {
         Ok(text) => {

@@ -56,6 +56,12 @@ pub enum Error {
     /// A target orientation without a target position.
     #[error("a target orientation without a target position: give the position too")]
     OrientationWithoutPosition,
+    /// A view's scene that could not be written as JSON.
+    #[error("cannot write the view's scene as JSON: {problem}")]
+    Serialize {
+        /// The serialiser's message.
+        problem: String,
+    },
     /// A map's stored cost key that is not of the form [`crate::cost::CostKey`] writes.
     #[error("cost key '{key}': {problem}")]
     BadCostKey {

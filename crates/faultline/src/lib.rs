@@ -14,7 +14,8 @@
 //! - [`task`]: tasks from values (kind by name, target from a position and an orientation);
 //! - [`analysis`]: joint errors, measures and a free-swinging joint's rest at one q;
 //! - [`resolve`]: optimisation over the self-motion and the self-motion's extrema;
-//! - [`mapping`]: workspace maps computed, read and merged with their metadata.
+//! - [`mapping`]: workspace maps computed, read and merged with their metadata;
+//! - [`view`]: the scene of `faultline view` and its self-contained 3-D page.
 //!
 //! Errors are one [`Error`] enum: a bad value given here, or a layer's error unchanged.
 //!
@@ -57,6 +58,7 @@ pub mod mapping;
 pub mod model;
 pub mod resolve;
 pub mod task;
+pub mod view;
 
 pub use cost::{CostKey, CostSpec, MeasureSpec};
 pub use error::{Error, Result};

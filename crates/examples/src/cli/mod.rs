@@ -15,3 +15,4 @@ pub mod paper;
 pub mod self_motion;
 pub mod settle;
 pub mod track;
+pub mod view;

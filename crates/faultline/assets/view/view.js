@@ -1,0 +1,477 @@
+// faultline view: draws the scene embedded in the page (base frame, z up).
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+
+const S = JSON.parse(document.getElementById('faultline-scene').textContent);
+const n = S.dof;
+const $ = (id) => document.getElementById(id);
+
+// ---------- state (also what the URL fragment sets) ----------
+const state = {
+  joint: S.worst_joint || 1, // 1..n
+  t: 1,
+  mode: 'visual', // visual | collision | objects
+  ghost: true,
+  paths: true,
+  loopIndex: null, // which loop the arm is on (null: the start)
+  loopSample: [], // per loop, the sample index
+};
+window.faultlineView = { scene: S, state };
+
+// ---------- three.js set-up ----------
+const canvas = $('canvas');
+const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+const scene = new THREE.Scene();
+scene.background = new THREE.Color(0xf4f5f7);
+const camera = new THREE.PerspectiveCamera(40, 1, 0.001, 1000);
+scene.add(new THREE.HemisphereLight(0xffffff, 0x8a8f99, 1.6));
+const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+scene.add(sun);
+const fill = new THREE.DirectionalLight(0xffffff, 0.6);
+scene.add(fill);
+
+// ---------- small math on the scene's poses ----------
+const V = (a) => new THREE.Vector3(a[0], a[1], a[2]);
+function matOf(pose) {
+  const m = new THREE.Matrix4();
+  m.compose(V(pose.p), new THREE.Quaternion(pose.r[0], pose.r[1], pose.r[2], pose.r[3]), new THREE.Vector3(1, 1, 1));
+  return m;
+}
+function matOfFlat(a, k) {
+  const o = 7 * k;
+  return matOf({ p: [a[o], a[o + 1], a[o + 2]], r: [a[o + 3], a[o + 4], a[o + 5], a[o + 6]] });
+}
+
+// The size of the robot: link origins and mesh bounds.
+const box = new THREE.Box3();
+S.links.forEach((l) => box.expandByPoint(V(l.pose.p)));
+for (const l of S.links) {
+  const m = matOf(l.pose);
+  for (const s of [...l.visual, ...l.collision]) {
+    if (s.type !== 'mesh') continue;
+    const d = S.meshes[s.mesh];
+    const b = new THREE.Box3(V(d.min), V(d.max)).applyMatrix4(matOf(s.pose)).applyMatrix4(m);
+    box.union(b);
+  }
+}
+for (const l of S.links) {
+  if (!l.ellipsoid) continue;
+  const c = V(l.ellipsoid.pose.p).applyMatrix4(matOf(l.pose));
+  const r = Math.max(...l.ellipsoid.radii);
+  box.expandByPoint(c.clone().addScalar(r)).expandByPoint(c.clone().addScalar(-r));
+}
+if (box.isEmpty()) box.expandByPoint(new THREE.Vector3());
+const centre = box.getCenter(new THREE.Vector3());
+const radius = Math.max(box.getSize(new THREE.Vector3()).length() / 2, 0.05);
+const thick = radius * 0.012; // drawn thickness of curves and skeletons
+
+// ---------- meshes: 16-bit positions over the bounds, u16/u32 indices ----------
+function bytesOf(b64) {
+  const s = atob(b64);
+  const out = new Uint8Array(s.length);
+  for (let i = 0; i < s.length; i++) out[i] = s.charCodeAt(i);
+  return out;
+}
+const geometryCache = new Map();
+function meshGeometry(i) {
+  if (geometryCache.has(i)) return geometryCache.get(i);
+  const d = S.meshes[i];
+  const raw = new Uint16Array(bytesOf(d.positions).buffer);
+  const pos = new Float32Array(raw.length);
+  for (let k = 0; k < raw.length; k++) {
+    const a = k % 3;
+    pos[k] = d.min[a] + (raw[k] / 65535) * (d.max[a] - d.min[a]);
+  }
+  const ib = bytesOf(d.indices).buffer;
+  const idx = d.index_bits === 32 ? new Uint32Array(ib) : new Uint16Array(ib);
+  const g = new THREE.BufferGeometry();
+  g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
+  g.setIndex(new THREE.BufferAttribute(idx, 1));
+  g.computeVertexNormals();
+  geometryCache.set(i, g);
+  return g;
+}
+const unitSphere = new THREE.SphereGeometry(1, 24, 16);
+const unitCylinder = new THREE.CylinderGeometry(1, 1, 1, 16).rotateX(Math.PI / 2); // along z
+const zAxis = new THREE.Vector3(0, 0, 1);
+
+function segment(a, b, r, material) {
+  const d = new THREE.Vector3().subVectors(b, a);
+  const len = d.length();
+  const mesh = new THREE.Mesh(unitCylinder, material);
+  mesh.position.copy(a).addScaledVector(d, 0.5);
+  if (len > 0) mesh.quaternion.setFromUnitVectors(zAxis, d.clone().divideScalar(len));
+  mesh.scale.set(r, r, Math.max(len, 1e-9));
+  return mesh;
+}
+
+function shapeObject(s, material) {
+  const pose = matOf(s.pose);
+  let o;
+  switch (s.type) {
+    case 'mesh': o = new THREE.Mesh(meshGeometry(s.mesh), material); break;
+    case 'box': o = new THREE.Mesh(new THREE.BoxGeometry(s.size[0], s.size[1], s.size[2]), material); break;
+    case 'sphere': o = new THREE.Mesh(unitSphere, material); o.scale.setScalar(s.radius); break;
+    case 'cylinder': o = new THREE.Mesh(unitCylinder, material); o.scale.set(s.radius, s.radius, s.length); break;
+    case 'capsule': o = new THREE.Mesh(new THREE.CapsuleGeometry(s.radius, s.length, 6, 16).rotateX(Math.PI / 2), material); break;
+    case 'polyline': {
+      o = new THREE.Group();
+      for (let k = 0; k + 1 < s.points.length; k++) o.add(segment(V(s.points[k]), V(s.points[k + 1]), thick, material));
+      for (const p of s.points) { const b = new THREE.Mesh(unitSphere, material); b.position.copy(V(p)); b.scale.setScalar(thick * 1.3); o.add(b); }
+      break;
+    }
+    case 'points': {
+      o = new THREE.Group();
+      for (const p of s.points) { const b = new THREE.Mesh(unitSphere, material); b.position.copy(V(p)); b.scale.setScalar(thick * 2.5); o.add(b); }
+      break;
+    }
+    default: return null;
+  }
+  const wrap = new THREE.Group();
+  wrap.applyMatrix4(pose);
+  wrap.add(o);
+  return wrap;
+}
+
+function ellipsoidObject(e, material) {
+  const o = new THREE.Mesh(unitSphere, material);
+  o.applyMatrix4(matOf(e.pose));
+  o.scale.set(Math.max(e.radii[0], 1e-4), Math.max(e.radii[1], 1e-4), Math.max(e.radii[2], 1e-4));
+  return o;
+}
+
+// What a link shows in a mode (falling back when a robot file has none of that kind).
+function shapesFor(l, mode) {
+  if (mode === 'visual') return l.visual.length ? l.visual : (l.objects.length ? l.objects : l.collision);
+  if (mode === 'collision') return l.collision.length ? l.collision : (l.objects.length ? l.objects : l.visual);
+  return l.objects;
+}
+
+// ---------- the two arms: before (solid, coloured by share) and after (ghost) ----------
+function makeArm(ghost) {
+  const groups = [];
+  const materials = [];
+  for (const l of S.links) {
+    const material = ghost
+      ? new THREE.MeshStandardMaterial({ color: 0x3d7be0, transparent: true, opacity: 0.3, depthWrite: false, roughness: 0.6 })
+      : new THREE.MeshStandardMaterial({ color: 0xb8bcc4, roughness: 0.55, metalness: 0.05 });
+    const g = new THREE.Group();
+    g.matrixAutoUpdate = false;
+    const parts = {};
+    for (const mode of ['visual', 'collision', 'objects']) {
+      const p = new THREE.Group();
+      for (const s of shapesFor(l, mode)) { const o = shapeObject(s, material); if (o) p.add(o); }
+      if (mode === 'objects' && l.ellipsoid && l.link > 0) p.add(ellipsoidObject(l.ellipsoid, material));
+      p.add(segment(V(l.segment[0]), V(l.segment[1]), thick, material));
+      p.visible = false;
+      g.add(p);
+      parts[mode] = p;
+    }
+    g.userData.parts = parts;
+    scene.add(g);
+    groups.push(g);
+    materials.push(material);
+  }
+  return { groups, materials };
+}
+const solid = makeArm(false);
+const ghost = makeArm(true);
+
+// Base axes, ground grid, gravity.
+const axes = new THREE.AxesHelper(radius * 0.35);
+scene.add(axes);
+// Up is against gravity (the base's z when there is none); the grid is the ground
+// plane perpendicular to it, under the robot.
+const gravity = V(S.gravity);
+const up = gravity.length() > 0 ? gravity.clone().normalize().negate() : new THREE.Vector3(0, 0, 1);
+camera.up.copy(up);
+const gridSize = Math.pow(10, Math.ceil(Math.log10(radius * 3)));
+const grid = new THREE.GridHelper(gridSize, 20, 0x9aa1ab, 0xd3d7dd); // in its x-z plane, normal y
+grid.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), up);
+const corners = [];
+for (let a = 0; a < 8; a++) corners.push(new THREE.Vector3(a & 1 ? box.max.x : box.min.x, a & 2 ? box.max.y : box.min.y, a & 4 ? box.max.z : box.min.z));
+const low = Math.min(0, ...corners.map((c) => c.dot(up)));
+grid.position.copy(up).multiplyScalar(low);
+scene.add(grid);
+if (gravity.length() > 0) {
+  const dir = up.clone().negate();
+  const from = centre.clone().addScaledVector(new THREE.Vector3(1, 0, 0), radius * 1.1).addScaledVector(dir, -radius * 0.3);
+  scene.add(new THREE.ArrowHelper(dir, from, radius * 0.5, 0x7b1fa2, radius * 0.1, radius * 0.05));
+}
+
+// Joint axis of the selected joint, and the swept paths.
+const axisLine = new THREE.Line(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: 0xc62828 }));
+axisLine.frustumCulled = false;
+scene.add(axisLine);
+const pathLines = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: 0xe65100 }));
+pathLines.frustumCulled = false;
+scene.add(pathLines);
+
+// ---------- configuration: link poses of the start or of a loop sample ----------
+function currentPoses() {
+  if (state.loopIndex !== null && S.self_motion) {
+    const L = S.self_motion.loops[state.loopIndex];
+    const s = state.loopSample[state.loopIndex];
+    const flat = L.poses[s];
+    return { poses: S.links.map((_, k) => matOfFlat(flat, k)), qError: L.q_error[s], start: false };
+  }
+  return { poses: S.links.map((l) => matOf(l.pose)), qError: S.joints.map((j) => j.q_error), start: true };
+}
+// Joint i's axis (point, unit direction) at the given link poses.
+function axisAt(cfg, i) {
+  const j = S.joints[i - 1];
+  if (cfg.start) return { p: V(j.axis_point), d: V(j.axis_direction).normalize() };
+  const m = cfg.poses[i - 1].clone().multiply(matOf(j.before));
+  const p = new THREE.Vector3().setFromMatrixPosition(m);
+  const d = V(j.axis_local).transformDirection(m);
+  return { p, d };
+}
+// The rigid motion of links i..n when joint i moves by `amount` (rad or m).
+function failureMotion(ax, kind, amount) {
+  const m = new THREE.Matrix4();
+  if (kind === 'prismatic') return m.makeTranslation(ax.d.x * amount, ax.d.y * amount, ax.d.z * amount);
+  const r = new THREE.Matrix4().makeRotationAxis(ax.d, amount);
+  const a = new THREE.Matrix4().makeTranslation(ax.p.x, ax.p.y, ax.p.z);
+  const b = new THREE.Matrix4().makeTranslation(-ax.p.x, -ax.p.y, -ax.p.z);
+  return m.multiplyMatrices(a, r).multiply(b);
+}
+
+// Share colours: viridis-like ramp.
+const ramp = [[0.267, 0.005, 0.329], [0.229, 0.322, 0.546], [0.128, 0.567, 0.551], [0.369, 0.789, 0.383], [0.993, 0.906, 0.144]];
+function rampColor(f) {
+  const x = Math.min(Math.max(f, 0), 1) * (ramp.length - 1);
+  const k = Math.min(Math.floor(x), ramp.length - 2);
+  const u = x - k;
+  const c = ramp[k].map((v, a) => v + u * (ramp[k + 1][a] - v));
+  return new THREE.Color(c[0], c[1], c[2]);
+}
+function fmt(x) {
+  if (x === 0) return '0';
+  const a = Math.abs(x);
+  return a >= 1e-3 && a < 1e4 ? x.toPrecision(4) : x.toExponential(3);
+}
+
+function update() {
+  const i = Math.min(Math.max(state.joint, 1), n);
+  const joint = S.joints[i - 1];
+  const cfg = currentPoses();
+  const qe = cfg.qError[i - 1];
+  const ax = axisAt(cfg, i);
+  const motion = failureMotion(ax, joint.kind, state.t * qe);
+  const shares = joint.link_share; // links i..n, fractions of the measure
+  const maxShare = Math.max(...shares, 0);
+  for (let k = 0; k < S.links.length; k++) {
+    const base = cfg.poses[k];
+    const moved = k >= i ? motion.clone().multiply(base) : base;
+    for (const [arm, m] of [[solid, base], [ghost, moved]]) {
+      const gk = arm.groups[k];
+      gk.matrix.copy(m);
+      gk.matrixWorldNeedsUpdate = true;
+      for (const mode of ['visual', 'collision', 'objects']) gk.userData.parts[mode].visible = state.mode === mode;
+    }
+    ghost.groups[k].visible = state.ghost && k >= i;
+    const f = k >= i ? shares[k - i] : -1;
+    solid.materials[k].color.copy(f < 0 ? new THREE.Color(0xb8bcc4) : rampColor(maxShare > 0 ? f / maxShare : 0));
+  }
+  // the axis line through the link range
+  axisLine.geometry.setFromPoints([ax.p.clone().addScaledVector(ax.d, -radius * 0.4), ax.p.clone().addScaledVector(ax.d, radius * 0.4)]);
+  // swept paths: arcs for path-length phi (what it integrates), chords for the Euclidean one
+  const pts = [];
+  if (state.paths) {
+    const steps = S.phi === 'path-length' && joint.kind === 'revolute' ? 24 : 1;
+    for (let k = i; k < S.links.length; k++) {
+      for (const p of S.links[k].points) {
+        const x0 = V(p).applyMatrix4(cfg.poses[k]);
+        let prev = x0;
+        for (let s = 1; s <= steps; s++) {
+          const x = x0.clone().applyMatrix4(failureMotion(ax, joint.kind, (s / steps) * state.t * qe));
+          pts.push(prev, x);
+          prev = x;
+        }
+      }
+    }
+  }
+  pathLines.geometry.setFromPoints(pts);
+  // panel
+  $('t-value').textContent = state.t.toFixed(2);
+  $('t').value = state.t;
+  for (const row of document.querySelectorAll('#joints tbody tr')) row.classList.toggle('selected', Number(row.dataset.joint) === i);
+  $('failure-text').textContent = `joint ${i} (${joint.name}) moves by t·q̃ = ${fmt(state.t * qe)} ${joint.kind === 'revolute' ? 'rad' : 'm'}; ` +
+    `${S.measure_name.replace('_i', '_' + i)} = ${fmt(joint.measure)} ${S.units}` + (cfg.start ? '' : ' (at the start; the arm is on a self-motion loop)');
+  $('legend').innerHTML = `<b>share of ${S.measure_name.replace('_i', '_' + i)}</b> per link, ${S.units}` +
+    `<div class="bar" style="background:linear-gradient(90deg,${[0, 0.25, 0.5, 0.75, 1].map((f) => '#' + rampColor(f).getHexString()).join(',')})"></div>` +
+    `<div class="ends"><span>0</span><span>${fmt(maxShare * joint.measure)}</span></div>` +
+    `<span style="color:#7a818c">grey: links joint ${i} does not move</span>`;
+  for (const p of plots) p.draw();
+  render();
+}
+
+// ---------- the panel ----------
+$('title').textContent = S.robot;
+$('subtitle').textContent = `${S.measure_name} — failure ${S.failure}, φ ${S.phi}, weighting ${S.weighting}; q = [${S.q.map((v) => fmt(v)).join(', ')}]`;
+for (const mode of ['visual', 'collision', 'objects']) {
+  const b = document.createElement('button');
+  b.textContent = mode === 'objects' ? 'link objects' : mode;
+  b.dataset.mode = mode;
+  b.onclick = () => { state.mode = mode; for (const x of $('modes').children) x.classList.toggle('on', x.dataset.mode === mode); update(); };
+  $('modes').appendChild(b);
+}
+$('modes').children[0].classList.add('on');
+for (const [key, label] of [['ghost', 'after (ghost)'], ['paths', S.phi === 'path-length' ? 'swept paths' : 'point moves']]) {
+  const l = document.createElement('label');
+  const c = document.createElement('input');
+  c.type = 'checkbox'; c.checked = state[key];
+  c.onchange = () => { state[key] = c.checked; update(); };
+  l.append(c, ' ' + label);
+  $('toggles').appendChild(l);
+}
+$('joints').querySelector('thead').innerHTML = `<tr><th>joint</th><th>name</th><th>q̃_i</th><th>${S.measure_name}</th></tr>`;
+const tbody = $('joints').querySelector('tbody');
+const shownRows = n <= 300 ? S.joints : S.joints.filter((j) => j.joint <= 100 || j.joint === S.worst_joint);
+for (const j of shownRows) {
+  const tr = document.createElement('tr');
+  tr.dataset.joint = j.joint;
+  if (j.joint === S.worst_joint) tr.classList.add('worst');
+  tr.innerHTML = `<td>${j.joint}</td><td title="${j.name}">${j.name}</td><td>${fmt(j.q_error)}</td><td>${fmt(j.measure)}</td>`;
+  tr.onclick = () => { state.joint = j.joint; writeHash(); update(); };
+  tbody.appendChild(tr);
+}
+$('t').oninput = (e) => { state.t = Number(e.target.value); writeHash(); update(); };
+
+// ---------- self-motion: a slider and a cost plot per loop ----------
+const plots = [];
+function sampleAt(L, arc) {
+  let best = 0;
+  for (let s = 0; s < L.arc.length; s++) if (Math.abs(L.arc[s] - arc) < Math.abs(L.arc[best] - arc)) best = s;
+  return best;
+}
+function setLoop(index, sample) {
+  state.loopIndex = index;
+  state.loopSample[index] = sample;
+}
+if (S.self_motion) {
+  const SM = S.self_motion;
+  const h = document.createElement('h2');
+  h.textContent = `Self-motion (${SM.task} task): ${SM.cost_name} along each loop`;
+  $('loops').appendChild(h);
+  SM.loops.forEach((L, index) => {
+    state.loopSample[index] = 0;
+    const div = document.createElement('div');
+    div.className = 'loop';
+    const row = document.createElement('div');
+    row.className = 'row';
+    const label = document.createElement('span');
+    const slider = document.createElement('input');
+    slider.type = 'range'; slider.min = 0; slider.max = Math.max(L.arc.length - 1, 0); slider.step = 1; slider.value = 0;
+    slider.oninput = () => { setLoop(index, Number(slider.value)); writeHash(); update(); };
+    row.append(`loop ${index}`, slider, label);
+    const c = document.createElement('canvas');
+    div.append(row, c);
+    $('loops').appendChild(div);
+    const marks = SM.marks.filter((m) => m.loop === index);
+    const plot = {
+      draw() {
+        const w = (c.width = c.clientWidth * 2 || 680), hh = (c.height = 280);
+        const x2 = c.getContext('2d');
+        x2.clearRect(0, 0, w, hh);
+        if (!L.arc.length) return;
+        const lo = Math.min(...L.cost), hi = Math.max(...L.cost), span = hi - lo || 1;
+        const len = L.length || L.arc[L.arc.length - 1] || 1;
+        const X = (a) => 50 + (a / len) * (w - 60), Y = (v) => hh - 30 - ((v - lo) / span) * (hh - 50);
+        x2.font = '20px system-ui, sans-serif'; x2.fillStyle = '#5a6270';
+        x2.fillText(fmt(hi), 2, 22); x2.fillText(fmt(lo), 2, hh - 30);
+        x2.fillText('arc length / loop length →', w / 2 - 110, hh - 4);
+        // the arcs inside the joint limits
+        x2.fillStyle = 'rgba(46,125,50,0.10)';
+        for (const [a, b] of L.arcs) x2.fillRect(X(a), 10, X(b) - X(a), hh - 40);
+        x2.strokeStyle = '#2f6fdb'; x2.lineWidth = 3; x2.beginPath();
+        L.arc.forEach((a, s) => (s ? x2.lineTo(X(a), Y(L.cost[s])) : x2.moveTo(X(a), Y(L.cost[s]))));
+        x2.stroke();
+        const colour = { worst: '#c62828', best: '#2e7d32', 'local-max': '#ef6c00', 'local-min': '#1565c0' };
+        for (const m of marks) {
+          x2.fillStyle = colour[m.kind];
+          x2.beginPath();
+          x2.arc(X(m.arc), Y(m.cost), m.kind === 'worst' || m.kind === 'best' ? 9 : 6, 0, 2 * Math.PI);
+          x2.fill();
+          if (m.kind === 'worst' || m.kind === 'best') x2.fillText(m.kind, X(m.arc) + 10, Y(m.cost) - 8);
+        }
+        const s = state.loopSample[index];
+        x2.strokeStyle = state.loopIndex === index ? '#1d2430' : '#b8bec8'; x2.lineWidth = 2;
+        x2.beginPath(); x2.moveTo(X(L.arc[s]), 10); x2.lineTo(X(L.arc[s]), hh - 30); x2.stroke();
+        slider.value = s;
+        label.textContent = `${SM.cost_name} = ${fmt(L.cost[s])}`;
+      },
+    };
+    c.onclick = (e) => {
+      const r = c.getBoundingClientRect();
+      const w = c.width;
+      const len = L.length || 1;
+      const x = ((e.clientX - r.left) / r.width) * w;
+      let arc = ((x - 50) / (w - 60)) * len;
+      // snap to a mark when the click is near one
+      for (const m of marks) if (Math.abs(X(m.arc) - x) < 12) arc = m.arc;
+      function X(a) { return 50 + (a / len) * (w - 60); }
+      setLoop(index, sampleAt(L, arc));
+      writeHash();
+      update();
+    };
+    plots.push(plot);
+  });
+}
+
+// ---------- URL fragment: #joint=I&t=T&loop=S ----------
+let writingHash = false;
+function readHash() {
+  const p = new URLSearchParams(location.hash.replace(/^#/, ''));
+  if (p.has('joint')) { const j = Math.round(Number(p.get('joint'))); if (j >= 1 && j <= n) state.joint = j; }
+  if (p.has('t')) { const t = Number(p.get('t')); if (Number.isFinite(t)) state.t = Math.min(Math.max(t, 0), 1); }
+  if (p.has('loop') && S.self_motion && S.self_motion.loops.length) {
+    const f = Number(p.get('loop'));
+    const L = S.self_motion.loops[0];
+    if (Number.isFinite(f)) setLoop(0, sampleAt(L, Math.min(Math.max(f, 0), 1) * L.length));
+  } else if (!p.has('loop')) {
+    state.loopIndex = null;
+  }
+}
+function writeHash() {
+  const parts = [`joint=${state.joint}`, `t=${state.t}`];
+  if (state.loopIndex === 0 && S.self_motion) {
+    const L = S.self_motion.loops[0];
+    parts.push(`loop=${(L.arc[state.loopSample[0]] / (L.length || 1)).toFixed(4)}`);
+  }
+  writingHash = true;
+  history.replaceState(null, '', '#' + parts.join('&'));
+  writingHash = false;
+}
+window.addEventListener('hashchange', () => { if (!writingHash) { readHash(); update(); } });
+
+// ---------- camera, resize, render ----------
+const controls = new OrbitControls(camera, canvas);
+controls.target.copy(centre);
+{
+  // look from the front-right and above: along the base's x-y diagonal, raised along up
+  const side = new THREE.Vector3(1.6, -2.2, 1.2);
+  side.addScaledVector(up, -side.dot(up)).normalize().multiplyScalar(2.7);
+  camera.position.copy(centre).add(side.addScaledVector(up, 1.2).multiplyScalar(radius * 1.05));
+}
+camera.near = radius / 200; camera.far = radius * 200;
+sun.position.copy(centre).add(new THREE.Vector3(2, -3, 5).multiplyScalar(radius));
+fill.position.copy(centre).add(new THREE.Vector3(-3, 2, 1).multiplyScalar(radius));
+controls.update();
+controls.addEventListener('change', render);
+function resize() {
+  const r = canvas.parentElement.getBoundingClientRect();
+  renderer.setSize(Math.max(r.width, 1), Math.max(r.height, 1), false);
+  camera.aspect = Math.max(r.width, 1) / Math.max(r.height, 1);
+  camera.updateProjectionMatrix();
+}
+window.addEventListener('resize', () => { resize(); update(); });
+function render() {
+  renderer.render(scene, camera);
+}
+
+resize();
+readHash();
+update();
+if (!window.faultlineErrors.length) document.body.dataset.status = 'ready';
