@@ -2,7 +2,9 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
+const T0 = performance.now();
 const S = JSON.parse(document.getElementById('faultline-scene').textContent);
+const timing = { parse: performance.now() - T0 };
 const n = S.dof;
 const $ = (id) => document.getElementById(id);
 
@@ -96,49 +98,66 @@ const unitSphere = new THREE.SphereGeometry(1, 24, 16);
 const unitCylinder = new THREE.CylinderGeometry(1, 1, 1, 16).rotateX(Math.PI / 2); // along z
 const zAxis = new THREE.Vector3(0, 0, 1);
 
-function segment(a, b, r, material) {
+// The matrix of a unit cylinder (along z) stretched from a to b with radius r.
+function segmentMatrix(a, b, r) {
   const d = new THREE.Vector3().subVectors(b, a);
   const len = d.length();
-  const mesh = new THREE.Mesh(unitCylinder, material);
-  mesh.position.copy(a).addScaledVector(d, 0.5);
-  if (len > 0) mesh.quaternion.setFromUnitVectors(zAxis, d.clone().divideScalar(len));
-  mesh.scale.set(r, r, Math.max(len, 1e-9));
-  return mesh;
+  const q = new THREE.Quaternion();
+  if (len > 0) q.setFromUnitVectors(zAxis, d.clone().divideScalar(len));
+  return new THREE.Matrix4().compose(a.clone().addScaledVector(d, 0.5), q, new THREE.Vector3(r, r, Math.max(len, 1e-9)));
+}
+const ballMatrix = (p, r) => new THREE.Matrix4().compose(p, new THREE.Quaternion(), new THREE.Vector3(r, r, r));
+
+// Many small parts (link segments, curve objects, points, ellipsoids) are drawn as one
+// instanced mesh per arm and mode: a long chain costs a few draw calls, not thousands.
+class Layer {
+  constructor(geometry, material) { this.geometry = geometry; this.material = material; this.items = []; }
+  add(link, local) { this.items.push({ link, local }); }
+  build() {
+    this.mesh = new THREE.InstancedMesh(this.geometry, this.material, Math.max(this.items.length, 1));
+    this.mesh.count = this.items.length;
+    this.mesh.frustumCulled = false;
+    scene.add(this.mesh);
+  }
+  // poses: link matrices; colour(k): a THREE.Color or null; shown(k): whether link k is drawn
+  update(poses, colour, shown, visible) {
+    this.mesh.visible = visible && this.items.length > 0;
+    if (!this.mesh.visible) return;
+    const m = new THREE.Matrix4();
+    const zero = new THREE.Matrix4().makeScale(0, 0, 0);
+    this.items.forEach((it, x) => {
+      this.mesh.setMatrixAt(x, shown(it.link) ? m.multiplyMatrices(poses[it.link], it.local) : zero);
+      const c = colour(it.link);
+      if (c) this.mesh.setColorAt(x, c);
+    });
+    this.mesh.instanceMatrix.needsUpdate = true;
+    if (this.mesh.instanceColor) this.mesh.instanceColor.needsUpdate = true;
+  }
 }
 
-function shapeObject(s, material) {
+// A shape of link k: meshes and primitives into the link's group, curves and points into layers.
+function addShape(s, k, material, group, layers) {
   const pose = matOf(s.pose);
-  let o;
+  let o = null;
   switch (s.type) {
     case 'mesh': o = new THREE.Mesh(meshGeometry(s.mesh), material); break;
     case 'box': o = new THREE.Mesh(new THREE.BoxGeometry(s.size[0], s.size[1], s.size[2]), material); break;
     case 'sphere': o = new THREE.Mesh(unitSphere, material); o.scale.setScalar(s.radius); break;
     case 'cylinder': o = new THREE.Mesh(unitCylinder, material); o.scale.set(s.radius, s.radius, s.length); break;
     case 'capsule': o = new THREE.Mesh(new THREE.CapsuleGeometry(s.radius, s.length, 6, 16).rotateX(Math.PI / 2), material); break;
-    case 'polyline': {
-      o = new THREE.Group();
-      for (let k = 0; k + 1 < s.points.length; k++) o.add(segment(V(s.points[k]), V(s.points[k + 1]), thick, material));
-      for (const p of s.points) { const b = new THREE.Mesh(unitSphere, material); b.position.copy(V(p)); b.scale.setScalar(thick * 1.3); o.add(b); }
-      break;
-    }
-    case 'points': {
-      o = new THREE.Group();
-      for (const p of s.points) { const b = new THREE.Mesh(unitSphere, material); b.position.copy(V(p)); b.scale.setScalar(thick * 2.5); o.add(b); }
-      break;
-    }
-    default: return null;
+    case 'polyline':
+      for (let x = 0; x + 1 < s.points.length; x++) layers.cyl.add(k, pose.clone().multiply(segmentMatrix(V(s.points[x]), V(s.points[x + 1]), thick)));
+      if (n <= 200) for (const p of s.points) layers.ball.add(k, pose.clone().multiply(ballMatrix(V(p), thick * 1.3)));
+      return;
+    case 'points':
+      for (const p of s.points) layers.ball.add(k, pose.clone().multiply(ballMatrix(V(p), thick * 2.5)));
+      return;
+    default: return;
   }
   const wrap = new THREE.Group();
   wrap.applyMatrix4(pose);
   wrap.add(o);
-  return wrap;
-}
-
-function ellipsoidObject(e, material) {
-  const o = new THREE.Mesh(unitSphere, material);
-  o.applyMatrix4(matOf(e.pose));
-  o.scale.set(Math.max(e.radii[0], 1e-4), Math.max(e.radii[1], 1e-4), Math.max(e.radii[2], 1e-4));
-  return o;
+  group.add(wrap);
 }
 
 // What a link shows in a mode (falling back when a robot file has none of that kind).
@@ -147,23 +166,30 @@ function shapesFor(l, mode) {
   if (mode === 'collision') return l.collision.length ? l.collision : (l.objects.length ? l.objects : l.visual);
   return l.objects;
 }
+const MODES = ['visual', 'collision', 'objects'];
 
 // ---------- the two arms: before (solid, coloured by share) and after (ghost) ----------
 function makeArm(ghost) {
   const groups = [];
   const materials = [];
+  const layerMaterial = ghost
+    ? new THREE.MeshStandardMaterial({ color: 0x3d7be0, transparent: true, opacity: 0.3, depthWrite: false, roughness: 0.6 })
+    : new THREE.MeshStandardMaterial({ color: 0xffffff, roughness: 0.55, metalness: 0.05 });
+  const layers = {};
+  for (const mode of MODES) layers[mode] = { cyl: new Layer(unitCylinder, layerMaterial), ball: new Layer(unitSphere, layerMaterial) };
   for (const l of S.links) {
-    const material = ghost
-      ? new THREE.MeshStandardMaterial({ color: 0x3d7be0, transparent: true, opacity: 0.3, depthWrite: false, roughness: 0.6 })
-      : new THREE.MeshStandardMaterial({ color: 0xb8bcc4, roughness: 0.55, metalness: 0.05 });
+    const material = ghost ? layerMaterial : new THREE.MeshStandardMaterial({ color: 0xb8bcc4, roughness: 0.55, metalness: 0.05 });
     const g = new THREE.Group();
     g.matrixAutoUpdate = false;
     const parts = {};
-    for (const mode of ['visual', 'collision', 'objects']) {
+    for (const mode of MODES) {
       const p = new THREE.Group();
-      for (const s of shapesFor(l, mode)) { const o = shapeObject(s, material); if (o) p.add(o); }
-      if (mode === 'objects' && l.ellipsoid && l.link > 0) p.add(ellipsoidObject(l.ellipsoid, material));
-      p.add(segment(V(l.segment[0]), V(l.segment[1]), thick, material));
+      for (const s of shapesFor(l, mode)) addShape(s, l.link, material, p, layers[mode]);
+      if (mode === 'objects' && l.ellipsoid && l.link > 0) {
+        const r = l.ellipsoid.radii.map((x) => Math.max(x, 1e-4));
+        layers[mode].ball.add(l.link, matOf(l.ellipsoid.pose).multiply(new THREE.Matrix4().makeScale(r[0], r[1], r[2])));
+      }
+      layers[mode].cyl.add(l.link, segmentMatrix(V(l.segment[0]), V(l.segment[1]), thick));
       p.visible = false;
       g.add(p);
       parts[mode] = p;
@@ -173,10 +199,13 @@ function makeArm(ghost) {
     groups.push(g);
     materials.push(material);
   }
-  return { groups, materials };
+  for (const mode of MODES) { layers[mode].cyl.build(); layers[mode].ball.build(); }
+  return { groups, materials, layers, ghost };
 }
+const T1 = performance.now();
 const solid = makeArm(false);
 const ghost = makeArm(true);
+timing.build = performance.now() - T1;
 
 // Base axes, ground grid, gravity.
 const axes = new THREE.AxesHelper(radius * 0.35);
@@ -260,19 +289,28 @@ function update() {
   const ax = axisAt(cfg, i);
   const motion = failureMotion(ax, joint.kind, state.t * qe);
   const shares = joint.link_share; // links i..n, fractions of the measure
-  const maxShare = Math.max(...shares, 0);
+  let maxShare = 0;
+  for (const f of shares) maxShare = Math.max(maxShare, f);
+  const solidPoses = [], ghostPoses = [], colours = [];
   for (let k = 0; k < S.links.length; k++) {
     const base = cfg.poses[k];
     const moved = k >= i ? motion.clone().multiply(base) : base;
+    solidPoses.push(base);
+    ghostPoses.push(moved);
     for (const [arm, m] of [[solid, base], [ghost, moved]]) {
       const gk = arm.groups[k];
       gk.matrix.copy(m);
       gk.matrixWorldNeedsUpdate = true;
-      for (const mode of ['visual', 'collision', 'objects']) gk.userData.parts[mode].visible = state.mode === mode;
+      for (const mode of MODES) gk.userData.parts[mode].visible = state.mode === mode;
     }
     ghost.groups[k].visible = state.ghost && k >= i;
     const f = k >= i ? shares[k - i] : -1;
-    solid.materials[k].color.copy(f < 0 ? new THREE.Color(0xb8bcc4) : rampColor(maxShare > 0 ? f / maxShare : 0));
+    colours.push(f < 0 ? new THREE.Color(0xb8bcc4) : rampColor(maxShare > 0 ? f / maxShare : 0));
+    solid.materials[k].color.copy(colours[k]);
+  }
+  for (const mode of MODES) {
+    for (const layer of Object.values(solid.layers[mode])) layer.update(solidPoses, (k) => colours[k], () => true, state.mode === mode);
+    for (const layer of Object.values(ghost.layers[mode])) layer.update(ghostPoses, () => null, (k) => k >= i, state.ghost && state.mode === mode);
   }
   // the axis line through the link range
   axisLine.geometry.setFromPoints([ax.p.clone().addScaledVector(ax.d, -radius * 0.4), ax.p.clone().addScaledVector(ax.d, radius * 0.4)]);
@@ -309,7 +347,7 @@ function update() {
 
 // ---------- the panel ----------
 $('title').textContent = S.robot;
-$('subtitle').textContent = `${S.measure_name} — failure ${S.failure}, φ ${S.phi}, weighting ${S.weighting}; q = [${S.q.map((v) => fmt(v)).join(', ')}]`;
+$('subtitle').textContent = `${S.measure_name} — failure ${S.failure}, φ ${S.phi}, weighting ${S.weighting}; q = [${(n <= 12 ? S.q.map(fmt) : [...S.q.slice(0, 6).map(fmt), '…', ...S.q.slice(-2).map(fmt)]).join(', ')}]`;
 for (const mode of ['visual', 'collision', 'objects']) {
   const b = document.createElement('button');
   b.textContent = mode === 'objects' ? 'link objects' : mode;
@@ -473,5 +511,9 @@ function render() {
 
 resize();
 readHash();
+const T2 = performance.now();
 update();
-if (!window.faultlineErrors.length) document.body.dataset.status = 'ready';
+timing.first_frame = performance.now() - T2;
+document.body.dataset.timing = JSON.stringify(timing);
+document.body.dataset.loadMs = Math.round(performance.now());
+if (!window.faultlineErrors.length) document.body.dataset.status = "ready";
