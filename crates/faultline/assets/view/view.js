@@ -189,7 +189,8 @@ function makeArm(ghost) {
         const r = l.ellipsoid.radii.map((x) => Math.max(x, 1e-4));
         layers[mode].ball.add(l.link, matOf(l.ellipsoid.pose).multiply(new THREE.Matrix4().makeScale(r[0], r[1], r[2])));
       }
-      layers[mode].cyl.add(l.link, segmentMatrix(V(l.segment[0]), V(l.segment[1]), thick));
+      // the link's segment where it has nothing else to show (D-H arms), and with its objects
+      if (mode === 'objects' || !shapesFor(l, mode).length) layers[mode].cyl.add(l.link, segmentMatrix(V(l.segment[0]), V(l.segment[1]), thick));
       p.visible = false;
       g.add(p);
       parts[mode] = p;
@@ -416,13 +417,16 @@ if (S.self_motion) {
         if (!L.arc.length) return;
         const lo = Math.min(...L.cost), hi = Math.max(...L.cost), span = hi - lo || 1;
         const len = L.length || L.arc[L.arc.length - 1] || 1;
+        const wrap = (a) => ((a % len) + len) % len;
         const X = (a) => 50 + (a / len) * (w - 60), Y = (v) => hh - 30 - ((v - lo) / span) * (hh - 50);
         x2.font = '20px system-ui, sans-serif'; x2.fillStyle = '#5a6270';
         x2.fillText(fmt(hi), 2, 22); x2.fillText(fmt(lo), 2, hh - 30);
         x2.fillText('arc length / loop length →', w / 2 - 110, hh - 4);
         // the arcs inside the joint limits
         x2.fillStyle = 'rgba(46,125,50,0.10)';
-        for (const [a, b] of L.arcs) x2.fillRect(X(a), 10, X(b) - X(a), hh - 40);
+        // (an arc may run on past the loop's end: it continues from the start)
+        const band = (a, b) => { const u = Math.max(a, 0), v = Math.min(b, len); if (v > u) x2.fillRect(X(u), 10, X(v) - X(u), hh - 40); };
+        for (const [a, b] of L.arcs) { band(a, b); band(a - len, b - len); band(a + len, b + len); }
         x2.strokeStyle = '#2f6fdb'; x2.lineWidth = 3; x2.beginPath();
         L.arc.forEach((a, s) => (s ? x2.lineTo(X(a), Y(L.cost[s])) : x2.moveTo(X(a), Y(L.cost[s]))));
         x2.stroke();
@@ -430,9 +434,9 @@ if (S.self_motion) {
         for (const m of marks) {
           x2.fillStyle = colour[m.kind];
           x2.beginPath();
-          x2.arc(X(m.arc), Y(m.cost), m.kind === 'worst' || m.kind === 'best' ? 9 : 6, 0, 2 * Math.PI);
+          x2.arc(X(wrap(m.arc)), Y(m.cost), m.kind === 'worst' || m.kind === 'best' ? 9 : 6, 0, 2 * Math.PI);
           x2.fill();
-          if (m.kind === 'worst' || m.kind === 'best') x2.fillText(m.kind, X(m.arc) + 10, Y(m.cost) - 8);
+          if (m.kind === 'worst' || m.kind === 'best') x2.fillText(m.kind, X(wrap(m.arc)) + 10, Y(m.cost) - 8);
         }
         const s = state.loopSample[index];
         x2.strokeStyle = state.loopIndex === index ? '#1d2430' : '#b8bec8'; x2.lineWidth = 2;
@@ -448,7 +452,8 @@ if (S.self_motion) {
       const x = ((e.clientX - r.left) / r.width) * w;
       let arc = ((x - 50) / (w - 60)) * len;
       // snap to a mark when the click is near one
-      for (const m of marks) if (Math.abs(X(m.arc) - x) < 12) arc = m.arc;
+      const wrap = (a) => ((a % len) + len) % len;
+      for (const m of marks) if (Math.abs(X(wrap(m.arc)) - x) < 12) arc = wrap(m.arc);
       function X(a) { return 50 + (a / len) * (w - 60); }
       setLoop(index, sampleAt(L, arc));
       writeHash();
