@@ -295,13 +295,37 @@ fn every_figure_parses_and_renders_to_a_non_blank_png() {
     }
 }
 
+/// One 3-D view per example, each embedding its example's robot; the planar arm's view at
+/// its global worst holds the δ̂_i whose sum is that worst cost (f = Σ δ̂_i, Sec. V).
+#[test]
+fn every_example_has_a_view_embedding_its_numbers() {
+    let r = report();
+    let views: Vec<PathBuf> =
+        r["views"].as_array().unwrap().iter().map(|p| PathBuf::from(p.as_str().unwrap())).collect();
+    assert_eq!(views.len(), 4, "{views:?}");
+    let open = r#"<script type="application/json" id="faultline-scene">"#;
+    for (path, robot) in views.iter().zip(["planar3", "k1207i", "k1207i-solids", "link12"]) {
+        let html = std::fs::read_to_string(path).unwrap();
+        let start = html.find(open).unwrap() + open.len();
+        let scene: Value =
+            serde_json::from_str(&html[start..start + html[start..].find("</script>").unwrap()]).unwrap();
+        assert_eq!(scene["robot"], robot, "{}", path.display());
+        if robot == "planar3" {
+            let sum: f64 = scene["joints"].as_array().unwrap().iter().map(|j| f(&j["measure"])).sum();
+            let worst = f(&r["planar"]["worst"]["cost"]);
+            assert!((sum - worst).abs() <= 1e-12 * worst, "Σ δ̂_i {sum} vs the worst cost {worst}");
+            assert!(!scene["self_motion"]["loops"].as_array().unwrap().is_empty());
+        }
+    }
+}
+
 #[test]
 fn only_runs_one_example_and_a_bad_out_dir_is_one_line_error() {
     let out = out_dir().join("only");
     let o = faultline(&["paper", "--json", "--only", "planar", "--out", out.to_str().unwrap()]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let v: Value = serde_json::from_slice(&o.stdout).unwrap();
-    assert_eq!(keys(&v), vec!["figures", "planar", "seconds"]);
+    assert_eq!(keys(&v), vec!["figures", "planar", "seconds", "views"]);
     let file = out_dir().join("not-a-dir");
     std::fs::create_dir_all(out_dir()).unwrap();
     std::fs::write(&file, "x").unwrap();

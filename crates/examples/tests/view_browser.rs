@@ -268,6 +268,21 @@ fn look(chrome: &Path, dir: &Path, page: &Path, hash: &str, name: &str) -> Pictu
     p
 }
 
+/// A D-H chain of `n` links, each a 4 mm segment with a twist from a fixed cycle (a
+/// coiled chain a few metres long, like `faultline bench`'s random chains).
+fn thousand_link_chain(n: usize) -> String {
+    let mut s = String::from("name = \"chain\"\ngravity = [0.0, 0.0, -9.81]\n");
+    for k in 1..=n {
+        let alpha = [0.3, -0.3, 1.2, -1.2][k % 4];
+        s += &format!(
+            "\n[[link]]\nname = \"link{k}\"\njoint = \"joint{k}\"\nkind = \"revolute\"\na = 0.004\nd = 0.002\n\
+             alpha = {alpha}\ntheta = 0.0\n\n[[link.objects]]\ntype = \"segment\"\nfrom = [-0.004, 0.0, 0.0]\n\
+             to = [0.0, 0.0, 0.0]\ndensity = 1.0\n"
+        );
+    }
+    s
+}
+
 #[test]
 fn the_page_draws_in_headless_chromium() {
     let Some(chrome) = chromium() else {
@@ -323,6 +338,18 @@ fn the_page_draws_in_headless_chromium() {
     let both = look(&chrome, &dir, &panda, "#joint=2&t=1&loop=0.5", "panda-joint2-loop");
     let moved = changed(&failed, &both);
     assert!(moved > 500, "#joint=2&t=1&loop=0.5 changes only {moved} pixels from #joint=2&t=1");
+    // a 1000-link chain: written and drawn (a few instanced draw calls), the page's size
+    // and its own load time printed
+    let chain = dir.join("chain1000.toml");
+    std::fs::write(&chain, thousand_link_chain(1000)).unwrap();
+    let long = dir.join("chain1000.html");
+    let page = write_view(
+        &["--robot", chain.to_str().unwrap(), "--q", "zeros", "--failure", "calibration:0.01"],
+        &long,
+    );
+    println!("1000-link chain: page {:.1} MB", page.len() as f64 / 1e6);
+    assert!(page.len() < 20_000_000);
+    look(&chrome, &dir, &long, "", "chain1000");
     // the D-H arm: its worst joint is 1, so #joint=2&t=1 differs from the default
     let start = look(&chrome, &dir, &dh, "", "k1207i");
     assert_eq!(embedded(&std::fs::read_to_string(&dh).unwrap())["worst_joint"], 1);

@@ -305,7 +305,9 @@ function update() {
       for (const mode of MODES) gk.userData.parts[mode].visible = state.mode === mode;
     }
     ghost.groups[k].visible = state.ghost && k >= i;
-    const f = k >= i ? shares[k - i] : -1;
+    // grey: links the joint does not move, and with a link K the links not measured
+    const measured = k >= i && (S.link === null || S.link === undefined || S.link === k);
+    const f = measured ? shares[k - i] : -1;
     colours.push(f < 0 ? new THREE.Color(0xb8bcc4) : rampColor(maxShare > 0 ? f / maxShare : 0));
     solid.materials[k].color.copy(colours[k]);
   }
@@ -341,7 +343,7 @@ function update() {
   $('legend').innerHTML = `<b>share of ${S.measure_name.replace('_i', '_' + i)}</b> per link, ${S.units}` +
     `<div class="bar" style="background:linear-gradient(90deg,${[0, 0.25, 0.5, 0.75, 1].map((f) => '#' + rampColor(f).getHexString()).join(',')})"></div>` +
     `<div class="ends"><span>0</span><span>${fmt(maxShare * joint.measure)}</span></div>` +
-    `<span style="color:#7a818c">grey: links joint ${i} does not move</span>`;
+    `<span style="color:#7a818c">grey: links joint ${i} does not move${S.link == null ? '' : `, links other than ${S.link}`}</span>`;
   for (const p of plots) p.draw();
   render();
 }
@@ -436,7 +438,10 @@ if (S.self_motion) {
           x2.beginPath();
           x2.arc(X(wrap(m.arc)), Y(m.cost), m.kind === 'worst' || m.kind === 'best' ? 9 : 6, 0, 2 * Math.PI);
           x2.fill();
-          if (m.kind === 'worst' || m.kind === 'best') x2.fillText(m.kind, X(wrap(m.arc)) + 10, Y(m.cost) - 8);
+          if (m.kind === 'worst' || m.kind === 'best') {
+            const x = X(wrap(m.arc));
+            x2.fillText(m.kind, x > w - 70 ? x - 60 : x + 10, Y(m.cost) + (Y(m.cost) < 30 ? 22 : -8));
+          }
         }
         const s = state.loopSample[index];
         x2.strokeStyle = state.loopIndex === index ? '#1d2430' : '#b8bec8'; x2.lineWidth = 2;

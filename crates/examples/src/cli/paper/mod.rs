@@ -12,6 +12,7 @@ pub mod free_swinging;
 pub mod link12;
 pub mod planar;
 pub mod shared;
+pub mod views;
 
 use std::fmt::Write;
 use std::io::IsTerminal;
@@ -67,6 +68,8 @@ pub struct PaperOut {
     pub link12: Option<link12::Link12Out>,
     /// The SVG files written.
     pub figures: Vec<String>,
+    /// The 3-D views written (`faultline view`'s page, one per example).
+    pub views: Vec<String>,
     /// Wall-clock time of the whole run, s.
     pub seconds: f64,
 }
@@ -102,6 +105,7 @@ pub fn compute(args: &PaperArgs, progress: bool) -> CliResult<PaperOut> {
         k1207i_free_swinging: None,
         link12: None,
         figures: vec![],
+        views: vec![],
         seconds: 0.0,
     };
     if wanted(Example::Planar) {
@@ -124,6 +128,8 @@ pub fn compute(args: &PaperArgs, progress: bool) -> CliResult<PaperOut> {
         out.link12 = Some(link12::run(&args.out, &mut figures)?);
         bar.inc(1);
     }
+    bar.set_message("3-D views");
+    out.views = views::write(&args.out, &out)?.iter().map(|p| p.display().to_string()).collect();
     bar.finish_and_clear();
     out.figures = figures.iter().map(|p: &PathBuf| p.display().to_string()).collect();
     out.seconds = started.elapsed().as_secs_f64();
@@ -148,6 +154,10 @@ pub fn table(r: &PaperOut) -> Result<String, std::fmt::Error> {
     writeln!(s, "\nfigures ({:.1} s):", r.seconds)?;
     for f in &r.figures {
         writeln!(s, "  {f}")?;
+    }
+    writeln!(s, "3-D views (open in a browser):")?;
+    for v in &r.views {
+        writeln!(s, "  {v}")?;
     }
     Ok(s)
 }
