@@ -38,6 +38,7 @@ from ._faultline import (  # noqa: F401
     Settle,
     SingularError,
     UnreachableError,
+    View,
     __version__,
     grid_size,
     merge_maps,

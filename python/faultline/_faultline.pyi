@@ -134,6 +134,22 @@ class SelfMotion:
     local_maxima: List[LoopPoint]
     start_cost: float
 
+class View:
+    """A self-contained 3-D page of a robot's failures (three.js embedded, no network): the
+    page of `faultline view`, shown inline in Jupyter and written by `save`."""
+
+    @property
+    def html(self) -> str:
+        """The page's HTML."""
+    @property
+    def scene_json(self) -> str:
+        """The scene embedded in the page as JSON text (robot, q, joints with axis_point,
+        axis_direction, measure, q_error; links, meshes, self_motion)."""
+    def save(self, path: Union[str, PathLike[str]]) -> None:
+        """Writes the page (HTML) to `path`."""
+    def _repr_html_(self) -> str:
+        """An `<iframe srcdoc=...>` holding the page, for Jupyter."""
+
 class Map:
     """A workspace map: per grid position (one tool orientation) reachability and the best
     and worst failure cost over every configuration reaching it, with those configurations."""
@@ -250,6 +266,25 @@ class Robot:
         all_loops: bool = False,
         mesh_policy: str = "hull",
     ) -> SelfMotion: ...
+    def view(
+        self,
+        q: Configuration,
+        *,
+        failure: str,
+        phi: str = "euclidean",
+        weighting: str = "geometry",
+        link: Optional[int] = None,
+        mesh_policy: str = "hull",
+        self_motion: bool = False,
+        all_loops: bool = False,
+        joint: Optional[int] = None,
+        task: str = "pose",
+        xyz: Optional[ArrayLike] = None,
+        rpy: Optional[ArrayLike] = None,
+        rotation: Optional[ArrayLike] = None,
+    ) -> View:
+        """The 3-D page of `faultline view` at q: the arm, each joint's failure, the links'
+        shares of its measure and, with `self_motion=True`, the self-motion loops."""
     def map(
         self,
         grid: str,

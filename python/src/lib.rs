@@ -4,6 +4,7 @@
 //!   paper's measures and gradients, settle, IK, optimize, self-motion.
 //! - [`results`]: the read-only result objects (numpy arrays inside).
 //! - [`map`]: workspace failure-tolerance maps (`map_points`, CSV and Parquet files).
+//! - [`view`]: `View` — the 3-D page of `faultline view` (Jupyter, `.save`).
 //! - [`errors`]: the exception classes and the mapping from every crate's error.
 //! - [`convert`]: numpy in and out without copying results, argument parsing.
 //!
@@ -19,6 +20,7 @@ pub mod errors;
 pub mod map;
 pub mod results;
 pub mod robot;
+pub mod view;
 
 use pyo3::prelude::*;
 
@@ -35,6 +37,7 @@ fn _faultline(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<results::LoopPoint>()?;
     m.add_class::<results::Loop>()?;
     m.add_class::<results::SelfMotion>()?;
+    m.add_class::<view::View>()?;
     map::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

@@ -18,6 +18,7 @@ use pyo3::prelude::*;
 use crate::convert::{self, array1, array2, configuration, cost_spec, measure_spec, orientation, task_spec};
 use crate::errors::{Error, Result};
 use crate::map::Map;
+use crate::view::{self, View, ViewRequest};
 use crate::results::{Frames as PyFrames, IkSolution, Moments as PyMoments, Optimum, SelfMotion, Settle};
 
 /// A vector and a row-major n×n matrix, as numpy arrays.
@@ -452,6 +453,50 @@ impl Robot {
             })
             .map_err(Error::from)?;
         SelfMotion::new(py, &motion, chain.dof())
+    }
+
+    /// A self-contained 3-D page (three.js embedded, no network) of the robot at `q`: the
+    /// arm from its visual meshes (collision geometry and the link objects a toggle away),
+    /// each joint's failure q_i + t·q̃_i as a ghost with a slider, the links coloured by
+    /// their share of the selected joint's measure (as in `measure`) and, with
+    /// `self_motion=True`, each self-motion loop of the task (as in `self_motion`) with the
+    /// cost Σ_i of the measure (or joint `joint`'s alone) along it. The page of
+    /// `faultline view`; `View._repr_html_` shows it in Jupyter, `View.save(path)` writes it.
+    ///
+    /// ```python
+    /// >>> robot = faultline.Robot.load("fixtures/robots/planar3.toml")
+    /// >>> v = robot.view("home", failure="calibration:0.1", phi="path-length")
+    /// >>> import json; json.loads(v.scene_json)["joints"][0]["measure"] > 0
+    /// True
+    /// >>> v._repr_html_().startswith("<iframe srcdoc=")
+    /// True
+    ///
+    /// ```
+    #[pyo3(signature = (q, *, failure, phi="euclidean", weighting="geometry", link=None, mesh_policy="hull",
+                        self_motion=false, all_loops=false, joint=None, task="pose", xyz=None, rpy=None, rotation=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn view(
+        &self,
+        py: Python<'_>,
+        q: &Bound<'_, PyAny>,
+        failure: &str,
+        phi: &str,
+        weighting: &str,
+        link: Option<usize>,
+        mesh_policy: &str,
+        self_motion: bool,
+        all_loops: bool,
+        joint: Option<usize>,
+        task: &str,
+        xyz: Option<&Bound<'_, PyAny>>,
+        rpy: Option<&Bound<'_, PyAny>>,
+        rotation: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<View> {
+        let start = configuration(&self.model.robot, q)?;
+        let measure = measure_spec(failure, phi, weighting, mesh_policy, link)?;
+        let self_motion = if self_motion { Some((task_spec(task, xyz, rpy, rotation)?, joint, all_loops)) } else { None };
+        let request = ViewRequest { measure, self_motion };
+        Ok(py.detach(|| view::build(&self.model, &start, request)).map_err(Error::from)?)
     }
 
     /// The workspace map over `grid` (`"X0:X1:NX,Y0:Y1:NY,Z0:Z1:NZ"`, m, base frame, x
