@@ -216,9 +216,11 @@ fn decode(path: &Path) -> Picture {
     Picture { width, height, rgb }
 }
 
-/// The 3-D view's part of the picture: left of the 380 px panel.
+/// The 3-D view's part of the picture: left of the 380 px panel, without the legend's
+/// corner (its colour bar is drawn whatever the scene).
 fn in_view(p: &Picture, i: usize) -> bool {
-    i % p.width < p.width - 380
+    let (x, y) = (i % p.width, i / p.width);
+    x < p.width - 380 && !(x < 320 && y + 110 > p.height)
 }
 
 /// Pixels of the 3-D view that are not the background (#f4f5f7) nor the grid's greys.
@@ -263,7 +265,8 @@ fn look(chrome: &Path, dir: &Path, page: &Path, hash: &str, name: &str) -> Pictu
     let p = decode(&shot);
     let area = (p.width - 380) * p.height;
     let d = drawn(&p);
-    assert!(d > area / 50, "{name}: only {d} of {area} pixels drawn — blank?");
+    // without the arm only the base axes and the gravity arrow are coloured (thin lines)
+    assert!(d > area / 200, "{name}: only {d} of {area} pixels drawn — blank?");
     println!("{name}: {d} of {area} view pixels drawn ({})", body);
     p
 }
