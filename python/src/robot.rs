@@ -18,8 +18,8 @@ use pyo3::prelude::*;
 use crate::convert::{self, array1, array2, configuration, cost_spec, measure_spec, orientation, task_spec};
 use crate::errors::{Error, Result};
 use crate::map::Map;
-use crate::view::{self, View, ViewRequest};
 use crate::results::{Frames as PyFrames, IkSolution, Moments as PyMoments, Optimum, SelfMotion, Settle};
+use crate::view::{self, View, ViewRequest};
 
 /// A vector and a row-major n×n matrix, as numpy arrays.
 type VectorAndMatrix = (Py<PyArray1<f64>>, Py<PyArray2<f64>>);
@@ -494,7 +494,8 @@ impl Robot {
     ) -> PyResult<View> {
         let start = configuration(&self.model.robot, q)?;
         let measure = measure_spec(failure, phi, weighting, mesh_policy, link)?;
-        let self_motion = if self_motion { Some((task_spec(task, xyz, rpy, rotation)?, joint, all_loops)) } else { None };
+        let self_motion =
+            if self_motion { Some((task_spec(task, xyz, rpy, rotation)?, joint, all_loops)) } else { None };
         let request = ViewRequest { measure, self_motion };
         Ok(py.detach(|| view::build(&self.model, &start, request)).map_err(Error::from)?)
     }

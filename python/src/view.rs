@@ -7,7 +7,6 @@ use faultline::view::{self, ViewSpec};
 use faultline::{CostSpec, MeasureSpec, Model, TaskSpec};
 use pyo3::prelude::*;
 
-
 /// A self-contained 3-D page of a robot's failures (three.js embedded, no network): the
 /// arm, each joint's failure motion, the links' shares of its measure and, when asked for,
 /// the self-motion loops with the cost along them. The same page as `faultline view`.
