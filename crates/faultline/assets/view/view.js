@@ -355,10 +355,14 @@ for (const mode of ['visual', 'collision', 'objects']) {
   const b = document.createElement('button');
   b.textContent = mode === 'objects' ? 'link objects' : mode;
   b.dataset.mode = mode;
-  b.onclick = () => { state.mode = mode; for (const x of $('modes').children) x.classList.toggle('on', x.dataset.mode === mode); update(); };
+  b.onclick = () => { setMode(mode); writeHash(); update(); };
   $('modes').appendChild(b);
 }
-$('modes').children[0].classList.add('on');
+function setMode(mode) {
+  state.mode = mode;
+  for (const x of $('modes').children) x.classList.toggle('on', x.dataset.mode === mode);
+}
+setMode('visual');
 for (const [key, label] of [['ghost', 'after (ghost)'], ['paths', S.phi === 'path-length' ? 'swept paths' : 'point moves']]) {
   const l = document.createElement('label');
   const c = document.createElement('input');
@@ -473,6 +477,7 @@ let writingHash = false;
 function readHash() {
   const p = new URLSearchParams(location.hash.replace(/^#/, ''));
   if (p.has('joint')) { const j = Math.round(Number(p.get('joint'))); if (j >= 1 && j <= n) state.joint = j; }
+  if (p.has('mode') && MODES.includes(p.get('mode'))) setMode(p.get('mode'));
   if (p.has('t')) { const t = Number(p.get('t')); if (Number.isFinite(t)) state.t = Math.min(Math.max(t, 0), 1); }
   if (p.has('loop') && S.self_motion && S.self_motion.loops.length) {
     const f = Number(p.get('loop'));
@@ -484,6 +489,7 @@ function readHash() {
 }
 function writeHash() {
   const parts = [`joint=${state.joint}`, `t=${state.t}`];
+  if (state.mode !== 'visual') parts.push(`mode=${state.mode}`);
   if (state.loopIndex === 0 && S.self_motion) {
     const L = S.self_motion.loops[0];
     parts.push(`loop=${(L.arc[state.loopSample[0]] / (L.length || 1)).toFixed(4)}`);
