@@ -89,3 +89,37 @@ fn panda_shares_sum_to_the_measure_for_all_links_and_one_link() {
         assert!((read - scene.joints[1].measure).abs() <= 1e-15 * scene.joints[1].measure);
     }
 }
+
+/// Along the self-motion each sample's per-joint measures are those `analysis::measure`
+/// gives at that sample's configuration, and its shares sum to one.
+#[test]
+fn loop_samples_carry_the_measures_at_their_configuration() {
+    use faultline::cost::CostSpec;
+    use faultline::redundancy::{Task, TaskKind};
+    let model = Model::load(&fixture("fixtures/robots/planar3.toml"), &LoadOptions::default()).unwrap();
+    let q = [-0.9, -1.0, 1.7];
+    let measure = MeasureSpec { phi: PhiKind::PathLength, ..MeasureSpec::new("locked:2=0.3") };
+    let task = Task::at(TaskKind::Plane, model.chain(), &q).unwrap();
+    let spec = ViewSpec {
+        measure: measure.clone(),
+        self_motion: Some((task, CostSpec { measure: measure.clone(), joint: None }, false)),
+    };
+    let scene = view::scene(&model, &q, &spec).unwrap();
+    let l = &scene.self_motion.as_ref().unwrap().loops[0];
+    assert!(l.q.len() > 10);
+    for s in (0..l.q.len()).step_by(17) {
+        let want = faultline::analysis::measure(&model, &l.q[s], &measure).unwrap().measures.value;
+        for i in 0..3 {
+            assert!(
+                (l.measure[s][i] - want[i]).abs() <= 1e-12 * want[i].abs().max(1e-12),
+                "sample {s} joint {}",
+                i + 1
+            );
+        }
+        // locked:2 moves joint 2 only; its shares of δ̂_2 are over links 2 and 3
+        let sum: f64 = l.link_share[s][1].iter().sum();
+        assert!((sum - 1.0).abs() < 1e-3, "{sum}");
+        let cost: f64 = want.iter().sum();
+        assert!((l.cost[s] - cost).abs() <= 1e-12 * cost, "the cost Σ δ̂_i");
+    }
+}

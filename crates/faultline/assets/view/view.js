@@ -244,9 +244,9 @@ function currentPoses() {
     const L = S.self_motion.loops[state.loopIndex];
     const s = state.loopSample[state.loopIndex];
     const flat = L.poses[s];
-    return { poses: S.links.map((_, k) => matOfFlat(flat, k)), qError: L.q_error[s], start: false };
+    return { poses: S.links.map((_, k) => matOfFlat(flat, k)), qError: L.q_error[s], measure: L.measure[s], shares: L.link_share[s], start: false };
   }
-  return { poses: S.links.map((l) => matOf(l.pose)), qError: S.joints.map((j) => j.q_error), start: true };
+  return { poses: S.links.map((l) => matOf(l.pose)), qError: S.joints.map((j) => j.q_error), measure: S.joints.map((j) => j.measure), shares: S.joints.map((j) => j.link_share), start: true };
 }
 // Joint i's axis (point, unit direction) at the given link poses.
 function axisAt(cfg, i) {
@@ -289,7 +289,8 @@ function update() {
   const qe = cfg.qError[i - 1];
   const ax = axisAt(cfg, i);
   const motion = failureMotion(ax, joint.kind, state.t * qe);
-  const shares = joint.link_share; // links i..n, fractions of the measure
+  const shares = cfg.shares[i - 1]; // links i..n, fractions of the measure at this configuration
+  const measureHere = cfg.measure[i - 1];
   let maxShare = 0;
   for (const f of shares) maxShare = Math.max(maxShare, f);
   const solidPoses = [], ghostPoses = [], colours = [];
@@ -339,10 +340,10 @@ function update() {
   $('t').value = state.t;
   for (const row of document.querySelectorAll('#joints tbody tr')) row.classList.toggle('selected', Number(row.dataset.joint) === i);
   $('failure-text').textContent = `joint ${i} (${joint.name}) moves by t·q̃ = ${fmt(state.t * qe)} ${joint.kind === 'revolute' ? 'rad' : 'm'}; ` +
-    `${S.measure_name.replace('_i', '_' + i)} = ${fmt(joint.measure)} ${S.units}` + (cfg.start ? '' : ' (at the start; the arm is on a self-motion loop)');
+    `${S.measure_name.replace('_i', '_' + i)} = ${fmt(measureHere)} ${S.units}` + (cfg.start ? '' : ' here on the loop (the table: at the start)');
   $('legend').innerHTML = `<b>share of ${S.measure_name.replace('_i', '_' + i)}</b> per link, ${S.units}` +
     `<div class="bar" style="background:linear-gradient(90deg,${[0, 0.25, 0.5, 0.75, 1].map((f) => '#' + rampColor(f).getHexString()).join(',')})"></div>` +
-    `<div class="ends"><span>0</span><span>${fmt(maxShare * joint.measure)}</span></div>` +
+    `<div class="ends"><span>0</span><span>${fmt(maxShare * measureHere)}</span></div>` +
     `<span style="color:#7a818c">grey: links joint ${i} does not move${S.link == null ? '' : `, links other than ${S.link}`}</span>`;
   for (const p of plots) p.draw();
   render();

@@ -242,6 +242,22 @@ pub fn scene(model: &Model, q: &[f64], spec: &ViewSpec) -> Result<Scene> {
     })
 }
 
+/// From the per-link measures of [`link_shares`]: each joint's measure (their sum over the
+/// links) and each link's fraction of it, links i..=n, rounded to 1e-4.
+fn per_joint(shares: &[Measures]) -> (Vec<f64>, Vec<Vec<f64>>) {
+    let n = shares.len().saturating_sub(1);
+    (0..n)
+        .map(|i| {
+            let total: f64 = shares.iter().map(|s| s.value[i]).sum();
+            let fractions = shares[i + 1..]
+                .iter()
+                .map(|s| if total > 0.0 { (s.value[i] / total * 1e4).round() / 1e4 } else { 0.0 })
+                .collect();
+            (total, fractions)
+        })
+        .unzip()
+}
+
 /// Per link k (0..=n), the measures o_i(Ω_k) of link k's object alone for every joint i
 /// (zero for links not measured: the base, and every link but K with a link K): their sum
 /// over k is the measure δ̂_i, the integral over the union of the links' objects.

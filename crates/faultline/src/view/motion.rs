@@ -36,6 +36,11 @@ pub struct LoopView {
     pub poses: Vec<Vec<f64>>,
     /// Per sample, the failure model's q̃_i for joints 1..n, rad or m.
     pub q_error: Vec<Vec<f64>>,
+    /// Per sample, the measure of each joint 1..n there (δ̂_i or o_i(Ω_K)), ρ-units × m².
+    pub measure: Vec<Vec<f64>>,
+    /// Per sample and joint i, each link's share of that measure as a fraction, links i..=n,
+    /// rounded to 1e-4 (as the scene's `joints[].link_share` at the start).
+    pub link_share: Vec<Vec<Vec<f64>>>,
 }
 
 /// A marked point of the cost over the loops.
@@ -89,6 +94,7 @@ pub(super) fn self_motion(
     let chain = model.chain();
     let cost = cost_spec.build(model)?;
     let sm = resolve::self_motion(chain, task, &cost, start, all_loops)?;
+    let objects = model.link_objects(cost_spec.measure.weighting, cost_spec.measure.mesh_policy)?;
     let mut frames = Frames::new(chain);
     let mut loops = Vec::new();
     for a in &sm.extrema.loops {
@@ -109,6 +115,8 @@ pub(super) fn self_motion(
             q: Vec::new(),
             poses: Vec::new(),
             q_error: Vec::new(),
+            measure: Vec::new(),
+            link_share: Vec::new(),
         };
         for &s in &picks {
             let q = &points[s];
@@ -125,8 +133,12 @@ pub(super) fn self_motion(
                     })
                     .collect(),
             );
-            view.q_error
-                .push(analysis::joint_errors(&model.robot, q, &cost_spec.measure.failure)?.errors.value);
+            let errors = analysis::joint_errors(&model.robot, q, &cost_spec.measure.failure)?.errors;
+            let shares = super::link_shares(&frames, &objects.moments, &cost_spec.measure, &errors)?;
+            let (measure, fractions) = super::per_joint(&shares);
+            view.measure.push(measure);
+            view.link_share.push(fractions);
+            view.q_error.push(errors.value);
             view.q.push(q.clone());
         }
         loops.push(view);
