@@ -16,3 +16,4 @@ pub mod plot;
 pub mod self_motion;
 pub mod settle;
 pub mod track;
+pub mod view;
