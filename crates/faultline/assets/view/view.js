@@ -143,6 +143,7 @@ function addShape(s, k, material, group, layers) {
     case 'mesh': o = new THREE.Mesh(meshGeometry(s.mesh), material); break;
     case 'box': o = new THREE.Mesh(new THREE.BoxGeometry(s.size[0], s.size[1], s.size[2]), material); break;
     case 'sphere': o = new THREE.Mesh(unitSphere, material); o.scale.setScalar(s.radius); break;
+    case 'ellipsoid': o = new THREE.Mesh(unitSphere, material); o.scale.set(s.radii[0], s.radii[1], s.radii[2]); break;
     case 'cylinder': o = new THREE.Mesh(unitCylinder, material); o.scale.set(s.radius, s.radius, s.length); break;
     case 'capsule': o = new THREE.Mesh(new THREE.CapsuleGeometry(s.radius, s.length, 6, 16).rotateX(Math.PI / 2), material); break;
     case 'polyline':

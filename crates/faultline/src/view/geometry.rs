@@ -47,6 +47,13 @@ pub enum ShapeView {
         /// Radius, m.
         radius: f64,
     },
+    /// An ellipsoid centred on its frame, semi-axes along its x, y, z.
+    Ellipsoid {
+        /// The shape frame in the link frame.
+        pose: Pose,
+        /// Semi-axes, m.
+        radii: [f64; 3],
+    },
     /// A capsule along z: a cylinder of `length` with hemispherical caps.
     Capsule {
         /// The shape frame in the link frame.
@@ -179,6 +186,9 @@ impl Meshes {
                 ShapeView::Cylinder { pose, radius: *radius, length: *length }
             }
             Geometry::Sphere { radius } => ShapeView::Sphere { pose, radius: *radius },
+            Geometry::Ellipsoid { radii } => {
+                ShapeView::Ellipsoid { pose, radii: [radii.x, radii.y, radii.z] }
+            }
             Geometry::Capsule { radius, length } => {
                 ShapeView::Capsule { pose, radius: *radius, length: *length }
             }
