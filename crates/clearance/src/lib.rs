@@ -50,6 +50,7 @@ pub mod error;
 pub mod model;
 pub mod motion;
 pub mod outcome;
+pub mod pair;
 pub mod query;
 pub mod scene;
 #[cfg(feature = "scene-file")]

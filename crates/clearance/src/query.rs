@@ -13,12 +13,12 @@
 
 use faultline_kinematics::{Frames, JointKind};
 use nalgebra::{Isometry3, Point3};
-use parry3d_f64::query;
 
 use crate::error::{ClearanceError, Result};
 use crate::model::ClearanceModel;
 use crate::motion::FailureMotion;
 use crate::outcome::{JointClearance, Outcome};
+use crate::pair::{self, sphere_bound, PairScratch};
 
 /// CA stops when its step (a fraction of the motion) falls below this.
 const STALL: f64 = 1e-10;
@@ -50,6 +50,10 @@ struct Moving {
 pub struct ClearanceScratch {
     moving: Vec<Moving>,
     order: Vec<(f64, usize, usize)>,
+    pair: PairScratch,
+    /// Calls of the distance over all pairs (unweighted, weighted) and of one pair's distance
+    /// since the scratch was made: what a query cost.
+    pub evals: [usize; 3],
 }
 
 impl ClearanceScratch {
@@ -59,6 +63,8 @@ impl ClearanceScratch {
         ClearanceScratch {
             moving: Vec::with_capacity(shapes),
             order: Vec::with_capacity(shapes * model.obstacles.len()),
+            pair: PairScratch::default(),
+            evals: [0; 3],
         }
     }
 }
@@ -77,16 +83,13 @@ impl Query<'_> {
     /// bound is not under the best so far are skipped. `(cap, None)` when none is under it.
     fn eval(&self, s: &mut ClearanceScratch, t: f64, cap: f64, weighted: bool) -> Result<(f64, Pair)> {
         let map = self.motion.at(t);
+        s.evals[usize::from(weighted)] += 1;
         s.order.clear();
         for (mi, m) in s.moving.iter().enumerate() {
             let c = map * m.center;
             let w = if weighted { m.speed.max(f64::MIN_POSITIVE) } else { 1.0 };
             for (oi, o) in self.model.obstacles.iter().enumerate() {
-                let bound = match o.plane_normal {
-                    Some(n) => n.dot(&(c - o.center)) - m.radius,
-                    None => (c - o.center).norm() - m.radius - o.radius,
-                };
-                let lb = bound.max(0.0) / w;
+                let lb = sphere_bound(&c, m.radius, o) / w;
                 if lb < cap {
                     s.order.push((lb, mi, oi));
                 }
@@ -101,9 +104,10 @@ impl Query<'_> {
             let m = &s.moving[mi];
             let o = &self.model.obstacles[oi];
             let shape = &self.model.links[m.link][m.shape].shape;
-            let d = query::distance(&(map * m.start), &**shape, &o.pose, &*o.shape)
-                .map_err(|_| self.unsupported(m.link, oi))?;
+            s.evals[2] += 1;
             let w = if weighted { m.speed.max(f64::MIN_POSITIVE) } else { 1.0 };
+            let d = pair::distance(shape, &(map * m.start), o, best.0 * w, &mut s.pair)
+                .map_err(|_| self.unsupported(m.link, oi))?;
             if d / w < best.0 {
                 best = (d / w, Some((mi, oi)));
             }
@@ -117,17 +121,13 @@ impl Query<'_> {
         for (mi, m) in s.moving.iter().enumerate() {
             let c = map * m.center;
             for (oi, o) in self.model.obstacles.iter().enumerate() {
-                let bound = match o.plane_normal {
-                    Some(n) => n.dot(&(c - o.center)) - m.radius,
-                    None => (c - o.center).norm() - m.radius - o.radius,
-                };
-                if bound > 0.0 {
+                if sphere_bound(&c, m.radius, o) > 0.0 {
                     continue;
                 }
                 let shape = &self.model.links[m.link][m.shape].shape;
-                let hit = query::intersection_test(&(map * m.start), &**shape, &o.pose, &*o.shape)
+                let d = pair::distance(shape, &(map * m.start), o, f64::MIN_POSITIVE, &mut s.pair)
                     .map_err(|_| self.unsupported(m.link, oi))?;
-                if hit {
+                if d <= 0.0 {
                     return Ok(Some((mi, oi)));
                 }
             }

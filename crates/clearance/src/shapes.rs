@@ -8,6 +8,7 @@ use std::path::Path;
 
 use faultline_kinematics::Geometry;
 use nalgebra::{Isometry3, Point3, UnitQuaternion, UnitVector3, Vector3};
+use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::shape::{Ball, Capsule, ConvexPolyhedron, Cuboid, Cylinder, HalfSpace, SharedShape, TriMesh};
 
 use crate::scene::ObstacleShape;
@@ -38,6 +39,12 @@ pub struct Placed {
     pub radius: f64,
     /// For a half-space, its outward normal in the holder frame.
     pub plane_normal: Option<UnitVector3<f64>>,
+    /// For a half-space, its outward normal in parry's shape frame.
+    pub local_normal: Option<UnitVector3<f64>>,
+    /// The inverse of `pose` (holder frame to parry's shape frame).
+    pub inv_pose: Isometry3<f64>,
+    /// The shape's bounding box in its own frame (`None` for a half-space).
+    pub local_aabb: Option<Aabb>,
 }
 
 impl std::fmt::Debug for Placed {
@@ -69,7 +76,17 @@ fn y_to_z() -> Isometry3<f64> {
 fn placed(pose: Isometry3<f64>, shape: SharedShape) -> Placed {
     let sphere = shape.compute_local_bounding_sphere();
     let center = pose * sphere.center();
-    Placed { pose, shape, center, radius: sphere.radius(), plane_normal: None }
+    let local_aabb = Some(shape.compute_local_aabb());
+    Placed {
+        pose,
+        shape,
+        center,
+        radius: sphere.radius(),
+        plane_normal: None,
+        local_normal: None,
+        inv_pose: pose.inverse(),
+        local_aabb,
+    }
 }
 
 /// A triangle surface or its hull, placed at `pose`.
@@ -147,6 +164,9 @@ pub fn obstacle_shape(pose: &Isometry3<f64>, shape: &ObstacleShape, mode: MeshMo
             center: pose * Point3::origin(),
             radius: f64::INFINITY,
             plane_normal: Some(pose.rotation * *normal),
+            local_normal: Some(*normal),
+            inv_pose: pose.inverse(),
+            local_aabb: None,
         },
     })
 }

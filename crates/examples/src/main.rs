@@ -41,6 +41,8 @@ enum Command {
     MapPlot(cli::map::MapPlotArgs),
     /// Follow a hand path from a CSV while the self-motion minimises or holds a failure cost.
     Track(cli::track::TrackArgs),
+    /// Per joint, the clearance of its failure motion against a scene of obstacles: start, smallest, first contact.
+    Clearance(cli::clearance::ClearanceArgs),
     /// Time faultline's own hot paths in-process (FK, δ̂, ∇δ̂, a control tick, a GP step): medians, min, max.
     Bench(cli::bench::BenchArgs),
 }
@@ -78,6 +80,7 @@ fn main() -> ExitCode {
         Command::Track(a) => cli::track::run(a),
         Command::Paper(a) => cli::paper::run(a),
         Command::Bench(a) => cli::bench::run(a),
+        Command::Clearance(a) => cli::clearance::run(a),
     };
     match result {
         Ok(text) => {

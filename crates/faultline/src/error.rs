@@ -1,6 +1,7 @@
 //! The application layer's error: bad values given to it (a link or joint number, a name, an
 //! orientation, a map's cost key), or a layer's own error passed through unchanged.
 
+use faultline_clearance::ClearanceError;
 use faultline_composite::InputError;
 use faultline_failures::FailuresError;
 use faultline_kinematics::KinematicsError;
@@ -85,6 +86,9 @@ pub enum Error {
     /// A maps error (grids, shards, map files, merges).
     #[error(transparent)]
     Maps(Box<MapError>),
+    /// A scene, a clearance model or a clearance query's error (issue 31).
+    #[error(transparent)]
+    Clearance(Box<ClearanceError>),
 }
 
 /// The layers' errors are boxed (each is over 100 bytes; a `Result` stays small).
@@ -104,6 +108,7 @@ boxed_from! {
     FailuresError => Failures,
     RedundancyError => Redundancy,
     MapError => Maps,
+    ClearanceError => Clearance,
 }
 
 /// The application layer's result type.

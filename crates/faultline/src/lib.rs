@@ -2,7 +2,7 @@
 //! and kinematic redundancy to keep that motion small (English & Maciejewski, 2000).
 //!
 //! One dependency for the whole stack. The layers are here as modules —
-//! [`kinematics`] (chains, robot files, FK, Jacobians, IK), [`moments`] (link objects'
+//! [`kinematics`] (chains, robot files, FK, Jacobians, IK), [`clearance`] (obstacles, the failure motions' clearance), [`moments`] (link objects'
 //! m, h, I), [`composite`] (the outboard sums, q̃), [`measures`] (φ, o_i, δ̂_i and their
 //! gradients), [`failures`] (failure models, specs), [`redundancy`] (criteria, resolvers,
 //! self-motion) and [`maps`] (workspace maps, files) — and so is the application layer the
@@ -14,7 +14,9 @@
 //! - [`task`]: tasks from values (kind by name, target from a position and an orientation);
 //! - [`analysis`]: joint errors, measures and a free-swinging joint's rest at one q;
 //! - [`resolve`]: optimisation over the self-motion and the self-motion's extrema;
-//! - [`mapping`]: workspace maps computed, read and merged with their metadata.
+//! - [`mapping`]: workspace maps computed, read and merged with their metadata;
+//! - [`clearances`]: each joint's failure motion against a scene of obstacles (the layer
+//!   [`clearance`]: scenes, the clearance model, the query).
 //!
 //! Errors are one [`Error`] enum: a bad value given here, or a layer's error unchanged.
 //!
@@ -42,6 +44,7 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
+pub use faultline_clearance as clearance;
 pub use faultline_composite as composite;
 pub use faultline_failures as failures;
 pub use faultline_kinematics as kinematics;
@@ -51,6 +54,7 @@ pub use faultline_moments as moments;
 pub use faultline_redundancy as redundancy;
 
 pub mod analysis;
+pub mod clearances;
 pub mod cost;
 pub mod error;
 pub mod mapping;

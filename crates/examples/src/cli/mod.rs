@@ -1,6 +1,7 @@
 //! One module per `faultline` command; each returns the text to print.
 
 pub mod bench;
+pub mod clearance;
 pub mod common;
 pub mod cost;
 pub mod finite;

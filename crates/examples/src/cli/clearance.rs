@@ -1,0 +1,162 @@
+//! `faultline clearance`: per joint, the clearance of its failure motion against a scene of
+//! obstacles (start, smallest and where, first contact, which link and obstacle).
+
+use std::fmt::Write;
+use std::path::PathBuf;
+
+use faultline::clearance::{ClearanceModel, JointClearance, Outcome};
+use faultline::clearances;
+use serde::Serialize;
+
+use super::common::{flagged, CliResult, RobotArgs};
+
+/// Arguments of `faultline clearance`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct ClearanceArgs {
+    #[command(flatten)]
+    robot: RobotArgs,
+    /// Configuration: `zeros`, a named one (`home`), or n comma-separated values (rad or m).
+    #[arg(long, allow_hyphen_values = true)]
+    q: String,
+    /// Failure model: `calibration:B` (both directions, the worse reported), `locked:...`, `free-swinging`.
+    #[arg(long)]
+    failure: String,
+    /// Scene file (TOML: `[[obstacle]]` tables, docs/clearance.md).
+    #[arg(long)]
+    scene: PathBuf,
+    /// Only this joint, 1..n.
+    #[arg(long)]
+    joint: Option<usize>,
+    /// Meshes as their convex hulls (faster, conservative) instead of their triangle surfaces.
+    #[arg(long)]
+    hull: bool,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    json: bool,
+}
+
+/// The JSON of `faultline clearance --json` (a contract: add fields, never rename).
+#[derive(Debug, Serialize)]
+pub struct ClearanceOut {
+    /// The chain's name.
+    pub robot: String,
+    /// The scene file as given.
+    pub scene: String,
+    /// The failure spec as given.
+    pub failure: String,
+    /// Whether meshes were taken as convex hulls.
+    pub hull: bool,
+    /// One entry per joint analysed.
+    pub joints: Vec<JointOut>,
+    /// What building the collision model decided (links without collision geometry, …).
+    pub notices: Vec<String>,
+}
+
+/// One joint's clearance in the JSON.
+#[derive(Debug, Serialize)]
+pub struct JointOut {
+    /// The joint, 1..n.
+    pub joint: usize,
+    /// q̃_i of the motion reported, rad or m (for a calibration bound: the worse sign).
+    pub q_error: f64,
+    /// Distance at the start, m (0 in contact; null when no outboard link has geometry).
+    pub start_clearance: Option<f64>,
+    /// Smallest distance along the motion, m (0 on contact).
+    pub min_clearance: Option<f64>,
+    /// Fraction t ∈ [0, 1] of the motion where it occurs (the first contact on contact).
+    pub at_fraction: Option<f64>,
+    /// Whether the motion touches an obstacle.
+    pub contact: bool,
+    /// Fraction t of the first contact (to 1e-9), null without contact; 0 for a start in contact.
+    pub first_contact_fraction: Option<f64>,
+    /// The robot file's name of the closest (or contacting) link.
+    pub link: Option<String>,
+    /// The scene's name of the closest (or contacting) obstacle.
+    pub obstacle: Option<String>,
+    /// `clear`, `contact`, `start_in_contact` or `nothing_moves`.
+    pub outcome: &'static str,
+    /// For a calibration bound: +1 or −1, the direction reported; else null.
+    pub direction: Option<f64>,
+}
+
+/// Runs `faultline clearance` and returns what to print.
+pub fn run(args: &ClearanceArgs) -> CliResult<String> {
+    let out = compute(args)?;
+    super::finite::check(&out)?;
+    if args.json {
+        return Ok(serde_json::to_string_pretty(&out)? + "\n");
+    }
+    Ok(table(&out)?)
+}
+
+/// One joint's result as its JSON entry.
+pub fn joint_out(model: &ClearanceModel, c: &JointClearance, both_ways: bool) -> JointOut {
+    JointOut {
+        joint: c.joint,
+        q_error: c.q_error,
+        start_clearance: c.start_clearance.is_finite().then_some(c.start_clearance),
+        min_clearance: c.min_clearance(),
+        at_fraction: c.at_fraction(),
+        contact: c.contact(),
+        first_contact_fraction: c.first_contact_fraction(),
+        link: c.link.map(|k| model.link_name(k).to_string()),
+        obstacle: c.obstacle.map(|o| model.obstacle_name(o).to_string()),
+        outcome: match c.outcome {
+            Outcome::Clear { .. } => "clear",
+            Outcome::Contact { .. } => "contact",
+            Outcome::StartInContact => "start_in_contact",
+            Outcome::NothingMoves => "nothing_moves",
+        },
+        direction: both_ways.then_some(if c.q_error < 0.0 { -1.0 } else { 1.0 }),
+    }
+}
+
+/// Computes `faultline clearance`'s report.
+pub fn compute(args: &ClearanceArgs) -> CliResult<ClearanceOut> {
+    let robot = args.robot.load()?;
+    let q = robot.parse_q(&args.q)?;
+    let scene = clearances::load_scene(&args.scene).map_err(flagged)?;
+    let model = clearances::model(&robot, &scene, args.hull).map_err(flagged)?;
+    let report = clearances::clearance(&robot, &model, &q, &args.failure, args.joint).map_err(flagged)?;
+    Ok(ClearanceOut {
+        robot: robot.chain.name.clone(),
+        scene: args.scene.display().to_string(),
+        failure: args.failure.clone(),
+        hull: args.hull,
+        joints: report.joints.iter().map(|c| joint_out(&model, c, report.both_ways)).collect(),
+        notices: model.notices().iter().map(ToString::to_string).collect(),
+    })
+}
+
+/// The text of a report.
+pub fn table(out: &ClearanceOut) -> Result<String, std::fmt::Error> {
+    let mut s = String::new();
+    let meshes = if out.hull { "convex hulls" } else { "triangle surfaces" };
+    writeln!(s, "robot {} — scene {} — failure {} — meshes as {meshes}", out.robot, out.scene, out.failure)?;
+    for n in &out.notices {
+        writeln!(s, "note: {n}")?;
+    }
+    let mm = |v: Option<f64>| v.map_or("—".to_string(), |v| format!("{:.2}", v * 1e3));
+    let t = |v: Option<f64>| v.map_or("—".to_string(), |v| format!("{v:.9}"));
+    writeln!(
+        s,
+        "{:>5}  {:>10}  {:>10}  {:>10}  {:>11}  {:>16}  {:<16} {:<14} {}",
+        "joint", "q̃", "start mm", "min mm", "at t", "first contact t", "link", "obstacle", "outcome"
+    )?;
+    for j in &out.joints {
+        writeln!(
+            s,
+            "{:>5}  {:>+10.5}  {:>10}  {:>10}  {:>11}  {:>16}  {:<16} {:<14} {}",
+            j.joint,
+            j.q_error,
+            mm(j.start_clearance),
+            mm(j.min_clearance),
+            j.at_fraction.map_or("—".to_string(), |v| format!("{v:.6}")),
+            t(j.first_contact_fraction),
+            j.link.as_deref().unwrap_or("—"),
+            j.obstacle.as_deref().unwrap_or("—"),
+            j.outcome.replace('_', " "),
+        )?;
+    }
+    Ok(s)
+}
