@@ -43,6 +43,8 @@ enum Command {
     Track(cli::track::TrackArgs),
     /// Per joint, the clearance of its failure motion against a scene of obstacles: start, smallest, first contact.
     Clearance(cli::clearance::ClearanceArgs),
+    /// Issue 31's study: how often the Σδ̂ minimiser of a self-motion loop is collision-free, and the clearance it gives up.
+    ClearanceStudy(cli::clearance_study::StudyArgs),
     /// Time faultline's own hot paths in-process (FK, δ̂, ∇δ̂, a control tick, a GP step): medians, min, max.
     Bench(cli::bench::BenchArgs),
 }
@@ -81,6 +83,7 @@ fn main() -> ExitCode {
         Command::Paper(a) => cli::paper::run(a),
         Command::Bench(a) => cli::bench::run(a),
         Command::Clearance(a) => cli::clearance::run(a),
+        Command::ClearanceStudy(a) => cli::clearance_study::run(a),
     };
     match result {
         Ok(text) => {

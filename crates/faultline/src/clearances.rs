@@ -6,7 +6,11 @@ use std::path::Path;
 
 use faultline_clearance::{ClearanceModel, ClearanceScratch, JointClearance, MeshMode, Scene};
 use faultline_failures::{joint_index, FailureSpec};
-use faultline_kinematics::{Frames, Robot};
+use faultline_kinematics::{Chain, Frames, Robot};
+use faultline_redundancy::{
+    loops_from, wrap_into_limits, ClearanceCost, Criterion, LoopPoint, LoopSearchOptions, SelfMotionLoop, Task,
+    TraceOptions,
+};
 
 use crate::analysis;
 use crate::error::Result;
@@ -67,4 +71,64 @@ pub fn clearance(
         });
     }
     Ok(ClearanceReport { joints, both_ways: both })
+}
+
+/// The clearance criterion (the worst joint's clearance, negated: a cost to minimise) of
+/// `failure` in `scene`; `smoothing` (m) > 0 for the soft-min that gradient projection reads.
+pub fn criterion(robot: &Robot, scene: &Scene, failure: &str, hull: bool, smoothing: f64) -> Result<ClearanceCost> {
+    let failure_model = faultline_failures::parse_failure(failure, robot)?;
+    let cost = ClearanceCost::new(robot.chain.clone(), failure_model, model(robot, scene, hull)?, both_ways(failure)?);
+    Ok(cost.smoothed(smoothing))
+}
+
+/// A criterion's global search over self-motion loops by value alone: every traced point
+/// inside the limits evaluated (the trace's own step, no gradient).
+#[derive(Debug, Clone)]
+pub struct LoopSearch {
+    /// The loops traced (the one through the start first).
+    pub loops: Vec<SelfMotionLoop>,
+    /// The smallest value over the points inside the limits (the most clearance).
+    pub best: Option<LoopPoint>,
+    /// The largest.
+    pub worst: Option<LoopPoint>,
+    /// The value at the start projected onto the task.
+    pub start_value: f64,
+    /// Points evaluated.
+    pub evaluated: usize,
+}
+
+/// Traces the self-motion through `start` (every loop of its task value with `all_loops`)
+/// and evaluates `criterion` at every traced point inside the limits.
+pub fn self_motion_search(
+    chain: &Chain,
+    task: &Task,
+    criterion: &dyn Criterion,
+    start: &[f64],
+    all_loops: bool,
+) -> Result<LoopSearch> {
+    let (projected, loops) =
+        loops_from(chain, task, start, all_loops, &TraceOptions::default(), &LoopSearchOptions::default())?;
+    let mut frames = Frames::at(chain, &projected)?;
+    let start_value = criterion.value(&frames, &projected);
+    let (mut best, mut worst): (Option<LoopPoint>, Option<LoopPoint>) = (None, None);
+    let mut evaluated = 0;
+    for (li, lp) in loops.iter().enumerate() {
+        for (q, &arc) in lp.points.iter().zip(&lp.arc) {
+            let Some(w) = wrap_into_limits(chain, q) else { continue };
+            frames.update(chain, &w)?;
+            let value = criterion.value(&frames, &w);
+            evaluated += 1;
+            if !value.is_finite() {
+                continue;
+            }
+            let point = LoopPoint { q: w, value, loop_index: li, arc, at_limit: false };
+            if best.as_ref().is_none_or(|b| value < b.value) {
+                best = Some(point.clone());
+            }
+            if worst.as_ref().is_none_or(|b| value > b.value) {
+                worst = Some(point);
+            }
+        }
+    }
+    Ok(LoopSearch { loops, best, worst, start_value, evaluated })
 }

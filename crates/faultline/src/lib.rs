@@ -54,6 +54,7 @@ pub use faultline_moments as moments;
 pub use faultline_redundancy as redundancy;
 
 pub mod analysis;
+pub mod clearance_study;
 pub mod clearances;
 pub mod cost;
 pub mod error;

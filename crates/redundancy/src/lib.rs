@@ -65,6 +65,7 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
+pub mod clearance_cost;
 pub mod criterion;
 pub mod error;
 pub mod extended;
@@ -77,6 +78,7 @@ pub mod projection;
 pub mod self_motion;
 pub mod task;
 
+pub use clearance_cost::ClearanceCost;
 pub use criterion::{checked_gradient, ClosureCriterion, Criterion, JointLimitCriterion, Manipulability};
 pub use error::{RedundancyError, Result};
 pub use extended::{

@@ -160,3 +160,100 @@ pub fn table(out: &ClearanceOut) -> Result<String, std::fmt::Error> {
     }
     Ok(s)
 }
+
+/// The criterion a resolver searches with (`self-motion`, `optimize`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum CriterionArg {
+    /// The failure cost of --failure, --phi, --joint, --link (the default).
+    Cost,
+    /// The worst joint's clearance along its failure motion against --scene (maximised by `best`).
+    Clearance,
+}
+
+/// The criterion flags shared by `self-motion` and `optimize`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct CriterionArgs {
+    /// What to search with: `cost` (the failure cost) or `clearance` (the worst joint's clearance against --scene; its cost is minus that clearance, m).
+    #[arg(long, value_enum, default_value_t = CriterionArg::Cost)]
+    pub criterion: CriterionArg,
+    /// Scene file for `--criterion clearance`.
+    #[arg(long)]
+    pub scene: Option<PathBuf>,
+    /// Meshes as convex hulls for `--criterion clearance`.
+    #[arg(long)]
+    pub hull: bool,
+}
+
+impl CriterionArgs {
+    /// The clearance criterion these flags name (None for `--criterion cost`); `smoothing` m.
+    pub fn clearance(
+        &self,
+        robot: &faultline::kinematics::Robot,
+        failure: &str,
+        smoothing: f64,
+    ) -> CliResult<Option<faultline::redundancy::ClearanceCost>> {
+        if self.criterion == CriterionArg::Cost {
+            return Ok(None);
+        }
+        let Some(path) = &self.scene else {
+            return Err("--criterion clearance needs --scene FILE".into());
+        };
+        let scene = clearances::load_scene(path).map_err(flagged)?;
+        Ok(Some(clearances::criterion(robot, &scene, failure, self.hull, smoothing).map_err(flagged)?))
+    }
+}
+
+/// `self-motion --criterion clearance`: the value search over the traced loops, as the
+/// self-motion report (no interior extrema: `best` is the traced point with most clearance).
+pub fn self_motion(
+    args: &CriterionArgs,
+    model: &faultline::Model,
+    task: &faultline::redundancy::Task,
+    start: &[f64],
+    cost: &super::cost::CostArgs,
+    all_loops: bool,
+) -> CliResult<Option<super::self_motion::SelfMotionOut>> {
+    use super::self_motion::{LoopOut, PointOut, SelfMotionOut};
+    let Some(criterion) = args.clearance(&model.robot, &cost.failure, 0.0)? else { return Ok(None) };
+    let chain = model.chain();
+    let found = clearances::self_motion_search(chain, task, &criterion, start, all_loops).map_err(flagged)?;
+    let point = |p: &faultline::redundancy::LoopPoint| PointOut {
+        q: p.q.clone(),
+        cost: p.value,
+        r#loop: p.loop_index,
+        at_limit: p.at_limit,
+        arc: p.arc,
+    };
+    let t = task.target.translation.vector;
+    Ok(Some(SelfMotionOut {
+        robot: chain.name.clone(),
+        task: task.kind.as_str(),
+        loops: found
+            .loops
+            .iter()
+            .map(|l| LoopOut {
+                closed: l.closed,
+                length: l.length,
+                // the share of traced points inside the limits (the trace's resolution)
+                feasible_fraction: l
+                    .points
+                    .iter()
+                    .filter(|q| faultline::redundancy::wrap_into_limits(chain, q).is_some())
+                    .count() as f64
+                    / l.points.len().max(1) as f64,
+                points: l.points.len(),
+                arcs: Vec::new(),
+                winding: l.winding.clone(),
+            })
+            .collect(),
+        worst: found.worst.as_ref().map(point),
+        best: found.best.as_ref().map(point),
+        local_minima: Vec::new(),
+        local_maxima: Vec::new(),
+        start_cost: found.start_value,
+        cost_name: "−min_i clearance_i (m)".to_string(),
+        failure: cost.failure.clone(),
+        phi: "clearance",
+        target_position: [t.x, t.y, t.z],
+    }))
+}

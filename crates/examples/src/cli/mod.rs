@@ -2,6 +2,7 @@
 
 pub mod bench;
 pub mod clearance;
+pub mod clearance_study;
 pub mod common;
 pub mod cost;
 pub mod finite;

@@ -31,6 +31,8 @@ pub struct SelfMotionArgs {
     /// Search every loop of START's task value (multi-start IK), not only the one through START.
     #[arg(long)]
     all_loops: bool,
+    #[command(flatten)]
+    criterion: super::clearance::CriterionArgs,
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
@@ -128,6 +130,9 @@ pub fn compute(args: &SelfMotionArgs, progress: bool) -> CliResult<SelfMotionOut
     let chain = model.chain();
     let start = model.robot.parse_q(&args.q)?;
     let task = args.task.task(&model.robot, &start)?;
+    if let Some(out) = super::clearance::self_motion(&args.criterion, &model, &task, &start, &args.cost, args.all_loops)? {
+        return Ok(out);
+    }
     let cost = args.cost.cost(&model)?;
     let bar = spinner(progress);
     bar.set_message(if args.all_loops {
