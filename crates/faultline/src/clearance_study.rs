@@ -4,7 +4,7 @@
 //! up against the clearance-maximising configuration of the same loop?
 //!
 //! Hand poses are the tool poses of seeded random configurations inside the limits (the
-//! middle 70 % of each range); each pose's loop through that configuration is traced, and
+//! middle 70 % of each range) that touch no obstacle themselves; each pose's loop through that configuration is traced, and
 //! Σδ̂ and the worst joint's clearance are evaluated at every traced point inside the limits.
 
 use faultline_kinematics::rng::SeededRng;
@@ -12,7 +12,7 @@ use faultline_kinematics::Frames;
 use faultline_measures::PhiKind;
 use faultline_redundancy::{Criterion, Task, TaskKind};
 
-use crate::clearance::Scene;
+use crate::clearance::{ClearanceScratch, Scene};
 use crate::clearances::{criterion, self_motion_search};
 use crate::cost::CostSpec;
 use crate::error::Result;
@@ -40,6 +40,8 @@ pub struct Study {
     pub poses: Vec<StudyPose>,
     /// Poses whose loop did not trace or lies outside the limits.
     pub skipped: usize,
+    /// Sampled configurations dropped because they touch an obstacle themselves.
+    pub rejected: usize,
 }
 
 /// Runs the study on `model` in `scene`: `poses` hand poses from `seed`, failure `failure`
@@ -54,7 +56,9 @@ pub fn study(model: &Model, scene: &Scene, failure: &str, poses: usize, seed: u6
     let mut rng = SeededRng::splitmix(seed);
     let mut out = Vec::with_capacity(poses);
     let mut skipped = 0;
-    for _ in 0..poses {
+    let mut rejected = 0;
+    let mut scratch = ClearanceScratch::new(clearance.model());
+    while out.len() + skipped < poses {
         let q: Vec<f64> = chain
             .joints
             .iter()
@@ -64,6 +68,15 @@ pub fn study(model: &Model, scene: &Scene, failure: &str, poses: usize, seed: u6
             })
             .collect();
         let frames = Frames::at(chain, &q)?;
+        // a hand pose of the cell: the sampled configuration itself touches nothing
+        let here = clearance.model().joint_clearance(&frames, 0, 0.0, &mut scratch)?;
+        if here.contact() {
+            rejected += 1;
+            if rejected > 100 * poses.max(1) {
+                break;
+            }
+            continue;
+        }
         let task = Task::new(TaskKind::Pose, *frames.tool_pose());
         // the Σδ̂ search over the same traced points
         let Ok(found) = self_motion_search(chain, &task, &cost, &q, false) else {
@@ -92,5 +105,5 @@ pub fn study(model: &Model, scene: &Scene, failure: &str, poses: usize, seed: u6
             max_clearance,
         });
     }
-    Ok(Study { poses: out, skipped })
+    Ok(Study { poses: out, skipped, rejected })
 }

@@ -56,6 +56,8 @@ pub struct StudyOut {
     pub poses: usize,
     /// Poses skipped (loop did not trace or lies outside the limits).
     pub skipped: usize,
+    /// Sampled configurations dropped because they touch an obstacle themselves.
+    pub rejected: usize,
     /// Poses whose Σδ̂ minimiser is collision-free.
     pub min_cost_free: usize,
     /// Poses whose loop has a collision-free point (the clearance maximiser is free).
@@ -81,7 +83,7 @@ pub fn run(args: &StudyArgs) -> CliResult<String> {
         return Ok(serde_json::to_string_pretty(&out)? + "\n");
     }
     let mut s = String::new();
-    writeln!(s, "robot {} — scene {} — failure {} — {} poses (seed {}), {} skipped", out.robot, out.scene, out.failure, out.poses, args.seed, out.skipped)?;
+    writeln!(s, "robot {} — scene {} — failure {} — {} poses (seed {}), {} skipped, {} sampled configurations in contact dropped", out.robot, out.scene, out.failure, out.poses, args.seed, out.skipped, out.rejected)?;
     writeln!(s, "Σδ̂ minimiser collision-free: {} of {} ({:.0} %)", out.min_cost_free, out.poses, pct(out.min_cost_free, out.poses))?;
     writeln!(s, "some configuration of the loop collision-free: {} of {} ({:.0} %)", out.some_free, out.poses, pct(out.some_free, out.poses))?;
     writeln!(s, "clearance given up by the Σδ̂ minimiser: median {:.1} mm, mean {:.1} mm", out.median_given_up * 1e3, out.mean_given_up * 1e3)?;
@@ -96,7 +98,7 @@ fn pct(a: usize, b: usize) -> f64 {
 pub fn compute(args: &StudyArgs) -> CliResult<StudyOut> {
     let model = args.robot.model()?;
     let scene = clearances::load_scene(&args.scene).map_err(flagged)?;
-    let Study { poses, skipped } = study(&model, &scene, &args.failure, args.poses, args.seed, args.hull).map_err(flagged)?;
+    let Study { poses, skipped, rejected } = study(&model, &scene, &args.failure, args.poses, args.seed, args.hull).map_err(flagged)?;
     let mut given: Vec<f64> = poses.iter().map(|p| p.max_clearance.max(0.0) - p.clearance_at_min_cost.max(0.0)).collect();
     given.sort_by(f64::total_cmp);
     let median = if given.is_empty() { 0.0 } else { given[given.len() / 2] };
@@ -107,6 +109,7 @@ pub fn compute(args: &StudyArgs) -> CliResult<StudyOut> {
         failure: args.failure.clone(),
         poses: poses.len(),
         skipped,
+        rejected,
         min_cost_free: poses.iter().filter(|p| p.clearance_at_min_cost > 0.0).count(),
         some_free: poses.iter().filter(|p| p.max_clearance > 0.0).count(),
         median_given_up: median,
