@@ -206,6 +206,17 @@ pub fn of_facade(e: &faultline::Error) -> Class {
         E::Measures(m) => of_measures(m),
         E::Redundancy(r) => of_redundancy(r),
         E::Maps(m) => of_maps(m),
+        E::Clearance(c) => of_clearance(c),
+        _ => Class::InvalidInput,
+    }
+}
+
+/// The class of a clearance error: a mesh that does not load is a mesh error, the rest
+/// (a bad scene, inputs out of step) invalid input.
+pub fn of_clearance(e: &faultline::clearance::ClearanceError) -> Class {
+    use faultline::clearance::ClearanceError as C;
+    match e {
+        C::LinkMesh { .. } | C::ObstacleMesh { .. } | C::EmptyLinkMesh { .. } => Class::Mesh,
         _ => Class::InvalidInput,
     }
 }

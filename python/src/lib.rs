@@ -2,6 +2,7 @@
 //!
 //! - [`robot`]: `Robot` — load a URDF or D-H file; frames, moments, joint errors, the
 //!   paper's measures and gradients, settle, IK, optimize, self-motion.
+//! - [`clearance`]: `Robot.clearance` — failure motions against a scene of obstacles.
 //! - [`results`]: the read-only result objects (numpy arrays inside).
 //! - [`map`]: workspace failure-tolerance maps (`map_points`, CSV and Parquet files).
 //! - [`errors`]: the exception classes and the mapping from every crate's error.
@@ -14,6 +15,7 @@
 //! Equation numbers are those of English & Maciejewski (2000).
 #![forbid(unsafe_code)]
 
+pub mod clearance;
 pub mod convert;
 pub mod errors;
 pub mod map;

@@ -269,6 +269,36 @@ impl Robot {
         Ok((array1(py, out.value), array2(py, out.gradient, n, n)?))
     }
 
+    /// The clearance of each joint's failure motion q_i + t·q̃_i (t ∈ [0, 1], healthy joints
+    /// held) at q against the obstacles of the TOML `scene` file: a list of dicts, one per joint
+    /// (or `joint`'s), with `faultline clearance --json`'s names — `start_clearance`,
+    /// `min_clearance` (m), `at_fraction`, `contact`, `first_contact_fraction`, `link`,
+    /// `obstacle`, `outcome`, `direction` (a calibration bound is taken both ways, the worse
+    /// reported). `hull=True` takes meshes as their convex hulls.
+    ///
+    /// ```python
+    /// >>> robot = faultline.Robot.load(
+    /// ...     "fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf",
+    /// ...     tip="panda_hand")
+    /// >>> hit = robot.clearance("home", failure="calibration:0.5", scene="fixtures/scenes/panda-cell.toml", joint=2)
+    /// >>> hit[0]["contact"], hit[0]["link"], hit[0]["obstacle"]
+    /// (True, 'panda_link5', 'wall')
+    ///
+    /// ```
+    #[pyo3(signature = (q, *, failure, scene, joint=None, hull=false))]
+    fn clearance<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        failure: &str,
+        scene: PathBuf,
+        joint: Option<usize>,
+        hull: bool,
+    ) -> PyResult<Vec<Bound<'py, pyo3::types::PyDict>>> {
+        let q = configuration(&self.model.robot, q)?;
+        crate::clearance::clearance(py, &self.model.robot, &q, failure, scene, joint, hull)
+    }
+
     /// Where joint `joint` (1..n) comes to rest if it loses torque at q (free-swinging,
     /// Sec. IV-C): q̃_i, ∇q̃_i, the settled configuration, whether a stop was hit. O(n) memory.
     ///

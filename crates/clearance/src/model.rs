@@ -17,6 +17,12 @@ pub enum Notice {
         /// The link's name.
         link: String,
     },
+    /// A link with neither collision nor visual geometry but interest objects (a D-H robot
+    /// file's `[[link.objects]]`): the objects stand in.
+    ObjectsForCollision {
+        /// The link's name.
+        link: String,
+    },
     /// A link with neither collision nor visual geometry: it can hit nothing.
     NoGeometry {
         /// The link's name.
@@ -35,7 +41,13 @@ impl std::fmt::Display for Notice {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Notice::VisualForCollision { link } => {
-                write!(f, "link '{link}' has no collision geometry: its visual geometry is used for clearance")
+                write!(
+                    f,
+                    "link '{link}' has no collision geometry: its visual geometry is used for clearance"
+                )
+            }
+            Notice::ObjectsForCollision { link } => {
+                write!(f, "link '{link}' has no collision or visual geometry: its interest objects are used for clearance")
             }
             Notice::NoGeometry { link } => write!(f, "link '{link}' has no geometry: it hits nothing"),
             Notice::ShapeLeftOut { link, kind } => {
@@ -78,7 +90,8 @@ fn kind_name(g: &faultline_kinematics::Geometry) -> &'static str {
 
 impl ClearanceModel {
     /// Builds the model of `chain` in `scene`: each link's `<collision>` shapes (its visual
-    /// shapes, with a notice, when it has none), meshes as `mode` says; each obstacle's shape.
+    /// shapes, else its interest objects, with a notice, when it has none), meshes as `mode`
+    /// says; each obstacle's shape.
     pub fn new(chain: &Chain, scene: &Scene, mode: MeshMode) -> Result<ClearanceModel> {
         let mut notices = Vec::new();
         let mut links = Vec::with_capacity(chain.bodies.len());
@@ -88,6 +101,9 @@ impl ClearanceModel {
             } else if !body.visual.is_empty() {
                 notices.push(Notice::VisualForCollision { link: body.name.clone() });
                 &body.visual
+            } else if !body.objects.is_empty() {
+                notices.push(Notice::ObjectsForCollision { link: body.name.clone() });
+                &body.objects
             } else {
                 notices.push(Notice::NoGeometry { link: body.name.clone() });
                 &body.collision
@@ -96,11 +112,14 @@ impl ClearanceModel {
             for s in source {
                 match link_shape(&s.pose, &s.geometry, mode) {
                     Ok(Some(p)) => shapes.push(p),
-                    Ok(None) => notices.push(Notice::ShapeLeftOut { link: body.name.clone(), kind: kind_name(&s.geometry) }),
+                    Ok(None) => notices
+                        .push(Notice::ShapeLeftOut { link: body.name.clone(), kind: kind_name(&s.geometry) }),
                     Err(MeshFailure::Load(e)) => {
                         return Err(ClearanceError::LinkMesh { link: body.name.clone(), source: Box::new(e) })
                     }
-                    Err(MeshFailure::Empty) => return Err(ClearanceError::EmptyLinkMesh { link: body.name.clone() }),
+                    Err(MeshFailure::Empty) => {
+                        return Err(ClearanceError::EmptyLinkMesh { link: body.name.clone() })
+                    }
                 }
             }
             links.push(shapes);
@@ -108,7 +127,9 @@ impl ClearanceModel {
         let mut obstacles = Vec::with_capacity(scene.obstacles().len());
         for o in scene.obstacles() {
             let p = obstacle_shape(&o.pose, &o.shape, mode).map_err(|e| match e {
-                MeshFailure::Load(e) => ClearanceError::ObstacleMesh { obstacle: o.name.clone(), source: Box::new(e) },
+                MeshFailure::Load(e) => {
+                    ClearanceError::ObstacleMesh { obstacle: o.name.clone(), source: Box::new(e) }
+                }
                 MeshFailure::Empty => ClearanceError::Obstacle {
                     file: scene.file().map(Into::into),
                     obstacle: o.name.clone(),

@@ -31,7 +31,9 @@ impl FailureMotion {
                 let p = self.axis.point.coords;
                 Isometry3::from_parts(Translation3::from(p - rot * p), rot)
             }
-            JointKind::Prismatic => Isometry3::from_parts(Translation3::from(d.into_inner() * amount), UnitQuaternion::identity()),
+            JointKind::Prismatic => {
+                Isometry3::from_parts(Translation3::from(d.into_inner() * amount), UnitQuaternion::identity())
+            }
         }
     }
 
@@ -55,10 +57,15 @@ impl FailureMotion {
     pub fn nonlinear(&self, start: &Isometry3<f64>) -> NonlinearRigidMotion {
         let d = self.axis.direction.into_inner() * self.q_error;
         match self.kind {
-            JointKind::Revolute => {
-                NonlinearRigidMotion::new(*start, start.inverse() * self.axis.point, nalgebra::Vector3::zeros(), d)
+            JointKind::Revolute => NonlinearRigidMotion::new(
+                *start,
+                start.inverse() * self.axis.point,
+                nalgebra::Vector3::zeros(),
+                d,
+            ),
+            JointKind::Prismatic => {
+                NonlinearRigidMotion::new(*start, Point3::origin(), d, nalgebra::Vector3::zeros())
             }
-            JointKind::Prismatic => NonlinearRigidMotion::new(*start, Point3::origin(), d, nalgebra::Vector3::zeros()),
         }
     }
 }

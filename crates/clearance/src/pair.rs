@@ -77,7 +77,8 @@ pub fn distance(
             break;
         }
         let t = mesh.indices()[k as usize];
-        let tri = Triangle::new(s.vertices[t[0] as usize], s.vertices[t[1] as usize], s.vertices[t[2] as usize]);
+        let tri =
+            Triangle::new(s.vertices[t[0] as usize], s.vertices[t[1] as usize], s.vertices[t[2] as usize]);
         let d = query::distance(&id, &tri, &id, &*o.shape)?;
         if d < best {
             best = d;

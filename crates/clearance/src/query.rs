@@ -348,7 +348,11 @@ impl ClearanceModel {
         scratch: &mut ClearanceScratch,
     ) -> Result<Vec<JointClearance>> {
         if q_errors.len() != self.dof() {
-            return Err(ClearanceError::WrongLength { what: "joint errors", expected: self.dof(), got: q_errors.len() });
+            return Err(ClearanceError::WrongLength {
+                what: "joint errors",
+                expected: self.dof(),
+                got: q_errors.len(),
+            });
         }
         (0..self.dof())
             .map(|i| {

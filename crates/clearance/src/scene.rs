@@ -74,9 +74,7 @@ impl ObstacleShape {
     fn bad_size(&self) -> Option<(&'static str, f64)> {
         let check = |field: &'static str, v: f64| (!(v.is_finite() && v > 0.0)).then_some((field, v));
         match self {
-            ObstacleShape::Box { size } => {
-                size.iter().find_map(|&v| check("size", v))
-            }
+            ObstacleShape::Box { size } => size.iter().find_map(|&v| check("size", v)),
             ObstacleShape::Cylinder { radius, length } | ObstacleShape::Capsule { radius, length } => {
                 check("radius", *radius).or_else(|| check("length", *length))
             }

@@ -84,7 +84,10 @@ fn obstacle(t: &Table, name: &str, folder: &Path) -> std::result::Result<Obstacl
     };
     let r = Reader { t };
     let (own, shape): (&[&str], ObstacleShape) = match shape.as_str() {
-        "box" => (&["size"], ObstacleShape::Box { size: r.vec3("size")?.ok_or(ObstacleProblem::Missing { field: "size" })? }),
+        "box" => (
+            &["size"],
+            ObstacleShape::Box { size: r.vec3("size")?.ok_or(ObstacleProblem::Missing { field: "size" })? },
+        ),
         "cylinder" | "capsule" => {
             let (radius, length) = match r.numbers("size", 2)? {
                 Some(v) => (v[0], v[1]),
@@ -165,14 +168,22 @@ impl Reader<'_> {
     }
 
     /// An array of `len` numbers (a single number when `len` is 1).
-    fn numbers(&self, field: &'static str, len: usize) -> std::result::Result<Option<Vec<f64>>, ObstacleProblem> {
+    fn numbers(
+        &self,
+        field: &'static str,
+        len: usize,
+    ) -> std::result::Result<Option<Vec<f64>>, ObstacleProblem> {
         match self.t.get(field) {
             None => Ok(None),
             Some(Value::Array(a)) => {
                 if a.len() != len {
                     return Err(ObstacleProblem::WrongLength { field, expected: len, got: a.len() });
                 }
-                a.iter().map(as_number).collect::<Option<Vec<_>>>().map(Some).ok_or(ObstacleProblem::NotANumber { field })
+                a.iter()
+                    .map(as_number)
+                    .collect::<Option<Vec<_>>>()
+                    .map(Some)
+                    .ok_or(ObstacleProblem::NotANumber { field })
             }
             Some(v) if len == 1 => Ok(Some(vec![as_number(v).ok_or(ObstacleProblem::NotANumber { field })?])),
             Some(_) => Err(ObstacleProblem::WrongLength { field, expected: len, got: 1 }),

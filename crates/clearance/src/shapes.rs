@@ -9,7 +9,9 @@ use std::path::Path;
 use faultline_kinematics::Geometry;
 use nalgebra::{Isometry3, Point3, UnitQuaternion, UnitVector3, Vector3};
 use parry3d_f64::bounding_volume::Aabb;
-use parry3d_f64::shape::{Ball, Capsule, ConvexPolyhedron, Cuboid, Cylinder, HalfSpace, SharedShape, TriMesh};
+use parry3d_f64::shape::{
+    Ball, Capsule, ConvexPolyhedron, Cuboid, Cylinder, HalfSpace, SharedShape, TriMesh,
+};
 
 use crate::scene::ObstacleShape;
 
@@ -107,9 +109,10 @@ fn mesh_shape(
             SharedShape::new(mesh)
         }
         MeshMode::Hull => {
-            let hull = faultline_kinematics::guard::quietly(move || ConvexPolyhedron::from_convex_hull(&vertices))
-                .map_err(|_| MeshFailure::Empty)?
-                .ok_or(MeshFailure::Empty)?;
+            let hull =
+                faultline_kinematics::guard::quietly(move || ConvexPolyhedron::from_convex_hull(&vertices))
+                    .map_err(|_| MeshFailure::Empty)?
+                    .ok_or(MeshFailure::Empty)?;
             SharedShape::new(hull)
         }
     };
@@ -117,7 +120,12 @@ fn mesh_shape(
 }
 
 /// A mesh file's shape at `pose`.
-fn mesh_file(pose: Isometry3<f64>, path: &Path, scale: &Vector3<f64>, mode: MeshMode) -> Result<Placed, MeshFailure> {
+fn mesh_file(
+    pose: Isometry3<f64>,
+    path: &Path,
+    scale: &Vector3<f64>,
+    mode: MeshMode,
+) -> Result<Placed, MeshFailure> {
     let mesh = faultline_moments::load_mesh(path, scale).map_err(MeshFailure::Load)?;
     let vertices = mesh.vertices().to_vec();
     let triangles = mesh.triangles().iter().map(|t| [t[0] as u32, t[1] as u32, t[2] as u32]).collect();
@@ -126,15 +134,22 @@ fn mesh_file(pose: Isometry3<f64>, path: &Path, scale: &Vector3<f64>, mode: Mesh
 
 /// A link's collision geometry as a parry shape, or `Ok(None)` for geometry without volume
 /// or surface (polylines, points, and kinds this build does not know).
-pub fn link_shape(pose: &Isometry3<f64>, geometry: &Geometry, mode: MeshMode) -> Result<Option<Placed>, MeshFailure> {
+pub fn link_shape(
+    pose: &Isometry3<f64>,
+    geometry: &Geometry,
+    mode: MeshMode,
+) -> Result<Option<Placed>, MeshFailure> {
     let pose = *pose;
-    #[allow(unreachable_patterns)] // kinds added to Geometry later take the last arm until they are handled here
+    #[allow(unreachable_patterns)]
+    // kinds added to Geometry later take the last arm until they are handled here
     Ok(Some(match geometry {
         Geometry::Box { size } => placed(pose, SharedShape::new(Cuboid::new(size / 2.0))),
         Geometry::Cylinder { radius, length } => {
             placed(pose * y_to_z(), SharedShape::new(Cylinder::new(length / 2.0, *radius)))
         }
-        Geometry::Capsule { radius, length } => placed(pose, SharedShape::new(Capsule::new_z(length / 2.0, *radius))),
+        Geometry::Capsule { radius, length } => {
+            placed(pose, SharedShape::new(Capsule::new_z(length / 2.0, *radius)))
+        }
         Geometry::Sphere { radius } => placed(pose, SharedShape::new(Ball::new(*radius))),
         Geometry::Mesh { path, scale, .. } => mesh_file(pose, path, scale, mode)?,
         Geometry::Triangles { vertices, triangles } => {
@@ -147,17 +162,25 @@ pub fn link_shape(pose: &Isometry3<f64>, geometry: &Geometry, mode: MeshMode) ->
 }
 
 /// An obstacle's shape placed at `pose` in the base frame.
-pub fn obstacle_shape(pose: &Isometry3<f64>, shape: &ObstacleShape, mode: MeshMode) -> Result<Placed, MeshFailure> {
+pub fn obstacle_shape(
+    pose: &Isometry3<f64>,
+    shape: &ObstacleShape,
+    mode: MeshMode,
+) -> Result<Placed, MeshFailure> {
     let pose = *pose;
     Ok(match shape {
         ObstacleShape::Box { size } => placed(pose, SharedShape::new(Cuboid::new(size / 2.0))),
         ObstacleShape::Cylinder { radius, length } => {
             placed(pose * y_to_z(), SharedShape::new(Cylinder::new(length / 2.0, *radius)))
         }
-        ObstacleShape::Capsule { radius, length } => placed(pose, SharedShape::new(Capsule::new_z(length / 2.0, *radius))),
+        ObstacleShape::Capsule { radius, length } => {
+            placed(pose, SharedShape::new(Capsule::new_z(length / 2.0, *radius)))
+        }
         ObstacleShape::Sphere { radius } => placed(pose, SharedShape::new(Ball::new(*radius))),
         ObstacleShape::Mesh { path, scale } => mesh_file(pose, path, scale, mode)?,
-        ObstacleShape::Triangles { vertices, triangles } => mesh_shape(pose, vertices.clone(), triangles.clone(), mode)?,
+        ObstacleShape::Triangles { vertices, triangles } => {
+            mesh_shape(pose, vertices.clone(), triangles.clone(), mode)?
+        }
         ObstacleShape::HalfSpace { normal } => Placed {
             pose,
             shape: SharedShape::new(HalfSpace::new(*normal)),

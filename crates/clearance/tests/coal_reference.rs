@@ -36,10 +36,22 @@ fn start_distances_match_coal() {
                     .fold(f64::INFINITY, f64::min);
                 let got = model.joint_clearance(&frames, index, 0.0, &mut scratch).unwrap();
                 if coal <= 0.0 {
-                    assert_eq!(got.outcome, Outcome::StartInContact, "{} q {q:?} joint {}", obstacle.name, index + 1);
+                    assert_eq!(
+                        got.outcome,
+                        Outcome::StartInContact,
+                        "{} q {q:?} joint {}",
+                        obstacle.name,
+                        index + 1
+                    );
                 } else {
                     let err = (got.start_clearance - coal).abs();
-                    assert!(err < 1e-9, "{} q {q:?} joint {}: {} vs coal {coal}", obstacle.name, index + 1, got.start_clearance);
+                    assert!(
+                        err < 1e-9,
+                        "{} q {q:?} joint {}: {} vs coal {coal}",
+                        obstacle.name,
+                        index + 1,
+                        got.start_clearance
+                    );
                     worst = worst.max(err);
                     compared += 1;
                 }

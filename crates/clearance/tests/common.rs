@@ -15,7 +15,8 @@ pub fn root() -> PathBuf {
 
 /// The vendored Panda to its hand.
 pub fn panda() -> Robot {
-    let urdf = root().join("fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf");
+    let urdf =
+        root().join("fixtures/robots/panda/example-robot-data/robots/panda_description/urdf/panda.urdf");
     Robot::load(&urdf, &LoadOptions { tip: Some("panda_hand".into()), ..LoadOptions::default() }).unwrap()
 }
 

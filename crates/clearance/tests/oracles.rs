@@ -8,7 +8,8 @@ mod common;
 
 use common::*;
 use faultline_clearance::{
-    load_scene, ClearanceModel, ClearanceScratch, JointClearance, MeshMode, Obstacle, ObstacleShape, Outcome, Scene,
+    load_scene, ClearanceModel, ClearanceScratch, JointClearance, MeshMode, Obstacle, ObstacleShape, Outcome,
+    Scene,
 };
 use faultline_kinematics::{Frames, JointKind};
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
@@ -28,7 +29,10 @@ fn check(label: &str, got: &JointClearance, signed: &dyn Fn(f64) -> f64) -> &'st
             let Outcome::Contact { first_contact_fraction } = got.outcome else {
                 panic!("{label}: brute force touches at {tc}, got {got:?}")
             };
-            assert!((first_contact_fraction - tc).abs() < 1e-9, "{label}: first contact {first_contact_fraction} vs {tc}");
+            assert!(
+                (first_contact_fraction - tc).abs() < 1e-9,
+                "{label}: first contact {first_contact_fraction} vs {tc}"
+            );
             "contact"
         }
         None => {
@@ -36,7 +40,10 @@ fn check(label: &str, got: &JointClearance, signed: &dyn Fn(f64) -> f64) -> &'st
             let Outcome::Clear { min_clearance, at_fraction } = got.outcome else {
                 panic!("{label}: brute force clear (min {min} at {at}), got {got:?}")
             };
-            assert!((min_clearance - min).abs() < 1e-8, "{label}: min {min_clearance} vs {min} (at {at_fraction} vs {at})");
+            assert!(
+                (min_clearance - min).abs() < 1e-8,
+                "{label}: min {min_clearance} vs {min} (at {at_fraction} vs {at})"
+            );
             "clear"
         }
     }
@@ -133,7 +140,8 @@ fn parry_links(robot: &faultline_kinematics::Robot) -> Vec<Vec<(Isometry3<f64>, 
                 .map(|s| match &s.geometry {
                     Geometry::Mesh { path, scale, .. } => {
                         let m = faultline_moments::load_mesh(path, scale).unwrap();
-                        let idx = m.triangles().iter().map(|t| [t[0] as u32, t[1] as u32, t[2] as u32]).collect();
+                        let idx =
+                            m.triangles().iter().map(|t| [t[0] as u32, t[1] as u32, t[2] as u32]).collect();
                         (s.pose, SharedShape::new(TriMesh::new(m.vertices().to_vec(), idx).unwrap()))
                     }
                     Geometry::Box { size } => (s.pose, SharedShape::new(Cuboid::new(size / 2.0))),
@@ -173,7 +181,10 @@ fn first_contact_matches_bisection_on_parrys_contact_test() {
                 let axis = frames.axes()[index];
                 let touching = |t: f64| {
                     let rot = UnitQuaternion::from_axis_angle(&axis.direction, t * q_error);
-                    let map = Isometry3::from_parts(Translation3::from(axis.point.coords - rot * axis.point.coords), rot);
+                    let map = Isometry3::from_parts(
+                        Translation3::from(axis.point.coords - rot * axis.point.coords),
+                        rot,
+                    );
                     (index + 1..links.len()).any(|k| {
                         links[k].iter().any(|(pose, shape)| {
                             let p = map * frames.link_poses()[k] * pose;
@@ -183,11 +194,19 @@ fn first_contact_matches_bisection_on_parrys_contact_test() {
                 };
                 assert_eq!(frames.kinds()[index], JointKind::Revolute);
                 let got = box_model.joint_clearance(&frames, index, q_error, &mut scratch).unwrap();
-                let oracle = if touching(0.0) { Some(0.0) } else { brute_first_zero(&|t| if touching(t) { -1.0 } else { 1.0 }, 2000) };
+                let oracle = if touching(0.0) {
+                    Some(0.0)
+                } else {
+                    brute_first_zero(&|t| if touching(t) { -1.0 } else { 1.0 }, 2000)
+                };
                 match (got.outcome, oracle) {
                     (Outcome::StartInContact, Some(t)) => assert_eq!(t, 0.0),
                     (Outcome::Contact { first_contact_fraction }, Some(t)) => {
-                        assert!((first_contact_fraction - t).abs() < 1e-9, "joint {} q̃ {q_error}: {first_contact_fraction} vs {t}", index + 1);
+                        assert!(
+                            (first_contact_fraction - t).abs() < 1e-9,
+                            "joint {} q̃ {q_error}: {first_contact_fraction} vs {t}",
+                            index + 1
+                        );
                         contacts += 1;
                     }
                     (Outcome::Clear { min_clearance, .. }, None) => assert!(min_clearance > 0.0),
@@ -219,7 +238,9 @@ fn mesh_obstacle_distance_matches_parrys_composite_query() {
                     let p = frames.link_poses()[k] * pose;
                     for o in scene.obstacles() {
                         let (op, os): (Isometry3<f64>, SharedShape) = match &o.shape {
-                            ObstacleShape::Box { size } => (o.pose, SharedShape::cuboid(size.x / 2.0, size.y / 2.0, size.z / 2.0)),
+                            ObstacleShape::Box { size } => {
+                                (o.pose, SharedShape::cuboid(size.x / 2.0, size.y / 2.0, size.z / 2.0))
+                            }
                             ObstacleShape::Sphere { radius } => (o.pose, SharedShape::ball(*radius)),
                             ObstacleShape::HalfSpace { normal } => (o.pose, SharedShape::halfspace(*normal)),
                             other => panic!("{other:?}"),
@@ -231,7 +252,12 @@ fn mesh_obstacle_distance_matches_parrys_composite_query() {
             if best <= 0.0 {
                 assert!(matches!(got.outcome, Outcome::StartInContact));
             } else {
-                assert!((got.start_clearance - best).abs() < 1e-12, "joint {}: {} vs {best}", index + 1, got.start_clearance);
+                assert!(
+                    (got.start_clearance - best).abs() < 1e-12,
+                    "joint {}: {} vs {best}",
+                    index + 1,
+                    got.start_clearance
+                );
             }
         }
     }

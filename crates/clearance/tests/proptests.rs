@@ -2,7 +2,9 @@
 //! the closed forms sampled densely (the box's corners for the plane; the point-to-box
 //! distance of the sphere's centre for the sphere).
 
-use faultline_clearance::{ClearanceModel, ClearanceScratch, MeshMode, Obstacle, ObstacleShape, Outcome, Scene};
+use faultline_clearance::{
+    ClearanceModel, ClearanceScratch, MeshMode, Obstacle, ObstacleShape, Outcome, Scene,
+};
 use faultline_kinematics::{dh_chain, DhLink, Frames, Geometry, Shape};
 use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3};
 use proptest::prelude::*;

@@ -25,7 +25,9 @@ fn the_vendored_cell_parses() {
     let scene = load_scene(&path).unwrap();
     let names: Vec<&str> = scene.obstacles().iter().map(|o| o.name.as_str()).collect();
     assert_eq!(names, ["table", "wall", "bin", "lamp"]);
-    assert!(matches!(scene.obstacles()[0].shape, ObstacleShape::Box { size } if size.x == 1.4 && size.z == 0.04));
+    assert!(
+        matches!(scene.obstacles()[0].shape, ObstacleShape::Box { size } if size.x == 1.4 && size.z == 0.04)
+    );
     assert!(matches!(scene.obstacles()[1].shape, ObstacleShape::HalfSpace { normal } if normal.x == 1.0));
     assert!(matches!(scene.obstacles()[3].shape, ObstacleShape::Sphere { radius } if radius == 0.08));
     // rpy is roll, pitch, yaw about fixed axes: the bin's yaw turns x towards y
@@ -61,7 +63,9 @@ fn every_shape_and_its_alternative_spellings() {
     assert_eq!(s.obstacles()[0].shape, ObstacleShape::Cylinder { radius: 0.1, length: 0.5 });
     assert_eq!(s.obstacles()[1].shape, ObstacleShape::Capsule { radius: 0.1, length: 0.5 });
     assert_eq!(s.obstacles()[2].shape, ObstacleShape::Sphere { radius: 0.2 });
-    assert!(matches!(&s.obstacles()[3].shape, ObstacleShape::Mesh { path, scale } if path.ends_with("x.stl") && scale.x == 0.001));
+    assert!(
+        matches!(&s.obstacles()[3].shape, ObstacleShape::Mesh { path, scale } if path.ends_with("x.stl") && scale.x == 0.001)
+    );
 }
 
 #[test]
@@ -95,9 +99,13 @@ fn bad_obstacles_are_typed_errors_naming_file_and_obstacle() {
 
 #[test]
 fn a_missing_mesh_names_the_obstacle() {
-    let scene = parse("[[obstacle]]\nname = \"fixture\"\nshape = \"mesh\"\nfile = \"no-such.stl\"\n").unwrap();
-    let chain = faultline_kinematics::dh_chain("one", &[faultline_kinematics::DhLink::revolute(1.0, 0.0, 0.0)]).unwrap();
-    let e = faultline_clearance::ClearanceModel::new(&chain, &scene, faultline_clearance::MeshMode::Surface).unwrap_err();
+    let scene =
+        parse("[[obstacle]]\nname = \"fixture\"\nshape = \"mesh\"\nfile = \"no-such.stl\"\n").unwrap();
+    let chain =
+        faultline_kinematics::dh_chain("one", &[faultline_kinematics::DhLink::revolute(1.0, 0.0, 0.0)])
+            .unwrap();
+    let e = faultline_clearance::ClearanceModel::new(&chain, &scene, faultline_clearance::MeshMode::Surface)
+        .unwrap_err();
     assert!(matches!(&e, ClearanceError::ObstacleMesh { obstacle, .. } if obstacle == "fixture"), "{e}");
     assert!(e.to_string().contains("no-such.stl"), "{e}");
 }

@@ -46,7 +46,14 @@ pub struct Study {
 
 /// Runs the study on `model` in `scene`: `poses` hand poses from `seed`, failure `failure`
 /// (the same model for both Σδ̂ and the clearance), meshes as hulls if `hull`.
-pub fn study(model: &Model, scene: &Scene, failure: &str, poses: usize, seed: u64, hull: bool) -> Result<Study> {
+pub fn study(
+    model: &Model,
+    scene: &Scene,
+    failure: &str,
+    poses: usize,
+    seed: u64,
+    hull: bool,
+) -> Result<Study> {
     let robot = &model.robot;
     let chain = &robot.chain;
     let mut spec = CostSpec::new(failure);

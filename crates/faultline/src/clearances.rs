@@ -8,9 +8,11 @@ use faultline_clearance::{ClearanceModel, ClearanceScratch, JointClearance, Mesh
 use faultline_failures::{joint_index, FailureSpec};
 use faultline_kinematics::{Chain, Frames, Robot};
 use faultline_redundancy::{
-    loops_from, wrap_into_limits, ClearanceCost, Criterion, LoopPoint, LoopSearchOptions, SelfMotionLoop, Task,
-    TraceOptions,
+    loops_from, optimize as gradient_projection, wrap_into_limits, ClearanceCost, Criterion, Direction,
+    GpOptions, LoopPoint, LoopSearchOptions, SelfMotionLoop, Task, TraceOptions,
 };
+
+use crate::resolve::Optimized;
 
 use crate::analysis;
 use crate::error::Result;
@@ -75,9 +77,20 @@ pub fn clearance(
 
 /// The clearance criterion (the worst joint's clearance, negated: a cost to minimise) of
 /// `failure` in `scene`; `smoothing` (m) > 0 for the soft-min that gradient projection reads.
-pub fn criterion(robot: &Robot, scene: &Scene, failure: &str, hull: bool, smoothing: f64) -> Result<ClearanceCost> {
+pub fn criterion(
+    robot: &Robot,
+    scene: &Scene,
+    failure: &str,
+    hull: bool,
+    smoothing: f64,
+) -> Result<ClearanceCost> {
     let failure_model = faultline_failures::parse_failure(failure, robot)?;
-    let cost = ClearanceCost::new(robot.chain.clone(), failure_model, model(robot, scene, hull)?, both_ways(failure)?);
+    let cost = ClearanceCost::new(
+        robot.chain.clone(),
+        failure_model,
+        model(robot, scene, hull)?,
+        both_ways(failure)?,
+    );
     Ok(cost.smoothed(smoothing))
 }
 
@@ -131,4 +144,32 @@ pub fn self_motion_search(
         }
     }
     Ok(LoopSearch { loops, best, worst, start_value, evaluated })
+}
+
+/// Gradient projection on the smoothed clearance criterion (built with `smoothing` > 0: the
+/// soft-min over joints, its gradient by central differences) from `start`, the hand held on
+/// `task`; the field names are those of `faultline optimize --json`. `Direction::Best` is
+/// the most clearance (the criterion is minus the clearance).
+pub fn optimize(
+    chain: &Chain,
+    task: &Task,
+    criterion: &ClearanceCost,
+    start: &[f64],
+    direction: Direction,
+) -> Result<Optimized> {
+    let opt =
+        gradient_projection(chain, task, criterion, start, &GpOptions { direction, ..GpOptions::default() })?;
+    let frames = Frames::at(chain, &opt.q)?;
+    Ok(Optimized {
+        start_q: start.to_vec(),
+        task_error: task.error_norm(&frames),
+        q: opt.q.clone(),
+        start_cost: opt.start_value,
+        cost: opt.value,
+        projected_gradient_norm: opt.projected_gradient_norm,
+        iterations: opt.iterations,
+        stop: opt.stop.as_str(),
+        active_limits: opt.active_limits,
+        extended_outcome: None,
+    })
 }

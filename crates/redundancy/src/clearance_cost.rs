@@ -42,7 +42,12 @@ pub struct ClearanceCost {
 impl ClearanceCost {
     /// The criterion of `chain` under `failure` in the scene of `model`; `both_ways` takes
     /// each q̃_i as a bound in both directions (a calibration model).
-    pub fn new(chain: Chain, failure: Box<dyn FailureModel>, model: ClearanceModel, both_ways: bool) -> ClearanceCost {
+    pub fn new(
+        chain: Chain,
+        failure: Box<dyn FailureModel>,
+        model: ClearanceModel,
+        both_ways: bool,
+    ) -> ClearanceCost {
         let n = chain.dof();
         let work = Work {
             failure: failure.new_scratch(),
@@ -72,7 +77,11 @@ impl ClearanceCost {
         self.clearances_into(frames, w)
     }
 
-    fn clearances_into(&self, frames: &Frames, w: &mut Work) -> faultline_clearance::Result<Vec<JointClearance>> {
+    fn clearances_into(
+        &self,
+        frames: &Frames,
+        w: &mut Work,
+    ) -> faultline_clearance::Result<Vec<JointClearance>> {
         if self.failure.evaluate(frames, &mut w.failure, &mut w.errors).is_err() {
             return Err(faultline_clearance::ClearanceError::WrongLength {
                 what: "frames",
@@ -117,7 +126,8 @@ impl Criterion for ClearanceCost {
             for (k, s) in [h, -h].into_iter().enumerate() {
                 w.q[i] = q[i] + s;
                 let mut frames = std::mem::replace(&mut w.frames, Frames::new(&self.chain));
-                side[k] = if frames.update(&self.chain, &w.q).is_ok() { -self.worst(&frames, w) } else { f64::NAN };
+                side[k] =
+                    if frames.update(&self.chain, &w.q).is_ok() { -self.worst(&frames, w) } else { f64::NAN };
                 w.frames = frames;
             }
             w.q[i] = q[i];

@@ -140,8 +140,8 @@ pub fn table(out: &ClearanceOut) -> Result<String, std::fmt::Error> {
     let t = |v: Option<f64>| v.map_or("—".to_string(), |v| format!("{v:.9}"));
     writeln!(
         s,
-        "{:>5}  {:>10}  {:>10}  {:>10}  {:>11}  {:>16}  {:<16} {:<14} {}",
-        "joint", "q̃", "start mm", "min mm", "at t", "first contact t", "link", "obstacle", "outcome"
+        "{:>5}  {:>10}  {:>10}  {:>10}  {:>11}  {:>16}  {:<16} {:<14} outcome",
+        "joint", "q̃", "start mm", "min mm", "at t", "first contact t", "link", "obstacle"
     )?;
     for j in &out.joints {
         writeln!(
@@ -160,6 +160,13 @@ pub fn table(out: &ClearanceOut) -> Result<String, std::fmt::Error> {
     }
     Ok(s)
 }
+
+/// The soft-min width (m) of `optimize --criterion clearance`: the gradient-projection
+/// criterion is −(−τ log Σ_i exp(−c_i/τ)), within τ log n of the hard min.
+pub const SOFTMIN: f64 = 0.005;
+
+/// The cost's name in the resolvers' output for `--criterion clearance`.
+pub const COST_NAME: &str = "−min_i clearance_i (m)";
 
 /// The criterion a resolver searches with (`self-motion`, `optimize`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -251,7 +258,7 @@ pub fn self_motion(
         local_minima: Vec::new(),
         local_maxima: Vec::new(),
         start_cost: found.start_value,
-        cost_name: "−min_i clearance_i (m)".to_string(),
+        cost_name: COST_NAME.to_string(),
         failure: cost.failure.clone(),
         phi: "clearance",
         target_position: [t.x, t.y, t.z],

@@ -66,6 +66,10 @@ pub struct StudyOut {
     pub median_given_up: f64,
     /// Mean of the same, m.
     pub mean_given_up: f64,
+    /// Over the poses whose loop has a collision-free point: median clearance given up, m.
+    pub median_given_up_where_free: f64,
+    /// Over the same poses: mean clearance given up, m.
+    pub mean_given_up_where_free: f64,
     /// Per pose: [clearance at the Σδ̂ minimiser, max clearance], m (negative: contact).
     pub pairs: Vec<[f64; 2]>,
     /// Per pose: Σδ̂ at its minimiser (m², path-length φ).
@@ -84,9 +88,32 @@ pub fn run(args: &StudyArgs) -> CliResult<String> {
     }
     let mut s = String::new();
     writeln!(s, "robot {} — scene {} — failure {} — {} poses (seed {}), {} skipped, {} sampled configurations in contact dropped", out.robot, out.scene, out.failure, out.poses, args.seed, out.skipped, out.rejected)?;
-    writeln!(s, "Σδ̂ minimiser collision-free: {} of {} ({:.0} %)", out.min_cost_free, out.poses, pct(out.min_cost_free, out.poses))?;
-    writeln!(s, "some configuration of the loop collision-free: {} of {} ({:.0} %)", out.some_free, out.poses, pct(out.some_free, out.poses))?;
-    writeln!(s, "clearance given up by the Σδ̂ minimiser: median {:.1} mm, mean {:.1} mm", out.median_given_up * 1e3, out.mean_given_up * 1e3)?;
+    writeln!(
+        s,
+        "Σδ̂ minimiser collision-free: {} of {} ({:.0} %)",
+        out.min_cost_free,
+        out.poses,
+        pct(out.min_cost_free, out.poses)
+    )?;
+    writeln!(
+        s,
+        "some configuration of the loop collision-free: {} of {} ({:.0} %)",
+        out.some_free,
+        out.poses,
+        pct(out.some_free, out.poses)
+    )?;
+    writeln!(
+        s,
+        "clearance given up by the Σδ̂ minimiser: median {:.1} mm, mean {:.1} mm",
+        out.median_given_up * 1e3,
+        out.mean_given_up * 1e3
+    )?;
+    writeln!(
+        s,
+        "  where the loop has a collision-free point: median {:.1} mm, mean {:.1} mm",
+        out.median_given_up_where_free * 1e3,
+        out.mean_given_up_where_free * 1e3
+    )?;
     Ok(s)
 }
 
@@ -98,11 +125,23 @@ fn pct(a: usize, b: usize) -> f64 {
 pub fn compute(args: &StudyArgs) -> CliResult<StudyOut> {
     let model = args.robot.model()?;
     let scene = clearances::load_scene(&args.scene).map_err(flagged)?;
-    let Study { poses, skipped, rejected } = study(&model, &scene, &args.failure, args.poses, args.seed, args.hull).map_err(flagged)?;
-    let mut given: Vec<f64> = poses.iter().map(|p| p.max_clearance.max(0.0) - p.clearance_at_min_cost.max(0.0)).collect();
+    let Study { poses, skipped, rejected } =
+        study(&model, &scene, &args.failure, args.poses, args.seed, args.hull).map_err(flagged)?;
+    let mut given: Vec<f64> =
+        poses.iter().map(|p| p.max_clearance.max(0.0) - p.clearance_at_min_cost.max(0.0)).collect();
     given.sort_by(f64::total_cmp);
-    let median = if given.is_empty() { 0.0 } else { given[given.len() / 2] };
-    let mean = given.iter().sum::<f64>() / given.len().max(1) as f64;
+    let stats = |v: &[f64]| {
+        let median = if v.is_empty() { 0.0 } else { v[v.len() / 2] };
+        (median, v.iter().sum::<f64>() / v.len().max(1) as f64)
+    };
+    let (median, mean) = stats(&given);
+    let mut free: Vec<f64> = poses
+        .iter()
+        .filter(|p| p.max_clearance > 0.0)
+        .map(|p| p.max_clearance - p.clearance_at_min_cost.max(0.0))
+        .collect();
+    free.sort_by(f64::total_cmp);
+    let (median_free, mean_free) = stats(&free);
     Ok(StudyOut {
         robot: model.chain().name.clone(),
         scene: args.scene.display().to_string(),
@@ -114,6 +153,8 @@ pub fn compute(args: &StudyArgs) -> CliResult<StudyOut> {
         some_free: poses.iter().filter(|p| p.max_clearance > 0.0).count(),
         median_given_up: median,
         mean_given_up: mean,
+        median_given_up_where_free: median_free,
+        mean_given_up_where_free: mean_free,
         pairs: poses.iter().map(|p| [p.clearance_at_min_cost, p.max_clearance]).collect(),
         min_cost: poses.iter().map(|p| p.min_cost).collect(),
     })
@@ -129,14 +170,14 @@ fn figure(path: &std::path::Path, out: &StudyOut) -> CliResult<()> {
             out.robot, out.scene, out.failure
         ),
         format!(
-            "{} poses: the Σδ̂ minimiser is collision-free at {} ({:.0} %); the loop has a collision-free point at {} ({:.0} %); clearance given up: median {:.1} mm, mean {:.1} mm.",
+            "{} poses: the Σδ̂ minimiser is collision-free at {} ({:.0} %); the loop has a collision-free point at {} ({:.0} %); where it has, the Σδ̂ minimiser gives up a median {:.1} mm (mean {:.1} mm) of clearance.",
             out.poses,
             out.min_cost_free,
             pct(out.min_cost_free, out.poses),
             out.some_free,
             pct(out.some_free, out.poses),
-            out.median_given_up * 1e3,
-            out.mean_given_up * 1e3
+            out.median_given_up_where_free * 1e3,
+            out.mean_given_up_where_free * 1e3
         ),
     ];
     write_svg(path, (640, 520), &caption, |area| {
@@ -151,7 +192,10 @@ fn figure(path: &std::path::Path, out: &StudyOut) -> CliResult<()> {
             .x_desc("clearance at the Σδ̂ minimiser (mm)")
             .y_desc("largest clearance on the loop (mm)")
             .draw()?;
-        chart.draw_series(std::iter::once(PathElement::new(vec![(0.0, 0.0), (top, top)], GUIDE.stroke_width(1))))?;
+        chart.draw_series(std::iter::once(PathElement::new(
+            vec![(0.0, 0.0), (top, top)],
+            GUIDE.stroke_width(1),
+        )))?;
         chart.draw_series(out.pairs.iter().map(|p| {
             let color = if p[0] > 0.0 { BEFORE } else { AFTER };
             Circle::new((mm(p[0]), mm(p[1])), 3, color.filled())

@@ -56,6 +56,8 @@ pub struct OptimizeArgs {
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
+    #[command(flatten)]
+    criterion: super::clearance::CriterionArgs,
 }
 
 /// The JSON of `faultline optimize --json` (a contract: add fields, never rename).
@@ -92,9 +94,21 @@ pub fn compute(args: &OptimizeArgs) -> CliResult<OptimizeOut> {
     let chain = model.chain();
     let start = model.robot.parse_q(&args.q)?;
     let task = args.task.task(&model.robot, &start)?;
-    let cost = args.cost.cost(&model)?;
     let direction = if args.worst { Direction::Worst } else { Direction::Best };
-    let result = resolve::optimize(chain, &task, &cost, &start, direction, args.method.method())?;
+    let (result, cost_name) =
+        match args.criterion.clearance(&model.robot, &args.cost.failure, super::clearance::SOFTMIN)? {
+            Some(c) => (
+                faultline::clearances::optimize(chain, &task, &c, &start, direction)?,
+                super::clearance::COST_NAME.to_string(),
+            ),
+            None => {
+                let cost = args.cost.cost(&model)?;
+                (
+                    resolve::optimize(chain, &task, &cost, &start, direction, args.method.method())?,
+                    args.cost.describe(),
+                )
+            }
+        };
     let t = task.target.translation.vector;
     Ok(OptimizeOut {
         robot: chain.name.clone(),
@@ -102,9 +116,13 @@ pub fn compute(args: &OptimizeArgs) -> CliResult<OptimizeOut> {
         direction: direction.as_str(),
         task: task.kind.as_str(),
         result,
-        cost_name: args.cost.describe(),
+        cost_name,
         failure: args.cost.failure.clone(),
-        phi: args.cost.phi.kind().as_str(),
+        phi: if args.criterion.criterion == super::clearance::CriterionArg::Clearance {
+            "clearance"
+        } else {
+            args.cost.phi.kind().as_str()
+        },
         target_position: [t.x, t.y, t.z],
         explicit_target: args.task.target.xyz.is_some(),
     })

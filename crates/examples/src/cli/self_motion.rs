@@ -130,7 +130,9 @@ pub fn compute(args: &SelfMotionArgs, progress: bool) -> CliResult<SelfMotionOut
     let chain = model.chain();
     let start = model.robot.parse_q(&args.q)?;
     let task = args.task.task(&model.robot, &start)?;
-    if let Some(out) = super::clearance::self_motion(&args.criterion, &model, &task, &start, &args.cost, args.all_loops)? {
+    if let Some(out) =
+        super::clearance::self_motion(&args.criterion, &model, &task, &start, &args.cost, args.all_loops)?
+    {
         return Ok(out);
     }
     let cost = args.cost.cost(&model)?;
