@@ -52,7 +52,7 @@ fn replay(name: &str) {
 #[test]
 fn every_target_has_a_test_here() {
     let names: Vec<&str> = targets::TARGETS.iter().map(|(n, _)| *n).collect();
-    assert_eq!(names, ["dh_toml", "urdf", "stl", "obj", "dae", "failure_spec", "configuration", "measure"]);
+    assert_eq!(names, ["dh_toml", "urdf", "stl", "obj", "dae", "failure_spec", "configuration", "measure", "scene_toml"]);
 }
 
 #[test]
@@ -93,4 +93,9 @@ fn configuration_corpus_does_not_panic() {
 #[test]
 fn measure_corpus_does_not_panic() {
     replay("measure");
+}
+
+#[test]
+fn scene_toml_corpus_does_not_panic() {
+    replay("scene_toml");
 }

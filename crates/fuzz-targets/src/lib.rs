@@ -21,7 +21,7 @@ use nalgebra::Vector3;
 pub type Target = fn(&[u8]);
 
 /// Every target by name, as the fuzz crate's `[[bin]]`s and the corpus folders name them.
-pub const TARGETS: [(&str, Target); 8] = [
+pub const TARGETS: [(&str, Target); 9] = [
     ("dh_toml", dh_toml),
     ("urdf", urdf),
     ("stl", stl),
@@ -30,6 +30,7 @@ pub const TARGETS: [(&str, Target); 8] = [
     ("failure_spec", failure_spec),
     ("configuration", configuration),
     ("measure", measure),
+    ("scene_toml", scene_toml),
 ];
 
 /// The `measure` target skips chains longer than this, to keep executions fast.
@@ -61,6 +62,30 @@ pub fn dh_toml(data: &[u8]) {
     let path = Path::new("fuzz.toml");
     if let Ok(description) = parse_dh_robot(text, path) {
         let _ = Robot::from_description(description, path);
+    }
+}
+
+/// A clearance scene file's text (issue 31): parsed, and when it parses, a clearance model
+/// of a one-joint arm with a ball link built in it (the shapes made, meshes not loaded).
+pub fn scene_toml(data: &[u8]) {
+    let Ok(text) = std::str::from_utf8(data) else { return };
+    let Ok(scene) = faultline_clearance::parse_scene(text, Path::new("fuzz.toml"), Path::new("/nonexistent")) else {
+        return;
+    };
+    let Ok(mut chain) = faultline_kinematics::dh_chain("one", &[faultline_kinematics::DhLink::revolute(0.5, 0.0, 0.0)])
+    else {
+        return;
+    };
+    chain.bodies[1].collision.push(faultline_kinematics::Shape {
+        pose: nalgebra::Isometry3::identity(),
+        geometry: faultline_kinematics::Geometry::Sphere { radius: 0.1 },
+        density: None,
+    });
+    if let Ok(model) = faultline_clearance::ClearanceModel::new(&chain, &scene, faultline_clearance::MeshMode::Surface) {
+        if let Ok(frames) = Frames::at(&chain, &[0.0]) {
+            let mut scratch = faultline_clearance::ClearanceScratch::new(&model);
+            let _ = model.joint_clearance(&frames, 0, 0.7, &mut scratch);
+        }
     }
 }
 
