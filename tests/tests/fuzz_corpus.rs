@@ -52,7 +52,10 @@ fn replay(name: &str) {
 #[test]
 fn every_target_has_a_test_here() {
     let names: Vec<&str> = targets::TARGETS.iter().map(|(n, _)| *n).collect();
-    assert_eq!(names, ["dh_toml", "urdf", "stl", "obj", "dae", "failure_spec", "configuration", "measure", "scene_toml"]);
+    assert_eq!(
+        names,
+        ["dh_toml", "urdf", "stl", "obj", "dae", "failure_spec", "configuration", "measure", "scene_toml"]
+    );
 }
 
 #[test]

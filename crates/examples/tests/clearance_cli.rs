@@ -12,8 +12,18 @@ const CELL: &str = "fixtures/scenes/panda-cell.toml";
 #[test]
 fn the_json_contract_and_a_contact_with_the_wall() {
     let v = json(&[
-        "clearance", "--robot", PANDA, "--tip", "panda_hand", "--q", "home", "--failure", "calibration:0.5",
-        "--scene", CELL, "--json",
+        "clearance",
+        "--robot",
+        PANDA,
+        "--tip",
+        "panda_hand",
+        "--q",
+        "home",
+        "--failure",
+        "calibration:0.5",
+        "--scene",
+        CELL,
+        "--json",
     ]);
     for key in ["failure", "joints", "robot", "scene"] {
         assert!(keys(&v).contains(&key), "no {key} in {:?}", keys(&v));
@@ -22,8 +32,15 @@ fn the_json_contract_and_a_contact_with_the_wall() {
     assert_eq!(joints.len(), 7);
     for j in joints {
         for key in [
-            "joint", "q_error", "start_clearance", "min_clearance", "at_fraction", "contact",
-            "first_contact_fraction", "link", "obstacle",
+            "joint",
+            "q_error",
+            "start_clearance",
+            "min_clearance",
+            "at_fraction",
+            "contact",
+            "first_contact_fraction",
+            "link",
+            "obstacle",
         ] {
             assert!(keys(j).contains(&key), "no {key} in {:?}", keys(j));
         }
@@ -42,8 +59,21 @@ fn the_json_contract_and_a_contact_with_the_wall() {
     assert_eq!(j2["q_error"].as_f64(), Some(-0.5));
     // the one-joint run and --hull agree on a plane contact (the hull's vertices are the mesh's)
     let hull = json(&[
-        "clearance", "--robot", PANDA, "--tip", "panda_hand", "--q", "home", "--failure", "calibration:0.5",
-        "--scene", CELL, "--joint", "2", "--hull", "--json",
+        "clearance",
+        "--robot",
+        PANDA,
+        "--tip",
+        "panda_hand",
+        "--q",
+        "home",
+        "--failure",
+        "calibration:0.5",
+        "--scene",
+        CELL,
+        "--joint",
+        "2",
+        "--hull",
+        "--json",
     ]);
     let t = |x: &serde_json::Value| x["first_contact_fraction"].as_f64().unwrap();
     assert!((t(&hull["joints"][0]) - t(j2)).abs() < 1e-9);
@@ -55,10 +85,24 @@ fn a_start_in_contact_is_an_outcome_and_bad_scenes_are_one_line_errors() {
     std::fs::create_dir_all(&dir).unwrap();
     let scene = dir.join("through.toml");
     // a slab through the upper arm at home
-    std::fs::write(&scene, "[[obstacle]]\nname = \"slab\"\nshape = \"box\"\nsize = [1, 1, 0.05]\nxyz = [0, 0, 0.8]\n").unwrap();
+    std::fs::write(
+        &scene,
+        "[[obstacle]]\nname = \"slab\"\nshape = \"box\"\nsize = [1, 1, 0.05]\nxyz = [0, 0, 0.8]\n",
+    )
+    .unwrap();
     let v = json(&[
-        "clearance", "--robot", PANDA, "--tip", "panda_hand", "--q", "home", "--failure", "free-swinging",
-        "--scene", scene.to_str().unwrap(), "--json",
+        "clearance",
+        "--robot",
+        PANDA,
+        "--tip",
+        "panda_hand",
+        "--q",
+        "home",
+        "--failure",
+        "free-swinging",
+        "--scene",
+        scene.to_str().unwrap(),
+        "--json",
     ]);
     let j1 = &v["joints"][0];
     assert_eq!(j1["outcome"], "start_in_contact");
@@ -66,19 +110,46 @@ fn a_start_in_contact_is_an_outcome_and_bad_scenes_are_one_line_errors() {
     let bad = dir.join("bad.toml");
     std::fs::write(&bad, "[[obstacle]]\nname = \"t\"\nshape = \"box\"\nsize = [1, -1, 1]\n").unwrap();
     let out = faultline(&[
-        "clearance", "--robot", PANDA, "--tip", "panda_hand", "--q", "home", "--failure", "free-swinging",
-        "--scene", bad.to_str().unwrap(),
+        "clearance",
+        "--robot",
+        PANDA,
+        "--tip",
+        "panda_hand",
+        "--q",
+        "home",
+        "--failure",
+        "free-swinging",
+        "--scene",
+        bad.to_str().unwrap(),
     ]);
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success() && err.contains("bad.toml") && err.contains("obstacle 't'") && err.contains("size"), "{err}");
+    assert!(
+        !out.status.success()
+            && err.contains("bad.toml")
+            && err.contains("obstacle 't'")
+            && err.contains("size"),
+        "{err}"
+    );
     assert_eq!(err.trim().lines().count(), 1, "{err}");
 }
 
 #[test]
 fn self_motion_finds_the_roomiest_configuration_on_the_loop() {
     let v = json(&[
-        "self-motion", "--robot", PANDA, "--tip", "panda_hand", "--q", "home", "--failure", "calibration:0.3",
-        "--criterion", "clearance", "--scene", CELL, "--json",
+        "self-motion",
+        "--robot",
+        PANDA,
+        "--tip",
+        "panda_hand",
+        "--q",
+        "home",
+        "--failure",
+        "calibration:0.3",
+        "--criterion",
+        "clearance",
+        "--scene",
+        CELL,
+        "--json",
     ]);
     let best = v["best"]["cost"].as_f64().unwrap();
     let worst = v["worst"]["cost"].as_f64().unwrap();
@@ -86,12 +157,28 @@ fn self_motion_finds_the_roomiest_configuration_on_the_loop() {
     // the cost is minus the worst joint's clearance: best ≤ start ≤ worst
     assert!(best <= start && start <= worst, "{best} {start} {worst}");
     // and at the best q the clearance command reports that clearance as the worst joint's
-    let q: Vec<String> = v["best"]["q"].as_array().unwrap().iter().map(|x| format!("{}", x.as_f64().unwrap())).collect();
+    let q: Vec<String> =
+        v["best"]["q"].as_array().unwrap().iter().map(|x| format!("{}", x.as_f64().unwrap())).collect();
     let c = json(&[
-        "clearance", "--robot", PANDA, "--tip", "panda_hand", "--q", &q.join(","), "--failure", "calibration:0.3",
-        "--scene", CELL, "--json",
+        "clearance",
+        "--robot",
+        PANDA,
+        "--tip",
+        "panda_hand",
+        "--q",
+        &q.join(","),
+        "--failure",
+        "calibration:0.3",
+        "--scene",
+        CELL,
+        "--json",
     ]);
-    let least = c["joints"].as_array().unwrap().iter().map(|j| j["min_clearance"].as_f64().unwrap()).fold(f64::INFINITY, f64::min);
+    let least = c["joints"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|j| j["min_clearance"].as_f64().unwrap())
+        .fold(f64::INFINITY, f64::min);
     assert!((least + best).abs() < 1e-9, "{least} vs {best}");
 }
 
@@ -101,8 +188,20 @@ fn the_study_runs_at_small_size_and_its_figure_renders() {
     std::fs::create_dir_all(&dir).unwrap();
     let svg = dir.join("study.svg");
     let v = json(&[
-        "clearance-study", "--robot", PANDA, "--tip", "panda_hand", "--scene", CELL, "--poses", "2", "--seed", "3",
-        "--svg", svg.to_str().unwrap(), "--json",
+        "clearance-study",
+        "--robot",
+        PANDA,
+        "--tip",
+        "panda_hand",
+        "--scene",
+        CELL,
+        "--poses",
+        "2",
+        "--seed",
+        "3",
+        "--svg",
+        svg.to_str().unwrap(),
+        "--json",
     ]);
     assert_eq!(v["poses"].as_u64().unwrap() + v["skipped"].as_u64().unwrap(), 2);
     for p in v["pairs"].as_array().unwrap() {
@@ -118,14 +217,13 @@ fn the_study_runs_at_small_size_and_its_figure_renders() {
         let size = tree.size().to_int_size();
         let mut pixmap = resvg::tiny_skia::Pixmap::new(size.width(), size.height()).unwrap();
         resvg::render(&tree, resvg::tiny_skia::Transform::default(), &mut pixmap.as_mut());
-        let coloured = pixmap
-            .pixels()
-            .iter()
-            .filter(|p| (p.red() as i32 - p.blue() as i32).abs() > 60)
-            .count();
+        let coloured =
+            pixmap.pixels().iter().filter(|p| (p.red() as i32 - p.blue() as i32).abs() > 60).count();
         assert!(coloured > 20, "{}: no dots drawn", path.display());
         if let Ok(out) = std::env::var("FAULTLINE_FIGURE_PNG") {
-            pixmap.save_png(std::path::Path::new(&out).join(path.file_name().unwrap()).with_extension("png")).unwrap();
+            pixmap
+                .save_png(std::path::Path::new(&out).join(path.file_name().unwrap()).with_extension("png"))
+                .unwrap();
         }
     }
 }

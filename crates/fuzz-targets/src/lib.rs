@@ -69,10 +69,12 @@ pub fn dh_toml(data: &[u8]) {
 /// of a one-joint arm with a ball link built in it (the shapes made, meshes not loaded).
 pub fn scene_toml(data: &[u8]) {
     let Ok(text) = std::str::from_utf8(data) else { return };
-    let Ok(scene) = faultline_clearance::parse_scene(text, Path::new("fuzz.toml"), Path::new("/nonexistent")) else {
+    let Ok(scene) = faultline_clearance::parse_scene(text, Path::new("fuzz.toml"), Path::new("/nonexistent"))
+    else {
         return;
     };
-    let Ok(mut chain) = faultline_kinematics::dh_chain("one", &[faultline_kinematics::DhLink::revolute(0.5, 0.0, 0.0)])
+    let Ok(mut chain) =
+        faultline_kinematics::dh_chain("one", &[faultline_kinematics::DhLink::revolute(0.5, 0.0, 0.0)])
     else {
         return;
     };
@@ -81,7 +83,9 @@ pub fn scene_toml(data: &[u8]) {
         geometry: faultline_kinematics::Geometry::Sphere { radius: 0.1 },
         density: None,
     });
-    if let Ok(model) = faultline_clearance::ClearanceModel::new(&chain, &scene, faultline_clearance::MeshMode::Surface) {
+    if let Ok(model) =
+        faultline_clearance::ClearanceModel::new(&chain, &scene, faultline_clearance::MeshMode::Surface)
+    {
         if let Ok(frames) = Frames::at(&chain, &[0.0]) {
             let mut scratch = faultline_clearance::ClearanceScratch::new(&model);
             let _ = model.joint_clearance(&frames, 0, 0.7, &mut scratch);
