@@ -6,8 +6,9 @@
 //! (prismatic: |q̃|), so d_p(t) is w-Lipschitz: **conservative advancement** t ← t + min_p
 //! d_p(t)/w_p never steps past a contact. It stops when the step falls under 1e-10; the
 //! contact is then bracketed by the contact test and bisected to 1e-11. Without contact, d
-//! is sampled every 0.002 × the arm's length scale of motion of the fastest point (16 to
-//! 256 samples) and the best sample's bracket refined by golden section to 1e-9 in t.
+//! is sampled every 0.004 × the arm's length scale of motion of the fastest point (16 to
+//! 256 samples) and the best sample's bracket refined by golden section to 1e-7 in t (the
+//! value at an interior minimum is then exact to ~1e-13 m; at an end of the motion, exact).
 //! Pairs whose bounding spheres (or plane distance) cannot beat the current best are
 //! skipped.
 
@@ -30,7 +31,7 @@ const FLOOR: f64 = 1e-7;
 /// The first contact's bisection stops at this width in t.
 const CONTACT_TOL: f64 = 1e-11;
 /// Golden-section refinement stops at this width in t.
-const MIN_TOL: f64 = 1e-9;
+const MIN_TOL: f64 = 1e-7;
 
 /// One moving shape at t = 0: its link, its index on the link, its parry pose and bounding
 /// sphere in the base frame, and its speed bound (m per unit t).
@@ -280,7 +281,7 @@ impl ClearanceModel {
         }
         // the smallest clearance: samples, then golden section around the best
         let fastest = scratch.moving.iter().map(|m| m.speed).fold(0.0, f64::max);
-        let samples = ((fastest / (0.002 * self.scale)).ceil() as usize).clamp(16, 256);
+        let samples = ((fastest / (0.004 * self.scale)).ceil() as usize).clamp(16, 256);
         let (mut best, mut best_t, mut best_pair, mut best_k) = (d0, 0.0, pair0, 0usize);
         for k in 1..=samples {
             let tk = k as f64 / samples as f64;
