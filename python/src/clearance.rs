@@ -11,7 +11,12 @@ use pyo3::types::PyDict;
 use crate::errors::Error;
 
 /// One joint's result as a dict of the JSON contract's names (and `outcome`, `direction`).
-fn joint_dict<'py>(py: Python<'py>, model: &ClearanceModel, c: &JointClearance, both: bool) -> PyResult<Bound<'py, PyDict>> {
+fn joint_dict<'py>(
+    py: Python<'py>,
+    model: &ClearanceModel,
+    c: &JointClearance,
+    both: bool,
+) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("joint", c.joint)?;
     d.set_item("q_error", c.q_error)?;
