@@ -54,7 +54,7 @@ fn every_target_has_a_test_here() {
     let names: Vec<&str> = targets::TARGETS.iter().map(|(n, _)| *n).collect();
     assert_eq!(
         names,
-        ["dh_toml", "urdf", "mjcf", "stl", "obj", "dae", "failure_spec", "configuration", "measure"]
+        ["dh_toml", "urdf", "mjcf", "stl", "obj", "dae", "failure_spec", "configuration", "measure", "scene_toml"]
     );
 }
 
@@ -101,4 +101,9 @@ fn configuration_corpus_does_not_panic() {
 #[test]
 fn measure_corpus_does_not_panic() {
     replay("measure");
+}
+
+#[test]
+fn scene_toml_corpus_does_not_panic() {
+    replay("scene_toml");
 }

@@ -1,6 +1,8 @@
 //! One module per `faultline` command; each returns the text to print.
 
 pub mod bench;
+pub mod clearance;
+pub mod clearance_study;
 pub mod common;
 pub mod cost;
 pub mod finite;

@@ -33,6 +33,8 @@ pub struct SelfMotionArgs {
     /// Search every loop of START's task value (multi-start IK), not only the one through START.
     #[arg(long)]
     all_loops: bool,
+    #[command(flatten)]
+    criterion: super::clearance::CriterionArgs,
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
@@ -137,6 +139,11 @@ pub fn compute(args: &SelfMotionArgs, progress: bool) -> CliResult<SelfMotionOut
     let chain = model.chain();
     let start = model.robot.parse_q(&args.q)?;
     let task = args.task.task(&model.robot, &start)?;
+    if let Some(out) =
+        super::clearance::self_motion(&args.criterion, &model, &task, &start, &args.cost, args.all_loops)?
+    {
+        return Ok(out);
+    }
     let cost = args.cost.cost(&model)?;
     let bar = spinner(progress);
     bar.set_message(if args.all_loops {
@@ -210,7 +217,11 @@ pub fn write_plot(path: &Path, r: &SelfMotionOut) -> CliResult<()> {
     let panel = Panel {
         title: format!("{} over the self-motion of {}", r.cost_name, r.robot),
         x_desc: "arc length along the loop (rad, joint space)".into(),
-        y_desc: format!("{} (ρ-units × m²)", r.cost_name),
+        y_desc: if r.phi == "clearance" {
+            r.cost_name.clone()
+        } else {
+            format!("{} (ρ-units × m²)", r.cost_name)
+        },
         log_y: false,
         curves,
         marks,
@@ -224,14 +235,19 @@ pub fn write_plot(path: &Path, r: &SelfMotionOut) -> CliResult<()> {
         format::vector3(&r.target_position, 4, 0),
         r.loops.len()
     )];
+    if r.phi == "clearance" {
+        caption.push(
+            "The cost is minus the worst joint's clearance (m) along its failure motion; where a motion touches, it is 1 − t of the first contact instead (in (0, 1]: any contact ranks above any clearance).".into(),
+        );
+    }
     if let (Some(w), Some(b)) = (&r.worst, &r.best) {
         caption.push(format!(
-            "worst {:.6e} on loop {}, best {:.6e} on loop {}, ratio {:.3}; start {:.6e}.",
+            "worst {:.6e} on loop {}, best {:.6e} on loop {}{}; start {:.6e}.",
             w.cost,
             w.r#loop,
             b.cost,
             b.r#loop,
-            w.cost / b.cost,
+            if r.phi == "clearance" { String::new() } else { format!(", ratio {:.3}", w.cost / b.cost) },
             r.start_cost
         ));
     } else {
