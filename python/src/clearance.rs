@@ -41,19 +41,20 @@ fn joint_dict<'py>(
 }
 
 /// The clearance of every joint's failure motion (or `joint`'s, 1..n) at q against the scene
-/// file `scene`, as `faultline clearance --json`'s `joints` list.
+/// file `scene` (None: the robot file's own surroundings, an MJCF worldbody's geoms off the
+/// chain), as `faultline clearance --json`'s `joints` list.
 pub fn clearance<'py>(
     py: Python<'py>,
     robot: &faultline::kinematics::Robot,
     q: &[f64],
     failure: &str,
-    scene: PathBuf,
+    scene: Option<PathBuf>,
     joint: Option<usize>,
     hull: bool,
 ) -> PyResult<Vec<Bound<'py, PyDict>>> {
     let (model, report) = py
         .detach(|| -> faultline::Result<_> {
-            let s = clearances::load_scene(&scene)?;
+            let s = clearances::scene_for(robot, scene.as_deref())?;
             let model = clearances::model(robot, &s, hull)?;
             let report = clearances::clearance(robot, &model, q, failure, joint)?;
             Ok((model, report))

@@ -273,7 +273,8 @@ impl Robot {
     }
 
     /// The clearance of each joint's failure motion q_i + t·q̃_i (t ∈ [0, 1], healthy joints
-    /// held) at q against the obstacles of the TOML `scene` file: a list of dicts, one per joint
+    /// held) at q against the obstacles of the TOML `scene` file (None: the robot file's own
+    /// surroundings, an MJCF worldbody's geoms off the chain): a list of dicts, one per joint
     /// (or `joint`'s), with `faultline clearance --json`'s names — `start_clearance`,
     /// `min_clearance` (m), `at_fraction`, `contact`, `first_contact_fraction`, `link`,
     /// `obstacle`, `outcome`, `direction` (a calibration bound is taken both ways, the worse
@@ -288,13 +289,13 @@ impl Robot {
     /// (True, 'panda_link5', 'wall')
     ///
     /// ```
-    #[pyo3(signature = (q, *, failure, scene, joint=None, hull=false))]
+    #[pyo3(signature = (q, *, failure, scene=None, joint=None, hull=false))]
     fn clearance<'py>(
         &self,
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
         failure: &str,
-        scene: PathBuf,
+        scene: Option<PathBuf>,
         joint: Option<usize>,
         hull: bool,
     ) -> PyResult<Vec<Bound<'py, pyo3::types::PyDict>>> {

@@ -65,4 +65,4 @@ pub use query::ClearanceScratch;
 pub use scene::{Obstacle, ObstacleShape, Scene};
 #[cfg(feature = "scene-file")]
 pub use scene_file::{load_scene, parse_scene};
-pub use shapes::MeshMode;
+pub use shapes::{ellipsoid_surface, MeshMode};

@@ -140,8 +140,6 @@ pub fn link_shape(
     mode: MeshMode,
 ) -> Result<Option<Placed>, MeshFailure> {
     let pose = *pose;
-    #[allow(unreachable_patterns)]
-    // kinds added to Geometry later take the last arm until they are handled here
     Ok(Some(match geometry {
         Geometry::Box { size } => placed(pose, SharedShape::new(Cuboid::new(size / 2.0))),
         Geometry::Cylinder { radius, length } => {
@@ -156,9 +154,49 @@ pub fn link_shape(
             let tris = triangles.iter().map(|t| [t[0] as u32, t[1] as u32, t[2] as u32]).collect();
             mesh_shape(pose, vertices.clone(), tris, mode)?
         }
+        Geometry::Ellipsoid { radii } => {
+            let (vertices, triangles) = ellipsoid_surface(radii);
+            mesh_shape(pose, vertices, triangles, mode)?
+        }
         Geometry::Polyline { .. } | Geometry::Points { .. } => return Ok(None),
-        _ => return Ok(None),
     }))
+}
+
+/// A triangle surface containing the ellipsoid of semi-axes `radii` (m) centred on its frame:
+/// a 16 × 32 latitude–longitude mesh whose vertices are pushed out by
+/// 1/(cos(π/32)·cos(π/32)), so that every flat cell lies outside the curved surface (parry
+/// has no ellipsoid; the clearance is conservative by at most ~1 % of the largest radius).
+pub fn ellipsoid_surface(radii: &Vector3<f64>) -> (Vec<Point3<f64>>, Vec<[u32; 3]>) {
+    use std::f64::consts::PI;
+    let (rows, cols) = (16usize, 32usize);
+    let out = 1.0 / ((PI / (2.0 * rows as f64)).cos() * (PI / cols as f64).cos());
+    let mut vertices = vec![Point3::new(0.0, 0.0, radii.z * out)];
+    for i in 1..rows {
+        let theta = PI * i as f64 / rows as f64;
+        for j in 0..cols {
+            let phi = 2.0 * PI * j as f64 / cols as f64;
+            vertices.push(Point3::new(
+                radii.x * out * theta.sin() * phi.cos(),
+                radii.y * out * theta.sin() * phi.sin(),
+                radii.z * out * theta.cos(),
+            ));
+        }
+    }
+    vertices.push(Point3::new(0.0, 0.0, -radii.z * out));
+    let south = (vertices.len() - 1) as u32;
+    let at = |i: usize, j: usize| (1 + (i - 1) * cols + j % cols) as u32;
+    let mut triangles = Vec::new();
+    for j in 0..cols {
+        triangles.push([0, at(1, j), at(1, j + 1)]);
+        triangles.push([south, at(rows - 1, j + 1), at(rows - 1, j)]);
+    }
+    for i in 1..rows - 1 {
+        for j in 0..cols {
+            triangles.push([at(i, j), at(i + 1, j), at(i + 1, j + 1)]);
+            triangles.push([at(i, j), at(i + 1, j + 1), at(i, j + 1)]);
+        }
+    }
+    (vertices, triangles)
 }
 
 /// An obstacle's shape placed at `pose` in the base frame.

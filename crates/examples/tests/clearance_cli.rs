@@ -227,3 +227,58 @@ fn the_study_runs_at_small_size_and_its_figure_renders() {
         }
     }
 }
+
+/// An MJCF robot's own surroundings are its scene when no --scene is given: gymnasium's
+/// Pusher, whose worldbody holds one collision geom off the arm (the object's cylinder;
+/// the plane is skipped, the goal and the sphere are visual), gives the same numbers as the
+/// same cylinder written by hand in a TOML scene from the XML's numbers.
+#[test]
+fn an_mjcf_worldbody_is_a_scene_equal_to_the_same_obstacle_written_by_hand() {
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+    let toml = dir.join("pusher-object.toml");
+    // body "object" at (0.45, −0.05, −0.275), its cylinder of size "0.05 0.05": radius 0.05,
+    // half-length 0.05 (MuJoCo's half-sizes), so length 0.1, centred on the body
+    std::fs::write(
+        &toml,
+        "[[obstacle]]\nname = \"object:geom0\"\nshape = \"cylinder\"\nradius = 0.05\nlength = 0.1\nxyz = [0.45, -0.05, -0.275]\n",
+    )
+    .unwrap();
+    let base = [
+        "clearance",
+        "--robot",
+        "fixtures/robots/gymnasium-pusher/pusher.xml",
+        "--tip",
+        "tips_arm",
+        "--q",
+        "0,0.4,0,-0.6,0,-0.4,0",
+        "--failure",
+        "calibration:0.8",
+        "--json",
+    ];
+    let own = json(&base);
+    let toml_arg = toml.display().to_string();
+    let mut by_hand_args = base.to_vec();
+    by_hand_args.extend(["--scene", toml_arg.as_str()]);
+    let by_hand = json(&by_hand_args);
+    assert!(own["scene"].as_str().unwrap().ends_with("pusher.xml"));
+    let (a, b) = (own["joints"].as_array().unwrap(), by_hand["joints"].as_array().unwrap());
+    assert_eq!(a.len(), 7);
+    let mut named = 0;
+    for (x, y) in a.iter().zip(b) {
+        for key in ["start_clearance", "min_clearance", "at_fraction", "first_contact_fraction"] {
+            match (x[key].as_f64(), y[key].as_f64()) {
+                (Some(u), Some(v)) => assert!((u - v).abs() <= 1e-12 * (1.0 + v.abs()), "{key}: {u} vs {v}"),
+                (u, v) => assert_eq!(u, v, "{key}"),
+            }
+        }
+        assert_eq!(x["contact"], y["contact"]);
+        assert_eq!(x["obstacle"], y["obstacle"]);
+        named += usize::from(x["obstacle"] == "object:geom0");
+    }
+    assert!(named > 0, "the object is the nearest obstacle of some joint: {own}");
+    // a robot file with nothing around it and no --scene: one line naming the file
+    let o = faultline(&["clearance", "--robot", PANDA, "--tip", "panda_hand", "--q", "home", "--failure", "free-swinging"]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("no scene") && err.contains("panda.urdf") && err.lines().count() == 1, "{err}");
+}

@@ -17,6 +17,51 @@ use crate::resolve::Optimized;
 use crate::analysis;
 use crate::error::Result;
 
+/// The robot file's own surroundings as a scene (an MJCF worldbody's collision geoms off the
+/// chain, [`Robot::surroundings`]), each obstacle named for its geom; None when the file
+/// places nothing around the robot (D-H files, URDF). An ellipsoid geom becomes the triangle
+/// surface of [`faultline_clearance::ellipsoid_surface`], which contains it (conservative).
+pub fn surroundings_scene(robot: &Robot) -> Result<Option<Scene>> {
+    use faultline_clearance::{Obstacle, ObstacleShape};
+    use faultline_kinematics::Geometry;
+    if robot.surroundings.is_empty() {
+        return Ok(None);
+    }
+    let obstacles = robot
+        .surroundings
+        .iter()
+        .filter_map(|s| {
+            let shape = match &s.shape.geometry {
+                Geometry::Box { size } => ObstacleShape::Box { size: *size },
+                Geometry::Cylinder { radius, length } => ObstacleShape::Cylinder { radius: *radius, length: *length },
+                Geometry::Capsule { radius, length } => ObstacleShape::Capsule { radius: *radius, length: *length },
+                Geometry::Sphere { radius } => ObstacleShape::Sphere { radius: *radius },
+                Geometry::Mesh { path, scale, .. } => ObstacleShape::Mesh { path: path.clone(), scale: *scale },
+                Geometry::Triangles { vertices, triangles } => ObstacleShape::Triangles {
+                    vertices: vertices.clone(),
+                    triangles: triangles.iter().map(|t| [t[0] as u32, t[1] as u32, t[2] as u32]).collect(),
+                },
+                Geometry::Ellipsoid { radii } => {
+                    let (vertices, triangles) = faultline_clearance::ellipsoid_surface(radii);
+                    ObstacleShape::Triangles { vertices, triangles }
+                }
+                Geometry::Polyline { .. } | Geometry::Points { .. } => return None,
+            };
+            Some(Obstacle::new(s.name.clone(), s.shape.pose, shape))
+        })
+        .collect();
+    Ok(Some(Scene::with_file(obstacles, Some(robot.source.clone()))?))
+}
+
+/// The scene of `path` (a TOML scene file), or without one the robot file's own
+/// surroundings ([`surroundings_scene`]); [`crate::Error::NoScene`] when there is neither.
+pub fn scene_for(robot: &Robot, path: Option<&Path>) -> Result<Scene> {
+    match path {
+        Some(p) => load_scene(p),
+        None => surroundings_scene(robot)?.ok_or_else(|| crate::Error::NoScene { robot: robot.source.clone() }),
+    }
+}
+
 /// Reads a scene file (TOML, see `faultline_clearance::scene_file`).
 pub fn load_scene(path: &Path) -> Result<Scene> {
     Ok(faultline_clearance::load_scene(path)?)

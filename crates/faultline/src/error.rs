@@ -1,6 +1,8 @@
 //! The application layer's error: bad values given to it (a link or joint number, a name, an
 //! orientation, a map's cost key), or a layer's own error passed through unchanged.
 
+use std::path::PathBuf;
+
 use faultline_clearance::ClearanceError;
 use faultline_composite::InputError;
 use faultline_failures::FailuresError;
@@ -95,6 +97,12 @@ pub enum Error {
     /// A scene, a clearance model or a clearance query's error (issue 31).
     #[error(transparent)]
     Clearance(Box<ClearanceError>),
+    /// No scene was given and the robot file places nothing around the robot.
+    #[error("no scene: give a scene file (TOML); {robot} places nothing around the robot (only an MJCF worldbody's geoms off the chain do)")]
+    NoScene {
+        /// The robot file.
+        robot: PathBuf,
+    },
 }
 
 /// The layers' errors are boxed (each is over 100 bytes; a `Result` stays small).

@@ -21,9 +21,10 @@ pub struct ClearanceArgs {
     /// Failure model: `calibration:B` (both directions, the worse reported), `locked:...`, `free-swinging`.
     #[arg(long)]
     failure: String,
-    /// Scene file (TOML: `[[obstacle]]` tables, docs/clearance.md).
+    /// Scene file (TOML: `[[obstacle]]` tables, docs/clearance.md); without it, the robot
+    /// file's own surroundings (an MJCF worldbody's geoms off the chain).
     #[arg(long)]
-    scene: PathBuf,
+    scene: Option<PathBuf>,
     /// Only this joint, 1..n.
     #[arg(long)]
     joint: Option<usize>,
@@ -40,7 +41,7 @@ pub struct ClearanceArgs {
 pub struct ClearanceOut {
     /// The chain's name.
     pub robot: String,
-    /// The scene file as given.
+    /// The scene file as given (the robot file's, when the scene is its surroundings).
     pub scene: String,
     /// The failure spec as given.
     pub failure: String,
@@ -115,12 +116,12 @@ pub fn joint_out(model: &ClearanceModel, c: &JointClearance, both_ways: bool) ->
 pub fn compute(args: &ClearanceArgs) -> CliResult<ClearanceOut> {
     let robot = args.robot.load()?;
     let q = robot.parse_q(&args.q)?;
-    let scene = clearances::load_scene(&args.scene).map_err(flagged)?;
+    let scene = clearances::scene_for(&robot, args.scene.as_deref()).map_err(flagged)?;
     let model = clearances::model(&robot, &scene, args.hull).map_err(flagged)?;
     let report = clearances::clearance(&robot, &model, &q, &args.failure, args.joint).map_err(flagged)?;
     Ok(ClearanceOut {
         robot: robot.chain.name.clone(),
-        scene: args.scene.display().to_string(),
+        scene: args.scene.as_ref().unwrap_or(&robot.source).display().to_string(),
         failure: args.failure.clone(),
         hull: args.hull,
         joints: report.joints.iter().map(|c| joint_out(&model, c, report.both_ways)).collect(),
@@ -183,7 +184,8 @@ pub struct CriterionArgs {
     /// What to search with: `cost` (the failure cost) or `clearance` (the worst joint's clearance against --scene; its cost is minus that clearance, m).
     #[arg(long, value_enum, default_value_t = CriterionArg::Cost)]
     pub criterion: CriterionArg,
-    /// Scene file for `--criterion clearance`.
+    /// Scene file for `--criterion clearance` (default: the robot file's own surroundings, an
+    /// MJCF worldbody's geoms off the chain).
     #[arg(long)]
     pub scene: Option<PathBuf>,
     /// Meshes as convex hulls for `--criterion clearance`.
@@ -202,10 +204,7 @@ impl CriterionArgs {
         if self.criterion == CriterionArg::Cost {
             return Ok(None);
         }
-        let Some(path) = &self.scene else {
-            return Err("--criterion clearance needs --scene FILE".into());
-        };
-        let scene = clearances::load_scene(path).map_err(flagged)?;
+        let scene = clearances::scene_for(robot, self.scene.as_deref()).map_err(flagged)?;
         Ok(Some(clearances::criterion(robot, &scene, failure, self.hull, smoothing).map_err(flagged)?))
     }
 }
