@@ -492,8 +492,9 @@ impl Robot {
     /// each joint's failure q_i + t·q̃_i as a ghost with a slider, the links coloured by
     /// their share of the selected joint's measure (as in `measure`) and, with
     /// `self_motion=True`, each self-motion loop of the task (as in `self_motion`) with the
-    /// cost Σ_i of the measure (or joint `joint`'s alone) along it. The page of
-    /// `faultline view`; `View._repr_html_` shows it in Jupyter, `View.save(path)` writes it.
+    /// cost Σ_i of the measure (or joint `joint`'s alone) along it; with `scene` (a scene
+    /// file, as in `clearance`; `hull` as there) the obstacles and each joint's clearance
+    /// (as in `clearance`, at `q`). The page of `faultline view`; `View._repr_html_` shows it in Jupyter, `View.save(path)` writes it.
     ///
     /// ```python
     /// >>> robot = faultline.Robot.load("fixtures/robots/planar3.toml")
@@ -505,7 +506,8 @@ impl Robot {
     ///
     /// ```
     #[pyo3(signature = (q, *, failure, phi="euclidean", weighting="geometry", link=None, mesh_policy="hull",
-                        self_motion=false, all_loops=false, joint=None, task="pose", xyz=None, rpy=None, rotation=None))]
+                        self_motion=false, all_loops=false, joint=None, task="pose", xyz=None, rpy=None, rotation=None,
+                        scene=None, hull=false))]
     #[allow(clippy::too_many_arguments)]
     fn view(
         &self,
@@ -523,12 +525,14 @@ impl Robot {
         xyz: Option<&Bound<'_, PyAny>>,
         rpy: Option<&Bound<'_, PyAny>>,
         rotation: Option<&Bound<'_, PyAny>>,
+        scene: Option<PathBuf>,
+        hull: bool,
     ) -> PyResult<View> {
         let start = configuration(&self.model.robot, q)?;
         let measure = measure_spec(failure, phi, weighting, mesh_policy, link)?;
         let self_motion =
             if self_motion { Some((task_spec(task, xyz, rpy, rotation)?, joint, all_loops)) } else { None };
-        let request = ViewRequest { measure, self_motion };
+        let request = ViewRequest { measure, self_motion, scene: scene.map(|s| (s, hull)) };
         Ok(py.detach(|| view::build(&self.model, &start, request)).map_err(Error::from)?)
     }
 

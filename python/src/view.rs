@@ -22,6 +22,8 @@ pub struct ViewRequest {
     pub measure: MeasureSpec,
     /// The task and the cost's joint, with `all_loops`, when the self-motion is drawn.
     pub self_motion: Option<(TaskSpec, Option<usize>, bool)>,
+    /// The scene file of the obstacles and whether meshes are convex hulls, when drawn.
+    pub scene: Option<(PathBuf, bool)>,
 }
 
 /// The view of `model` at `q` (the work of `Robot.view`, outside the GIL).
@@ -34,7 +36,11 @@ pub fn build(model: &Model, q: &[f64], request: ViewRequest) -> faultline::Resul
         )),
         None => None,
     };
-    let scene = view::scene(model, q, &ViewSpec { measure: request.measure, self_motion })?;
+    let mut scene = view::scene(model, q, &ViewSpec { measure: request.measure, self_motion })?;
+    if let Some((path, hull)) = &request.scene {
+        let obstacles = faultline::clearances::load_scene(path)?;
+        view::add_obstacles(&mut scene, model, q, &obstacles, *hull)?;
+    }
     Ok(View { html: view::page(&scene)? })
 }
 

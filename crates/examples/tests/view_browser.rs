@@ -361,3 +361,116 @@ fn the_page_draws_in_headless_chromium() {
     assert!(moved > 500, "k1207i: #joint=2&t=1 changes only {moved} pixels from the default");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// An obstacle as the scene file writes it: type, the shape's field, xyz, the rotation as
+/// `[x, y, z, w]`, the field's values.
+type Expected<'a> = (&'a str, &'a str, [f64; 3], [f64; 4], &'a [f64]);
+
+const CELL: &str = "fixtures/scenes/panda-cell.toml";
+
+/// The Panda at home in the vendored cell with `calibration:0.5` (joint 2 touches the wall):
+/// `view --scene` with `extra` flags, written to `out`.
+fn cell_view(out: &Path, scene: bool) -> String {
+    let mut args =
+        vec!["--robot", PANDA, "--tip", "panda_hand", "--q", "home", "--failure", "calibration:0.5"];
+    if scene {
+        args.extend_from_slice(&["--scene", CELL]);
+    }
+    write_view(&args, out)
+}
+
+#[test]
+fn the_page_embeds_the_obstacles_and_the_clearances_of_faultline_clearance() {
+    let dir = scratch("cell");
+    let scene = embedded(&cell_view(&dir.join("cell.html"), true));
+    // the obstacles: the scene file's values (rpy as the quaternion [x, y, z, w])
+    let obstacles = scene["obstacles"].as_array().unwrap();
+    let names: Vec<&str> = obstacles.iter().map(|o| o["name"].as_str().unwrap()).collect();
+    assert_eq!(names, ["table", "wall", "bin", "lamp"]);
+    let bin_r = nalgebra::UnitQuaternion::from_euler_angles(0.0, 0.0, 0.3).coords;
+    let want: [Expected; 4] = [
+        ("box", "size", [0.35, 0.0, -0.025], [0.0, 0.0, 0.0, 1.0], &[1.4, 1.6, 0.04]),
+        ("half-space", "normal", [-0.35, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0], &[1.0, 0.0, 0.0]),
+        ("box", "size", [0.5, 0.35, 0.125], [bin_r.x, bin_r.y, bin_r.z, bin_r.w], &[0.3, 0.3, 0.25]),
+        ("sphere", "radius", [0.25, -0.2, 1.05], [0.0, 0.0, 0.0, 1.0], &[0.08]),
+    ];
+    for (o, (kind, field, p, r, values)) in obstacles.iter().zip(want) {
+        assert_eq!(o["type"], kind, "{o}");
+        for a in 0..3 {
+            close(&o["pose"]["p"][a], &p[a].into(), "obstacle position");
+        }
+        for a in 0..4 {
+            close(&o["pose"]["r"][a], &r[a].into(), "obstacle rotation");
+        }
+        let got: Vec<Value> = match &o[field] {
+            Value::Array(v) => v.clone(),
+            v => vec![v.clone()],
+        };
+        assert_eq!(got.len(), values.len(), "{o}");
+        for (g, w) in got.iter().zip(values) {
+            close(g, &(*w).into(), field);
+        }
+    }
+    assert_eq!(scene["hull"], false);
+    // the clearances: `faultline clearance --json`'s for the same robot, q, failure and scene
+    let cli = json(&[
+        "clearance",
+        "--robot",
+        PANDA,
+        "--tip",
+        "panda_hand",
+        "--q",
+        "home",
+        "--failure",
+        "calibration:0.5",
+        "--scene",
+        CELL,
+        "--json",
+    ]);
+    let joints = scene["joints"].as_array().unwrap();
+    assert_eq!(joints.len(), cli["joints"].as_array().unwrap().len());
+    for (j, c) in joints.iter().zip(cli["joints"].as_array().unwrap()) {
+        let v = &j["clearance"];
+        for key in ["start_clearance", "min_clearance", "at_fraction", "first_contact_fraction", "q_error"] {
+            match (&v[key], &c[key]) {
+                (Value::Null, Value::Null) => {}
+                (a, b) => close(a, b, key),
+            }
+        }
+        for key in ["contact", "link", "obstacle"] {
+            assert_eq!(v[key], c[key], "joint {}: {key}", j["joint"]);
+        }
+    }
+    // issue 31's joint: the first contact of joint 2 with the wall by link 5
+    let j2 = &joints[1]["clearance"];
+    assert_eq!((j2["contact"].as_bool(), j2["obstacle"].as_str()), (Some(true), Some("wall")));
+    assert_eq!(j2["link_index"], 5);
+    // without --scene: no obstacles, no clearance (the fields are there, empty)
+    let bare = embedded(&cell_view(&dir.join("bare.html"), false));
+    assert_eq!(bare["obstacles"], Value::Array(Vec::new()));
+    assert!(bare["joints"].as_array().unwrap().iter().all(|j| j["clearance"].is_null()));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn the_cell_draws_in_headless_chromium() {
+    let Some(chrome) = chromium() else {
+        if std::env::var("FAULTLINE_CI").as_deref() == Ok("1") {
+            panic!("FAULTLINE_CI=1 but no chromium on PATH (.ci/run installs Debian's chromium)");
+        }
+        println!("skipped: no chromium on PATH (apt-get install chromium, or FAULTLINE_CHROMIUM=...)");
+        return;
+    };
+    let dir = scratch("cell-browser");
+    let (cell, bare) = (dir.join("cell.html"), dir.join("bare.html"));
+    cell_view(&cell, true);
+    cell_view(&bare, false);
+    let with = look(&chrome, &dir, &cell, "#joint=2&t=1", "panda-cell");
+    let without = look(&chrome, &dir, &bare, "#joint=2&t=1", "panda-bare");
+    let moved = changed(&with, &without);
+    assert!(moved > 2000, "the cell changes only {moved} pixels from the page without it");
+    // before the first contact (t = 0.9516) the ghost's link 5 is not tinted
+    let before = look(&chrome, &dir, &cell, "#joint=2&t=0.9", "panda-cell-t09");
+    assert!(changed(&with, &before) > 100);
+    std::fs::remove_dir_all(&dir).ok();
+}

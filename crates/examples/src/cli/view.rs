@@ -46,6 +46,13 @@ pub struct ViewArgs {
     joint: Option<usize>,
     #[command(flatten)]
     task: TaskArgs,
+    /// Scene file (TOML `[[obstacle]]` tables, docs/clearance.md): draws the obstacles and each
+    /// joint's clearance of its failure motion (as `faultline clearance`, at the start only).
+    #[arg(long)]
+    scene: Option<PathBuf>,
+    /// With --scene: meshes as their convex hulls in the clearances (faster, conservative).
+    #[arg(long, requires = "scene")]
+    hull: bool,
     /// The page to write (HTML).
     #[arg(long)]
     out: PathBuf,
@@ -78,7 +85,11 @@ pub fn page(args: &ViewArgs) -> CliResult<String> {
     } else {
         None
     };
-    let scene = view::scene(&model, &q, &ViewSpec { measure, self_motion }).map_err(flagged)?;
+    let mut scene = view::scene(&model, &q, &ViewSpec { measure, self_motion }).map_err(flagged)?;
+    if let Some(path) = &args.scene {
+        let obstacles = faultline::clearances::load_scene(path).map_err(flagged)?;
+        view::add_obstacles(&mut scene, &model, &q, &obstacles, args.hull).map_err(flagged)?;
+    }
     super::finite::check(&scene)?;
     Ok(view::page(&scene)?)
 }

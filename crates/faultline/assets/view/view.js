@@ -63,6 +63,15 @@ for (const l of S.links) {
   const r = Math.max(...l.ellipsoid.radii);
   box.expandByPoint(c.clone().addScalar(r)).expandByPoint(c.clone().addScalar(-r));
 }
+// the scene's bounded obstacles (not a half-space) are in the picture too
+for (const o of S.obstacles || []) {
+  let b = null;
+  if (o.type === 'box') b = new THREE.Box3(V(o.size).multiplyScalar(-0.5), V(o.size).multiplyScalar(0.5));
+  else if (o.type === 'sphere') b = new THREE.Box3().setFromCenterAndSize(new THREE.Vector3(), new THREE.Vector3(1, 1, 1).multiplyScalar(2 * o.radius));
+  else if (o.type === 'cylinder' || o.type === 'capsule') b = new THREE.Box3(new THREE.Vector3(-o.radius, -o.radius, -o.length / 2 - (o.type === 'capsule' ? o.radius : 0)), new THREE.Vector3(o.radius, o.radius, o.length / 2 + (o.type === 'capsule' ? o.radius : 0)));
+  else if (o.type === 'mesh' || o.type === 'triangles') b = new THREE.Box3(V(S.meshes[o.mesh].min), V(S.meshes[o.mesh].max));
+  if (b) box.union(b.applyMatrix4(matOf(o.pose)));
+}
 if (box.isEmpty()) box.expandByPoint(new THREE.Vector3());
 const centre = box.getCenter(new THREE.Vector3());
 const radius = Math.max(box.getSize(new THREE.Vector3()).length() / 2, 0.05);
@@ -179,7 +188,7 @@ function makeArm(ghost) {
   const layers = {};
   for (const mode of MODES) layers[mode] = { cyl: new Layer(unitCylinder, layerMaterial), ball: new Layer(unitSphere, layerMaterial) };
   for (const l of S.links) {
-    const material = ghost ? layerMaterial : new THREE.MeshStandardMaterial({ color: 0xb8bcc4, roughness: 0.55, metalness: 0.05 });
+    const material = ghost ? layerMaterial.clone() : new THREE.MeshStandardMaterial({ color: 0xb8bcc4, roughness: 0.55, metalness: 0.05 });
     const g = new THREE.Group();
     g.matrixAutoUpdate = false;
     const parts = {};
@@ -239,6 +248,40 @@ const pathLines = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.L
 pathLines.frustumCulled = false;
 scene.add(pathLines);
 
+// ---------- the scene's obstacles (with --scene): translucent grey-blue, base frame ----------
+const obstacles = S.obstacles || [];
+const obstacleMaterial = new THREE.MeshStandardMaterial({ color: 0x8296b4, transparent: true, opacity: 0.35, depthWrite: false, roughness: 0.7, side: THREE.DoubleSide });
+const planeMaterial = obstacleMaterial.clone();
+planeMaterial.opacity = 0.18;
+const obstacleEdges = new THREE.LineBasicMaterial({ color: 0x5d6f8c, transparent: true, opacity: 0.6 });
+for (const o of obstacles) {
+  let g = null;
+  switch (o.type) {
+    case 'box': g = new THREE.BoxGeometry(o.size[0], o.size[1], o.size[2]); break;
+    case 'sphere': g = new THREE.SphereGeometry(o.radius, 32, 20); break;
+    case 'cylinder': g = new THREE.CylinderGeometry(o.radius, o.radius, o.length, 32).rotateX(Math.PI / 2); break;
+    case 'capsule': g = new THREE.CapsuleGeometry(o.radius, o.length, 8, 24).rotateX(Math.PI / 2); break;
+    case 'mesh': case 'triangles': g = meshGeometry(o.mesh); break;
+    case 'half-space': {
+      // a 4 m square on its plane (the solid side is behind the normal)
+      g = new THREE.PlaneGeometry(4, 4);
+      g.applyQuaternion(new THREE.Quaternion().setFromUnitVectors(zAxis, V(o.normal).normalize()));
+      break;
+    }
+    default: continue;
+  }
+  const m = new THREE.Mesh(g, o.type === 'half-space' ? planeMaterial : obstacleMaterial);
+  m.renderOrder = 1;
+  const wrap = new THREE.Group();
+  wrap.applyMatrix4(matOf(o.pose));
+  wrap.add(m);
+  if (o.type === 'box' || o.type === 'half-space') wrap.add(new THREE.LineSegments(new THREE.EdgesGeometry(g), obstacleEdges));
+  wrap.userData.obstacle = o.name;
+  scene.add(wrap);
+}
+const hasClearance = S.joints.some((j) => j.clearance);
+const mm = (x) => (x === null || x === undefined ? '—' : (x * 1e3).toFixed(1));
+
 // ---------- configuration: link poses of the start or of a loop sample ----------
 function currentPoses() {
   if (state.loopIndex !== null && S.self_motion) {
@@ -287,7 +330,10 @@ function update() {
   const i = Math.min(Math.max(state.joint, 1), n);
   const joint = S.joints[i - 1];
   const cfg = currentPoses();
-  const qe = cfg.qError[i - 1];
+  const clear = joint.clearance;
+  // with a scene, the motion the clearance reports (a calibration bound: its worse sign)
+  const qe = clear && cfg.start ? clear.q_error : cfg.qError[i - 1];
+  const hit = clear && cfg.start && clear.contact && clear.first_contact_fraction !== null && state.t >= clear.first_contact_fraction - 1e-12 ? clear.link_index : -1;
   const ax = axisAt(cfg, i);
   const motion = failureMotion(ax, joint.kind, state.t * qe);
   const shares = cfg.shares[i - 1]; // links i..n, fractions of the measure at this configuration
@@ -307,6 +353,8 @@ function update() {
       for (const mode of MODES) gk.userData.parts[mode].visible = state.mode === mode;
     }
     ghost.groups[k].visible = state.ghost && k >= i;
+    ghost.materials[k].color.set(k === hit ? 0xe53935 : 0x3d7be0);
+    ghost.materials[k].opacity = k === hit ? 0.55 : 0.3;
     // grey: links the joint does not move, and with a link K the links not measured
     const measured = k >= i && (S.link === null || S.link === undefined || S.link === k);
     const f = measured ? shares[k - i] : -1;
@@ -342,6 +390,27 @@ function update() {
   for (const row of document.querySelectorAll('#joints tbody tr')) row.classList.toggle('selected', Number(row.dataset.joint) === i);
   $('failure-text').textContent = `joint ${i} (${joint.name}) moves by t·q̃ = ${fmt(state.t * qe)} ${joint.kind === 'revolute' ? 'rad' : 'm'}; ` +
     `${S.measure_name.replace('_i', '_' + i)} = ${fmt(measureHere)} ${S.units}` + (cfg.start ? '' : ' here on the loop (the table: at the start)');
+  const ct = $('clearance-text');
+  ct.textContent = '';
+  ct.classList.remove('contact');
+  $('t-marks').innerHTML = '';
+  if (clear && cfg.start) {
+    if (clear.contact) {
+      ct.textContent = `first contact with ${clear.obstacle} by ${clear.link} at t = ${clear.first_contact_fraction.toFixed(4)}`;
+      ct.classList.add('contact');
+      const tick = document.createElement('span');
+      tick.className = 'tick';
+      tick.style.left = `calc(8px + ${clear.first_contact_fraction} * (100% - 16px))`;
+      tick.title = `first contact, t = ${clear.first_contact_fraction.toFixed(4)}`;
+      $('t-marks').appendChild(tick);
+    } else if (clear.min_clearance !== null) {
+      ct.textContent = `smallest clearance ${mm(clear.min_clearance)} mm at t = ${clear.at_fraction.toFixed(2)} (${clear.link} to ${clear.obstacle})`;
+    } else {
+      ct.textContent = 'no clearance: nothing outboard has geometry';
+    }
+  } else if (clear) {
+    ct.textContent = 'clearance: at the start only (the table)';
+  }
   $('legend').innerHTML = `<b>share of ${S.measure_name.replace('_i', '_' + i)}</b> per link, ${S.units}` +
     `<div class="bar" style="background:linear-gradient(90deg,${[0, 0.25, 0.5, 0.75, 1].map((f) => '#' + rampColor(f).getHexString()).join(',')})"></div>` +
     `<div class="ends"><span>0</span><span>${fmt(maxShare * measureHere)}</span></div>` +
@@ -373,14 +442,19 @@ for (const [key, label] of [['ghost', 'after (ghost)'], ['paths', S.phi === 'pat
   l.append(c, ' ' + label);
   $('toggles').appendChild(l);
 }
-$('joints').querySelector('thead').innerHTML = `<tr><th>joint</th><th>name</th><th>q̃_i</th><th>${S.measure_name}</th></tr>`;
+$('joints').querySelector('thead').innerHTML = `<tr><th>joint</th><th>name</th><th>q̃_i</th><th>${S.measure_name}</th>${hasClearance ? '<th title="smallest clearance of the failure motion, mm">clear.</th>' : ''}</tr>`;
+function clearanceCell(c) {
+  if (!c) return '<td>—</td>';
+  if (c.contact) return `<td class="contact" title="first contact with ${c.obstacle} by ${c.link} at t = ${c.first_contact_fraction}">contact</td>`;
+  return `<td title="${c.link ?? ''} to ${c.obstacle ?? ''}">${mm(c.min_clearance)}</td>`;
+}
 const tbody = $('joints').querySelector('tbody');
 const shownRows = n <= 300 ? S.joints : S.joints.filter((j) => j.joint <= 100 || j.joint === S.worst_joint);
 for (const j of shownRows) {
   const tr = document.createElement('tr');
   tr.dataset.joint = j.joint;
   if (j.joint === S.worst_joint) tr.classList.add('worst');
-  tr.innerHTML = `<td>${j.joint}</td><td title="${j.name}">${j.name}</td><td>${fmt(j.q_error)}</td><td>${fmt(j.measure)}</td>`;
+  tr.innerHTML = `<td>${j.joint}</td><td title="${j.name}">${j.name}</td><td>${fmt(j.q_error)}</td><td>${fmt(j.measure)}</td>${hasClearance ? clearanceCell(j.clearance) : ''}`;
   tr.onclick = () => { state.joint = j.joint; writeHash(); update(); };
   tbody.appendChild(tr);
 }

@@ -5,6 +5,7 @@ use std::collections::HashMap;
 use std::path::PathBuf;
 
 use base64::Engine as _;
+use faultline_clearance::ObstacleShape;
 use faultline_kinematics::{Geometry, Shape};
 use faultline_moments::{load_mesh, Moments};
 use nalgebra::{Matrix3, Point3, Rotation3, UnitQuaternion, Vector3};
@@ -76,6 +77,56 @@ pub enum ShapeView {
         pose: Pose,
         /// Positions, m.
         points: Vec<[f64; 3]>,
+    },
+}
+
+/// An obstacle's shape as the page reads it, in the obstacle's frame (the scene file's
+/// parameters, SI units; `type` is the scene file's shape name).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "type", rename_all = "kebab-case")]
+pub enum ObstacleShapeView {
+    /// Full edge lengths, m, centred.
+    Box {
+        /// Edge lengths along x, y, z, m.
+        size: [f64; 3],
+    },
+    /// Along z, centred.
+    Cylinder {
+        /// Radius, m.
+        radius: f64,
+        /// Length, m.
+        length: f64,
+    },
+    /// Along z: a cylinder of `length` with hemispherical caps.
+    Capsule {
+        /// Radius, m.
+        radius: f64,
+        /// Length of the cylindrical part, m.
+        length: f64,
+    },
+    /// Centred on the origin.
+    Sphere {
+        /// Radius, m.
+        radius: f64,
+    },
+    /// A mesh file: `mesh` indexes the scene's `meshes` (vertices scaled, m).
+    Mesh {
+        /// Index into the scene's meshes.
+        mesh: usize,
+        /// The file.
+        path: String,
+        /// The scale applied to its vertices.
+        scale: [f64; 3],
+    },
+    /// Triangles given inline: `mesh` indexes the scene's `meshes`.
+    Triangles {
+        /// Index into the scene's meshes.
+        mesh: usize,
+    },
+    /// The half-space behind the plane through the origin with outward normal `normal`.
+    HalfSpace {
+        /// Outward unit normal, obstacle frame.
+        normal: [f64; 3],
     },
 }
 
@@ -194,6 +245,55 @@ impl Meshes {
             }
             Geometry::Polyline { points } => ShapeView::Polyline { pose, points: pts(points) },
             Geometry::Points { points, .. } => ShapeView::Points { pose, points: pts(points) },
+        })
+    }
+
+    /// Goes on after `data` (the meshes of a scene already built; files not re-used).
+    pub(super) fn resume(data: Vec<MeshData>) -> Meshes {
+        Meshes { data, by_file: HashMap::new() }
+    }
+
+    /// The page's shape of a scene's obstacle shape (in the obstacle's frame), reading a mesh
+    /// file once.
+    pub(super) fn obstacle_shape(&mut self, shape: &ObstacleShape) -> Result<ObstacleShapeView> {
+        Ok(match shape {
+            ObstacleShape::Box { size } => ObstacleShapeView::Box { size: [size.x, size.y, size.z] },
+            ObstacleShape::Cylinder { radius, length } => {
+                ObstacleShapeView::Cylinder { radius: *radius, length: *length }
+            }
+            ObstacleShape::Capsule { radius, length } => {
+                ObstacleShapeView::Capsule { radius: *radius, length: *length }
+            }
+            ObstacleShape::Sphere { radius } => ObstacleShapeView::Sphere { radius: *radius },
+            ObstacleShape::Mesh { path, scale } => {
+                let key = (path.clone(), [scale.x.to_bits(), scale.y.to_bits(), scale.z.to_bits()]);
+                let mesh = match self.by_file.get(&key) {
+                    Some(&i) => i,
+                    None => {
+                        let m = load_mesh(path, scale)?;
+                        self.data.push(MeshData::new(
+                            path.display().to_string(),
+                            m.vertices(),
+                            m.triangles(),
+                        ));
+                        self.by_file.insert(key, self.data.len() - 1);
+                        self.data.len() - 1
+                    }
+                };
+                ObstacleShapeView::Mesh {
+                    mesh,
+                    path: path.display().to_string(),
+                    scale: [scale.x, scale.y, scale.z],
+                }
+            }
+            ObstacleShape::Triangles { vertices, triangles } => {
+                let t: Vec<[usize; 3]> = triangles.iter().map(|t| t.map(|i| i as usize)).collect();
+                self.data.push(MeshData::new("inline".to_string(), vertices, &t));
+                ObstacleShapeView::Triangles { mesh: self.data.len() - 1 }
+            }
+            ObstacleShape::HalfSpace { normal } => {
+                ObstacleShapeView::HalfSpace { normal: [normal.x, normal.y, normal.z] }
+            }
         })
     }
 

@@ -30,7 +30,7 @@ use crate::cost::{CostSpec, MeasureSpec};
 use crate::error::Result;
 use crate::model::Model;
 
-pub use geometry::{Ellipsoid, MeshData, ShapeView};
+pub use geometry::{Ellipsoid, MeshData, ObstacleShapeView, ShapeView};
 pub use motion::{LoopView, MarkView, SelfMotionView};
 pub use page::{embedded_scene, page, SCENE_ID};
 
@@ -83,6 +83,44 @@ pub struct JointView {
     /// they sum to `measure`.
     #[serde(skip)]
     pub shares: Vec<f64>,
+    /// The clearance of the failure motion against the obstacles (with a scene; the numbers
+    /// of `faultline clearance --json`'s joint entries), null without a scene.
+    pub clearance: Option<ClearanceView>,
+}
+
+/// One joint's clearance against the scene's obstacles (as `faultline clearance --json`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ClearanceView {
+    /// Distance at the start, m (0 in contact; null when no outboard link has geometry).
+    pub start_clearance: Option<f64>,
+    /// Smallest distance along the motion, m (0 on contact).
+    pub min_clearance: Option<f64>,
+    /// Fraction t ∈ [0, 1] of the motion where it occurs (the first contact on contact).
+    pub at_fraction: Option<f64>,
+    /// Whether the motion touches an obstacle.
+    pub contact: bool,
+    /// Fraction t of the first contact, null without contact; 0 for a start in contact.
+    pub first_contact_fraction: Option<f64>,
+    /// The robot file's name of the closest (or contacting) link.
+    pub link: Option<String>,
+    /// The scene's name of the closest (or contacting) obstacle.
+    pub obstacle: Option<String>,
+    /// That link, 0..=n (which the page tints).
+    pub link_index: Option<usize>,
+    /// The q̃_i of the motion measured (for a calibration bound: the worse sign), rad or m.
+    pub q_error: f64,
+}
+
+/// One obstacle of the scene, base frame.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ObstacleView {
+    /// Its name in the scene.
+    pub name: String,
+    /// The obstacle's frame in the base frame.
+    pub pose: Pose,
+    /// Its shape (`type` and the shape's parameters), obstacle frame.
+    #[serde(flatten)]
+    pub shape: ObstacleShapeView,
 }
 
 /// One link of the scene: its pose at the start and what is drawn of it, in its own frame.
@@ -144,6 +182,10 @@ pub struct Scene {
     pub meshes: Vec<MeshData>,
     /// The self-motion loops, when asked for.
     pub self_motion: Option<SelfMotionView>,
+    /// The scene's obstacles (empty without a scene).
+    pub obstacles: Vec<ObstacleView>,
+    /// Whether the clearances took meshes as convex hulls (null without a scene).
+    pub hull: Option<bool>,
 }
 
 /// What to put in a view: the measure at the start and, optionally, the self-motion.
@@ -188,6 +230,7 @@ pub fn scene(model: &Model, q: &[f64], spec: &ViewSpec) -> Result<Scene> {
                     .map(|s| if total > 0.0 { (s / total * 1e4).round() / 1e4 } else { 0.0 })
                     .collect(),
                 shares: row,
+                clearance: None,
             }
         })
         .collect::<Vec<_>>();
@@ -239,7 +282,51 @@ pub fn scene(model: &Model, q: &[f64], spec: &ViewSpec) -> Result<Scene> {
         links,
         meshes: meshes.into_data(),
         self_motion,
+        obstacles: Vec::new(),
+        hull: None,
     })
+}
+
+/// Adds the obstacles of `obstacles` to `view` (the scene of `model` at `q`) and, per
+/// joint, the clearance of its failure motion of `view.failure` against them (what
+/// `faultline clearance` computes; `hull`: meshes as convex hulls).
+pub fn add_obstacles(
+    view: &mut Scene,
+    model: &Model,
+    q: &[f64],
+    obstacles: &faultline_clearance::Scene,
+    hull: bool,
+) -> Result<()> {
+    let clearance = crate::clearances::model(&model.robot, obstacles, hull)?;
+    let report = crate::clearances::clearance(&model.robot, &clearance, q, &view.failure, None)?;
+    for (j, c) in view.joints.iter_mut().zip(&report.joints) {
+        j.clearance = Some(ClearanceView {
+            start_clearance: c.start_clearance.is_finite().then_some(c.start_clearance),
+            min_clearance: c.min_clearance(),
+            at_fraction: c.at_fraction(),
+            contact: c.contact(),
+            first_contact_fraction: c.first_contact_fraction(),
+            link: c.link.map(|k| clearance.link_name(k).to_string()),
+            obstacle: c.obstacle.map(|o| clearance.obstacle_name(o).to_string()),
+            link_index: c.link,
+            q_error: c.q_error,
+        });
+    }
+    let mut meshes = geometry::Meshes::resume(std::mem::take(&mut view.meshes));
+    view.obstacles = obstacles
+        .obstacles()
+        .iter()
+        .map(|o| {
+            Ok(ObstacleView {
+                name: o.name.clone(),
+                pose: Pose::from(&o.pose),
+                shape: meshes.obstacle_shape(&o.shape)?,
+            })
+        })
+        .collect::<Result<_>>()?;
+    view.meshes = meshes.into_data();
+    view.hull = Some(hull);
+    Ok(())
 }
 
 /// From the per-link measures of [`link_shares`]: each joint's measure (their sum over the
