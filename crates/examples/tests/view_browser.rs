@@ -472,5 +472,66 @@ fn the_cell_draws_in_headless_chromium() {
     // before the first contact (t = 0.9516) the ghost's link 5 is not tinted
     let before = look(&chrome, &dir, &cell, "#joint=2&t=0.9", "panda-cell-t09");
     assert!(changed(&with, &before) > 100);
+    // cylinders, capsules and a mesh file draw too
+    let (shapes, _) = shapes_view(&dir);
+    look(&chrome, &dir, &shapes, "#joint=4&t=1", "panda-shapes");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// A scene of the shapes the cell has not (cylinder, capsule, a mesh file) in `dir`, and the
+/// Panda's page with it and `--hull`.
+fn shapes_view(dir: &Path) -> (PathBuf, String) {
+    let hand = root()
+        .canonicalize()
+        .unwrap()
+        .join("fixtures/robots/panda/example-robot-data/robots/panda_description/meshes/collision/hand.stl");
+    let scene = dir.join("shapes.toml");
+    std::fs::write(
+        &scene,
+        format!(
+            "[[obstacle]]\nname = \"post\"\nshape = \"cylinder\"\nradius = 0.05\nlength = 0.8\nxyz = [0.5, -0.4, 0.4]\n\n\
+             [[obstacle]]\nname = \"rail\"\nshape = \"capsule\"\nradius = 0.03\nlength = 0.6\nxyz = [0.6, 0.0, 0.9]\nrpy = [1.5708, 0.0, 0.0]\n\n\
+             [[obstacle]]\nname = \"spare hand\"\nshape = \"mesh\"\nfile = \"{}\"\nscale = 2.0\nxyz = [0.5, 0.3, 0.3]\n",
+            hand.display()
+        ),
+    )
+    .unwrap();
+    let page = dir.join("shapes.html");
+    let html = write_view(
+        &[
+            "--robot",
+            PANDA,
+            "--tip",
+            "panda_hand",
+            "--q",
+            PANDA_Q,
+            "--failure",
+            "calibration:0.3",
+            "--scene",
+            scene.to_str().unwrap(),
+            "--hull",
+        ],
+        &page,
+    );
+    (page, html)
+}
+
+#[test]
+fn cylinders_capsules_and_mesh_obstacles_are_embedded() {
+    let dir = scratch("shapes");
+    let (_, html) = shapes_view(&dir);
+    let scene = embedded(&html);
+    assert_eq!(scene["hull"], true);
+    let o = scene["obstacles"].as_array().unwrap();
+    let types: Vec<&str> = o.iter().map(|o| o["type"].as_str().unwrap()).collect();
+    assert_eq!(types, ["cylinder", "capsule", "mesh"]);
+    close(&o[0]["radius"], &0.05.into(), "radius");
+    close(&o[1]["length"], &0.6.into(), "length");
+    let mesh = o[2]["mesh"].as_u64().unwrap() as usize;
+    let data = &scene["meshes"][mesh];
+    assert!(data["source"].as_str().unwrap().ends_with("hand.stl"), "{}", data["source"]);
+    assert!(data["triangles"].as_u64().unwrap() > 0);
+    assert_eq!(o[2]["scale"], serde_json::json!([2.0, 2.0, 2.0]));
+    assert!(scene["joints"].as_array().unwrap().iter().all(|j| j["clearance"].is_object()));
     std::fs::remove_dir_all(&dir).ok();
 }
