@@ -54,7 +54,18 @@ fn every_target_has_a_test_here() {
     let names: Vec<&str> = targets::TARGETS.iter().map(|(n, _)| *n).collect();
     assert_eq!(
         names,
-        ["dh_toml", "urdf", "mjcf", "stl", "obj", "dae", "failure_spec", "configuration", "measure", "scene_toml"]
+        [
+            "dh_toml",
+            "urdf",
+            "mjcf",
+            "stl",
+            "obj",
+            "dae",
+            "failure_spec",
+            "configuration",
+            "measure",
+            "scene_toml"
+        ]
     );
 }
 

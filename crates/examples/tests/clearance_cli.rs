@@ -277,7 +277,17 @@ fn an_mjcf_worldbody_is_a_scene_equal_to_the_same_obstacle_written_by_hand() {
     }
     assert!(named > 0, "the object is the nearest obstacle of some joint: {own}");
     // a robot file with nothing around it and no --scene: one line naming the file
-    let o = faultline(&["clearance", "--robot", PANDA, "--tip", "panda_hand", "--q", "home", "--failure", "free-swinging"]);
+    let o = faultline(&[
+        "clearance",
+        "--robot",
+        PANDA,
+        "--tip",
+        "panda_hand",
+        "--q",
+        "home",
+        "--failure",
+        "free-swinging",
+    ]);
     assert_eq!(o.status.code(), Some(1));
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("no scene") && err.contains("panda.urdf") && err.lines().count() == 1, "{err}");

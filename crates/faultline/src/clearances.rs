@@ -33,10 +33,16 @@ pub fn surroundings_scene(robot: &Robot) -> Result<Option<Scene>> {
         .filter_map(|s| {
             let shape = match &s.shape.geometry {
                 Geometry::Box { size } => ObstacleShape::Box { size: *size },
-                Geometry::Cylinder { radius, length } => ObstacleShape::Cylinder { radius: *radius, length: *length },
-                Geometry::Capsule { radius, length } => ObstacleShape::Capsule { radius: *radius, length: *length },
+                Geometry::Cylinder { radius, length } => {
+                    ObstacleShape::Cylinder { radius: *radius, length: *length }
+                }
+                Geometry::Capsule { radius, length } => {
+                    ObstacleShape::Capsule { radius: *radius, length: *length }
+                }
                 Geometry::Sphere { radius } => ObstacleShape::Sphere { radius: *radius },
-                Geometry::Mesh { path, scale, .. } => ObstacleShape::Mesh { path: path.clone(), scale: *scale },
+                Geometry::Mesh { path, scale, .. } => {
+                    ObstacleShape::Mesh { path: path.clone(), scale: *scale }
+                }
                 Geometry::Triangles { vertices, triangles } => ObstacleShape::Triangles {
                     vertices: vertices.clone(),
                     triangles: triangles.iter().map(|t| [t[0] as u32, t[1] as u32, t[2] as u32]).collect(),
@@ -58,7 +64,9 @@ pub fn surroundings_scene(robot: &Robot) -> Result<Option<Scene>> {
 pub fn scene_for(robot: &Robot, path: Option<&Path>) -> Result<Scene> {
     match path {
         Some(p) => load_scene(p),
-        None => surroundings_scene(robot)?.ok_or_else(|| crate::Error::NoScene { robot: robot.source.clone() }),
+        None => {
+            surroundings_scene(robot)?.ok_or_else(|| crate::Error::NoScene { robot: robot.source.clone() })
+        }
     }
 }
 
