@@ -21,7 +21,7 @@ use nalgebra::Vector3;
 pub type Target = fn(&[u8]);
 
 /// Every target by name, as the fuzz crate's `[[bin]]`s and the corpus folders name them.
-pub const TARGETS: [(&str, Target); 9] = [
+pub const TARGETS: [(&str, Target); 10] = [
     ("dh_toml", dh_toml),
     ("urdf", urdf),
     ("mjcf", mjcf),
