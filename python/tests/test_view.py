@@ -7,7 +7,7 @@ import subprocess
 
 import pytest
 
-from conftest import PANDA, PLANAR3, close, qtext
+from conftest import PANDA, PLANAR3, REPO, close, qtext
 
 SCENE_OPEN = '<script type="application/json" id="faultline-scene">'
 
@@ -80,3 +80,22 @@ def test_view_shows_inline_as_an_iframe(planar3):
     srcdoc = shown[len('<iframe srcdoc="') : shown.index('"', len('<iframe srcdoc="'))]
     assert html.unescape(srcdoc) == view.html  # the whole page, escaped, nothing else
     assert "View(" in repr(view)
+
+
+def test_view_with_a_scene_embeds_the_clearances_robot_clearance_gives(panda):
+    """Two routes through the bindings: the view's embedded obstacles and per-joint
+    clearances against `robot.clearance` and the scene file's names (1e-12)."""
+    scene = str(REPO / "fixtures/scenes/panda-cell.toml")
+    q = "home"
+    v = panda.view(q, failure="calibration:0.5", scene=scene)
+    s = json.loads(v.scene_json)
+    assert [o["name"] for o in s["obstacles"]] == ["table", "wall", "bin", "lamp"]
+    direct = panda.clearance(q, failure="calibration:0.5", scene=scene)
+    for joint, c in zip(s["joints"], direct):
+        for key in ("start_clearance", "min_clearance", "at_fraction", "first_contact_fraction"):
+            same(joint["clearance"][key], c[key], f"joint {c['joint']}.{key}")
+        assert (joint["clearance"]["contact"], joint["clearance"]["obstacle"]) == (c["contact"], c["obstacle"])
+    assert any(c["contact"] for c in direct), "the wall is reached at home under a 0.5 rad bound"
+    # without a scene: no obstacles, no clearances
+    bare = json.loads(panda.view(q, failure="calibration:0.5").scene_json)
+    assert bare["obstacles"] == [] and all(j["clearance"] is None for j in bare["joints"])
