@@ -3,7 +3,6 @@
 
 use std::path::PathBuf;
 
-use faultline::clearance::{ClearanceModel, JointClearance, Outcome};
 use faultline::clearances;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -11,32 +10,19 @@ use pyo3::types::PyDict;
 use crate::errors::Error;
 
 /// One joint's result as a dict of the JSON contract's names (and `outcome`, `direction`).
-fn joint_dict<'py>(
-    py: Python<'py>,
-    model: &ClearanceModel,
-    c: &JointClearance,
-    both: bool,
-) -> PyResult<Bound<'py, PyDict>> {
+fn joint_dict<'py>(py: Python<'py>, r: &clearances::JointReport) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
-    d.set_item("joint", c.joint)?;
-    d.set_item("q_error", c.q_error)?;
-    d.set_item("start_clearance", c.start_clearance.is_finite().then_some(c.start_clearance))?;
-    d.set_item("min_clearance", c.min_clearance())?;
-    d.set_item("at_fraction", c.at_fraction())?;
-    d.set_item("contact", c.contact())?;
-    d.set_item("first_contact_fraction", c.first_contact_fraction())?;
-    d.set_item("link", c.link.map(|k| model.link_name(k).to_string()))?;
-    d.set_item("obstacle", c.obstacle.map(|o| model.obstacle_name(o).to_string()))?;
-    d.set_item(
-        "outcome",
-        match c.outcome {
-            Outcome::Clear { .. } => "clear",
-            Outcome::Contact { .. } => "contact",
-            Outcome::StartInContact => "start_in_contact",
-            Outcome::NothingMoves => "nothing_moves",
-        },
-    )?;
-    d.set_item("direction", both.then_some(if c.q_error < 0.0 { -1.0 } else { 1.0 }))?;
+    d.set_item("joint", r.joint)?;
+    d.set_item("q_error", r.q_error)?;
+    d.set_item("start_clearance", r.start_clearance)?;
+    d.set_item("min_clearance", r.min_clearance)?;
+    d.set_item("at_fraction", r.at_fraction)?;
+    d.set_item("contact", r.contact)?;
+    d.set_item("first_contact_fraction", r.first_contact_fraction)?;
+    d.set_item("link", &r.link)?;
+    d.set_item("obstacle", &r.obstacle)?;
+    d.set_item("outcome", r.outcome)?;
+    d.set_item("direction", r.direction)?;
     Ok(d)
 }
 
@@ -60,5 +46,5 @@ pub fn clearance<'py>(
             Ok((model, report))
         })
         .map_err(Error::from)?;
-    report.joints.iter().map(|c| joint_dict(py, &model, c, report.both_ways)).collect()
+    report.reports(&model).iter().map(|r| joint_dict(py, r)).collect()
 }

@@ -98,6 +98,66 @@ pub struct ClearanceReport {
     pub both_ways: bool,
 }
 
+/// One joint's clearance as `faultline clearance --json`, Python's `Robot.clearance` and the
+/// view report it (the field names are the JSON contract of issue 31: add, never rename).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct JointReport {
+    /// The joint, 1..n.
+    pub joint: usize,
+    /// q̃_i of the motion reported, rad or m (for a calibration bound: the worse sign).
+    pub q_error: f64,
+    /// Distance at the start, m (0 in contact; null when no outboard link has geometry).
+    pub start_clearance: Option<f64>,
+    /// Smallest distance along the motion, m (0 on contact).
+    pub min_clearance: Option<f64>,
+    /// Fraction t ∈ [0, 1] of the motion where it occurs (the first contact on contact).
+    pub at_fraction: Option<f64>,
+    /// Whether the motion touches an obstacle.
+    pub contact: bool,
+    /// Fraction t of the first contact (to 1e-9), null without contact; 0 for a start in contact.
+    pub first_contact_fraction: Option<f64>,
+    /// The robot file's name of the closest (or contacting) link.
+    pub link: Option<String>,
+    /// The scene's name of the closest (or contacting) obstacle.
+    pub obstacle: Option<String>,
+    /// `clear`, `contact`, `start_in_contact` or `nothing_moves`.
+    pub outcome: &'static str,
+    /// For a calibration bound: +1 or −1, the direction reported; else null.
+    pub direction: Option<f64>,
+    /// That link's index 0..=n in the chain (not in the command line's JSON).
+    #[serde(skip)]
+    pub link_index: Option<usize>,
+}
+
+impl ClearanceReport {
+    /// Each joint's result in words and numbers, names from `model` (the model it was computed with).
+    pub fn reports(&self, model: &ClearanceModel) -> Vec<JointReport> {
+        use faultline_clearance::Outcome;
+        self.joints
+            .iter()
+            .map(|c| JointReport {
+                joint: c.joint,
+                q_error: c.q_error,
+                start_clearance: c.start_clearance.is_finite().then_some(c.start_clearance),
+                min_clearance: c.min_clearance(),
+                at_fraction: c.at_fraction(),
+                contact: c.contact(),
+                first_contact_fraction: c.first_contact_fraction(),
+                link: c.link.map(|k| model.link_name(k).to_string()),
+                obstacle: c.obstacle.map(|o| model.obstacle_name(o).to_string()),
+                outcome: match c.outcome {
+                    Outcome::Clear { .. } => "clear",
+                    Outcome::Contact { .. } => "contact",
+                    Outcome::StartInContact => "start_in_contact",
+                    Outcome::NothingMoves => "nothing_moves",
+                },
+                direction: self.both_ways.then_some(if c.q_error < 0.0 { -1.0 } else { 1.0 }),
+                link_index: c.link,
+            })
+            .collect()
+    }
+}
+
 /// The clearance of the failure motions of `failure` (a spec) at `q` against the scene of
 /// `clearance`; `joint` (1..n) restricts it to one joint.
 pub fn clearance(

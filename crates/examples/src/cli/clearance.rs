@@ -4,7 +4,6 @@
 use std::fmt::Write;
 use std::path::PathBuf;
 
-use faultline::clearance::{ClearanceModel, JointClearance, Outcome};
 use faultline::clearances;
 use serde::Serialize;
 
@@ -48,36 +47,9 @@ pub struct ClearanceOut {
     /// Whether meshes were taken as convex hulls.
     pub hull: bool,
     /// One entry per joint analysed.
-    pub joints: Vec<JointOut>,
+    pub joints: Vec<clearances::JointReport>,
     /// What building the collision model decided (links without collision geometry, …).
     pub notices: Vec<String>,
-}
-
-/// One joint's clearance in the JSON.
-#[derive(Debug, Serialize)]
-pub struct JointOut {
-    /// The joint, 1..n.
-    pub joint: usize,
-    /// q̃_i of the motion reported, rad or m (for a calibration bound: the worse sign).
-    pub q_error: f64,
-    /// Distance at the start, m (0 in contact; null when no outboard link has geometry).
-    pub start_clearance: Option<f64>,
-    /// Smallest distance along the motion, m (0 on contact).
-    pub min_clearance: Option<f64>,
-    /// Fraction t ∈ [0, 1] of the motion where it occurs (the first contact on contact).
-    pub at_fraction: Option<f64>,
-    /// Whether the motion touches an obstacle.
-    pub contact: bool,
-    /// Fraction t of the first contact (to 1e-9), null without contact; 0 for a start in contact.
-    pub first_contact_fraction: Option<f64>,
-    /// The robot file's name of the closest (or contacting) link.
-    pub link: Option<String>,
-    /// The scene's name of the closest (or contacting) obstacle.
-    pub obstacle: Option<String>,
-    /// `clear`, `contact`, `start_in_contact` or `nothing_moves`.
-    pub outcome: &'static str,
-    /// For a calibration bound: +1 or −1, the direction reported; else null.
-    pub direction: Option<f64>,
 }
 
 /// Runs `faultline clearance` and returns what to print.
@@ -88,28 +60,6 @@ pub fn run(args: &ClearanceArgs) -> CliResult<String> {
         return Ok(serde_json::to_string_pretty(&out)? + "\n");
     }
     Ok(table(&out)?)
-}
-
-/// One joint's result as its JSON entry.
-pub fn joint_out(model: &ClearanceModel, c: &JointClearance, both_ways: bool) -> JointOut {
-    JointOut {
-        joint: c.joint,
-        q_error: c.q_error,
-        start_clearance: c.start_clearance.is_finite().then_some(c.start_clearance),
-        min_clearance: c.min_clearance(),
-        at_fraction: c.at_fraction(),
-        contact: c.contact(),
-        first_contact_fraction: c.first_contact_fraction(),
-        link: c.link.map(|k| model.link_name(k).to_string()),
-        obstacle: c.obstacle.map(|o| model.obstacle_name(o).to_string()),
-        outcome: match c.outcome {
-            Outcome::Clear { .. } => "clear",
-            Outcome::Contact { .. } => "contact",
-            Outcome::StartInContact => "start_in_contact",
-            Outcome::NothingMoves => "nothing_moves",
-        },
-        direction: both_ways.then_some(if c.q_error < 0.0 { -1.0 } else { 1.0 }),
-    }
 }
 
 /// Computes `faultline clearance`'s report.
@@ -124,7 +74,7 @@ pub fn compute(args: &ClearanceArgs) -> CliResult<ClearanceOut> {
         scene: args.scene.as_ref().unwrap_or(&robot.source).display().to_string(),
         failure: args.failure.clone(),
         hull: args.hull,
-        joints: report.joints.iter().map(|c| joint_out(&model, c, report.both_ways)).collect(),
+        joints: report.reports(&model),
         notices: model.notices().iter().map(ToString::to_string).collect(),
     })
 }

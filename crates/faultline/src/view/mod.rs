@@ -88,27 +88,15 @@ pub struct JointView {
     pub clearance: Option<ClearanceView>,
 }
 
-/// One joint's clearance against the scene's obstacles (as `faultline clearance --json`).
+/// One joint's clearance against the scene's obstacles: `faultline clearance --json`'s entry
+/// (its names, flattened) and the link's index, which the page tints.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ClearanceView {
-    /// Distance at the start, m (0 in contact; null when no outboard link has geometry).
-    pub start_clearance: Option<f64>,
-    /// Smallest distance along the motion, m (0 on contact).
-    pub min_clearance: Option<f64>,
-    /// Fraction t ∈ [0, 1] of the motion where it occurs (the first contact on contact).
-    pub at_fraction: Option<f64>,
-    /// Whether the motion touches an obstacle.
-    pub contact: bool,
-    /// Fraction t of the first contact, null without contact; 0 for a start in contact.
-    pub first_contact_fraction: Option<f64>,
-    /// The robot file's name of the closest (or contacting) link.
-    pub link: Option<String>,
-    /// The scene's name of the closest (or contacting) obstacle.
-    pub obstacle: Option<String>,
-    /// That link, 0..=n (which the page tints).
+    /// The entry of `faultline clearance --json` for this joint.
+    #[serde(flatten)]
+    pub report: crate::clearances::JointReport,
+    /// The closest (or contacting) link, 0..=n.
     pub link_index: Option<usize>,
-    /// The q̃_i of the motion measured (for a calibration bound: the worse sign), rad or m.
-    pub q_error: f64,
 }
 
 /// One obstacle of the scene, base frame.
@@ -299,18 +287,8 @@ pub fn add_obstacles(
 ) -> Result<()> {
     let clearance = crate::clearances::model(&model.robot, obstacles, hull)?;
     let report = crate::clearances::clearance(&model.robot, &clearance, q, &view.failure, None)?;
-    for (j, c) in view.joints.iter_mut().zip(&report.joints) {
-        j.clearance = Some(ClearanceView {
-            start_clearance: c.start_clearance.is_finite().then_some(c.start_clearance),
-            min_clearance: c.min_clearance(),
-            at_fraction: c.at_fraction(),
-            contact: c.contact(),
-            first_contact_fraction: c.first_contact_fraction(),
-            link: c.link.map(|k| clearance.link_name(k).to_string()),
-            obstacle: c.obstacle.map(|o| clearance.obstacle_name(o).to_string()),
-            link_index: c.link,
-            q_error: c.q_error,
-        });
+    for (j, r) in view.joints.iter_mut().zip(report.reports(&clearance)) {
+        j.clearance = Some(ClearanceView { link_index: r.link_index, report: r });
     }
     let mut meshes = geometry::Meshes::resume(std::mem::take(&mut view.meshes));
     view.obstacles = obstacles
