@@ -98,6 +98,14 @@ pub enum KinematicsError {
         /// What went wrong.
         problem: crate::xacro::XacroProblem,
     },
+    /// xacro arguments were given for a robot file that is not xacro (they would be ignored).
+    #[error("{}: xacro arguments ({arguments}) were given, but only a .xacro file takes them", .path.display())]
+    XacroArgumentsUnused {
+        /// The file.
+        path: PathBuf,
+        /// The arguments as given, comma-separated.
+        arguments: String,
+    },
     /// The robot file's extension names no format faultline reads.
     #[error("{}: unknown robot file type '{extension}': expected .toml (D-H), .urdf, .xml (URDF or MJCF) or .xacro", .path.display())]
     UnknownFileType {

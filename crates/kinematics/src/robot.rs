@@ -30,11 +30,18 @@ impl Robot {
     /// Loads a robot file: `.toml` is a D-H robot file (feature `dh-file`), `.urdf` a URDF
     /// (feature `urdf`), `.xml` an MJCF when its root element is `<mujoco>` (feature `mjcf`)
     /// and a URDF otherwise, `.xacro` (and `.urdf.xacro`) a xacro file expanded to URDF by
-    /// the `xacro` command (feature `xacro`); a format whose feature is off is
+    /// the `xacro` command (feature `xacro`); xacro arguments for any other file are
+    /// [`KinematicsError::XacroArgumentsUnused`]; a format whose feature is off is
     /// [`KinematicsError::FormatDisabled`], any other extension
     /// [`KinematicsError::UnknownFileType`].
     pub fn load(path: &Path, options: &LoadOptions) -> Result<Self> {
         let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+        if ext != "xacro" && !options.xacro_args.is_empty() {
+            return Err(KinematicsError::XacroArgumentsUnused {
+                path: path.to_path_buf(),
+                arguments: options.xacro_args.join(", "),
+            });
+        }
         let description = match ext.as_str() {
             "toml" => load_dh(path)?,
             "urdf" => load_urdf(path, options)?,

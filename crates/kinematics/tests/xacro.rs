@@ -65,3 +65,20 @@ fn a_malformed_argument_is_a_typed_error() {
             .unwrap_err();
     assert!(matches!(err, KinematicsError::Xacro { problem: XacroProblem::BadArgument { .. }, .. }), "{err}");
 }
+
+/// The expanded URDF itself with xacro arguments: they would be ignored, so they are a typed
+/// error naming the file and the arguments (no xacro command is needed to see it).
+#[test]
+fn xacro_arguments_for_a_file_that_is_not_xacro_are_a_typed_error() {
+    let urdf = dir().join("arm-upper-0.55.urdf");
+    let options = LoadOptions { xacro_args: vec!["upper_length=0.7".into()], ..Default::default() };
+    match Robot::load(&urdf, &options) {
+        Err(e @ KinematicsError::XacroArgumentsUnused { .. }) => {
+            let text = e.to_string();
+            assert!(text.contains("arm-upper-0.55.urdf") && text.contains("upper_length=0.7"), "{text}");
+        }
+        other => panic!("expected XacroArgumentsUnused, got {other:?}"),
+    }
+    // and without arguments it loads
+    assert!(Robot::load(&urdf, &LoadOptions::default()).is_ok());
+}
